@@ -159,7 +159,6 @@ bool ArmDriver::exchange(const JointCommand& command, JointFeedback& feedback, C
     } else {
       ++latest_.consecutive_missed[sj];
       ++counters_[sj].missed;
-      if (latest_.consecutive_missed[sj] >= config_.missed_replies_fault) latched_fault_[sj] = true;
     }
     latest_.fault[sj] = latched_fault_[sj];
   }
@@ -185,28 +184,28 @@ bool ArmDriver::enableAll(std::chrono::milliseconds timeout) {
   std::array<bool, kMaxJoints> ok{};
   for (;;) {
     const auto round_start = Clock::now();
+    // Every round goes to every motor, also those already enabled: an enable frame to an enabled
+    // motor only refreshes its communication timeout, which must not run out while another
+    // motor is still being waited for.
     waiting_.fill(false);
-    for (int j = 0; j < dof(); ++j) {
-      if (ok[static_cast<std::size_t>(j)]) continue;
-      latest_.fresh[static_cast<std::size_t>(j)] = false;
+    latest_.fresh.fill(false);
+    for (int j = 0; j < dof(); ++j)
       if (sendFrame(j, can::enableFrame())) waiting_[static_cast<std::size_t>(j)] = true;
-    }
-    collect(std::min(give_up, Clock::now() + std::chrono::milliseconds(20)), true, true);
+    collect(std::min(give_up, round_start + kEnableRound), true, true);
     bool all = true;
     for (int j = 0; j < dof(); ++j) {
       const auto sj = static_cast<std::size_t>(j);
       const MotorConfig& m = config_.motors[sj];
       if (latest_.fresh[sj]) {
-        const bool enabled = m.family == can::MotorFamily::kDamiao
-                                 ? latest_.status[sj] == static_cast<std::uint8_t>(can::DamiaoStatus::kEnabled)
-                                 : latest_.status[sj] == 0;
-        ok[sj] = ok[sj] || enabled;
+        ok[sj] = m.family == can::MotorFamily::kDamiao
+                     ? latest_.status[sj] == static_cast<std::uint8_t>(can::DamiaoStatus::kEnabled)
+                     : latest_.status[sj] == 0;
       }
       all = all && ok[sj];
     }
     if (all) break;
     // A motor that answers at once with an error must not turn this into a busy loop.
-    std::this_thread::sleep_until(std::min(give_up, round_start + std::chrono::milliseconds(20)));
+    std::this_thread::sleep_until(std::min(give_up, round_start + kEnableRound));
     if (Clock::now() >= give_up) {
       std::string silent, faulted;
       for (int j = 0; j < dof(); ++j) {

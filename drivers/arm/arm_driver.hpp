@@ -36,10 +36,12 @@ class ArmDriver final : public ArmIo {
   [[nodiscard]] int dof() const override { return static_cast<int>(config_.motors.size()); }
   [[nodiscard]] bool exchange(const JointCommand& command, JointFeedback& feedback,
                               std::chrono::steady_clock::time_point deadline) override;
-  /// Sends enable frames (repeated every 20 ms to motors that have not answered) until every
-  /// motor replied in the enabled state. On failure lastError() names the silent or faulted
-  /// motors. Clears the driver's latched faults and missed counts first; never sends set-zero
-  /// or clear-error frames.
+  /// Sends enable frames to every motor in rounds of kEnableRound until every motor replied in
+  /// the enabled state; each round goes to all motors, so none times out while another is still
+  /// silent, and on success every motor has had a frame within the last kEnableRound (see
+  /// ArmIo::enableAll for what the caller must do next). On failure lastError() names the silent
+  /// or faulted motors. Clears the driver's latched faults and missed counts first; never sends
+  /// set-zero or clear-error frames.
   bool enableAll(std::chrono::milliseconds timeout) override;
   /// Sends disable frames to every motor and collects replies for 20 ms.
   void disableAll() override;
@@ -61,6 +63,7 @@ class ArmDriver final : public ArmIo {
   [[nodiscard]] can::CanBus& bus(int b) { return *buses_[static_cast<std::size_t>(b)]; }
 
  private:
+  static constexpr std::chrono::milliseconds kEnableRound{20};
   static constexpr int kRxBatch = 32;
   static constexpr int kErrorBatch = 16;
 
@@ -78,7 +81,7 @@ class ArmDriver final : public ArmIo {
   std::string last_error_;
   JointFeedback latest_{};
   std::array<MotorCounters, kMaxJoints> counters_{};
-  std::array<bool, kMaxJoints> latched_fault_{};
+  std::array<bool, kMaxJoints> latched_fault_{};  ///< a motor-reported error, until the next enableAll
   std::array<bool, kMaxJoints> waiting_{};
   bool expect_enabled_ = false;
   std::uint64_t unexpected_frames_ = 0;

@@ -109,23 +109,16 @@ void validate(const ArmDriverConfig& c, const std::string& where) {
   if (c.period.count() <= 0) fail(where + ".period_us", "must be > 0");
   if (c.reply_deadline.count() <= 0 || c.reply_deadline > c.period)
     fail(where + ".reply_deadline_us", "must be in (0, period_us]");
-  if (c.missed_replies_fault == 0) fail(where + ".missed_replies_fault", "must be >= 1");
   if (!(c.bus_load_limit > 0.0)) fail(where + ".bus_load_limit", "must be > 0");
 }
 
 ArmDriverConfig loadArmDriverConfig(const YAML::Node& arm, const std::string& where) {
   if (!arm || !arm.IsMap()) fail(where, "must be a map");
-  checkKeys(arm, where, {"period_us", "reply_deadline_us", "missed_replies_fault", "bus_load",
-                         "bus_load_limit", "buses", "motors"});
+  checkKeys(arm, where, {"period_us", "reply_deadline_us", "bus_load", "bus_load_limit", "buses", "motors"});
   ArmDriverConfig c;
   c.period = std::chrono::microseconds(static_cast<long>(readPositive(arm, "period_us", where, 1000)));
   c.reply_deadline =
       std::chrono::microseconds(static_cast<long>(readPositive(arm, "reply_deadline_us", where, 800)));
-  if (arm["missed_replies_fault"]) {
-    const int n = read<int>(arm["missed_replies_fault"], where + ".missed_replies_fault", "an integer");
-    if (n < 1) fail(where + ".missed_replies_fault", "must be >= 1");
-    c.missed_replies_fault = static_cast<std::uint32_t>(n);
-  }
   if (arm["bus_load"]) {
     const std::string p = read<std::string>(arm["bus_load"], where + ".bus_load", "a string");
     if (p == "reject") c.bus_load_policy = BusLoadPolicy::kReject;

@@ -43,18 +43,18 @@ struct ArmDriverConfig {
   std::vector<MotorConfig> motors;    ///< in joint order, at most kMaxJoints
   std::chrono::microseconds period{1000};          ///< torque loop period
   std::chrono::microseconds reply_deadline{800};   ///< replies expected within this after sending
-  std::uint32_t missed_replies_fault = 3;          ///< consecutive missed replies = motor fault
   BusLoadPolicy bus_load_policy = BusLoadPolicy::kReject;
   double bus_load_limit = 1.0;        ///< worst-case busy time / period above which the policy acts
 };
 
 /// Reads the `arm` map of a YAML document (format: drivers/arm/panda_sim_arm.yaml). Keys:
-/// period_us, reply_deadline_us, missed_replies_fault, bus_load (reject|warn), bus_load_limit,
-/// buses[] {name, uri, bitrate, data_bitrate (0/absent: classic)}, motors[] {joint, bus (name),
-/// command_id, reply_id, model (AK80-9, AK70-10, DM4310, DM4340, DM8009) and/or ranges
-/// {p_max_rad, v_max_rad_s, t_max_nm, kp_max, kd_max} (symmetric, override the model's), family
-/// (damiao|cubemars, for custom ranges), direction, offset_rad, gear_ratio}. `where`
-/// prefixes every error ("arm"). Throws std::invalid_argument naming the key, e.g.
+/// period_us, reply_deadline_us, bus_load (reject|warn), bus_load_limit, buses[] {name, uri,
+/// bitrate, data_bitrate (0/absent: classic)}, motors[] {joint, bus (name), command_id,
+/// reply_id, model (AK80-9, AK70-10, DM4310, DM4340, DM8009) and/or ranges {p_max_rad,
+/// v_max_rad_s, t_max_nm, kp_max, kd_max} (symmetric, override the model's), family
+/// (damiao|cubemars, for custom ranges), direction, offset_rad, gear_ratio}. How many missed
+/// replies make a fault is the torque loop's decision (TorqueLoopConfig::missed_reply_limit),
+/// not the driver's. `where` prefixes every error ("arm"). Throws std::invalid_argument naming the key, e.g.
 /// "arm.motors[3].reply_id: duplicated (also motors[1])".
 [[nodiscard]] ArmDriverConfig loadArmDriverConfig(const YAML::Node& arm, const std::string& where);
 

@@ -13,7 +13,6 @@
 arm:
   period_us: 1000
   reply_deadline_us: 800
-  missed_replies_fault: 3
   bus_load: reject
   bus_load_limit: 1.0
   buses:

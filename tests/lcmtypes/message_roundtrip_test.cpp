@@ -276,6 +276,13 @@ TEST(LcmStatus, RoundTripKeepsEveryField) {
   EXPECT_EQ(out.goal_age_s, in.goal_age_s);
   EXPECT_EQ(out.plan_age_s, in.plan_age_s);
   EXPECT_EQ(out.robot_state_age_s, in.robot_state_age_s);
+  EXPECT_EQ(out.goal_id, in.goal_id);
+  EXPECT_EQ(out.goal_state, in.goal_state);
+  EXPECT_EQ(out.goals_reached, in.goals_reached);
+  EXPECT_EQ(out.goal_position_error_m, in.goal_position_error_m);
+  EXPECT_EQ(out.goal_orientation_error_rad, in.goal_orientation_error_rad);
+  EXPECT_EQ(out.rejected_human_keypoints, in.rejected_human_keypoints);
+  EXPECT_EQ(out.phase, in.phase);
 }
 
 TEST(LcmStatus, FaultFlagsAreDistinctBits) {

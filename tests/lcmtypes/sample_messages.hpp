@@ -179,6 +179,13 @@ inline cosmik::status_t makeStatus() {
   m.goal_age_s = -1.0;
   m.plan_age_s = 0.01;
   m.robot_state_age_s = 0.001;
+  m.goal_id = 41;
+  m.goal_state = cosmik::status_t::GOAL_REACHED;
+  m.goals_reached = 3;
+  m.goal_position_error_m = 0.012;
+  m.goal_orientation_error_rad = 0.05;
+  m.rejected_human_keypoints = 37;
+  m.phase = cosmik::status_t::PHASE_RUNNING;
   return m;
 }
 

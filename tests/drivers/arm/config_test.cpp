@@ -11,7 +11,6 @@ const char* kBase = R"(
 arm:
   period_us: 1000
   reply_deadline_us: 700
-  missed_replies_fault: 4
   bus_load: warn
   buses:
     - {name: can0, bitrate: 1000000, data_bitrate: 5000000}
@@ -44,7 +43,6 @@ TEST(ArmDriverConfig, ReadsEveryField) {
   const ArmDriverConfig c = load(kBase);
   EXPECT_EQ(c.period.count(), 1000);
   EXPECT_EQ(c.reply_deadline.count(), 700);
-  EXPECT_EQ(c.missed_replies_fault, 4u);
   EXPECT_EQ(c.bus_load_policy, BusLoadPolicy::kWarn);
   ASSERT_EQ(c.buses.size(), 2u);
   EXPECT_TRUE(c.buses[0].fd());
@@ -77,6 +75,9 @@ TEST(ArmDriverConfig, ErrorsNameTheKey) {
   EXPECT_EQ(errorOf(replaced(kBase, "reply_deadline_us: 700", "reply_deadline_us: 1700")),
             "arm.reply_deadline_us: must be in (0, period_us]");
   EXPECT_EQ(errorOf(replaced(kBase, "bus_load: warn", "bus_load: maybe")), "arm.bus_load: must be 'reject' or 'warn', got 'maybe'");
+  // The miss limit is the torque loop's (one threshold): an old driver key is refused, not ignored.
+  EXPECT_EQ(errorOf(replaced(kBase, "bus_load: warn", "bus_load: warn\n  missed_replies_fault: 3")),
+            "arm.missed_replies_fault: unknown key");
   EXPECT_EQ(errorOf(replaced(kBase, "t_max_nm: 40", "t_max_nm: 40, tmax: 3")), "arm.motors[2].ranges.tmax: unknown key");
   EXPECT_EQ(errorOf(replaced(kBase, "model: AK80-9", "model: AK80-9, reply_id2: 1")), "arm.motors[3].reply_id2: unknown key");
   EXPECT_EQ(errorOf(replaced(kBase, "command_id: 0x04, reply_id: 0x14, model: AK80-9", "command_id: 0x04, reply_id: 0x04, model: AK80-9")),
