@@ -1,1 +1,28 @@
 add_subdirectory(torque_loop)
+add_subdirectory(human_input)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
+
+# Everything of cosmikd but main(): tests build daemons from it.
+add_library(cosmik_daemon STATIC
+  config/daemon_config.cpp
+  config/yaml_map.cpp
+  inputs/input_validation.cpp
+  lcm_io/latency_window.cpp
+  lcm_io/lcm_bridge.cpp
+  lcm_io/operator_command.cpp
+  log/log.cpp
+  planner_loop/planner_loop.cpp
+  supervisor/cosmikd.cpp
+  supervisor/planner_thread.cpp
+  supervisor/systemd_notify.cpp
+  supervisor/torque_thread.cpp)
+target_include_directories(cosmik_daemon PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(cosmik_daemon PUBLIC cosmik_torque_loop cosmik_body_model cosmik_mppi cosmik_arm cosmik_lcmtypes
+  cosmik_rt yaml-cpp Threads::Threads PkgConfig::SYSTEMD)
+target_compile_definitions(cosmik_daemon PRIVATE COSMIK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+add_executable(cosmikd main/main.cpp)
+target_link_libraries(cosmikd PRIVATE cosmik_daemon CLI11::CLI11)
+target_compile_definitions(cosmikd PRIVATE COSMIK_VERSION="${PROJECT_VERSION}")

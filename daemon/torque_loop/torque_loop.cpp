@@ -207,6 +207,10 @@ void TorqueLoop::updateMode() noexcept {
     disable_pending_ = false;
     enterHold(q_);
   }
+  if (const std::uint64_t stop = stop_request_.exchange(0, std::memory_order_acq_rel); stop != 0) {
+    if (mode_ == LoopMode::kTracking) enterStopping();
+    stopped_on_sequence_ = std::max(stopped_on_sequence_, stop - 1);
+  }
   switch (mode_) {
     case LoopMode::kHold:
       if (!hold_latched_) {
@@ -374,6 +378,8 @@ void TorqueLoop::pushTelemetry() noexcept {
   s.plan_age_s = tracking ? t_s_ - plan_.t_start_s : 0.0;
   s.counters = counters_;
   static_cast<void>(telemetry_.tryPush(s));  // a full ring counts the drop itself
+  fault_mirror_.store(fault_reason_, std::memory_order_release);
+  fault_joint_mirror_.store(fault_joint_, std::memory_order_release);
   mode_mirror_.store(mode_, std::memory_order_release);
   cycles_mirror_.store(counters_.cycles, std::memory_order_release);
 }
@@ -430,7 +436,7 @@ void TorqueLoop::enterStopping() noexcept {
     stop_q_[j] = s.q_rad[j];
     stop_v_[j] = std::clamp(s.v_rad_s[j], -v_max_[j], v_max_[j]);
   }
-  stopped_on_sequence_ = plan_.sequence;
+  stopped_on_sequence_ = std::max(stopped_on_sequence_, plan_.sequence);
   setMode(LoopMode::kStopping);
 }
 
@@ -449,20 +455,23 @@ void TorqueLoop::enterFault(FaultReason reason, int joint) noexcept {
 void TorqueLoop::buildDampingCommand() noexcept {
   // Healthy joints: tau = g(q) - kd v, computed here (host PD) or with kd on the motor (motor
   // PD). A joint without a usable reply gets motor-side damping only: the motor measures its own
-  // velocity, the host cannot.
-  model::gravityTorque(model_, q_, tau_ff_, ws_);
+  // velocity, the host cannot. Before the first complete feedback q_ is zero for the joints never
+  // heard, and the gravity torque of every joint depends on the whole pose: then all joints get
+  // motor-side damping only, rather than gravity torque for a pose the arm is not in.
+  const bool pose_known = have_feedback_;
+  if (pose_known) model::gravityTorque(model_, q_, tau_ff_, ws_);
   const bool host = config_.pd_location == PdLocation::kHost;
   for (int j = 0; j < n_; ++j) {
     const double kd = gains_.kd_Nms_rad[j];
-    const double g = std::clamp(tau_ff_[j], -tau_max_[j], tau_max_[j]);
     command_.q_rad[j] = q_[j];
     command_.v_rad_s[j] = 0.0;
     command_.kp_Nm_rad[j] = 0.0;
-    if (joint_lost_[j]) {
+    if (joint_lost_[j] || !pose_known) {
       command_.kd_Nms_rad[j] = kd;
       command_.tau_ff_Nm[j] = 0.0;
       tau_[j] = -kd * v_[j];
     } else {
+      const double g = std::clamp(tau_ff_[j], -tau_max_[j], tau_max_[j]);
       tau_[j] = std::clamp(g - kd * v_[j], -tau_max_[j], tau_max_[j]);
       command_.kd_Nms_rad[j] = host ? 0.0 : kd;
       command_.tau_ff_Nm[j] = host ? tau_[j] : g;

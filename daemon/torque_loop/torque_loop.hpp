@@ -59,6 +59,12 @@ class TorqueLoop {
 
   /// Stop (if moving), then disable. For SIGTERM.
   void requestDisableFromNonRT() noexcept { disable_request_.store(true, std::memory_order_release); }
+  /// Decelerate to rest (if tracking), then hold; plans up to and including
+  /// `last_sequence_to_ignore` are not followed any more, a newer one resumes tracking. For the
+  /// planner's pause (operator STOP/HOLD, goal reached, stale human data).
+  void requestStopFromNonRT(std::uint64_t last_sequence_to_ignore) noexcept {
+    stop_request_.store(last_sequence_to_ignore + 1, std::memory_order_release);
+  }
   /// Leaves kDisabled (after a fault or a disable) into kHold at the measured position and clears
   /// the latched fault. Call after re-enabling the motors.
   void requestHoldFromNonRT() noexcept { hold_request_.store(true, std::memory_order_release); }
@@ -67,6 +73,9 @@ class TorqueLoop {
 
   /// Mode as of the last completed cycle. Any thread.
   [[nodiscard]] LoopMode modeFromAnyThread() const noexcept { return mode_mirror_.load(std::memory_order_acquire); }
+  /// Latched fault reason and joint (-1: not joint specific) as of the last completed cycle. Any thread.
+  [[nodiscard]] FaultReason faultReasonFromAnyThread() const noexcept { return fault_mirror_.load(std::memory_order_acquire); }
+  [[nodiscard]] int faultJointFromAnyThread() const noexcept { return fault_joint_mirror_.load(std::memory_order_acquire); }
   /// Cycles completed. Any thread (the torque thread's heartbeat for the watchdog).
   [[nodiscard]] std::uint64_t cyclesFromAnyThread() const noexcept { return cycles_mirror_.load(std::memory_order_acquire); }
   /// The record of the last cycle. Torque thread (or after it has stopped).
@@ -133,7 +142,7 @@ class TorqueLoop {
 
   // Mode state.
   LoopMode mode_ = LoopMode::kHold;
-  bool hold_latched_ = false;     ///< hold_q_ holds a position (false until the first feedback)
+  bool hold_latched_ = false;     ///< hold_q_ holds a position (false until the first complete feedback)
   Eigen::VectorXd hold_q_;        ///< [rad]
   Eigen::VectorXd stop_q_, stop_v_;  ///< stop profile state at this cycle. [rad], [rad/s]
   std::int64_t fault_start_ns_ = 0;
@@ -159,8 +168,11 @@ class TorqueLoop {
 
   std::atomic<bool> disable_request_{false};
   std::atomic<bool> hold_request_{false};
+  std::atomic<std::uint64_t> stop_request_{0};  ///< last ignored sequence + 1; 0 = no request
   std::atomic<LoopMode> mode_mirror_{LoopMode::kHold};
   std::atomic<std::uint64_t> cycles_mirror_{0};
+  std::atomic<FaultReason> fault_mirror_{FaultReason::kNone};
+  std::atomic<int> fault_joint_mirror_{-1};
 };
 
 }  // namespace cosmik::daemon

@@ -39,7 +39,13 @@ struct TorqueLoopConfig {
   double max_plan_deviation_rad = 0.1;
 
   // ---- faults -----------------------------------------------------------------------------
-  /// Consecutive missed replies of one motor (or failed exchanges) that make a fault.
+  /// Consecutive missed replies of one motor (or failed exchanges) that make a fault. The only
+  /// silence threshold: the driver reports misses (JointFeedback::consecutive_missed) and faults
+  /// only on what a motor itself reports. 5 at 1 kHz: meanwhile the motor applies its last
+  /// command, and 5 ms of that move a joint by at most v_max * 5 ms (13 mrad at the Panda's
+  /// 2.6 rad/s) before the damping stop; and with independent frame loss p per direction a
+  /// healthy motor misses 5 in a row with probability ~(2p)^5 per cycle: at p = 1 % once in
+  /// ~90 h per motor, where a limit of 3 would fault once in ~2 min.
   std::uint32_t missed_reply_limit = 5;
   /// Duration of the damping stop before the loop disables.
   std::chrono::nanoseconds fault_damping_time{std::chrono::milliseconds(300)};

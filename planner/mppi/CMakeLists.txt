@@ -1,4 +1,5 @@
 add_library(cosmik_mppi STATIC
+  clearance_probe.cpp
   collision_set.cpp
   lane_kinematics.cpp
   mppi_config.cpp

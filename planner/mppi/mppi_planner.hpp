@@ -76,6 +76,8 @@ class MppiPlanner {
   /// Per-rollout scores and weights of the last step (for tests and diagnostics).
   [[nodiscard]] const std::vector<double>& costs() const { return cost_; }
   [[nodiscard]] const std::vector<double>& weights() const { return weight_; }
+  /// Per-rollout survival S_T of the last step (CaT; all 1 under vanilla scoring).
+  [[nodiscard]] const std::vector<float>& survivals() const { return survival_; }
   [[nodiscard]] const RolloutBuffers& rollouts() const { return rollouts_; }
 
  private:

@@ -1,5 +1,4 @@
 add_library(cosmik_bench_lib STATIC
-  clearance_probe.cpp
   episode.cpp
   inverse_kinematics.cpp
   report.cpp

@@ -9,7 +9,7 @@
 #include <stdexcept>
 
 #include "planner/mppi/mppi_planner.hpp"
-#include "tools/bench/clearance_probe.hpp"
+#include "planner/mppi/clearance_probe.hpp"
 
 namespace cosmik::bench {
 namespace {
@@ -56,7 +56,7 @@ EpisodeResult runEpisode(const Scenario& scenario, const model::RobotDescription
   sim::MujocoArm plant(robot.urdf_path, robot.model, options.plant);
   mppi::MppiPlanner planner(robot, options.planner);
   control::PlanFollower follower(robot.model, options.gains);
-  ClearanceProbe probe(robot);
+  mppi::ClearanceProbe probe(robot);
 
   std::ofstream csv;
   if (!options.trajectory_csv.empty()) {
@@ -129,7 +129,7 @@ EpisodeResult runEpisode(const Scenario& scenario, const model::RobotDescription
 
     const double t_next = (i + 1) * kPlantDt;
     if (scenario.hasMovingObstacles()) scene = scenario.sceneAt(t_next);
-    const Clearance c = probe.evaluate(plant.q(), scene);
+    const mppi::Clearance c = probe.evaluate(plant.q(), scene);
     min_scene = std::min(min_scene, c.scene_m);
     min_self = std::min(min_self, c.self_m);
     err = goalError(probe.X_world_tcp(), scenario.goals[goal_index]);

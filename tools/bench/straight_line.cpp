@@ -4,7 +4,7 @@
 #include <limits>
 
 #include "planner/model/kinematics.hpp"
-#include "tools/bench/clearance_probe.hpp"
+#include "planner/mppi/clearance_probe.hpp"
 #include "tools/bench/inverse_kinematics.hpp"
 
 namespace cosmik::bench {
@@ -14,7 +14,7 @@ StraightLineClearance straightLineClearance(const Scenario& scenario, const mode
   double t_rest = 0.0;
   for (const auto& m : scenario.moving_capsules) t_rest = std::max(t_rest, m.keyframes.back().t_s);
   const mppi::Scene scene = scenario.sceneAt(t_rest);
-  ClearanceProbe probe(robot);
+  mppi::ClearanceProbe probe(robot);
   StraightLineClearance out;
   out.joint_space_m = out.cartesian_m = std::numeric_limits<double>::infinity();
 

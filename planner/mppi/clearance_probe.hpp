@@ -1,7 +1,7 @@
 #pragma once
 // Exact (double) clearance of the robot's capsules to a scene and to each other at one
-// configuration. The benchmark's collision verdicts come from here, not from the planner's
-// float kernels.
+// configuration. The benchmark's collision verdicts and the measured clearance the daemon and
+// the demo report come from here, not from the planner's float kernels.
 #include <limits>
 #include <vector>
 
@@ -10,7 +10,7 @@
 #include "planner/model/robot_description.hpp"
 #include "planner/mppi/scene.hpp"
 
-namespace cosmik::bench {
+namespace cosmik::mppi {
 
 struct Clearance {
   double scene_m = std::numeric_limits<double>::infinity();  ///< smallest robot-obstacle clearance. [m]
@@ -35,4 +35,4 @@ class ClearanceProbe {
   Eigen::Isometry3d X_world_tcp_ = Eigen::Isometry3d::Identity();
 };
 
-}  // namespace cosmik::bench
+}  // namespace cosmik::mppi

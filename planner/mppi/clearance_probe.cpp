@@ -1,4 +1,4 @@
-#include "tools/bench/clearance_probe.hpp"
+#include "planner/mppi/clearance_probe.hpp"
 
 #include <algorithm>
 
@@ -7,7 +7,7 @@
 #include "planner/geometry/capsule_sphere.hpp"
 #include "planner/model/kinematics.hpp"
 
-namespace cosmik::bench {
+namespace cosmik::mppi {
 
 Clearance ClearanceProbe::evaluate(const Eigen::VectorXd& q_rad, const mppi::Scene& scene) {
   model::forwardKinematics(robot_.model, q_rad, X_world_body_);
@@ -29,4 +29,4 @@ Clearance ClearanceProbe::evaluate(const Eigen::VectorXd& q_rad, const mppi::Sce
   return out;
 }
 
-}  // namespace cosmik::bench
+}  // namespace cosmik::mppi

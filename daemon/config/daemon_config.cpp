@@ -1,0 +1,262 @@
+#include "daemon/config/daemon_config.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <stdexcept>
+
+#include <yaml-cpp/yaml.h>
+
+#include "daemon/config/yaml_map.hpp"
+#include "daemon/human_input/body_model_yaml.hpp"
+#include "planner/model/robot_description.hpp"
+#include "planner/mppi/mppi_config_yaml.hpp"
+
+namespace cosmik::daemon {
+namespace {
+
+namespace fs = std::filesystem;
+using std::chrono::milliseconds;
+using std::chrono::microseconds;
+
+Eigen::Vector3d vec3(const YamlMap& m, const char* key, const Eigen::Vector3d& fallback) {
+  const std::vector<double> v = m.numbers(key, {fallback.x(), fallback.y(), fallback.z()});
+  if (v.size() != 3) m.fail(key, "expected 3 numbers [x, y, z], got " + std::to_string(v.size()));
+  for (double x : v)
+    if (!std::isfinite(x)) m.fail(key, "must be finite");
+  return {v[0], v[1], v[2]};
+}
+
+Eigen::Vector3d requiredVec3(const YamlMap& m, const char* key) {
+  static_cast<void>(m.require(key));
+  return vec3(m, key, Eigen::Vector3d::Zero());
+}
+
+WorldBox readBox(const YamlMap& m, const WorldBox& fallback) {
+  m.rejectUnknown({"min_m", "max_m"});
+  WorldBox b{vec3(m, "min_m", fallback.min_m), vec3(m, "max_m", fallback.max_m)};
+  if (!(b.min_m.array() < b.max_m.array()).all()) m.fail("max_m", "must exceed min_m on every axis");
+  return b;
+}
+
+ThreadPlacement readPlacement(const YamlMap& m, const ThreadPlacement& fallback) {
+  ThreadPlacement p;
+  p.fifo_priority = m.integer("priority", fallback.fifo_priority);
+  if (p.fifo_priority < 0 || p.fifo_priority > 99) m.fail("priority", "must be 0 (SCHED_OTHER) or 1..99 (SCHED_FIFO)");
+  p.cpus = m.integers("cpus", fallback.cpus);
+  for (int c : p.cpus)
+    if (c < 0) m.fail("cpus", "CPU numbers must be >= 0");
+  return p;
+}
+
+milliseconds readMs(const YamlMap& m, const char* key, milliseconds fallback, bool allow_zero = false) {
+  return milliseconds(std::lround(m.positive(key, static_cast<double>(fallback.count()), allow_zero)));
+}
+
+std::string resolveRobot(const std::string& value, const fs::path& config_dir) {
+  const bool looks_like_path = value.find('/') != std::string::npos || value.ends_with(".yaml");
+  if (looks_like_path) {
+    const fs::path p = fs::path(value).is_absolute() ? fs::path(value) : config_dir / value;
+    return p.lexically_normal().string();
+  }
+  // A shipped robot by name: planner/robots/NAME/NAME.yaml next to the default one.
+  const fs::path robots = fs::path(model::defaultRobotYaml()).parent_path().parent_path();
+  return (robots / value / (value + ".yaml")).string();
+}
+
+void readTorqueLoop(const YamlMap& m, DaemonConfig& c, int dof) {
+  m.rejectUnknown({"priority", "cpus", "pd_location", "reply_budget_us", "q_clamp_margin_rad", "q_fault_margin_rad",
+                   "v_fault_fraction", "tau_fault_fraction", "stop_accel_fraction", "max_plan_age_ms",
+                   "heartbeat_timeout_ms", "max_plan_deviation_rad", "missed_reply_limit", "fault_damping_ms", "gains"});
+  c.torque_thread = readPlacement(m, c.torque_thread);
+  if (c.torque_thread.fifo_priority == 0 && c.require_rt)
+    m.fail("priority", "require_rt is set, so the torque thread needs a SCHED_FIFO priority 1..99");
+  TorqueLoopConfig& t = c.torque_loop;
+  t.period = c.arm.period;
+  t.pd_location = m.choice("pd_location", "host", {"host", "motor"}) == "host" ? PdLocation::kHost : PdLocation::kMotor;
+  t.reply_budget = microseconds(std::lround(m.positive("reply_budget_us", static_cast<double>(
+                                                          std::chrono::duration_cast<microseconds>(t.reply_budget).count()))));
+  if (t.reply_budget >= t.period) m.fail("reply_budget_us", "must be below the period (arm.period_us)");
+  t.q_clamp_margin_rad = m.positive("q_clamp_margin_rad", t.q_clamp_margin_rad, true);
+  t.q_fault_margin_rad = m.positive("q_fault_margin_rad", t.q_fault_margin_rad, true);
+  t.v_fault_fraction = m.positive("v_fault_fraction", t.v_fault_fraction, true);
+  t.tau_fault_fraction = m.positive("tau_fault_fraction", t.tau_fault_fraction, true);
+  t.stop_accel_fraction = m.positive("stop_accel_fraction", t.stop_accel_fraction);
+  if (t.stop_accel_fraction > 1.0) m.fail("stop_accel_fraction", "must be in (0, 1]");
+  t.max_plan_age = readMs(m, "max_plan_age_ms", std::chrono::duration_cast<milliseconds>(t.max_plan_age), true);
+  t.heartbeat_timeout = readMs(m, "heartbeat_timeout_ms", std::chrono::duration_cast<milliseconds>(t.heartbeat_timeout));
+  t.max_plan_deviation_rad = m.positive("max_plan_deviation_rad", t.max_plan_deviation_rad);
+  const int limit = m.integer("missed_reply_limit", static_cast<int>(t.missed_reply_limit));
+  if (limit < 1) m.fail("missed_reply_limit", "must be >= 1");
+  t.missed_reply_limit = static_cast<std::uint32_t>(limit);
+  t.fault_damping_time = readMs(m, "fault_damping_ms", std::chrono::duration_cast<milliseconds>(t.fault_damping_time));
+
+  const YamlMap g = m.map("gains");
+  g.rejectUnknown({"kp_Nm_rad", "kd_Nms_rad"});
+  const auto readGains = [&](const char* key, std::array<double, control::kPlanMaxDof>& out) {
+    if (!g.has(key)) return;
+    const std::vector<double> v = g.numbers(key, {});
+    if (static_cast<int>(v.size()) != dof)
+      g.fail(key, "expected " + std::to_string(dof) + " values (one per joint), got " + std::to_string(v.size()));
+    for (int j = 0; j < dof; ++j) {
+      if (!(v[static_cast<std::size_t>(j)] >= 0.0) || !std::isfinite(v[static_cast<std::size_t>(j)]))
+        g.fail(key, "joint " + std::to_string(j + 1) + ": must be finite and >= 0");
+      out[static_cast<std::size_t>(j)] = v[static_cast<std::size_t>(j)];
+    }
+  };
+  readGains("kp_Nm_rad", c.gains.kp_Nm_rad);
+  readGains("kd_Nms_rad", c.gains.kd_Nms_rad);
+}
+
+void readPlanner(const YamlMap& m, DaemonConfig& c, int dof) {
+  m.rejectUnknown({"priority", "cpus", "mppi", "replan"});
+  c.planner_thread = readPlacement(m, c.planner_thread);
+  if (c.planner_thread.fifo_priority >= c.torque_thread.fifo_priority && c.torque_thread.fifo_priority > 0)
+    m.fail("priority", "must be below the torque thread's (" + std::to_string(c.torque_thread.fifo_priority) + ")");
+  if (m.has("mppi")) mppi::applyConfigYaml(m.node("mppi"), m.keyPath("mppi"), c.planner);
+  if (const std::string e = c.planner.validate(dof); !e.empty()) throw std::invalid_argument(m.keyPath("mppi") + "." + e);
+  if (c.planner.horizon > control::kPlanMaxStages)
+    throw std::invalid_argument(m.keyPath("mppi") + ".horizon: at most " + std::to_string(control::kPlanMaxStages) +
+                                " stages fit a plan");
+  const YamlMap r = m.map("replan");
+  r.rejectUnknown({"mode", "max_position_error_rad", "max_velocity_error_rad_s"});
+  c.replan.mode = r.choice("mode", "reference", {"reference", "measured"}) == "reference"
+                      ? control::ReplanPolicy::Mode::kReference
+                      : control::ReplanPolicy::Mode::kMeasured;
+  c.replan.max_position_error_rad = r.positive("max_position_error_rad", c.replan.max_position_error_rad);
+  c.replan.max_velocity_error_rad_s = r.positive("max_velocity_error_rad_s", c.replan.max_velocity_error_rad_s);
+}
+
+void readLcm(const YamlMap& m, LcmConfig& l) {
+  m.rejectUnknown({"url", "robot_state_rate_hz", "channels"});
+  l.url = m.text("url", l.url);
+  if (l.url.empty()) m.fail("url", "must not be empty");
+  l.robot_state_rate_hz = m.positive("robot_state_rate_hz", l.robot_state_rate_hz);
+  if (l.robot_state_rate_hz < 100.0 || l.robot_state_rate_hz > 1000.0)
+    m.fail("robot_state_rate_hz", "must be in [100, 1000] (the torque loop runs at 1 kHz)");
+  const YamlMap ch = m.map("channels");
+  ch.rejectUnknown({"human_capsules", "human_keypoints", "scene", "goal", "command", "robot_state", "plan", "status"});
+  LcmChannels& c = l.channels;
+  for (auto [key, value] : {std::pair{"human_capsules", &c.human_capsules}, std::pair{"human_keypoints", &c.human_keypoints},
+                            std::pair{"scene", &c.scene}, std::pair{"goal", &c.goal}, std::pair{"command", &c.command},
+                            std::pair{"robot_state", &c.robot_state}, std::pair{"plan", &c.plan},
+                            std::pair{"status", &c.status}}) {
+    *value = ch.text(key, *value);
+    if (value->empty()) ch.fail(key, "channel name must not be empty");
+  }
+}
+
+void readHuman(const YamlMap& m, HumanInputConfig& h) {
+  m.rejectUnknown({"max_age_ms", "stale_policy", "speed_bound_m_s", "max_inflation_m", "required", "max_future_ms",
+                   "max_radius_m", "box", "body_model"});
+  h.max_age = readMs(m, "max_age_ms", h.max_age);
+  h.stale_policy = m.choice("stale_policy", "stop", {"stop", "inflate"}) == "stop" ? StaleHumanPolicy::kStop
+                                                                                   : StaleHumanPolicy::kInflate;
+  h.speed_bound_m_s = m.positive("speed_bound_m_s", h.speed_bound_m_s);
+  h.max_inflation_m = m.positive("max_inflation_m", h.max_inflation_m);
+  h.required = m.boolean("required", h.required);
+  h.max_future = readMs(m, "max_future_ms", h.max_future, true);
+  h.max_radius_m = m.positive("max_radius_m", h.max_radius_m);
+  h.box = readBox(m.map("box"), h.box);
+  if (m.has("body_model")) h.body_model = human_input::parseBodyModel(m.node("body_model"), m.keyPath("body_model"));
+}
+
+void readGoals(const YamlMap& m, GoalPolicy& g) {
+  m.rejectUnknown({"box", "settle_speed_rad_s", "settle_time_ms", "max_position_tolerance_m"});
+  g.box = readBox(m.map("box"), g.box);
+  g.settle_speed_rad_s = m.positive("settle_speed_rad_s", g.settle_speed_rad_s);
+  g.settle_time = readMs(m, "settle_time_ms", g.settle_time, true);
+  g.max_position_tolerance_m = m.positive("max_position_tolerance_m", g.max_position_tolerance_m);
+}
+
+void readScene(const YamlMap& m, mppi::Scene& s) {
+  m.rejectUnknown({"capsules", "spheres", "boxes"});
+  const auto list = [&](const char* key) {
+    const YAML::Node n = m.node(key);
+    if (n.IsDefined() && !n.IsNull() && !n.IsSequence()) m.fail(key, "expected a list");
+    return n;
+  };
+  const auto radius = [](const YamlMap& e, const char* key) { return e.positive(key, 0.0); };
+  const YAML::Node caps = list("capsules");
+  for (std::size_t i = 0; caps && i < caps.size(); ++i) {
+    const YamlMap e(caps[i], m.keyPath("capsules") + "[" + std::to_string(i) + "]");
+    e.rejectUnknown({"p0_m", "p1_m", "radius_m"});
+    s.capsules.push_back({requiredVec3(e, "p0_m"), requiredVec3(e, "p1_m"), radius(e, "radius_m")});
+  }
+  const YAML::Node sph = list("spheres");
+  for (std::size_t i = 0; sph && i < sph.size(); ++i) {
+    const YamlMap e(sph[i], m.keyPath("spheres") + "[" + std::to_string(i) + "]");
+    e.rejectUnknown({"center_m", "radius_m"});
+    s.spheres.push_back({requiredVec3(e, "center_m"), radius(e, "radius_m")});
+  }
+  const YAML::Node boxes = list("boxes");
+  for (std::size_t i = 0; boxes && i < boxes.size(); ++i) {
+    const YamlMap e(boxes[i], m.keyPath("boxes") + "[" + std::to_string(i) + "]");
+    e.rejectUnknown({"center_m", "half_extents_m", "quat_wxyz"});
+    geometry::Box b;
+    b.X_frame_box.translation() = requiredVec3(e, "center_m");
+    const std::vector<double> q = e.numbers("quat_wxyz", {1.0, 0.0, 0.0, 0.0});
+    const Eigen::Quaterniond quat(q.size() == 4 ? q[0] : 0, q.size() == 4 ? q[1] : 0, q.size() == 4 ? q[2] : 0,
+                                  q.size() == 4 ? q[3] : 0);
+    if (q.size() != 4 || std::abs(quat.norm() - 1.0) > 1e-3) e.fail("quat_wxyz", "expected a unit quaternion [w, x, y, z]");
+    b.X_frame_box.linear() = quat.normalized().toRotationMatrix();
+    b.half_extents = requiredVec3(e, "half_extents_m");
+    if (!(b.half_extents.array() > 0.0).all()) e.fail("half_extents_m", "must be > 0 on every axis");
+    s.boxes.push_back(b);
+  }
+}
+
+}  // namespace
+
+DaemonConfig loadDaemonConfig(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw std::invalid_argument(path + ": cannot read the file");
+  } catch (const YAML::Exception& e) {
+    throw std::invalid_argument(path + ": not valid YAML: " + e.what());
+  }
+  const YamlMap top(root, path + ":");
+  if (!root.IsMap()) throw std::invalid_argument(path + ": expected a map of settings");
+  top.rejectUnknown({"robot", "arm", "torque_loop", "planner", "lcm", "human", "goals", "scene",
+                     "accept_remote_commands", "require_rt", "enable_on_start", "enable_timeout_ms", "status_period_ms"});
+
+  DaemonConfig c;
+  c.source_path = path;
+  c.require_rt = top.boolean("require_rt", c.require_rt);
+  const fs::path dir = fs::absolute(fs::path(path)).parent_path();
+  c.robot_yaml = resolveRobot(top.text("robot", "panda"), dir);
+  try {
+    c.robot = model::loadRobotDescription(c.robot_yaml);
+  } catch (const std::exception& e) {
+    throw std::invalid_argument(top.keyPath("robot") + ": " + e.what());
+  }
+  const int dof = c.robot.model.dof();
+
+  if (!top.has("arm")) throw std::invalid_argument(top.keyPath("arm") + ": required (buses and motors of the arm)");
+  c.arm = arm::loadArmDriverConfig(top.node("arm"), top.keyPath("arm"));
+  if (static_cast<int>(c.arm.motors.size()) != dof)
+    throw std::invalid_argument(top.keyPath("arm") + ".motors: " + std::to_string(c.arm.motors.size()) + " motors for a robot with " +
+                                std::to_string(dof) + " joints");
+  c.gains = control::defaultPandaGains();
+  readTorqueLoop(top.map("torque_loop"), c, dof);
+  readPlanner(top.map("planner"), c, dof);
+  readLcm(top.map("lcm"), c.lcm);
+  readHuman(top.map("human"), c.human);
+  readGoals(top.map("goals"), c.goals);
+  readScene(top.map("scene"), c.static_scene);
+  c.accept_remote_commands = top.boolean("accept_remote_commands", c.accept_remote_commands);
+  c.enable_on_start = top.boolean("enable_on_start", c.enable_on_start);
+  c.enable_timeout = readMs(top, "enable_timeout_ms", c.enable_timeout);
+  c.status_period = readMs(top, "status_period_ms", c.status_period);
+  return c;
+}
+
+std::string defaultDaemonConfigPath() {
+  if (const char* env = std::getenv("COSMIK_DATA_DIR"); env != nullptr && env[0] != '\0')
+    return (fs::path(env) / "systemd" / "cosmikd.yaml").string();
+  return (fs::path(COSMIK_SOURCE_DIR) / "systemd" / "cosmikd.yaml").string();
+}
+
+}  // namespace cosmik::daemon

@@ -1,0 +1,111 @@
+#pragma once
+// Everything cosmikd reads from its YAML file (format: systemd/cosmikd.yaml, which documents
+// every key). Loaded and checked completely before anything starts: a bad file is one error
+// naming the key and the reason.
+#include <array>
+#include <chrono>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "daemon/human_input/body_model.hpp"
+#include "daemon/torque_loop/torque_loop_config.hpp"
+#include "drivers/arm/arm_driver_config.hpp"
+#include "planner/control/plan_follower.hpp"
+#include "planner/control/replan_start.hpp"
+#include "planner/model/robot_description.hpp"
+#include "planner/mppi/mppi_config.hpp"
+#include "planner/mppi/scene.hpp"
+
+namespace cosmik::daemon {
+
+/// Axis-aligned box in the world (robot base) frame.
+struct WorldBox {
+  Eigen::Vector3d min_m = Eigen::Vector3d::Constant(-1.0);  ///< [m]
+  Eigen::Vector3d max_m = Eigen::Vector3d::Constant(1.0);   ///< [m]
+  [[nodiscard]] bool contains(const Eigen::Vector3d& p) const {
+    return (p.array() >= min_m.array()).all() && (p.array() <= max_m.array()).all();
+  }
+};
+
+/// Scheduling of one thread (rt::ThreadConfig without the name).
+struct ThreadPlacement {
+  int fifo_priority = 0;       ///< 1..99 SCHED_FIFO, 0 SCHED_OTHER
+  std::vector<int> cpus;       ///< empty: any CPU
+};
+
+/// What the planner does when the estimator has been silent longer than max_age.
+enum class StaleHumanPolicy : std::uint8_t {
+  kStop,     ///< bring the arm to rest and hold until fresh data arrives
+  kInflate,  ///< keep planning against the last capsules grown by age x speed bound
+};
+
+struct HumanInputConfig {
+  std::chrono::milliseconds max_age{250};  ///< older data is stale (capture to now)
+  StaleHumanPolicy stale_policy = StaleHumanPolicy::kStop;
+  double speed_bound_m_s = 2.0;       ///< human approach speed for inflation (ISO 13855 uses 2 m/s for hands). [m/s]
+  double max_inflation_m = 0.3;       ///< beyond this the inflate policy stops too. [m]
+  bool required = true;               ///< before the first message the human counts as stale
+  std::chrono::milliseconds max_future{100};  ///< capture times further ahead of our clock are rejected
+  double max_radius_m = 0.5;          ///< larger capsule radii are rejected as absurd. [m]
+  WorldBox box{Eigen::Vector3d(-2.5, -2.5, -0.5), Eigen::Vector3d(2.5, 2.5, 2.5)};  ///< every endpoint inside
+  human_input::BodyModel body_model = human_input::defaultBodyModel();  ///< for human_keypoints_t
+};
+
+struct GoalPolicy {
+  WorldBox box{Eigen::Vector3d(-0.9, -0.9, 0.0), Eigen::Vector3d(0.9, 0.9, 1.2)};  ///< TCP targets inside
+  double settle_speed_rad_s = 0.05;   ///< joint speed (norm) below which a goal within tolerance counts as reached
+  std::chrono::milliseconds settle_time{200};
+  double max_position_tolerance_m = 0.1;   ///< goals asking for looser tolerances are rejected
+};
+
+struct LcmChannels {
+  std::string human_capsules = "COSMIK_HUMAN_CAPSULES";
+  std::string human_keypoints = "COSMIK_HUMAN_KEYPOINTS";
+  std::string scene = "COSMIK_SCENE";
+  std::string goal = "COSMIK_GOAL";
+  std::string command = "COSMIK_COMMAND";
+  std::string robot_state = "COSMIK_ROBOT_STATE";
+  std::string plan = "COSMIK_PLAN";
+  std::string status = "COSMIK_STATUS";
+};
+
+struct LcmConfig {
+  std::string url = "udpm://239.255.76.67:7667?ttl=0";
+  LcmChannels channels;
+  double robot_state_rate_hz = 200.0;  ///< robot_state_t publication rate (>= 100). [Hz]
+};
+
+struct DaemonConfig {
+  std::string source_path;             ///< the file this was read from
+  std::string robot_yaml;              ///< resolved robot description (planner/robots/...)
+  model::RobotDescription robot;       ///< loaded from robot_yaml
+  arm::ArmDriverConfig arm;
+  TorqueLoopConfig torque_loop;
+  control::FollowerGains gains;
+  ThreadPlacement torque_thread{80, {}};
+  ThreadPlacement planner_thread{0, {}};
+  mppi::MppiConfig planner;
+  control::ReplanPolicy replan;
+  LcmConfig lcm;
+  HumanInputConfig human;
+  GoalPolicy goals;
+  mppi::Scene static_scene;            ///< obstacles known at start (a scene_t replaces them)
+  bool accept_remote_commands = false; ///< ENABLE/RESUME and goals over LCM; STOP/HOLD/DISABLE always
+  bool require_rt = false;             ///< missing real-time permission is fatal
+  bool enable_on_start = true;         ///< enable the motors at start (else wait for ENABLE)
+  std::chrono::milliseconds enable_timeout{1000};
+  std::chrono::milliseconds status_period{20};  ///< status_t publication period (the planner's)
+};
+
+/// Reads and checks `path`. Throws std::invalid_argument("<path>: <key>: <reason>"); unknown
+/// keys are errors (a typo must not silently leave a safety setting at its default).
+[[nodiscard]] DaemonConfig loadDaemonConfig(const std::string& path);
+
+/// The example configuration shipped with the project (systemd/cosmikd.yaml) under
+/// $COSMIK_DATA_DIR or the source tree.
+[[nodiscard]] std::string defaultDaemonConfigPath();
+
+}  // namespace cosmik::daemon

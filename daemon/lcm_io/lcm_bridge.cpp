@@ -1,0 +1,358 @@
+#include "daemon/lcm_io/lcm_bridge.hpp"
+
+#include <time.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <stdexcept>
+
+#include "cosmik/command_t.hpp"
+#include "cosmik/goal_t.hpp"
+#include "cosmik/human_capsules_t.hpp"
+#include "cosmik/human_keypoints_t.hpp"
+#include "cosmik/plan_t.hpp"
+#include "cosmik/robot_state_t.hpp"
+#include "cosmik/scene_t.hpp"
+#include "cosmik/status_t.hpp"
+#include "daemon/inputs/input_validation.hpp"
+#include "daemon/log/log.hpp"
+#include "lcmtypes/wire_check.hpp"
+
+namespace cosmik::daemon {
+namespace {
+
+std::int64_t clockNs(clockid_t id) {
+  timespec ts{};
+  clock_gettime(id, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
+}
+
+ReceiveTime receiveTime() { return {clockNs(CLOCK_MONOTONIC), clockNs(CLOCK_REALTIME) / 1000}; }
+
+/// LCM strings longer than the type's MAX_STRING_LENGTH are refused by every receiver.
+std::string fit(const std::string& s, std::size_t max_chars) { return s.size() <= max_chars ? s : s.substr(0, max_chars); }
+
+std::int32_t faultFlag(FaultReason r) {
+  switch (r) {
+    case FaultReason::kNone: return 0;
+    case FaultReason::kMissedReplies: return status_t::FAULT_MISSED_REPLIES;
+    case FaultReason::kBusOff: return status_t::FAULT_BUS_OFF;
+    case FaultReason::kMotorFault: return status_t::FAULT_MOTOR;
+    case FaultReason::kNonFiniteFeedback: return status_t::FAULT_NONFINITE_FEEDBACK;
+    case FaultReason::kExchangeFailed: return status_t::FAULT_EXCHANGE_FAILED;
+    case FaultReason::kPositionLimit: return status_t::FAULT_POSITION_LIMIT;
+    case FaultReason::kVelocityLimit: return status_t::FAULT_VELOCITY_LIMIT;
+    case FaultReason::kTorqueLimit: return status_t::FAULT_TORQUE_LIMIT;
+    case FaultReason::kNonFiniteCommand: return status_t::FAULT_NONFINITE_COMMAND;
+  }
+  return 0;
+}
+
+constexpr std::size_t kPlanTimeWindow = 250;  ///< planning steps in the status percentiles (5 s at 50 Hz)
+
+double percentileOf(std::vector<double> v, double fraction) {
+  if (v.empty()) return 0.0;
+  const auto k = static_cast<std::size_t>(std::ceil(fraction * static_cast<double>(v.size()))) - 1;
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+  return v[k];
+}
+
+}  // namespace
+
+LcmBridge::LcmBridge(const DaemonConfig& config, LcmBridgePorts ports)
+    : config_(config),
+      ports_(ports),
+      lcm_(config.lcm.url),
+      body_builder_(config.human.body_model),
+      human_scratch_(std::make_unique<HumanFrame>()),
+      scene_scratch_(std::make_unique<SceneFrame>()),
+      latency_window_(ports.torque_periodic.wakeLatency()) {
+  if (!lcm_.good()) throw std::runtime_error("LCM: cannot open " + config.lcm.url + " (check the URL and the multicast route)");
+  const LcmChannels& ch = config.lcm.channels;
+  // A flood must not grow LCM's queues without bound: each subscription keeps the newest few.
+  lcm_.subscribe(ch.human_capsules, &LcmBridge::onHumanCapsules, this)->setQueueCapacity(64);
+  lcm_.subscribe(ch.human_keypoints, &LcmBridge::onHumanKeypoints, this)->setQueueCapacity(64);
+  lcm_.subscribe(ch.scene, &LcmBridge::onScene, this)->setQueueCapacity(8);
+  lcm_.subscribe(ch.goal, &LcmBridge::onGoal, this)->setQueueCapacity(8);
+  lcm_.subscribe(ch.command, &LcmBridge::onCommand, this)->setQueueCapacity(16);
+  plan_times_s_.reserve(kPlanTimeWindow);
+}
+
+LcmBridge::~LcmBridge() = default;
+
+void LcmBridge::run() {
+  const auto state_period_ns = static_cast<std::int64_t>(1e9 / config_.lcm.robot_state_rate_hz);
+  const std::int64_t status_period_ns = std::chrono::nanoseconds(config_.status_period).count();
+  while (!stop_.load(std::memory_order_acquire)) {
+    lcm_.handleTimeout(1);
+    const std::int64_t now = clockNs(CLOCK_MONOTONIC);
+    drainTelemetry();
+    if (now >= next_state_ns_ && have_telemetry_) {
+      publishRobotState();
+      next_state_ns_ = std::max(next_state_ns_ + state_period_ns, now);
+    }
+    if (const PlanReport* r = ports_.reports_in.tryReadFromReader(); r != nullptr && r->iteration != 0) {
+      report_ = *r;
+      have_report_ = true;
+      if (report_.plan.sequence != 0 && report_.plan.sequence != last_plan_sequence_) {
+        last_plan_sequence_ = report_.plan.sequence;
+        publishPlan(report_);
+      }
+    }
+    if (now >= next_latency_window_ns_) {  // loop latency statistics over 1 s windows
+      latency_ = latency_window_.sample();
+      next_latency_window_ns_ = now + 1'000'000'000;
+    }
+    if (now >= next_status_ns_) {
+      publishStatus();
+      next_status_ns_ = std::max(next_status_ns_ + status_period_ns, now);
+    }
+  }
+}
+
+// ---- inputs -------------------------------------------------------------------------------------
+
+void LcmBridge::reject(std::uint64_t& counter, const std::string& channel, const std::string& reason) {
+  ++counter;
+  last_rejection_ = channel + ": " + reason;
+  logRateLimited(LogLevel::kWarning, "input", "rejected %s (%llu so far on this type)", last_rejection_.c_str(),
+                 static_cast<unsigned long long>(counter));
+}
+
+void LcmBridge::onHumanCapsules(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
+  const ReceiveTime now = receiveTime();
+  human_capsules_t msg;
+  if (const auto w = lcmtypes::decodeChecked(rbuf->data, static_cast<int>(rbuf->data_size), msg); !w.ok) {
+    ++rejections_.undecodable;
+    return reject(rejections_.human_capsules, channel, w.reason);
+  }
+  if (std::string e = checkHumanCapsules(msg, config_.human, now, *human_scratch_); !e.empty())
+    return reject(rejections_.human_capsules, channel, e);
+  last_human_capture_ns_ = human_scratch_->capture_ns;
+  ports_.human_out.writeFromWriter(*human_scratch_);
+}
+
+void LcmBridge::onHumanKeypoints(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
+  const ReceiveTime now = receiveTime();
+  human_keypoints_t msg;
+  if (const auto w = lcmtypes::decodeChecked(rbuf->data, static_cast<int>(rbuf->data_size), msg); !w.ok) {
+    ++rejections_.undecodable;
+    return reject(rejections_.human_keypoints, channel, w.reason);
+  }
+  if (msg.frame_id != kWorldFrame)
+    return reject(rejections_.human_keypoints, channel, "frame_id: '" + msg.frame_id + "', only 'world' is accepted");
+  if (std::string e = human_input::readKeypointFrame(msg, keypoint_frame_); !e.empty())
+    return reject(rejections_.human_keypoints, channel, e);
+  // Capsules from the body model are checked like an estimator's own capsules.
+  body_builder_.build(keypoint_frame_, body_capsules_);
+  if (body_capsules_.size() > static_cast<std::size_t>(kMaxHumanCapsules))
+    return reject(rejections_.human_keypoints, channel,
+                  std::to_string(body_capsules_.size()) + " capsules from the body model, at most 64");
+  human_capsules_t caps;
+  caps.utime = msg.utime;
+  caps.source = msg.source;
+  caps.sequence = msg.sequence;
+  caps.frame_id = msg.frame_id;
+  caps.n_capsules = static_cast<std::int32_t>(body_capsules_.size());
+  caps.p_a_m.resize(body_capsules_.size());
+  caps.p_b_m.resize(body_capsules_.size());
+  caps.radius_m.resize(body_capsules_.size());
+  caps.body_part.resize(body_capsules_.size());
+  caps.n_position_std = 0;
+  for (std::size_t i = 0; i < body_capsules_.size(); ++i) {
+    const human_input::BodyCapsule& c = body_capsules_[i];
+    for (int k = 0; k < 3; ++k) {
+      caps.p_a_m[i][static_cast<std::size_t>(k)] = c.p_a_m[k];
+      caps.p_b_m[i][static_cast<std::size_t>(k)] = c.p_b_m[k];
+    }
+    caps.radius_m[i] = c.radius_m;
+    caps.body_part[i] = static_cast<std::int8_t>(c.part);
+  }
+  if (std::string e = checkHumanCapsules(caps, config_.human, now, *human_scratch_); !e.empty())
+    return reject(rejections_.human_keypoints, channel, e);
+  last_human_capture_ns_ = human_scratch_->capture_ns;
+  ports_.human_out.writeFromWriter(*human_scratch_);
+}
+
+void LcmBridge::onScene(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
+  const ReceiveTime now = receiveTime();
+  scene_t msg;
+  if (const auto w = lcmtypes::decodeChecked(rbuf->data, static_cast<int>(rbuf->data_size), msg); !w.ok) {
+    ++rejections_.undecodable;
+    return reject(rejections_.scenes, channel, w.reason);
+  }
+  if (std::string e = checkScene(msg, config_.human, now, *scene_scratch_); !e.empty())
+    return reject(rejections_.scenes, channel, e);
+  last_scene_ns_ = now.monotonic_ns;
+  ports_.scene_out.writeFromWriter(*scene_scratch_);
+  logInfo("input", "scene %lld accepted: %d capsules, %d spheres, %d boxes", static_cast<long long>(msg.sequence),
+          msg.n_capsules, msg.n_spheres, msg.n_boxes);
+}
+
+void LcmBridge::onGoal(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
+  const ReceiveTime now = receiveTime();
+  goal_t msg;
+  if (const auto w = lcmtypes::decodeChecked(rbuf->data, static_cast<int>(rbuf->data_size), msg); !w.ok) {
+    ++rejections_.undecodable;
+    return reject(rejections_.goals, channel, w.reason);
+  }
+  GoalFrame goal;
+  if (std::string e = checkGoal(msg, config_.robot, config_.goals, now, goal); !e.empty())
+    return reject(rejections_.goals, channel, e);
+  last_goal_ns_ = now.monotonic_ns;
+  ports_.goal_out.writeFromWriter(goal);
+  if (goal.joint_goal)
+    logInfo("goal", "goal %lld accepted: joint target", static_cast<long long>(goal.goal_id));
+  else
+    logInfo("goal", "goal %lld accepted: TCP to (%.3f, %.3f, %.3f) m, tolerance %.3f m", static_cast<long long>(goal.goal_id),
+            goal.p_world_tcp_m[0], goal.p_world_tcp_m[1], goal.p_world_tcp_m[2], goal.position_tolerance_m);
+}
+
+void LcmBridge::onCommand(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
+  command_t msg;
+  if (const auto w = lcmtypes::decodeChecked(rbuf->data, static_cast<int>(rbuf->data_size), msg); !w.ok) {
+    ++rejections_.undecodable;
+    return reject(rejections_.commands, channel, w.reason);
+  }
+  if (std::string e = checkCommand(msg, config_.accept_remote_commands); !e.empty())
+    return reject(rejections_.commands, channel, e + " (from '" + msg.source + "')");
+  OperatorRequest r;
+  r.command = static_cast<OperatorCommand>(msg.command);
+  r.sequence = msg.sequence;
+  const std::size_t n = std::min(msg.source.size(), r.source.size() - 1);
+  std::copy_n(msg.source.begin(), n, r.source.begin());
+  if (!ports_.commands_out.tryPush(r)) reject(rejections_.commands, channel, "command queue full");
+}
+
+// ---- outputs ------------------------------------------------------------------------------------
+
+std::int64_t LcmBridge::wallUs(std::int64_t monotonic_ns) const {
+  const std::int64_t offset_ns = clockNs(CLOCK_REALTIME) - clockNs(CLOCK_MONOTONIC);
+  return (monotonic_ns + offset_ns) / 1000;
+}
+
+void LcmBridge::drainTelemetry() {
+  TelemetrySample s;
+  while (ports_.telemetry_in.tryPop(s)) {
+    latest_ = s;
+    have_telemetry_ = true;
+  }
+}
+
+void LcmBridge::publishRobotState() {
+  robot_state_t m;
+  m.utime = wallUs(latest_.t_ns);
+  m.sequence = ++state_sequence_;
+  m.mode = static_cast<std::int8_t>(latest_.mode);
+  m.n_joints = latest_.dof;
+  const auto n = static_cast<std::size_t>(latest_.dof);
+  m.q_rad.assign(latest_.q_rad.begin(), latest_.q_rad.begin() + static_cast<std::ptrdiff_t>(n));
+  m.v_rad_s.assign(latest_.v_rad_s.begin(), latest_.v_rad_s.begin() + static_cast<std::ptrdiff_t>(n));
+  m.tau_measured_Nm.assign(latest_.tau_measured_Nm.begin(), latest_.tau_measured_Nm.begin() + static_cast<std::ptrdiff_t>(n));
+  m.tau_commanded_Nm.assign(latest_.tau_cmd_Nm.begin(), latest_.tau_cmd_Nm.begin() + static_cast<std::ptrdiff_t>(n));
+  lcm_.publish(config_.lcm.channels.robot_state, &m);
+}
+
+void LcmBridge::publishPlan(const PlanReport& r) {
+  const control::Plan& p = r.plan;
+  plan_t m;
+  m.utime = wallUs(static_cast<std::int64_t>(p.t_start_s * 1e9));
+  m.sequence = static_cast<std::int64_t>(p.sequence);
+  m.goal_id = r.goal_id;
+  m.scoring = r.cat_scoring ? plan_t::SCORING_CAT : plan_t::SCORING_VANILLA;
+  m.n_rollouts = r.rollouts;
+  m.dt_s = p.dt_s;
+  m.n_stages = std::min<std::int32_t>(p.stages + 1, plan_t::MAX_STAGES);
+  m.n_joints = p.dof;
+  control::PlanBoundaries b;
+  b.build(p);
+  const auto stages = static_cast<std::size_t>(m.n_stages);
+  const auto dof = static_cast<std::size_t>(p.dof);
+  m.q_rad.assign(stages, std::vector<double>(dof));
+  m.v_rad_s.assign(stages, std::vector<double>(dof));
+  m.a_rad_s2.assign(stages, std::vector<double>(dof));
+  for (std::size_t i = 0; i < stages; ++i)
+    for (std::size_t j = 0; j < dof; ++j) {
+      m.q_rad[i][j] = b.q_rad[i][j];
+      m.v_rad_s[i][j] = b.v_rad_s[i][j];
+      m.a_rad_s2[i][j] = static_cast<int>(i) < p.stages ? p.a_rad_s2[i][j] : 0.0;
+    }
+  m.cost_min = r.cost_min;
+  m.cost_mean = r.cost_mean;
+  m.cost_max = r.cost_max;
+  m.cost_plan = r.cost_plan;
+  m.effective_samples = r.effective_samples;
+  m.survival_min = r.survival_min;
+  m.survival_mean = r.survival_mean;
+  m.survival_max = r.survival_max;
+  m.terminated_fraction = r.terminated_fraction;
+  m.min_clearance_m = r.predicted_min_clearance_m;
+  m.compute_time_s = r.compute_time_s;
+  lcm_.publish(config_.lcm.channels.plan, &m);
+
+  if (plan_times_s_.size() < kPlanTimeWindow) {
+    plan_times_s_.push_back(r.compute_time_s);
+  } else {
+    plan_times_s_[plan_times_next_] = r.compute_time_s;
+    plan_times_next_ = (plan_times_next_ + 1) % kPlanTimeWindow;
+  }
+}
+
+void LcmBridge::publishStatus() {
+  const std::int64_t now = clockNs(CLOCK_MONOTONIC);
+  const auto age = [now](std::int64_t t_ns) { return t_ns < 0 ? -1.0 : static_cast<double>(now - t_ns) * 1e-9; };
+  status_t m;
+  m.utime = wallUs(now);
+  m.sequence = ++status_sequence_;
+  m.mode = static_cast<std::int8_t>(latest_.mode);
+  m.fault_flags = faultFlag(latest_.fault_reason);
+  const bool planner_silent =
+      have_report_ && now - report_.t_ns > std::chrono::nanoseconds(config_.torque_loop.heartbeat_timeout).count();
+  if (planner_silent) m.fault_flags |= +status_t::FAULT_PLANNER_HEARTBEAT;
+  if (have_report_ && report_.human_stale) m.fault_flags |= +status_t::FAULT_HUMAN_DATA_STALE;
+  m.fault_joint = latest_.fault_joint;
+  std::string fault_text;
+  if (latest_.fault_reason != FaultReason::kNone) {
+    fault_text = toString(latest_.fault_reason);
+    if (latest_.fault_joint >= 0 && latest_.fault_joint < config_.robot.model.dof())
+      fault_text += " on joint " + std::to_string(latest_.fault_joint + 1) + " (" +
+                    config_.robot.model.joints[static_cast<std::size_t>(latest_.fault_joint)].name + ")";
+  } else if (planner_silent) {
+    fault_text = "planner heartbeat lost";
+  }
+  m.fault_text = fit(fault_text, status_t::MAX_STRING_LENGTH);
+  m.loop_period_s = std::chrono::duration<double>(config_.torque_loop.period).count();
+  m.loop_cycles = static_cast<std::int64_t>(latest_.counters.cycles);
+  m.loop_latency_mean_s = latency_.mean_s;
+  m.loop_latency_p50_s = latency_.p50_s;
+  m.loop_latency_p99_s = latency_.p99_s;
+  m.loop_latency_max_s = latency_.max_s;
+  m.missed_cycles = static_cast<std::int64_t>(ports_.torque_periodic.missedCycles());
+  m.plan_time_p50_s = percentileOf(plan_times_s_, 0.5);
+  m.plan_time_p99_s = percentileOf(plan_times_s_, 0.99);
+  m.plan_time_max_s = plan_times_s_.empty() ? 0.0 : *std::max_element(plan_times_s_.begin(), plan_times_s_.end());
+  const arm::BusHealth health = ports_.arm.health();
+  m.can_errors = static_cast<std::int64_t>(health.error_frames + latest_.counters.failed_exchanges + (health.bus_off ? 1 : 0));
+  m.can_missed_replies = static_cast<std::int64_t>(latest_.counters.missed_replies);
+  m.rejected_human_capsules = static_cast<std::int64_t>(rejections_.human_capsules);
+  m.rejected_scenes = static_cast<std::int64_t>(rejections_.scenes);
+  m.rejected_goals = static_cast<std::int64_t>(rejections_.goals);
+  m.rejected_commands = static_cast<std::int64_t>(rejections_.commands);
+  m.rejected_plans = static_cast<std::int64_t>(latest_.counters.rejected_plans);
+  m.last_rejection = fit(last_rejection_, status_t::MAX_STRING_LENGTH);
+  m.human_capsules_age_s = age(last_human_capture_ns_);
+  m.scene_age_s = age(last_scene_ns_);
+  m.goal_age_s = age(last_goal_ns_);
+  m.plan_age_s = have_report_ && report_.plan.sequence != 0 ? static_cast<double>(now) * 1e-9 - report_.plan.t_start_s : -1.0;
+  m.robot_state_age_s = have_telemetry_ ? age(latest_.t_ns) : -1.0;
+  m.goal_id = report_.goal_id;
+  m.goal_state = static_cast<std::int8_t>(report_.goal_state);
+  m.goals_reached = report_.goals_reached;
+  m.goal_position_error_m = report_.goal_position_error_m;
+  m.goal_orientation_error_rad = report_.goal_orientation_error_rad;
+  m.rejected_human_keypoints = static_cast<std::int64_t>(rejections_.human_keypoints);
+  m.phase = static_cast<std::int8_t>(ports_.phase.load(std::memory_order_acquire));
+  lcm_.publish(config_.lcm.channels.status, &m);
+}
+
+}  // namespace cosmik::daemon

@@ -1,0 +1,117 @@
+#pragma once
+// The daemon's LCM thread: receives human capsules or keypoints, scenes, goals and commands,
+// validates each (rejections counted and the reason kept; the last good value stays), feeds the
+// planner's triple buffers and the supervisor's command queue, and publishes robot_state_t from
+// the torque loop's telemetry ring at a fixed rate, plan_t after every planning step and
+// status_t at the planner rate.
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <lcm/lcm-cpp.hpp>
+
+#include "daemon/config/daemon_config.hpp"
+#include "daemon/human_input/capsule_builder.hpp"
+#include "daemon/human_input/keypoint_frame.hpp"
+#include "daemon/inputs/input_frames.hpp"
+#include "daemon/lcm_io/latency_window.hpp"
+#include "daemon/lcm_io/operator_command.hpp"
+#include "daemon/planner_loop/plan_report.hpp"
+#include "daemon/torque_loop/telemetry_sample.hpp"
+#include "drivers/arm/arm_io.hpp"
+#include "rt/periodic_loop.hpp"
+#include "rt/triple_buffer.hpp"
+
+namespace cosmik {
+struct status_t;
+}
+
+namespace cosmik::daemon {
+
+/// status_t.PHASE_* values.
+enum class DaemonPhase : std::int8_t { kStarting = 0, kRunning = 1, kShuttingDown = 2 };
+
+struct LcmBridgePorts {
+  rt::TripleBuffer<HumanFrame>& human_out;
+  rt::TripleBuffer<SceneFrame>& scene_out;
+  rt::TripleBuffer<GoalFrame>& goal_out;
+  OperatorQueue& commands_out;
+  TelemetryRing& telemetry_in;
+  rt::TripleBuffer<PlanReport>& reports_in;
+  const rt::PeriodicLoop& torque_periodic;       ///< its statistics are readable from any thread
+  const arm::ArmIo& arm;                         ///< health() only (thread-safe counters)
+  const std::atomic<DaemonPhase>& phase;
+};
+
+/// Input rejections since start, per message type (status_t counters).
+struct RejectionCounters {
+  std::uint64_t human_capsules = 0, human_keypoints = 0, scenes = 0, goals = 0, commands = 0;
+  std::uint64_t undecodable = 0;  ///< wire check failed (also counted in the type's counter)
+};
+
+class LcmBridge {
+ public:
+  /// Opens LCM at config.lcm.url and subscribes. Throws std::runtime_error when LCM cannot be
+  /// initialised (bad URL, no multicast route).
+  LcmBridge(const DaemonConfig& config, LcmBridgePorts ports);
+  ~LcmBridge();
+
+  /// Runs until requestStop(). LCM thread only.
+  void run();
+  void requestStop() noexcept { stop_.store(true, std::memory_order_release); }
+
+  /// Publishes one status_t now (the supervisor calls it on shutdown). LCM thread, or after run().
+  void publishStatus();
+
+  /// Counters so far (LCM thread, or after run()).
+  [[nodiscard]] const RejectionCounters& rejections() const { return rejections_; }
+  [[nodiscard]] const std::string& lastRejection() const { return last_rejection_; }
+
+ private:
+  void onHumanCapsules(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
+  void onHumanKeypoints(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
+  void onScene(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
+  void onGoal(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
+  void onCommand(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
+  void reject(std::uint64_t& counter, const std::string& channel, const std::string& reason);
+
+  void drainTelemetry();
+  void publishRobotState();
+  void publishPlan(const PlanReport& report);
+  [[nodiscard]] std::int64_t wallUs(std::int64_t monotonic_ns) const;
+
+  const DaemonConfig& config_;
+  LcmBridgePorts ports_;
+  lcm::LCM lcm_;
+  std::atomic<bool> stop_{false};
+
+  human_input::CapsuleBuilder body_builder_;
+  human_input::KeypointFrame keypoint_frame_;
+  std::vector<human_input::BodyCapsule> body_capsules_;
+  std::unique_ptr<HumanFrame> human_scratch_;
+  std::unique_ptr<SceneFrame> scene_scratch_;
+
+  RejectionCounters rejections_;
+  std::string last_rejection_;
+  std::int64_t last_human_capture_ns_ = -1, last_scene_ns_ = -1, last_goal_ns_ = -1;
+
+  TelemetrySample latest_{};
+  bool have_telemetry_ = false;
+  std::int64_t last_valid_feedback_ns_ = -1;
+  std::int64_t next_state_ns_ = 0, next_status_ns_ = 0;
+  std::int64_t state_sequence_ = 0, status_sequence_ = 0;
+  std::uint64_t last_plan_sequence_ = 0;
+  PlanReport report_{};
+  bool have_report_ = false;
+  std::vector<double> plan_times_s_;   ///< ring of recent compute times
+  std::size_t plan_times_next_ = 0;
+  LatencyWindow latency_window_;
+  LatencyWindowStats latency_{};
+  std::int64_t next_latency_window_ns_ = 0;
+};
+
+}  // namespace cosmik::daemon

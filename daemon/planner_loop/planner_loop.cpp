@@ -1,0 +1,269 @@
+#include "daemon/planner_loop/planner_loop.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+
+#include "planner/control/replan_start.hpp"
+#include "planner/model/kinematics.hpp"
+
+namespace cosmik::daemon {
+namespace {
+
+Eigen::Vector3d vec(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
+
+Eigen::Quaterniond quat(const std::array<double, 4>& q) { return Eigen::Quaterniond(q[0], q[1], q[2], q[3]); }
+
+geometry::Capsule capsule(const WorldCapsule& c, double inflation_m) {
+  return {vec(c.p_a_m), vec(c.p_b_m), c.radius_m + inflation_m};
+}
+
+}  // namespace
+
+const char* toString(PlannerIdleReason reason) noexcept {
+  switch (reason) {
+    case PlannerIdleReason::kNone: return "planning";
+    case PlannerIdleReason::kNoState: return "no robot state yet";
+    case PlannerIdleReason::kNoGoal: return "no goal";
+    case PlannerIdleReason::kGoalReached: return "goal reached";
+    case PlannerIdleReason::kPaused: return "paused by operator";
+    case PlannerIdleReason::kHumanStale: return "human data stale";
+    case PlannerIdleReason::kArmNotReady: return "arm in fault or disabled";
+    case PlannerIdleReason::kSceneRefused: return "obstacle set refused";
+  }
+  return "?";
+}
+
+PlannerLoop::PlannerLoop(const DaemonConfig& config, PlannerPorts ports)
+    : config_(config),
+      ports_(ports),
+      planner_(config.robot, config.planner),
+      probe_(config.robot),
+      dof_(config.robot.model.dof()) {
+  obstacles_.capsules.reserve(static_cast<std::size_t>(config.planner.max_scene_capsules));
+  obstacles_.spheres.reserve(static_cast<std::size_t>(config.planner.max_scene_spheres));
+  obstacles_.boxes.reserve(static_cast<std::size_t>(config.planner.max_scene_boxes));
+}
+
+void PlannerLoop::iterate(std::int64_t now_ns) {
+  ++iteration_;
+  readInputs(now_ns);
+  assembleObstacles(now_ns);
+  updateGoalProgress(now_ns);
+  const PlannerIdleReason idle = whyIdle();
+  if (idle == PlannerIdleReason::kNone) {
+    planStep();
+  } else {
+    stopPublishing();
+  }
+  report_.idle = idle;
+  report_.planned = idle == PlannerIdleReason::kNone;
+  publishReport(now_ns);
+  ports_.heartbeat.beatFromPlanner(rt::MonotonicClock::time_point(std::chrono::nanoseconds(now_ns)));
+}
+
+void PlannerLoop::readInputs(std::int64_t) {
+  if (const RobotStateSample* s = ports_.state_in.tryReadFromReader(); s != nullptr && s->valid) {
+    state_ = *s;
+    have_state_ = true;
+  }
+  if (const HumanFrame* h = ports_.human_in.tryReadFromReader(); h != nullptr && h->receive_ns != 0) {
+    human_ = *h;
+    have_human_ = true;
+  }
+  if (const SceneFrame* s = ports_.scene_in.tryReadFromReader(); s != nullptr && s->receive_ns != 0) {
+    scene_ = *s;
+    have_scene_ = true;
+  }
+  if (const GoalFrame* g = ports_.goal_in.tryReadFromReader();
+      g != nullptr && g->receive_ns != 0 && g->receive_ns != last_goal_receive_ns_) {
+    last_goal_receive_ns_ = g->receive_ns;
+    adoptGoal(*g);
+  }
+  if (abandon_.exchange(false, std::memory_order_acq_rel) && goal_state_ == GoalState::kActive)
+    goal_state_ = GoalState::kAbandoned;
+  // A fault ends the goal: after it the operator re-enables and sends a new one.
+  if (have_state_ && (state_.mode == LoopMode::kFault || state_.mode == LoopMode::kDisabled) &&
+      goal_state_ == GoalState::kActive)
+    goal_state_ = GoalState::kAbandoned;
+}
+
+void PlannerLoop::adoptGoal(const GoalFrame& goal) {
+  goal_ = goal;
+  have_goal_ = true;
+  if (goal.joint_goal) {
+    Eigen::VectorXd q(dof_);
+    for (int j = 0; j < dof_; ++j) q[j] = goal.q_rad[static_cast<std::size_t>(j)];
+    std::vector<Eigen::Isometry3d> X_world_body;
+    model::forwardKinematics(config_.robot.model, q, X_world_body);
+    const Eigen::Isometry3d X = model::framePose(config_.robot.model, X_world_body, config_.robot.tcp_frame);
+    planner_goal_ = {X.translation(), Eigen::Quaterniond(X.linear())};
+    planner_.setJointReference(q);
+  } else {
+    planner_goal_ = {vec(goal.p_world_tcp_m), quat(goal.quat_world_tcp_wxyz)};
+  }
+  planner_.setGoal(planner_goal_);
+  goal_state_ = GoalState::kActive;
+  settled_since_ns_ = -1;
+}
+
+void PlannerLoop::assembleObstacles(std::int64_t now_ns) {
+  obstacles_.capsules.clear();
+  obstacles_.spheres.clear();
+  obstacles_.boxes.clear();
+  if (have_scene_) {
+    for (int i = 0; i < scene_.n_capsules; ++i) obstacles_.capsules.push_back(capsule(scene_.capsules[static_cast<std::size_t>(i)], 0.0));
+    for (int i = 0; i < scene_.n_spheres; ++i) {
+      const WorldSphere& s = scene_.spheres[static_cast<std::size_t>(i)];
+      obstacles_.spheres.push_back({vec(s.center_m), s.radius_m});
+    }
+    for (int i = 0; i < scene_.n_boxes; ++i) {
+      const WorldBoxObstacle& b = scene_.boxes[static_cast<std::size_t>(i)];
+      geometry::Box box;
+      box.X_frame_box.translation() = vec(b.center_m);
+      box.X_frame_box.linear() = quat(b.quat_wxyz).toRotationMatrix();
+      box.half_extents = vec(b.half_extents_m);
+      obstacles_.boxes.push_back(box);
+    }
+  } else {
+    obstacles_.capsules = config_.static_scene.capsules;
+    obstacles_.spheres = config_.static_scene.spheres;
+    obstacles_.boxes = config_.static_scene.boxes;
+  }
+
+  const HumanInputConfig& h = config_.human;
+  const double age_s = have_human_ ? static_cast<double>(now_ns - human_.capture_ns) * 1e-9 : -1.0;
+  const bool stale = have_human_ ? age_s > std::chrono::duration<double>(h.max_age).count() : h.required;
+  human_inflation_m_ = 0.0;
+  bool usable = have_human_;
+  if (stale && have_human_) {
+    human_inflation_m_ = age_s * h.speed_bound_m_s;
+    usable = h.stale_policy == StaleHumanPolicy::kInflate && human_inflation_m_ <= h.max_inflation_m;
+  }
+  human_stale_ = stale && !usable;
+  if (usable)
+    for (int i = 0; i < human_.n; ++i)
+      obstacles_.capsules.push_back(capsule(human_.capsules[static_cast<std::size_t>(i)], human_inflation_m_));
+  report_.human_stale = stale;
+  report_.human_age_s = age_s;
+  report_.human_inflation_m = usable ? human_inflation_m_ : 0.0;
+
+  const std::string refused = planner_.setScene(obstacles_);
+  scene_refused_ = !refused.empty();
+  if (scene_refused_) ++report_.scene_refusals;
+}
+
+PlannerIdleReason PlannerLoop::whyIdle() const {
+  if (!have_state_) return PlannerIdleReason::kNoState;
+  if (state_.mode == LoopMode::kFault || state_.mode == LoopMode::kDisabled) return PlannerIdleReason::kArmNotReady;
+  if (goal_state_ == GoalState::kReached) return PlannerIdleReason::kGoalReached;
+  if (goal_state_ != GoalState::kActive) return PlannerIdleReason::kNoGoal;
+  if (paused_.load(std::memory_order_acquire)) return PlannerIdleReason::kPaused;
+  if (human_stale_) return PlannerIdleReason::kHumanStale;
+  if (scene_refused_) return PlannerIdleReason::kSceneRefused;
+  return PlannerIdleReason::kNone;
+}
+
+void PlannerLoop::planStep() {
+  Eigen::VectorXd q(dof_), v(dof_);
+  for (int j = 0; j < dof_; ++j) {
+    q[j] = state_.q_rad[static_cast<std::size_t>(j)];
+    v[j] = state_.v_rad_s[static_cast<std::size_t>(j)];
+  }
+  mppi::JointState x;
+  x.t_s = state_.t_s;
+  // While the loop follows our plans, plan on from the reference it tracks (replan_start.hpp
+  // says why); starting from rest, plan from the measurement with a fresh mean.
+  const bool following = publishing_ && state_.mode == LoopMode::kTracking && state_.plan_sequence != 0;
+  if (following) {
+    const control::StartState start = control::chooseStartState(last_plan_, state_.t_s, q, v, config_.replan);
+    x.q_rad = start.q_rad;
+    x.v_rad_s = start.v_rad_s;
+  } else {
+    if (!publishing_) planner_.reset();
+    x.q_rad = q;
+    x.v_rad_s = v;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  const control::Plan& plan = planner_.optimize(x);
+  last_compute_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  last_plan_ = plan;
+  last_plan_.sequence = next_sequence_++;
+  ports_.plans_out.writeFromWriter(last_plan_);
+  publishing_ = true;
+
+  const std::vector<double>& costs = planner_.costs();
+  const std::vector<float>& survival = planner_.survivals();
+  const mppi::StepStats& st = planner_.stats();
+  report_.cost_min = *std::min_element(costs.begin(), costs.end());
+  report_.cost_max = *std::max_element(costs.begin(), costs.end());
+  report_.cost_mean = std::accumulate(costs.begin(), costs.end(), 0.0) / static_cast<double>(costs.size());
+  report_.cost_plan = st.min_cost;
+  report_.effective_samples = st.effective_samples;
+  report_.survival_min = *std::min_element(survival.begin(), survival.end());
+  report_.survival_max = *std::max_element(survival.begin(), survival.end());
+  report_.survival_mean = std::accumulate(survival.begin(), survival.end(), 0.0) / static_cast<double>(survival.size());
+  report_.terminated_fraction = st.colliding_fraction;
+  report_.predicted_min_clearance_m = st.predicted_min_clearance_m;
+  report_.rollouts = planner_.samples();
+  report_.cat_scoring = config_.planner.scoring == mppi::Scoring::kCat;
+  report_.compute_time_s = last_compute_s_;
+  report_.plan = last_plan_;
+}
+
+void PlannerLoop::stopPublishing() {
+  if (!publishing_) return;
+  ports_.loop.requestStopFromNonRT(last_plan_.sequence);
+  publishing_ = false;
+}
+
+void PlannerLoop::updateGoalProgress(std::int64_t now_ns) {
+  if (!have_state_) return;
+  Eigen::VectorXd q(dof_);
+  double speed2 = 0.0;
+  for (int j = 0; j < dof_; ++j) {
+    q[j] = state_.q_rad[static_cast<std::size_t>(j)];
+    speed2 += state_.v_rad_s[static_cast<std::size_t>(j)] * state_.v_rad_s[static_cast<std::size_t>(j)];
+  }
+  const mppi::Clearance c = probe_.evaluate(q, obstacles_);
+  report_.measured_min_clearance_m = c.scene_m;
+  if (!have_goal_) return;
+  const Eigen::Isometry3d& X = probe_.X_world_tcp();
+  goal_position_error_m_ = (X.translation() - planner_goal_.p_world_tcp).norm();
+  bool within = false;
+  if (goal_.joint_goal) {
+    goal_orientation_error_rad_ = -1.0;
+    within = true;
+    for (int j = 0; j < dof_; ++j)
+      within = within && std::abs(q[j] - goal_.q_rad[static_cast<std::size_t>(j)]) <= goal_.joint_tolerance_rad;
+  } else {
+    goal_orientation_error_rad_ =
+        Eigen::AngleAxisd(planner_goal_.R_world_tcp->toRotationMatrix().transpose() * X.linear()).angle();
+    within = goal_position_error_m_ <= goal_.position_tolerance_m &&
+             goal_orientation_error_rad_ <= goal_.orientation_tolerance_rad;
+  }
+  if (goal_state_ != GoalState::kActive) return;
+  if (!within || std::sqrt(speed2) > config_.goals.settle_speed_rad_s) {
+    settled_since_ns_ = -1;
+    return;
+  }
+  if (settled_since_ns_ < 0) settled_since_ns_ = now_ns;
+  if (now_ns - settled_since_ns_ >= std::chrono::nanoseconds(config_.goals.settle_time).count()) {
+    goal_state_ = GoalState::kReached;
+    ++goals_reached_;
+  }
+}
+
+void PlannerLoop::publishReport(std::int64_t now_ns) {
+  report_.iteration = iteration_;
+  report_.t_ns = now_ns;
+  report_.goal_id = have_goal_ ? goal_.goal_id : -1;
+  report_.goal_state = goal_state_;
+  report_.goals_reached = goals_reached_;
+  report_.goal_position_error_m = have_goal_ ? goal_position_error_m_ : -1.0;
+  report_.goal_orientation_error_rad = have_goal_ ? goal_orientation_error_rad_ : -1.0;
+  ports_.reports_out.writeFromWriter(report_);
+}
+
+}  // namespace cosmik::daemon

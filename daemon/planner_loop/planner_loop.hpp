@@ -1,0 +1,113 @@
+#pragma once
+// The daemon's planner thread: every planning period it takes the newest robot state, human
+// capsules, scene and goal, judges the age of the human data, runs one MPPI step and publishes
+// the plan to the torque loop; it also decides when a goal is reached and when the arm must
+// rest (operator STOP/HOLD, goal reached, stale human data under the stop policy). It beats the
+// planner heartbeat after every iteration, planning or not, so the torque loop can tell a
+// silent planner from an idle one.
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "daemon/config/daemon_config.hpp"
+#include "daemon/inputs/input_frames.hpp"
+#include "daemon/planner_loop/plan_report.hpp"
+#include "daemon/torque_loop/planner_heartbeat.hpp"
+#include "daemon/torque_loop/robot_state_sample.hpp"
+#include "daemon/torque_loop/torque_loop.hpp"
+#include "planner/control/plan.hpp"
+#include "planner/mppi/clearance_probe.hpp"
+#include "planner/mppi/mppi_planner.hpp"
+#include "rt/triple_buffer.hpp"
+
+namespace cosmik::daemon {
+
+/// Buffers and handles the planner thread works with; all owned by the caller. The planner is
+/// the reader of the four inputs and the writer of plans and reports.
+struct PlannerPorts {
+  rt::TripleBuffer<RobotStateSample>& state_in;
+  rt::TripleBuffer<HumanFrame>& human_in;
+  rt::TripleBuffer<SceneFrame>& scene_in;
+  rt::TripleBuffer<GoalFrame>& goal_in;
+  rt::TripleBuffer<control::Plan>& plans_out;
+  rt::TripleBuffer<PlanReport>& reports_out;
+  PlannerHeartbeat& heartbeat;
+  TorqueLoop& loop;  ///< for requestStopFromNonRT
+};
+
+class PlannerLoop {
+ public:
+  /// Builds the MPPI planner (its worker threads inherit the calling thread's scheduling, so
+  /// construct it on the planner thread after that thread's setup).
+  PlannerLoop(const DaemonConfig& config, PlannerPorts ports);
+
+  /// One iteration at time `now` (CLOCK_MONOTONIC). Planner thread only.
+  void iterate(std::int64_t now_ns);
+
+  // ---- requests from other threads (acted on at the next iteration) ----------------------
+  /// Operator STOP/HOLD: bring the arm to rest and hold; the goal stays pending.
+  void requestPause() noexcept { paused_.store(true, std::memory_order_release); }
+  /// Operator RESUME: pursue the pending goal again.
+  void requestResume() noexcept { paused_.store(false, std::memory_order_release); }
+  /// Disable or shutdown: the pending goal is abandoned and no plan follows.
+  void requestAbandon() noexcept { abandon_.store(true, std::memory_order_release); }
+
+  [[nodiscard]] const PlanReport& lastReport() const { return report_; }
+
+ private:
+  void readInputs(std::int64_t now_ns);
+  void adoptGoal(const GoalFrame& goal);
+  void assembleObstacles(std::int64_t now_ns);
+  [[nodiscard]] PlannerIdleReason whyIdle() const;
+  void planStep();
+  void stopPublishing();
+  void updateGoalProgress(std::int64_t now_ns);
+  void publishReport(std::int64_t now_ns);
+
+  const DaemonConfig& config_;
+  PlannerPorts ports_;
+  mppi::MppiPlanner planner_;
+  mppi::ClearanceProbe probe_;
+  int dof_;
+
+  // Inputs as of this iteration.
+  RobotStateSample state_{};
+  bool have_state_ = false;
+  HumanFrame human_{};
+  bool have_human_ = false;
+  SceneFrame scene_{};
+  bool have_scene_ = false;     ///< a scene_t replaced the configured static scene
+  GoalFrame goal_{};
+  bool have_goal_ = false;
+  std::int64_t last_goal_receive_ns_ = -1;
+  mppi::Goal planner_goal_;
+
+  // Obstacles planned against.
+  mppi::Scene obstacles_;
+  bool human_stale_ = false;
+  double human_inflation_m_ = 0.0;
+  bool scene_refused_ = false;
+
+  // Publishing.
+  std::uint64_t next_sequence_ = 1;
+  bool publishing_ = false;     ///< plans are going out (the loop may be tracking one)
+  control::Plan last_plan_{};
+  double last_compute_s_ = 0.0;
+  std::atomic<bool> paused_{false};
+  std::atomic<bool> abandon_{false};
+
+  // Goal progress.
+  GoalState goal_state_ = GoalState::kNone;
+  std::int64_t goals_reached_ = 0;
+  std::int64_t settled_since_ns_ = -1;
+  double goal_position_error_m_ = -1.0;
+  double goal_orientation_error_rad_ = -1.0;
+
+  PlanReport report_{};
+  std::uint64_t iteration_ = 0;
+};
+
+}  // namespace cosmik::daemon

@@ -1,0 +1,266 @@
+#include "daemon/supervisor/cosmikd.hpp"
+
+#include <signal.h>
+#include <time.h>
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "daemon/log/log.hpp"
+#include "daemon/supervisor/systemd_notify.hpp"
+
+namespace cosmik::daemon {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using std::chrono::milliseconds;
+
+/// Longest the controlled stop on shutdown may take before the motors are disabled anyway.
+constexpr milliseconds kShutdownStopTimeout{3000};
+/// Supervision tick of the main thread.
+constexpr milliseconds kTick{10};
+
+sigset_t terminationSignals() {
+  sigset_t s;
+  sigemptyset(&s);
+  sigaddset(&s, SIGTERM);
+  sigaddset(&s, SIGINT);
+  return s;
+}
+
+void logWarnings(const char* tag, const rt::SetupWarnings& warnings) {
+  for (const std::string& w : warnings) logWarning(tag, "%s", w.c_str());
+}
+
+}  // namespace
+
+Cosmikd::Cosmikd(DaemonConfig config)
+    : config_(std::move(config)), rt_policy_(config_.require_rt ? rt::RealtimePolicy::kEnforce : rt::RealtimePolicy::kIgnore) {}
+
+Cosmikd::~Cosmikd() {
+  if (torque_thread_) torque_thread_->stop();
+  if (planner_thread_) planner_thread_->stop();
+  if (lcm_) lcm_->requestStop();
+  if (lcm_thread_.joinable()) lcm_thread_.join();
+}
+
+int Cosmikd::run() {
+  // Every thread created from here on inherits the mask; only this thread takes the signals.
+  const sigset_t signals = terminationSignals();
+  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+  if (const int code = startUp(); code != kExitOk) return code;
+
+  const timespec tick{0, std::chrono::nanoseconds(kTick).count()};
+  for (;;) {
+    siginfo_t info{};
+    const int sig = sigtimedwait(&signals, &info, &tick);
+    if (sig == SIGTERM || sig == SIGINT) {
+      logInfo("main", "%s received: controlled stop, then disabling the motors", sig == SIGTERM ? "SIGTERM" : "SIGINT");
+      break;
+    }
+    OperatorRequest request;
+    while (commands_->tryPop(request)) handle(request);
+    supervise(Clock::now());
+  }
+  shutDown();
+  return kExitOk;
+}
+
+int Cosmikd::startUp() {
+  const int dof = config_.robot.model.dof();
+  logInfo("main", "config %s: robot %s (%d joints), %zu bus(es), torque loop %.0f Hz (FIFO %d), planner %.0f Hz, K=%d T=%d",
+          config_.source_path.c_str(), config_.robot_yaml.c_str(), dof, config_.arm.buses.size(),
+          1.0 / std::chrono::duration<double>(config_.torque_loop.period).count(), config_.torque_thread.fifo_priority,
+          1.0 / config_.planner.dt_s, config_.planner.samples, config_.planner.horizon);
+  try {
+    logWarnings("rt", rt::lockProcessMemory(rt_policy_));
+    if (!rt::realtimeSchedulingPermitted()) {
+      if (config_.require_rt) throw std::runtime_error("SCHED_FIFO not permitted (needs CAP_SYS_NICE or RLIMIT_RTPRIO) and require_rt is set");
+      logWarning("rt", "SCHED_FIFO not permitted: the torque loop runs without real-time priority (set require_rt to make this fatal)");
+    }
+    driver_ = arm::makeArmDriver(config_.arm);
+    for (const std::string& w : driver_->warnings()) logWarning("arm", "%s", w.c_str());
+
+    plans_ = std::make_unique<rt::TripleBuffer<control::Plan>>();
+    states_ = std::make_unique<rt::TripleBuffer<RobotStateSample>>();
+    humans_ = std::make_unique<rt::TripleBuffer<HumanFrame>>();
+    scenes_ = std::make_unique<rt::TripleBuffer<SceneFrame>>();
+    goals_ = std::make_unique<rt::TripleBuffer<GoalFrame>>();
+    reports_ = std::make_unique<rt::TripleBuffer<PlanReport>>();
+    telemetry_ = std::make_unique<TelemetryRing>();
+    commands_ = std::make_unique<OperatorQueue>();
+
+    rt::PeriodicLoopConfig pc;
+    pc.period = config_.torque_loop.period;
+    pc.overrun_policy = rt::OverrunPolicy::kSkip;
+    torque_periodic_ = std::make_unique<rt::PeriodicLoop>(pc);
+    loop_ = std::make_unique<TorqueLoop>(config_.robot.model, config_.gains, config_.torque_loop,
+                                         TorqueLoopPorts{*driver_, *plans_, heartbeat_, *states_, *telemetry_});
+    lcm_ = std::make_unique<LcmBridge>(config_, LcmBridgePorts{*humans_, *scenes_, *goals_, *commands_, *telemetry_,
+                                                               *reports_, *torque_periodic_, *driver_, phase_});
+    lcm_thread_ = std::thread([this] {
+      rt::ThreadConfig tc;
+      tc.name = "cosmik-lcm";
+      static_cast<void>(rt::configureCurrentThread(tc, rt::RealtimePolicy::kIgnore));
+      lcm_->run();
+    });
+    planner_thread_ = std::make_unique<PlannerThread>(
+        config_, PlannerPorts{*states_, *humans_, *scenes_, *goals_, *plans_, *reports_, heartbeat_, *loop_}, rt_policy_);
+    logWarnings("planner", planner_thread_->start());
+  } catch (const std::exception& e) {
+    logError("main", "start-up failed: %s", e.what());
+    return kExitStartupFailed;
+  }
+
+  if (config_.enable_on_start) {
+    if (!driver_->enableAll(config_.enable_timeout)) {
+      logError("arm", "%s", driver_->lastError().c_str());
+      driver_->disableAll();
+      return kExitStartupFailed;
+    }
+    const arm::JointFeedback& fb = driver_->latest();
+    for (int j = 0; j < dof; ++j) {
+      const model::JointLimits& l = config_.robot.model.joints[static_cast<std::size_t>(j)].limits;
+      const double q = fb.q_rad[static_cast<std::size_t>(j)];
+      const double m = config_.torque_loop.q_fault_margin_rad;
+      if (!std::isfinite(q) || q < l.q_min_rad - m || q > l.q_max_rad + m) {
+        logError("arm", "joint %d (%s) at %.3f rad is outside its limits [%.3f, %.3f]: not starting", j + 1,
+                 config_.robot.model.joints[static_cast<std::size_t>(j)].name.c_str(), q, l.q_min_rad, l.q_max_rad);
+        driver_->disableAll();
+        return kExitStartupFailed;
+      }
+    }
+    motors_enabled_ = true;
+    logInfo("arm", "all %d motors enabled", dof);
+  }
+  // The motors time out when no command follows their enable: start the loop at once.
+  torque_thread_ = std::make_unique<TorqueThread>(*loop_, *torque_periodic_, config_.torque_thread, rt_policy_);
+  try {
+    logWarnings("torque", torque_thread_->start());
+  } catch (const std::exception& e) {
+    logError("torque", "torque thread setup failed: %s", e.what());
+    driver_->disableAll();
+    return kExitStartupFailed;
+  }
+  if (!motors_enabled_) loop_->requestDisableFromNonRT();
+  return kExitOk;
+}
+
+void Cosmikd::supervise(Clock::time_point now) {
+  const std::uint64_t cycles = loop_->cyclesFromAnyThread();
+  const LoopMode mode = loop_->modeFromAnyThread();
+  const bool torque_alive = cycles != last_cycles_;
+  last_cycles_ = cycles;
+  const std::int64_t beat = heartbeat_.lastBeatNs();
+  const bool planner_alive =
+      beat != PlannerHeartbeat::kNever &&
+      rt::MonotonicClock::now().time_since_epoch().count() - beat <= std::chrono::nanoseconds(config_.torque_loop.heartbeat_timeout).count();
+
+  if (planner_thread_->crashed() && !planner_crash_reported_) {
+    planner_crash_reported_ = true;
+    logError("planner", "planner thread ended: %s; the torque loop stops the arm and holds", planner_thread_->failure().c_str());
+  }
+  // Faults and disable requests end in kDisabled: then the motors are switched off for real.
+  if (mode == LoopMode::kDisabled && motors_enabled_) {
+    const FaultReason reason = loop_->faultReasonFromAnyThread();
+    const int joint = loop_->faultJointFromAnyThread();
+    std::string why = reason == FaultReason::kNone ? std::string("disable requested") : std::string("fault: ") + toString(reason);
+    if (joint >= 0 && joint < config_.robot.model.dof())
+      why += " on joint " + std::to_string(joint + 1) + " (" + config_.robot.model.joints[static_cast<std::size_t>(joint)].name + ")";
+    disableMotors(why.c_str());
+  }
+
+  if (!ready_notified_ && torque_alive && planner_alive && cycles > 10) {
+    ready_notified_ = true;
+    phase_.store(DaemonPhase::kRunning, std::memory_order_release);
+    notifyReady(std::string("running, motors ") + (motors_enabled_ ? "enabled" : "disabled"));
+    logInfo("main", "ready: torque loop and planner running");
+  }
+  // The watchdog is fed only while both loops beat: a stuck loop gets the service restarted.
+  if (torque_alive && planner_alive) {
+    unhealthy_reported_ = false;
+    if (now - last_watchdog_ >= milliseconds(250)) {
+      notifyWatchdog();
+      last_watchdog_ = now;
+    }
+  } else if (ready_notified_ && !unhealthy_reported_) {
+    unhealthy_reported_ = true;
+    logError("main", "%s not beating: watchdog not fed", torque_alive ? "planner" : "torque loop");
+  }
+}
+
+void Cosmikd::handle(const OperatorRequest& r) {
+  logInfo("command", "%s #%lld from '%s'", toString(r.command), static_cast<long long>(r.sequence), r.source.data());
+  switch (r.command) {
+    case OperatorCommand::kEnable: enableMotors(); break;
+    case OperatorCommand::kDisable:
+      planner_thread_->requestAbandon();
+      loop_->requestDisableFromNonRT();
+      break;
+    case OperatorCommand::kHold:
+    case OperatorCommand::kStop: planner_thread_->requestPause(); break;
+    case OperatorCommand::kResume:
+      if (!motors_enabled_) logWarning("command", "RESUME while the motors are disabled: send ENABLE first");
+      planner_thread_->requestResume();
+      break;
+  }
+}
+
+void Cosmikd::enableMotors() {
+  if (motors_enabled_) {
+    logInfo("arm", "ENABLE: motors already enabled");
+    return;
+  }
+  torque_thread_->park();
+  bool ok = driver_->enableAll(config_.enable_timeout);
+  if (ok) loop_->requestHoldFromNonRT();
+  torque_thread_->unpark();
+  // The loop leaves kDisabled at its next complete feedback; until then supervise() would take
+  // the old mode for a new fault.
+  const auto give_up = Clock::now() + milliseconds(200);
+  while (ok && loop_->modeFromAnyThread() == LoopMode::kDisabled && Clock::now() < give_up) std::this_thread::sleep_for(milliseconds(1));
+  if (ok && loop_->modeFromAnyThread() == LoopMode::kDisabled) {
+    ok = false;
+    logError("arm", "ENABLE: the torque loop got no complete feedback within 200 ms");
+  }
+  if (!ok) {
+    logError("arm", "ENABLE failed: %s", driver_->lastError().c_str());
+    torque_thread_->park();
+    driver_->disableAll();
+    torque_thread_->unpark();
+    return;
+  }
+  motors_enabled_ = true;
+  logInfo("arm", "motors enabled; holding");
+}
+
+void Cosmikd::disableMotors(const char* why) {
+  torque_thread_->park();
+  driver_->disableAll();
+  torque_thread_->unpark();
+  motors_enabled_ = false;
+  logWarning("arm", "motors disabled: %s", why);
+}
+
+void Cosmikd::shutDown() {
+  phase_.store(DaemonPhase::kShuttingDown, std::memory_order_release);
+  notifyStopping("controlled stop");
+  planner_thread_->requestAbandon();
+  loop_->requestDisableFromNonRT();
+  const auto give_up = Clock::now() + kShutdownStopTimeout;
+  while (loop_->modeFromAnyThread() != LoopMode::kDisabled && Clock::now() < give_up) std::this_thread::sleep_for(kTick);
+  if (loop_->modeFromAnyThread() != LoopMode::kDisabled)
+    logWarning("main", "the arm did not come to rest within %lld ms: disabling the motors anyway",
+               static_cast<long long>(kShutdownStopTimeout.count()));
+  torque_thread_->stop();
+  if (motors_enabled_) driver_->disableAll();
+  motors_enabled_ = false;
+  planner_thread_->stop();
+  lcm_->requestStop();
+  if (lcm_thread_.joinable()) lcm_thread_.join();
+  lcm_->publishStatus();
+  logInfo("main", "stopped: motors disabled");
+}
+
+}  // namespace cosmik::daemon

@@ -1,0 +1,76 @@
+#pragma once
+// The composition of cosmikd and its main thread: builds every part from the config, enables
+// the motors, starts the torque, planner and LCM threads, carries out operator commands,
+// supervises the loops (watchdog only while both beat), and shuts down with a controlled stop.
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <memory>
+
+#include "daemon/config/daemon_config.hpp"
+#include "daemon/lcm_io/lcm_bridge.hpp"
+#include "daemon/lcm_io/operator_command.hpp"
+#include "daemon/planner_loop/plan_report.hpp"
+#include "daemon/supervisor/planner_thread.hpp"
+#include "daemon/supervisor/torque_thread.hpp"
+#include "daemon/torque_loop/torque_loop.hpp"
+#include "drivers/arm/arm_driver.hpp"
+
+namespace cosmik::daemon {
+
+/// Process exit codes.
+enum ExitCode : int {
+  kExitOk = 0,            ///< SIGTERM/SIGINT: controlled stop, motors disabled
+  kExitStartupFailed = 1, ///< motors, bus, LCM or real-time setup failed; nothing moved
+  kExitBadConfig = 2,     ///< the configuration was refused
+  kExitRuntimeFault = 3,  ///< a loop died; motors disabled as far as the bus allowed
+};
+
+class Cosmikd {
+ public:
+  explicit Cosmikd(DaemonConfig config);
+  ~Cosmikd();
+
+  /// Runs until SIGTERM/SIGINT (blocked in every thread and taken by this one). Returns the exit code.
+  int run();
+
+ private:
+  int startUp();
+  void supervise(std::chrono::steady_clock::time_point now);
+  void handle(const OperatorRequest& request);
+  void enableMotors();
+  void disableMotors(const char* why);
+  void shutDown();
+
+  DaemonConfig config_;
+  rt::RealtimePolicy rt_policy_;
+  std::unique_ptr<arm::ArmDriver> driver_;
+
+  // Cross-thread buffers (large: on the heap, created before any thread).
+  std::unique_ptr<rt::TripleBuffer<control::Plan>> plans_;
+  std::unique_ptr<rt::TripleBuffer<RobotStateSample>> states_;
+  std::unique_ptr<rt::TripleBuffer<HumanFrame>> humans_;
+  std::unique_ptr<rt::TripleBuffer<SceneFrame>> scenes_;
+  std::unique_ptr<rt::TripleBuffer<GoalFrame>> goals_;
+  std::unique_ptr<rt::TripleBuffer<PlanReport>> reports_;
+  std::unique_ptr<TelemetryRing> telemetry_;
+  std::unique_ptr<OperatorQueue> commands_;
+  PlannerHeartbeat heartbeat_;
+  std::atomic<DaemonPhase> phase_{DaemonPhase::kStarting};
+
+  std::unique_ptr<rt::PeriodicLoop> torque_periodic_;
+  std::unique_ptr<TorqueLoop> loop_;
+  std::unique_ptr<TorqueThread> torque_thread_;
+  std::unique_ptr<PlannerThread> planner_thread_;
+  std::unique_ptr<LcmBridge> lcm_;
+  std::thread lcm_thread_;
+
+  bool motors_enabled_ = false;
+  bool ready_notified_ = false;
+  bool planner_crash_reported_ = false;
+  std::uint64_t last_cycles_ = 0;
+  std::chrono::steady_clock::time_point last_watchdog_{};
+  bool unhealthy_reported_ = false;
+};
+
+}  // namespace cosmik::daemon
