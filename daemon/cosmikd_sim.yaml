@@ -24,6 +24,9 @@ torque_loop:
   # several milliseconds now and then, which a real motor never is. 20 ms of silence still
   # faults well inside the motors' 50 ms communication timeout.
   missed_reply_limit: 20
+  # PD on the motors: if this host is held off the CPU, the motors keep tracking the last
+  # reference instead of applying a stale torque open-loop.
+  pd_location: motor
 
 human:
   stale_policy: stop

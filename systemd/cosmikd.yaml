@@ -76,7 +76,7 @@ human:
   required: true              # before the first human message the human counts as stale
   max_future_ms: 100          # capture times further ahead of this machine's clock are refused
   max_radius_m: 0.5           # larger capsule radii are refused as absurd
-  box: {min_m: [-2.5, -2.5, -0.5], max_m: [2.5, 2.5, 2.5]}   # every endpoint must be inside
+  box: {min_m: [-2.5, -2.5, -1.5], max_m: [2.5, 2.5, 2.5]}   # every endpoint must be inside (z = 0: robot base)
   # body_model: {...}         # keypoints -> capsules, see daemon/human_input/body_model_yaml.hpp
 
 goals:

@@ -1,3 +1,6 @@
 add_subdirectory(bench)
 add_subdirectory(simarm)
 add_subdirectory(rt_latency)
+add_subdirectory(human)
+add_subdirectory(cli)
+add_subdirectory(pick_place)

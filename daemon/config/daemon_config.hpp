@@ -50,7 +50,7 @@ struct HumanInputConfig {
   bool required = true;               ///< before the first message the human counts as stale
   std::chrono::milliseconds max_future{100};  ///< capture times further ahead of our clock are rejected
   double max_radius_m = 0.5;          ///< larger capsule radii are rejected as absurd. [m]
-  WorldBox box{Eigen::Vector3d(-2.5, -2.5, -0.5), Eigen::Vector3d(2.5, 2.5, 2.5)};  ///< every endpoint inside
+  WorldBox box{Eigen::Vector3d(-2.5, -2.5, -1.5), Eigen::Vector3d(2.5, 2.5, 2.5)};  ///< every endpoint inside (feet stand below the table top)
   human_input::BodyModel body_model = human_input::defaultBodyModel();  ///< for human_keypoints_t
 };
 

@@ -179,14 +179,12 @@ void Cosmikd::supervise(Clock::time_point now) {
   }
   // The watchdog is fed only while both loops beat: a stuck loop gets the service restarted.
   if (torque_alive && planner_alive) {
-    unhealthy_reported_ = false;
     if (now - last_watchdog_ >= milliseconds(250)) {
       notifyWatchdog();
       last_watchdog_ = now;
     }
-  } else if (ready_notified_ && !unhealthy_reported_) {
-    unhealthy_reported_ = true;
-    logError("main", "%s not beating: watchdog not fed", torque_alive ? "planner" : "torque loop");
+  } else if (ready_notified_) {
+    logRateLimited(LogLevel::kError, "watchdog", "%s not beating: watchdog not fed", torque_alive ? "planner" : "torque loop");
   }
 }
 

@@ -70,7 +70,6 @@ class Cosmikd {
   bool planner_crash_reported_ = false;
   std::uint64_t last_cycles_ = 0;
   std::chrono::steady_clock::time_point last_watchdog_{};
-  bool unhealthy_reported_ = false;
 };
 
 }  // namespace cosmik::daemon

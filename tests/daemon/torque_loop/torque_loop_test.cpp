@@ -533,6 +533,75 @@ TEST(TorqueLoop, FailedExchangesFaultAfterTheLimit) {
   EXPECT_EQ(rig.last.counters.failed_exchanges, 5u);
 }
 
+/// True when the pending command is all zero (no gains, no torque).
+bool zeroCommand(const arm::JointCommand& cmd) {
+  bool zero = true;
+  for (int j = 0; j < kDof; ++j) zero = zero && cmd.kp_Nm_rad[j] == 0.0 && cmd.kd_Nms_rad[j] == 0.0 && cmd.tau_ff_Nm[j] == 0.0;
+  return zero;
+}
+
+TEST(TorqueLoop, HoldLatchesAtTheFirstCompleteFeedbackNotBefore) {
+  LoopRig rig;
+  rig.io.drop_reply[3] = true;  // joint 4 (q_ready -3 pi / 4) unheard: the loop's q is 0 there
+  for (int k = 0; k < 3; ++k) {
+    rig.cycle();
+    EXPECT_EQ(rig.last.mode, LoopMode::kHold);
+    for (int j = 0; j < kDof; ++j) {
+      EXPECT_EQ(rig.last.q_ref_rad[j], 0.0) << "no hold reference before a complete feedback, joint " << j;
+      EXPECT_EQ(rig.last.tau_cmd_Nm[j], 0.0) << "joint " << j;
+    }
+    EXPECT_TRUE(zeroCommand(rig.loop.pendingCommand())) << "cycle " << k;
+  }
+  rig.io.drop_reply[3] = false;
+  rig.cycle();
+  ASSERT_EQ(rig.last.mode, LoopMode::kHold);
+  Eigen::VectorXd q_hold(kDof);
+  for (int j = 0; j < kDof; ++j) {
+    EXPECT_EQ(rig.last.q_ref_rad[j], rig.last.q_rad[j]) << "held where the first complete feedback put it, joint " << j;
+    q_hold[j] = rig.last.q_ref_rad[j];
+  }
+  EXPECT_NEAR(q_hold[3], qReady()[3], 0.01);
+  for (int k = 0; k < 200; ++k) {
+    rig.cycle();
+    for (int j = 0; j < kDof; ++j) ASSERT_EQ(rig.last.q_ref_rad[j], q_hold[j]) << "latched once, cycle " << k;
+  }
+  EXPECT_EQ(rig.last.counters.faults, 0u);
+}
+
+TEST(TorqueLoop, FaultBeforeTheFirstCompleteFeedbackCommandsNoGravityTorque) {
+  TorqueLoopConfig config;
+  config.missed_reply_limit = 5;
+  LoopRig rig(config);
+  rig.io.drop_reply[3] = true;  // never heard
+  for (int k = 0; k < 4; ++k) rig.cycle();
+  EXPECT_EQ(rig.last.mode, LoopMode::kHold);
+  rig.cycle();
+  ASSERT_EQ(rig.last.mode, LoopMode::kFault);
+  EXPECT_EQ(rig.last.fault_reason, FaultReason::kMissedReplies);
+  EXPECT_EQ(rig.last.fault_joint, 3);
+  // The loop's pose has q = 0 on joint 4: gravity torque of that pose would be wrong on every
+  // joint, so all of them get motor-side damping only.
+  const control::FollowerGains gains = control::defaultPandaGains();
+  for (int k = 0; k < 20; ++k) {
+    const arm::JointCommand& cmd = rig.loop.pendingCommand();
+    for (int j = 0; j < kDof; ++j) {
+      EXPECT_EQ(cmd.kp_Nm_rad[j], 0.0);
+      EXPECT_EQ(cmd.kd_Nms_rad[j], gains.kd_Nms_rad[j]) << "joint " << j;
+      EXPECT_EQ(cmd.tau_ff_Nm[j], 0.0) << "joint " << j;
+    }
+    EXPECT_EQ(rig.last.tau_cmd_Nm[3], 0.0) << "the unheard joint's velocity is unknown: no host torque";
+    rig.cycle();
+    ASSERT_EQ(rig.last.mode, LoopMode::kFault);
+  }
+  // Once every joint has answered, the damping stop compensates gravity on the healthy joints.
+  rig.io.drop_reply[3] = false;
+  rig.cycle();
+  ASSERT_EQ(rig.last.mode, LoopMode::kFault);
+  expectDampingCommand(rig, -1);
+  expectDisabledAfterDamping(rig);
+  EXPECT_EQ(rig.last.fault_reason, FaultReason::kMissedReplies);
+}
+
 TEST(TorqueLoop, DisableRequestStopsHoldsThenDisables) {
   LoopRig rig;
   moveForHalfASecond(rig);

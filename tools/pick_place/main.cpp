@@ -1,0 +1,66 @@
+// cosmik-pick-place: runs the pick-and-place sequence against a running cosmikd and reports
+// (the main job of tools/demo). Exit 0: every goal reached without a collision; 1: a goal failed;
+// 2: a collision (true clearance < 0).
+#include <csignal>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "tools/pick_place/pick_place_run.hpp"
+
+namespace {
+std::atomic<bool> g_stop{false};
+extern "C" void onSignal(int) { g_stop.store(true); }
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace cosmik;
+  CLI::App app{"Pick-and-place sequence against a running cosmikd, with progress and a summary"};
+  pick_place::RunOptions options;
+  std::string json_path;
+  std::string robot_yaml;
+  app.add_option("--lcm-url", options.lcm_url, "LCM URL")->capture_default_str();
+  app.add_option("--truth-channel", options.truth_channel, "noise-free human capsules (cosmik-human)")->capture_default_str();
+  app.add_option("--goal-timeout-s", options.goal_timeout_s, "per goal")->capture_default_str();
+  app.add_option("--timeline", options.timeline_csv, "CSV of clearance and TCP speed over time");
+  app.add_option("--json", json_path, "summary as JSON");
+  app.add_option("--robot", robot_yaml, "robot YAML (default: the Panda)");
+  CLI11_PARSE(app, argc, argv);
+  std::signal(SIGINT, onSignal);
+  std::signal(SIGTERM, onSignal);
+  try {
+    const model::RobotDescription robot = model::loadRobotDescription(robot_yaml.empty() ? model::defaultRobotYaml() : robot_yaml);
+    pick_place::PickPlaceRun run(robot, options);
+    const pick_place::RunSummary s = run.run(pick_place::defaultSequence(), g_stop);
+    const bool human_seen = std::isfinite(s.min_clearance_cm);
+    std::printf("summary: goals reached %d/%d, min clearance %s, planning time p50 %.1f ms p99 %.1f ms, missed cycles %lld, "
+                "missed CAN replies %lld, %s in %.1f s%s%s\n",
+                s.goals_reached, s.goals_total, human_seen ? (std::to_string(s.min_clearance_cm).substr(0, 5) + " cm").c_str() : "- (no human seen)",
+                s.plan_ms_p50, s.plan_ms_p99, static_cast<long long>(s.missed_cycles), static_cast<long long>(s.can_missed_replies),
+                s.collided ? "COLLISION" : "no collision", s.duration_s, s.failure.empty() ? "" : "; ", s.failure.c_str());
+    if (!json_path.empty()) {
+      nlohmann::json j = {{"goals_reached", s.goals_reached},
+                          {"goals_total", s.goals_total},
+                          {"min_clearance_cm", human_seen ? nlohmann::json(s.min_clearance_cm) : nlohmann::json(nullptr)},
+                          {"plan_ms_p50", s.plan_ms_p50},
+                          {"plan_ms_p99", s.plan_ms_p99},
+                          {"missed_cycles", s.missed_cycles},
+                          {"missed_can_replies", s.can_missed_replies},
+                          {"collided", s.collided},
+                          {"duration_s", s.duration_s},
+                          {"robot_state_samples", s.state_samples},
+                          {"human_frames", s.human_frames},
+                          {"failure", s.failure}};
+      std::ofstream(json_path) << j.dump(2) << "\n";
+    }
+    if (s.collided) return 2;
+    return s.ok() ? 0 : 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "cosmik-pick-place: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,191 @@
+#include "tools/pick_place/pick_place_run.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <stdexcept>
+#include <thread>
+
+#include "cosmik/goal_t.hpp"
+#include "lcmtypes/wire_check.hpp"
+
+namespace cosmik::pick_place {
+namespace {
+
+std::int64_t wallUs() {
+  return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+double percentile(std::vector<double> v, double fraction) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const auto k = static_cast<std::size_t>(std::ceil(fraction * static_cast<double>(v.size()))) - 1;
+  return v[std::min(k, v.size() - 1)];
+}
+
+const char* modeName(int mode) {
+  static const char* names[] = {"hold", "tracking", "stopping", "fault", "disabled"};
+  return mode >= 0 && mode < 5 ? names[mode] : "?";
+}
+
+}  // namespace
+
+std::vector<PickPlaceGoal> defaultSequence() {
+  PickPlaceGoal a, b;
+  a.p_world_tcp_m = {0.45, 0.35, 0.25};
+  b.p_world_tcp_m = {0.45, -0.35, 0.25};
+  return {a, b, a};
+}
+
+PickPlaceRun::PickPlaceRun(const model::RobotDescription& robot, RunOptions options)
+    : robot_(robot), options_(std::move(options)), lcm_(options_.lcm_url), probe_(robot),
+      min_clearance_m_(std::numeric_limits<double>::infinity()) {
+  if (!lcm_.good()) throw std::runtime_error("LCM: cannot open " + options_.lcm_url);
+  lcm_.subscribe(options_.state_channel, &PickPlaceRun::onState, this);
+  lcm_.subscribe(options_.status_channel, &PickPlaceRun::onStatus, this);
+  lcm_.subscribe(options_.plan_channel, &PickPlaceRun::onPlan, this);
+  lcm_.subscribe(options_.truth_channel, &PickPlaceRun::onTruth, this);
+}
+
+void PickPlaceRun::onState(const lcm::ReceiveBuffer* rbuf, const std::string&) {
+  robot_state_t m;
+  if (!lcmtypes::decodeChecked(rbuf->data, static_cast<int>(rbuf->data_size), m).ok || m.n_joints != robot_.model.dof()) return;
+  ++states_;
+  Eigen::VectorXd q(m.n_joints);
+  for (int j = 0; j < m.n_joints; ++j) q[j] = m.q_rad[static_cast<std::size_t>(j)];
+  const mppi::Clearance c = probe_.evaluate(q, human_);
+  const double clearance = have_human_ ? c.scene_m : std::numeric_limits<double>::infinity();
+  min_clearance_m_ = std::min(min_clearance_m_, clearance);
+  if (clearance < 0.0) collided_ = true;
+  const Eigen::Vector3d tcp = probe_.X_world_tcp().translation();
+  const double dt = static_cast<double>(m.utime - last_tcp_us_) * 1e-6;
+  const double speed = last_tcp_us_ > 0 && dt > 0 ? (tcp - last_tcp_).norm() / dt : 0.0;
+  last_tcp_ = tcp;
+  last_tcp_us_ = m.utime;
+  if (csv_ != nullptr)
+    std::fprintf(csv_, "%.4f,%.5f,%.4f,%d,%s\n", static_cast<double>(m.utime - t0_us_) * 1e-6,
+                 std::isfinite(clearance) ? clearance : -1.0, speed, goal_index_, modeName(m.mode));
+}
+
+void PickPlaceRun::onStatus(const lcm::ReceiveBuffer* rbuf, const std::string&) {
+  status_t m;
+  if (lcmtypes::decodeChecked(rbuf->data, static_cast<int>(rbuf->data_size), m).ok) status_ = m;
+}
+
+void PickPlaceRun::onPlan(const lcm::ReceiveBuffer* rbuf, const std::string&) {
+  plan_t m;
+  if (lcmtypes::decodeChecked(rbuf->data, static_cast<int>(rbuf->data_size), m).ok) plan_ms_.push_back(m.compute_time_s * 1e3);
+}
+
+void PickPlaceRun::onTruth(const lcm::ReceiveBuffer* rbuf, const std::string&) {
+  human_capsules_t m;
+  if (!lcmtypes::decodeChecked(rbuf->data, static_cast<int>(rbuf->data_size), m).ok) return;
+  ++human_frames_;
+  human_.capsules.clear();
+  for (int i = 0; i < m.n_capsules; ++i) {
+    const auto si = static_cast<std::size_t>(i);
+    human_.capsules.push_back({Eigen::Vector3d(m.p_a_m[si][0], m.p_a_m[si][1], m.p_a_m[si][2]),
+                               Eigen::Vector3d(m.p_b_m[si][0], m.p_b_m[si][1], m.p_b_m[si][2]), m.radius_m[si]});
+  }
+  have_human_ = true;
+}
+
+void PickPlaceRun::sendGoal(const PickPlaceGoal& g, std::int64_t id) {
+  goal_t m;
+  m.utime = wallUs();
+  m.goal_id = id;
+  m.type = goal_t::TYPE_EE_POSE;
+  m.frame_id = "world";
+  for (int k = 0; k < 3; ++k) m.p_frame_ee_m[k] = g.p_world_tcp_m[k];
+  m.quat_frame_ee_wxyz[0] = g.R_world_tcp.w();
+  m.quat_frame_ee_wxyz[1] = g.R_world_tcp.x();
+  m.quat_frame_ee_wxyz[2] = g.R_world_tcp.y();
+  m.quat_frame_ee_wxyz[3] = g.R_world_tcp.z();
+  m.position_tolerance_m = g.tolerance_m;
+  m.orientation_tolerance_rad = g.tolerance_rad;
+  m.n_joints = 0;
+  m.joint_tolerance_rad = 0.0;
+  lcm_.publish(options_.goal_channel, &m);
+}
+
+void PickPlaceRun::pump(double seconds) {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (std::chrono::steady_clock::now() < until) lcm_.handleTimeout(5);
+}
+
+RunSummary PickPlaceRun::run(const std::vector<PickPlaceGoal>& goals, const std::atomic<bool>& stop) {
+  RunSummary s;
+  s.goals_total = static_cast<int>(goals.size());
+  t0_us_ = wallUs();
+  if (!options_.timeline_csv.empty()) {
+    csv_ = std::fopen(options_.timeline_csv.c_str(), "w");
+    if (csv_ == nullptr) throw std::runtime_error("cannot write " + options_.timeline_csv);
+    std::fprintf(csv_, "t_s,clearance_m,tcp_speed_m_s,goal_index,mode\n");
+  }
+  const auto elapsed = [&] { return static_cast<double>(wallUs() - t0_us_) * 1e-6; };
+  const auto give_up_ready = elapsed() + options_.ready_timeout_s;
+  while (!(status_ && status_->phase == status_t::PHASE_RUNNING) && elapsed() < give_up_ready && !stop) pump(0.05);
+  if (!(status_ && status_->phase == status_t::PHASE_RUNNING)) s.failure = "cosmikd did not report PHASE_RUNNING";
+
+  for (std::size_t i = 0; s.failure.empty() && i < goals.size() && !stop; ++i) {
+    goal_index_ = static_cast<int>(i);
+    const std::int64_t id = options_.first_goal_id + static_cast<std::int64_t>(i);
+    const double t_sent = elapsed();
+    double next_send = t_sent, next_progress = t_sent + 1.0;
+    if (options_.progress)
+      std::printf("[%6.1f s] goal %zu/%zu (id %lld): TCP to (%.2f, %.2f, %.2f) m\n", t_sent, i + 1, goals.size(),
+                  static_cast<long long>(id), goals[i].p_world_tcp_m.x(), goals[i].p_world_tcp_m.y(), goals[i].p_world_tcp_m.z());
+    for (;;) {
+      const bool acknowledged = status_ && status_->goal_id == id;
+      if (!acknowledged && elapsed() >= next_send) {  // datagrams can be lost: repeat until acknowledged
+        sendGoal(goals[i], id);
+        next_send = elapsed() + 0.5;
+      }
+      pump(0.02);
+      if (acknowledged && status_->goal_state == status_t::GOAL_REACHED) {
+        ++s.goals_reached;
+        if (options_.progress)
+          std::printf("[%6.1f s] goal %zu reached in %.1f s (error %.1f mm), min clearance so far %.1f cm\n", elapsed(), i + 1,
+                      elapsed() - t_sent, status_->goal_position_error_m * 1e3, min_clearance_m_ * 100.0);
+        break;
+      }
+      if (acknowledged && status_->goal_state == status_t::GOAL_ABANDONED) {
+        s.failure = "goal " + std::to_string(i + 1) + " abandoned by cosmikd (" + status_->fault_text + ")";
+        break;
+      }
+      if (elapsed() - t_sent > options_.goal_timeout_s) {
+        s.failure = "goal " + std::to_string(i + 1) + " not reached within " + std::to_string(options_.goal_timeout_s) + " s";
+        break;
+      }
+      if (stop) break;
+      if (options_.progress && elapsed() >= next_progress && status_) {
+        next_progress += 1.0;
+        std::printf("[%6.1f s]   %s, TCP %.0f mm from goal, clearance %.1f cm%s%s\n", elapsed(), modeName(status_->mode),
+                    status_->goal_position_error_m * 1e3, min_clearance_m_ * 100.0,
+                    (status_->fault_flags & status_t::FAULT_HUMAN_DATA_STALE) ? ", human data stale" : "",
+                    status_->fault_text.empty() ? "" : (", " + status_->fault_text).c_str());
+      }
+    }
+    std::fflush(stdout);
+  }
+  if (stop && s.failure.empty() && s.goals_reached < s.goals_total) s.failure = "interrupted";
+  pump(0.1);
+  s.min_clearance_cm = min_clearance_m_ * 100.0;
+  s.collided = collided_;
+  s.plan_ms_p50 = percentile(plan_ms_, 0.5);
+  s.plan_ms_p99 = percentile(plan_ms_, 0.99);
+  if (status_) {
+    s.missed_cycles = status_->missed_cycles;
+    s.can_missed_replies = status_->can_missed_replies;
+  }
+  s.state_samples = states_;
+  s.human_frames = human_frames_;
+  s.duration_s = elapsed();
+  if (csv_ != nullptr) std::fclose(csv_);
+  csv_ = nullptr;
+  return s;
+}
+
+}  // namespace cosmik::pick_place

@@ -1,0 +1,98 @@
+#pragma once
+// Drives a running cosmikd through a pick-and-place sequence over LCM and watches it: sends each
+// goal once the previous one is reached, records the arm (robot_state_t) against the true human
+// geometry (the noise-free capsules cosmik-human publishes on its truth channel) and the
+// daemon's reports (plan_t, status_t), and summarises: goals reached, minimum clearance, planning
+// time percentiles, missed cycles, collisions.
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+#include <lcm/lcm-cpp.hpp>
+
+#include "cosmik/human_capsules_t.hpp"
+#include "cosmik/plan_t.hpp"
+#include "cosmik/robot_state_t.hpp"
+#include "cosmik/status_t.hpp"
+#include "planner/model/robot_description.hpp"
+#include "planner/mppi/clearance_probe.hpp"
+
+namespace cosmik::pick_place {
+
+struct PickPlaceGoal {
+  Eigen::Vector3d p_world_tcp_m = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond R_world_tcp = Eigen::Quaterniond(0.0, 1.0, 0.0, 0.0);  ///< TCP pointing down
+  double tolerance_m = 0.025;
+  double tolerance_rad = 0.15;
+};
+
+/// Bin A, bin B, bin A: the default sequence (the person interferes between the bins).
+[[nodiscard]] std::vector<PickPlaceGoal> defaultSequence();
+
+struct RunOptions {
+  std::string lcm_url = "udpm://239.255.76.67:7667?ttl=0";
+  std::string goal_channel = "COSMIK_GOAL";
+  std::string status_channel = "COSMIK_STATUS";
+  std::string state_channel = "COSMIK_ROBOT_STATE";
+  std::string plan_channel = "COSMIK_PLAN";
+  std::string truth_channel = "COSMIK_HUMAN_TRUTH";
+  double goal_timeout_s = 40.0;   ///< per goal
+  double ready_timeout_s = 20.0;  ///< for the daemon to report PHASE_RUNNING
+  std::int64_t first_goal_id = 1;
+  std::string timeline_csv;       ///< t, clearance, TCP speed, goal index (empty: none)
+  bool progress = true;           ///< one line per event and a line per second on stdout
+};
+
+struct RunSummary {
+  int goals_reached = 0;
+  int goals_total = 0;
+  double min_clearance_cm = 0.0;        ///< smallest true robot-human clearance seen (inf: no human seen)
+  bool collided = false;                ///< clearance < 0 at some robot_state sample
+  double plan_ms_p50 = 0.0, plan_ms_p99 = 0.0;  ///< over every plan_t received
+  std::int64_t missed_cycles = 0;       ///< torque-loop cycles missed, from the last status_t
+  std::int64_t can_missed_replies = 0;
+  std::int64_t state_samples = 0;
+  std::int64_t human_frames = 0;
+  double duration_s = 0.0;
+  std::string failure;                  ///< why the run did not reach every goal ("" when it did)
+  [[nodiscard]] bool ok() const { return failure.empty() && !collided; }
+};
+
+class PickPlaceRun {
+ public:
+  PickPlaceRun(const model::RobotDescription& robot, RunOptions options);
+
+  /// Blocks until every goal is reached, one times out or is abandoned, or `stop` is set.
+  RunSummary run(const std::vector<PickPlaceGoal>& goals, const std::atomic<bool>& stop);
+
+ private:
+  void onState(const lcm::ReceiveBuffer*, const std::string&);
+  void onStatus(const lcm::ReceiveBuffer*, const std::string&);
+  void onPlan(const lcm::ReceiveBuffer*, const std::string&);
+  void onTruth(const lcm::ReceiveBuffer*, const std::string&);
+  void sendGoal(const PickPlaceGoal& goal, std::int64_t id);
+  void pump(double seconds);
+
+  const model::RobotDescription& robot_;
+  RunOptions options_;
+  lcm::LCM lcm_;
+  mppi::ClearanceProbe probe_;
+  mppi::Scene human_;
+  bool have_human_ = false;
+  std::optional<status_t> status_;
+  std::vector<double> plan_ms_;
+  double min_clearance_m_;
+  bool collided_ = false;
+  std::int64_t states_ = 0, human_frames_ = 0;
+  int goal_index_ = -1;
+  std::int64_t t0_us_ = 0;
+  Eigen::Vector3d last_tcp_ = Eigen::Vector3d::Zero();
+  std::int64_t last_tcp_us_ = 0;
+  std::FILE* csv_ = nullptr;
+};
+
+}  // namespace cosmik::pick_place
