@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
-"""Plots robot-obstacle clearance and TCP speed over time for every trajectory CSV in a folder
-(the files cosmik-bench --trajectory writes), one line per run: the paper's distance figure."""
+"""Plots robot-obstacle clearance and TCP speed over time, the paper's distance figure: either
+one timeline CSV (cosmik-pick-place --timeline: t_s, clearance_m, tcp_speed_m_s, goal_index) or
+every trajectory CSV in a folder (cosmik-bench --trajectory), one line per run."""
 import csv
 import math
 import pathlib
@@ -12,7 +13,21 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 
+def load_timeline(path):
+    t, clear, speed = [], [], []
+    with open(path, newline="") as f:
+        for row in csv.DictReader(f):
+            c = float(row["clearance_m"])
+            t.append(float(row["t_s"]))
+            clear.append(100.0 * c if math.isfinite(c) else float("nan"))  # inf: no human seen yet
+            speed.append(float(row["tcp_speed_m_s"]))
+    return t, clear, speed
+
+
 def load(path):
+    with open(path, newline="") as f:
+        if "clearance_m" in (csv.DictReader(f).fieldnames or []):
+            return load_timeline(path)
     t, clear, speed = [], [], []
     prev = None
     with open(path, newline="") as f:
@@ -30,9 +45,10 @@ def load(path):
 
 def main():
     if len(sys.argv) != 3:
-        print("usage: plot_clearance.py TRAJECTORY_DIR OUT.png", file=sys.stderr)
+        print("usage: plot_clearance.py TIMELINE.csv|TRAJECTORY_DIR OUT.png", file=sys.stderr)
         return 2
-    runs = sorted(pathlib.Path(sys.argv[1]).glob("*.csv"))
+    source = pathlib.Path(sys.argv[1])
+    runs = [source] if source.is_file() else sorted(source.glob("*.csv"))
     if not runs:
         print(f"plot_clearance: no CSV files in {sys.argv[1]}", file=sys.stderr)
         return 1
@@ -42,7 +58,7 @@ def main():
         ax_c.plot(t, clear, label=path.stem)
         ax_v.plot(t, speed, label=path.stem)
     ax_c.axhline(0.0, color="red", linewidth=1, linestyle="--", label="contact")
-    ax_c.set_ylabel("min clearance to obstacles [cm]")
+    ax_c.set_ylabel("min clearance [cm]")
     ax_c.legend(fontsize=8)
     ax_c.grid(True, alpha=0.3)
     ax_v.set_ylabel("TCP speed [m/s]")

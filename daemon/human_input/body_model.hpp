@@ -25,7 +25,8 @@ enum class LowConfidencePolicy {
 };
 
 struct BodyModel {
-  /// A keypoint counts as detected when its confidence is >= this, in [0, 1].
+  /// A keypoint counts as detected when its confidence is >= this (and > 0: absent and invalid
+  /// keypoints have confidence 0), in [0, 1].
   double min_confidence = 0.5;
   LowConfidencePolicy low_confidence_policy = LowConfidencePolicy::kHoldLast;
   /// Fastest a body point is assumed to move while unseen (hold_last inflation). Unit: [m/s]

@@ -9,6 +9,11 @@ CapsuleBuilder::CapsuleBuilder(BodyModel model) : model_(std::move(model)) {
   if (const std::string problem = checkBodyModel(model_); !problem.empty()) throw std::invalid_argument(problem);
 }
 
+bool CapsuleBuilder::detected(const KeypointObservation& k) const {
+  // Confidence 0 marks keypoints that are absent or invalid, whatever min_confidence says.
+  return k.confidence > 0.0 && k.confidence >= model_.min_confidence;
+}
+
 CapsuleBuilder::PersonMemory& CapsuleBuilder::memoryOf(int person_id) {
   for (PersonMemory& m : memory_) {
     if (m.person_id == person_id) return m;
@@ -59,7 +64,7 @@ void CapsuleBuilder::buildSegment(const PersonKeypoints* person, PersonMemory& m
   if (person != nullptr) {
     const KeypointObservation& a = person->keypoints[static_cast<std::size_t>(seg.a)];
     const KeypointObservation& b = person->keypoints[static_cast<std::size_t>(seg.b)];
-    if (a.confidence >= model_.min_confidence && b.confidence >= model_.min_confidence) {
+    if (detected(a) && detected(b)) {
       out.push_back({person_id, seg.part, a.p_frame_m, b.p_frame_m, seg.radius_m, false});
       ++report.built;
       if (!memory.segments.empty()) memory.segments[segment] = {true, utime, a.p_frame_m, b.p_frame_m};

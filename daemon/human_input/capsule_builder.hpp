@@ -60,6 +60,7 @@ class CapsuleBuilder {
     std::vector<LastConfident> segments;  ///< indexed like model_.segments
   };
 
+  [[nodiscard]] bool detected(const KeypointObservation& k) const;
   PersonMemory& memoryOf(int person_id);
   void buildSegment(const PersonKeypoints* person, PersonMemory& memory, std::size_t segment,
                     std::chrono::microseconds utime, std::vector<BodyCapsule>& out, BuildReport& report) const;

@@ -5,3 +5,10 @@ cosmik_add_test(torque_loop_simarm_test
   LIBS cosmik_torque_loop cosmik_arm cosmik_model cosmik_rt Threads::Threads)
 target_compile_definitions(torque_loop_simarm_test PRIVATE COSMIK_SIMARM_BIN="$<TARGET_FILE:cosmik-simarm>")
 add_dependencies(torque_loop_simarm_test cosmik-simarm)
+
+# cosmikd + cosmik-simarm + cosmik-human as processes, LCM inside a private network namespace.
+cosmik_add_test(cosmikd_netns_test
+  SOURCES cosmikd_netns_test.cpp cosmikd_stack.cpp
+  LIBS cosmik_lcmtypes cosmik_test_child_process cosmik_test_private_netns nlohmann_json::nlohmann_json Threads::Threads)
+target_compile_definitions(cosmikd_netns_test PRIVATE COSMIK_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+add_dependencies(cosmikd_netns_test cosmikd cosmik-simarm cosmik-human cosmik-pick-place)

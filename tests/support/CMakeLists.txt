@@ -1,3 +1,12 @@
 # Counting replacement of the global operator new: link it only into zero-allocation test binaries.
 add_library(cosmik_test_allocation_counter STATIC allocation_counter.cpp)
 target_include_directories(cosmik_test_allocation_counter PUBLIC ${CMAKE_SOURCE_DIR})
+
+# Programs run by integration tests as child processes.
+add_library(cosmik_test_child_process STATIC child_process.cpp)
+target_include_directories(cosmik_test_child_process PUBLIC ${CMAKE_SOURCE_DIR})
+
+# Runs a test inside a private network namespace (LCM multicast stays on this machine).
+add_library(cosmik_test_private_netns STATIC private_netns.cpp)
+target_include_directories(cosmik_test_private_netns PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(cosmik_test_private_netns PUBLIC GTest::gtest)

@@ -86,6 +86,9 @@ TEST(Scenario, BadInputIsRejectedNamingTheKey) {
                            "      keyframes: [{t_s: 1, p0_m: [0,0,0], p1_m: [0,0,1]}, {t_s: 0.5, p0_m: [0,0,0], p1_m: [0,0,1]}]\n")
                 .find("keyframes[1].t_s: must increase"),
             std::string::npos);
+  EXPECT_NE(errorOf(head + "goals: [{position_m: [0.4, 0, 0.3], orientation_wxyz: [1e200, 0, 0, 0]}]\n")
+                .find("goals[0].orientation_wxyz: quaternion too large to normalise"),
+            std::string::npos);
   EXPECT_NE(errorOf("goals: [").find("YAML parse error"), std::string::npos);
   try {
     loadScenario("no_such_scenario", panda());

@@ -66,7 +66,7 @@ void PickPlaceRun::onState(const lcm::ReceiveBuffer* rbuf, const std::string&) {
   last_tcp_us_ = m.utime;
   if (csv_ != nullptr)
     std::fprintf(csv_, "%.4f,%.5f,%.4f,%d,%s\n", static_cast<double>(m.utime - t0_us_) * 1e-6,
-                 std::isfinite(clearance) ? clearance : -1.0, speed, goal_index_, modeName(m.mode));
+                 clearance, speed, goal_index_, modeName(m.mode));  // inf: no human seen yet
 }
 
 void PickPlaceRun::onStatus(const lcm::ReceiveBuffer* rbuf, const std::string&) {

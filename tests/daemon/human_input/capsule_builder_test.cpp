@@ -99,6 +99,21 @@ TEST(CapsuleBuilder, ConfidenceAtThresholdCounts) {
   EXPECT_EQ(builder.build(frameOf(msg), capsules).built, 15);
 }
 
+TEST(CapsuleBuilder, MissingKeypointsNeverBecomeCapsulesEvenAtZeroThreshold) {
+  BodyModel m = modelWith(LowConfidencePolicy::kDrop);
+  m.min_confidence = 0.0;
+  CapsuleBuilder builder(m);
+  human_keypoints_t msg = keypointsMessage(0);
+  addPerson(msg, 0, 1.0, 0.0);
+  for (std::size_t i = 0; i < msg.name.size(); ++i) {
+    if (msg.name[i] == "nose") msg.name[i] = "tail";  // the nose is absent: confidence 0
+  }
+  std::vector<BodyCapsule> capsules;
+  const BuildReport r = builder.build(frameOf(msg), capsules);
+  EXPECT_EQ(r.built, 14);
+  EXPECT_EQ(find(capsules, 0, M::PART_HEAD), nullptr);
+}
+
 TEST(CapsuleBuilder, HoldLastInflatesTheLastConfidentCapsuleThenDropsIt) {
   CapsuleBuilder builder(modelWith(LowConfidencePolicy::kHoldLast));
   std::vector<BodyCapsule> capsules;

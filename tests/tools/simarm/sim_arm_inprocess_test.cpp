@@ -132,7 +132,7 @@ TEST_F(SimArmInProcess, DeadMotorIsReportedMissing) {
   arm::JointFeedback fb;
   for (int k = 0; k < 4; ++k) ASSERT_TRUE(driver->exchange(cmd, fb, Clock::now() + 20ms));
   EXPECT_EQ(fb.consecutive_missed[3], 4u);
-  EXPECT_TRUE(fb.fault[3]);
+  EXPECT_FALSE(fb.fault[3]) << "silence shows as missed replies; the torque loop decides when it is a fault";
   EXPECT_TRUE(fb.fresh[2]);
   EXPECT_EQ(fb.consecutive_missed[2], 0u);
 }
@@ -169,7 +169,12 @@ TEST_F(SimArmInProcess, BusOffStopsTrafficAndShowsInHealth) {
   EXPECT_TRUE(driver->health().bus_off);
   for (int k = 0; k < 3; ++k) (void)driver->exchange(cmd, fb, Clock::now() + 2ms);
   EXPECT_TRUE(sim->trafficStopped());
-  for (int j = 0; j < 7; ++j) EXPECT_TRUE(fb.fault[static_cast<std::size_t>(j)]) << j;
+  // The bus reports bus-off; the motors themselves reported no error, they just fell silent.
+  for (int j = 0; j < 7; ++j) {
+    EXPECT_FALSE(fb.fresh[static_cast<std::size_t>(j)]) << j;
+    EXPECT_GE(fb.consecutive_missed[static_cast<std::size_t>(j)], 3u) << j;
+    EXPECT_FALSE(fb.fault[static_cast<std::size_t>(j)]) << j;
+  }
 }
 
 TEST_F(SimArmInProcess, DroppedFramesAreCountedAsMissedReplies) {

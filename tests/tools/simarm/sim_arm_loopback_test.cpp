@@ -14,6 +14,7 @@
 
 #include <gtest/gtest.h>
 
+#include "daemon/torque_loop/torque_loop_config.hpp"
 #include "drivers/arm/arm_driver.hpp"
 #include "tests/tools/simarm/sim_arm_fixture.hpp"
 
@@ -135,16 +136,17 @@ TEST(SimArmLoopback, TwoProcessHoldAt1kHz) {
   EXPECT_LT(drift, 0.015);
   EXPECT_LT(transient, 0.1);
   // Whether a reply makes the 800 us deadline is decided by the scheduler: both processes run
-  // SCHED_OTHER on a shared machine (no RT permission here). Measured on the 2-core build machine
-  // at load averages 2.3-4.5: 8-36 % of cycles had a late reply, 3-10 in a row at worst, tracking
-  // how often this process itself woke late. This bound only catches replies that are late by
-  // construction; the bound a robot PC must meet (SCHED_FIFO, isolated core: under 1 % of cycles,
-  // never N in a row) is asserted when COSMIK_STRICT_TIMING=1.
+  // SCHED_OTHER on a shared machine. cosmik-simarm answers each command on arrival; measured on
+  // the 2-core build machine at load averages 6-7: 3 % of cycles had a late reply, up to 8 in a
+  // row, tracking how often this process itself woke late (>= 300 wake-ups 0.5 ms late in 3 s).
+  // This bound only catches replies that are late by construction; the bound a robot PC must
+  // meet (SCHED_FIFO, isolated core: under 1 % of cycles, never the torque loop's miss limit in
+  // a row) is asserted when COSMIK_STRICT_TIMING=1.
   EXPECT_LT(cycles_with_miss, kCycles * 9 / 10);
   const char* strict = std::getenv("COSMIK_STRICT_TIMING");
   if (strict != nullptr && std::string(strict) == "1") {
     EXPECT_LT(cycles_with_miss, kCycles / 100);
-    EXPECT_LT(worst_consecutive, config.missed_replies_fault);
+    EXPECT_LT(worst_consecutive, daemon::TorqueLoopConfig{}.missed_reply_limit);
   }
 }
 

@@ -1,0 +1,38 @@
+#pragma once
+// A program run by a test as a child process, its stdout and stderr in a log file: started in
+// the constructor, asked to stop with a signal, and killed in the destructor if still running.
+#include <sys/types.h>
+
+#include <chrono>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace cosmik::test {
+
+class ChildProcess {
+ public:
+  /// Starts argv[0] (a path) with its arguments; output goes to `log_path`. Throws on fork failure.
+  ChildProcess(std::vector<std::string> argv, std::string log_path);
+  ~ChildProcess();
+  ChildProcess(const ChildProcess&) = delete;
+  ChildProcess& operator=(const ChildProcess&) = delete;
+
+  [[nodiscard]] pid_t pid() const { return pid_; }
+  /// Sends `signal` (SIGTERM by default) and waits up to `timeout`; SIGKILL after that.
+  /// Returns the exit code, or -signal when it died of a signal (also after our SIGKILL).
+  int stop(int signal, std::chrono::milliseconds timeout);
+  /// Waits up to `timeout` for the child to end by itself; nullopt when it is still running.
+  std::optional<int> waitFor(std::chrono::milliseconds timeout);
+  [[nodiscard]] bool running();
+  /// The log so far.
+  [[nodiscard]] std::string log() const;
+  [[nodiscard]] const std::string& logPath() const { return log_path_; }
+
+ private:
+  pid_t pid_ = -1;
+  std::optional<int> exit_;
+  std::string log_path_;
+};
+
+}  // namespace cosmik::test

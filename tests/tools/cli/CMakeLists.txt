@@ -1,0 +1,10 @@
+cosmik_add_test(cli_test
+  SOURCES cli_messages_test.cpp
+  LIBS cosmik_cli_lib)
+
+# Runs the real binary inside a private network namespace.
+cosmik_add_test(cli_netns_test
+  SOURCES cli_netns_test.cpp
+  LIBS cosmik_lcmtypes)
+target_compile_definitions(cli_netns_test PRIVATE COSMIK_CLI_BIN="$<TARGET_FILE:cosmik-cli>")
+add_dependencies(cli_netns_test cosmik-cli)

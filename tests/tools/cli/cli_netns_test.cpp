@@ -1,0 +1,162 @@
+// The real cosmik-cli binary in a private network namespace: `goal pose` and `command stop`
+// publish exactly the expected messages; `wait-goal` exits 0 on REACHED, 1 on ABANDONED and on
+// timeout while this test publishes status_t.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdio>
+#include <thread>
+#include <vector>
+
+#include <lcm/lcm-cpp.hpp>
+
+#include "lcmtypes/wire_check.hpp"
+#include "tests/tools/lcm_netns.hpp"
+
+namespace cosmik::cli {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using testing::Child;
+
+template <class Msg>
+struct Receiver {
+  std::vector<Msg> messages;
+  void onRaw(const lcm::ReceiveBuffer* rbuf, const std::string&) {
+    Msg m;
+    const auto check = lcmtypes::decodeChecked(rbuf->data, static_cast<int>(rbuf->data_size), m);
+    ASSERT_TRUE(check.ok) << check.reason;
+    messages.push_back(std::move(m));
+  }
+};
+
+/// Runs cosmik-cli to completion while handling LCM; returns its exit code.
+int runCli(lcm::LCM& lcm, std::vector<std::string> args, const std::string& name) {
+  args.insert(args.begin(), {COSMIK_CLI_BIN, "--lcm-url", testing::kTestLcmUrl});
+  const Child child = testing::spawn(args, ::testing::TempDir() + name);
+  const auto deadline = Clock::now() + std::chrono::seconds(20);
+  int status = 0;
+  while (Clock::now() < deadline) {
+    lcm.handleTimeout(20);
+    if (waitpid(child.pid, &status, WNOHANG) == child.pid) {
+      while (lcm.handleTimeout(100) > 0) {
+      }
+      return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    }
+  }
+  return testing::waitExit(child, std::chrono::milliseconds(1));
+}
+
+TEST(CliNetns, GoalPoseAndCommandStopPublishExactlyTheExpectedMessages) {
+  COSMIK_RUN_IN_PRIVATE_NETNS("CliNetns.GoalPoseAndCommandStopPublishExactlyTheExpectedMessages");
+  lcm::LCM lcm(testing::kTestLcmUrl);
+  ASSERT_TRUE(lcm.good());
+  Receiver<goal_t> goals;
+  Receiver<command_t> commands;
+  lcm.subscribe("COSMIK_GOAL", &Receiver<goal_t>::onRaw, &goals);
+  lcm.subscribe("COSMIK_COMMAND", &Receiver<command_t>::onRaw, &commands);
+  const std::string seq_file = ::testing::TempDir() + "cli_netns_command_sequence";
+  std::remove(seq_file.c_str());
+
+  ASSERT_EQ(runCli(lcm, {"goal", "pose", "0.45", "-0.35", "0.25", "--quat", "0", "1", "0", "0", "--tol-m", "0.015", "--id", "12"},
+                   "cli_goal"),
+            0);
+  ASSERT_EQ(goals.messages.size(), 1U);
+  const goal_t& g = goals.messages[0];
+  EXPECT_EQ(g.goal_id, 12);
+  EXPECT_EQ(g.type, +goal_t::TYPE_EE_POSE);
+  EXPECT_EQ(g.frame_id, "world");
+  EXPECT_DOUBLE_EQ(g.p_frame_ee_m[0], 0.45);
+  EXPECT_DOUBLE_EQ(g.p_frame_ee_m[1], -0.35);
+  EXPECT_DOUBLE_EQ(g.p_frame_ee_m[2], 0.25);
+  EXPECT_DOUBLE_EQ(g.quat_frame_ee_wxyz[0], 0.0);
+  EXPECT_DOUBLE_EQ(g.quat_frame_ee_wxyz[1], 1.0);
+  EXPECT_DOUBLE_EQ(g.position_tolerance_m, 0.015);
+  EXPECT_DOUBLE_EQ(g.orientation_tolerance_rad, 0.1);
+  EXPECT_EQ(g.n_joints, 0);
+
+  for (int i = 1; i <= 2; ++i)
+    ASSERT_EQ(runCli(lcm, {"command", "stop", "--sequence-file", seq_file}, "cli_command"), 0);
+  ASSERT_EQ(commands.messages.size(), 2U);
+  for (int i = 0; i < 2; ++i) {
+    const command_t& c = commands.messages[static_cast<std::size_t>(i)];
+    EXPECT_EQ(c.command, +command_t::COMMAND_STOP);
+    EXPECT_EQ(c.sequence, i + 1);
+    EXPECT_EQ(c.source.rfind("cosmik-cli@", 0), 0U) << c.source;
+    EXPECT_GT(c.utime, 0);
+  }
+  EXPECT_TRUE(goals.messages.size() == 1U) << "nothing else on COSMIK_GOAL";
+}
+
+status_t status(std::int64_t goal_id, std::int8_t goal_state, std::int64_t sequence) {
+  status_t s{};
+  s.sequence = sequence;
+  s.goal_id = goal_id;
+  s.goal_state = goal_state;
+  s.goal_position_error_m = 0.01;
+  s.fault_joint = -1;
+  s.phase = status_t::PHASE_RUNNING;
+  s.fault_text = goal_state == status_t::GOAL_ABANDONED ? "stopped by command" : "";
+  return s;
+}
+
+/// Starts `wait-goal 5` and publishes status_t at 10 Hz: goal 4 REACHED, goal 5 ACTIVE, then goal 5
+/// in final_state; returns the exit code.
+int waitGoalWhilePublishing(lcm::LCM& lcm, std::int8_t final_state, const std::string& timeout_s, const std::string& log) {
+  const Child child = testing::spawn({COSMIK_CLI_BIN, "--lcm-url", testing::kTestLcmUrl, "wait-goal", "5", "--timeout-s", timeout_s},
+                                     ::testing::TempDir() + log);
+  int status_code = 0;
+  for (int i = 0; i < 300; ++i) {
+    // Another goal's REACHED must not end the wait; goal 5 is ACTIVE for 0.5 s, then final_state.
+    const status_t s = i < 2 ? status(4, status_t::GOAL_REACHED, i) : status(5, i < 5 ? +status_t::GOAL_ACTIVE : final_state, i);
+    EXPECT_EQ(lcm.publish("COSMIK_STATUS", &s), 0);
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    if (waitpid(child.pid, &status_code, WNOHANG) == child.pid) {
+      EXPECT_GE(i, 5) << "wait-goal ended before goal 5 had a final state: " << testing::readFile(child.stderr_path);
+      return WIFEXITED(status_code) ? WEXITSTATUS(status_code) : -1;
+    }
+  }
+  return testing::waitExit(child, std::chrono::seconds(1));
+}
+
+TEST(CliNetns, WaitGoalExitsZeroOnReachedAndOneOnAbandonedOrTimeout) {
+  COSMIK_RUN_IN_PRIVATE_NETNS("CliNetns.WaitGoalExitsZeroOnReachedAndOneOnAbandonedOrTimeout");
+  lcm::LCM lcm(testing::kTestLcmUrl);
+  ASSERT_TRUE(lcm.good());
+  EXPECT_EQ(waitGoalWhilePublishing(lcm, status_t::GOAL_REACHED, "20", "cli_wait_reached"), 0);
+  EXPECT_EQ(waitGoalWhilePublishing(lcm, status_t::GOAL_ABANDONED, "20", "cli_wait_abandoned"), 1);
+  const std::string why = testing::readFile(::testing::TempDir() + "cli_wait_abandoned.stderr");
+  EXPECT_NE(why.find("goal 5 abandoned: stopped by command"), std::string::npos) << why;
+  // Goal 5 stays ACTIVE: the 1.5 s timeout ends it.
+  const auto t0 = Clock::now();
+  EXPECT_EQ(waitGoalWhilePublishing(lcm, status_t::GOAL_ACTIVE, "1.5", "cli_wait_timeout"), 1);
+  EXPECT_LT(Clock::now() - t0, std::chrono::seconds(5));
+  const std::string timeout = testing::readFile(::testing::TempDir() + "cli_wait_timeout.stderr");
+  EXPECT_NE(timeout.find("timeout: goal 5 not reached; still ACTIVE"), std::string::npos) << timeout;
+}
+
+TEST(CliNetns, StatusOncePrintsTheBlock) {
+  COSMIK_RUN_IN_PRIVATE_NETNS("CliNetns.StatusOncePrintsTheBlock");
+  lcm::LCM lcm(testing::kTestLcmUrl);
+  ASSERT_TRUE(lcm.good());
+  const Child child = testing::spawn({COSMIK_CLI_BIN, "--lcm-url", testing::kTestLcmUrl, "status", "--once"},
+                                     ::testing::TempDir() + "cli_status_once");
+  int code = -1;
+  for (int i = 0; i < 50; ++i) {
+    const status_t s = status(9, status_t::GOAL_ACTIVE, i);
+    EXPECT_EQ(lcm.publish("COSMIK_STATUS", &s), 0);
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    int st = 0;
+    if (waitpid(child.pid, &st, WNOHANG) == child.pid) {
+      code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+      break;
+    }
+  }
+  EXPECT_EQ(code, 0);
+  const std::string out = testing::readFile(child.stdout_path);
+  EXPECT_NE(out.find("phase RUNNING"), std::string::npos) << out;
+  EXPECT_NE(out.find("goal     9 ACTIVE"), std::string::npos) << out;
+}
+
+}  // namespace
+}  // namespace cosmik::cli

@@ -1,0 +1,95 @@
+// cosmik-human: scripted human motion over LCM, as a markerless pose estimator would publish it.
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <lcm/lcm-cpp.hpp>
+
+#include "tools/human/frame_source.hpp"
+#include "tools/human/publisher.hpp"
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+
+extern "C" void onSignal(int) { g_stop.store(true); }
+
+std::int64_t wallClockUs() {
+  return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace cosmik::human;
+  CLI::App app{"Scripted human motion published over LCM like a pose estimator (jitter, latency, drops)"};
+  std::vector<std::string> script{"block-rest"};
+  std::string output = "capsules";
+  std::string lcm_url = "udpm://239.255.76.67:7667?ttl=0";
+  ScriptedSourceOptions source_options;
+  ScriptOptions script_options;
+  NoiseOptions noise;
+  PublishOptions publish;
+  std::vector<double> latency_ms{30.0, 50.0};
+  bool print = false;
+  app.add_option("--script", script, "block-rest | bins | ring | replay FILE (.csv or .json)")->expected(1, 2);
+  app.add_option("--output", output, "capsules (default body model) or keypoints")
+      ->check(CLI::IsMember({"capsules", "keypoints"}));
+  app.add_option("--seconds", source_options.seconds, "capture this long, 0 = until SIGINT/SIGTERM (replay: to its end)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--rate-hz", source_options.rate_hz, "capture rate [Hz]")->check(CLI::Range(1.0, 200.0));
+  app.add_option("--period-s", script_options.period_s, "cycle of block-rest and bins [s]");
+  app.add_option("--start-delay-s", publish.start_delay_s, "wait before the first frame [s]")->check(CLI::NonNegativeNumber);
+  app.add_option("--seed", noise.seed, "seed of the estimator noise");
+  app.add_option("--noise-std-m", noise.position_std_m, "keypoint jitter, 1 sigma per axis [m]")->check(CLI::NonNegativeNumber);
+  app.add_option("--latency-ms", latency_ms, "capture-to-publish latency range MIN MAX [ms]")->expected(2)->capture_default_str();
+  app.add_option("--drop-rate", noise.drop_probability, "probability a frame is lost")->check(CLI::Range(0.0, 1.0));
+  app.add_option("--low-confidence-rate", noise.low_confidence_probability,
+                 "probability a keypoint is detected with low confidence")->check(CLI::Range(0.0, 1.0));
+  app.add_option("--lcm-url", lcm_url, "LCM provider URL");
+  app.add_option("--capsules-channel", publish.capsules_channel, "channel of human_capsules_t");
+  app.add_option("--keypoints-channel", publish.keypoints_channel, "channel of human_keypoints_t");
+  app.add_option("--truth-channel", publish.truth_channel,
+                 "channel of the noise-free capsules at capture time, for observers (\"\": none)")
+      ->capture_default_str();
+  app.add_flag("--print", print, "write every published frame to stdout, one line each");
+  CLI11_PARSE(app, argc, argv);
+  noise.latency_min_s = latency_ms[0] / 1000.0;
+  noise.latency_max_s = latency_ms[1] / 1000.0;
+  source_options.output = output == "keypoints" ? OutputKind::kKeypoints : OutputKind::kCapsules;
+  publish.print = print ? stdout : nullptr;
+
+  try {
+    // utime is the capture time on the wall clock, as an estimator stamps its images.
+    const std::int64_t origin_us = wallClockUs() + std::llround(publish.start_delay_s * 1e6);
+    std::unique_ptr<FrameSource> source;
+    if (script[0] == "replay") {
+      if (script.size() != 2) throw std::invalid_argument("--script replay needs a FILE");
+      if (source_options.output != OutputKind::kCapsules)
+        throw std::invalid_argument("--script replay publishes the recorded capsules; --output keypoints does not apply");
+      source = std::make_unique<ReplayFrameSource>(loadRecording(script[1]), origin_us, source_options.seconds);
+    } else {
+      if (script.size() != 1) throw std::invalid_argument("--script " + script[0] + " takes no FILE");
+      source_options.utime_origin_us = origin_us;
+      source = std::make_unique<ScriptedFrameSource>(makeMotionScript(script[0], script_options), source_options, noise);
+    }
+    lcm::LCM lcm(lcm_url);
+    if (!lcm.good()) throw std::runtime_error("LCM could not open " + lcm_url);
+
+    struct sigaction sa {};
+    sa.sa_handler = onSignal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGTERM, &sa, nullptr);
+    sigaction(SIGINT, &sa, nullptr);
+    const PublishSummary summary = runPublisher(*source, lcm, publish, g_stop);
+    std::fprintf(stderr, "%s\n", summary.text().c_str());
+    return summary.failed == 0 ? 0 : 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "cosmik-human: %s\n", e.what());
+    return 1;
+  }
+}
