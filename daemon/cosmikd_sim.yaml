@@ -24,12 +24,19 @@ torque_loop:
   # several milliseconds now and then, which a real motor never is. 20 ms of silence still
   # faults well inside the motors' 50 ms communication timeout.
   missed_reply_limit: 20
-  # PD on the motors: if this host is held off the CPU, the motors keep tracking the last
-  # reference instead of applying a stale torque open-loop.
-  pd_location: motor
+
+planner:
+  mppi:
+    # Half the default rollouts: the simulated arm, the person and the tests share the planner's
+    # two cores here, where a robot PC gives it its own.
+    samples: 512
+    # Near a person the arm moves at half its rated joint speeds: more time to react to a limb
+    # that moves in faster than the capsules say.
+    velocity_limit_fraction: 0.5
 
 human:
   stale_policy: stop
+  speed_bound_m_s: 1.0        # cosmik-human's scripted person moves a hand at up to 0.6 m/s
 
 accept_remote_commands: true  # the demo and the tests drive the daemon with cosmik-cli
 require_rt: false             # laptops and CI: run with a warning

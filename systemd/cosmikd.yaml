@@ -26,7 +26,9 @@ arm:
 torque_loop:
   priority: 80                # SCHED_FIFO priority of the torque thread (1..99)
   cpus: []                    # CPUs to pin it to, e.g. [3] on an isolated core
-  pd_location: host           # host: the loop sends torque only | motor: MIT-mode PD on the motors
+  pd_location: host           # host: the loop sends torque only, clamped to the URDF effort limits |
+                              # motor: MIT-mode PD on the motors (their torque is then limited only by
+                              # the motor's own T_MAX: set it in the firmware; the loop faults above 1.2 tau_max)
   reply_budget_us: 500        # replies are collected until this long after the cycle start
   q_clamp_margin_rad: 0.0     # position references stay this far inside the URDF limits
   q_fault_margin_rad: 0.05    # fault when a joint is this far beyond its limit
@@ -71,7 +73,8 @@ human:
   max_age_ms: 250             # capture-to-now age beyond which human data is stale
   stale_policy: stop          # stop: rest and hold until fresh data | inflate: plan against the
                               # last capsules grown by age x speed_bound_m_s (up to max_inflation_m)
-  speed_bound_m_s: 2.0
+  speed_bound_m_s: 2.0        # how fast a body part may approach (ISO 13855: 2 m/s for hands)
+  inflate_by_age: true        # grow fresh capsules by age x speed_bound_m_s too (latency compensation)
   max_inflation_m: 0.3
   required: true              # before the first human message the human counts as stale
   max_future_ms: 100          # capture times further ahead of this machine's clock are refused

@@ -1,13 +1,18 @@
 include(GoogleTest)
 
-# cosmik_add_test(NAME SOURCES src... LIBS lib...)
+# cosmik_add_test(NAME [SERIAL] SOURCES src... LIBS lib...)
 # One GoogleTest executable per source area; tests are discovered into ctest individually.
+# SERIAL: its tests never run beside another test (they drive SCHED_FIFO processes).
 function(cosmik_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "SERIAL" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE COSMIK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  set(props TIMEOUT 600)
+  if(ARG_SERIAL)
+    list(APPEND props RUN_SERIAL TRUE)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${props})
 endfunction()
 
 add_subdirectory(support)
@@ -16,5 +21,9 @@ add_subdirectory(planner)
 add_subdirectory(drivers)
 add_subdirectory(daemon)
 add_subdirectory(tools)
-add_subdirectory(integration)
+# Multi-process tests that depend on 1 kHz timing cannot run instrumented (COSMIK_SANITIZE).
+if(NOT COSMIK_SANITIZE)
+  add_subdirectory(integration)
+endif()
 add_subdirectory(lcmtypes)
+add_subdirectory(systemd)

@@ -147,12 +147,13 @@ void readLcm(const YamlMap& m, LcmConfig& l) {
 }
 
 void readHuman(const YamlMap& m, HumanInputConfig& h) {
-  m.rejectUnknown({"max_age_ms", "stale_policy", "speed_bound_m_s", "max_inflation_m", "required", "max_future_ms",
+  m.rejectUnknown({"max_age_ms", "stale_policy", "speed_bound_m_s", "inflate_by_age", "max_inflation_m", "required", "max_future_ms",
                    "max_radius_m", "box", "body_model"});
   h.max_age = readMs(m, "max_age_ms", h.max_age);
   h.stale_policy = m.choice("stale_policy", "stop", {"stop", "inflate"}) == "stop" ? StaleHumanPolicy::kStop
                                                                                    : StaleHumanPolicy::kInflate;
   h.speed_bound_m_s = m.positive("speed_bound_m_s", h.speed_bound_m_s);
+  h.inflate_by_age = m.boolean("inflate_by_age", h.inflate_by_age);
   h.max_inflation_m = m.positive("max_inflation_m", h.max_inflation_m);
   h.required = m.boolean("required", h.required);
   h.max_future = readMs(m, "max_future_ms", h.max_future, true);

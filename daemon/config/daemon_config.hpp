@@ -46,6 +46,9 @@ struct HumanInputConfig {
   std::chrono::milliseconds max_age{250};  ///< older data is stale (capture to now)
   StaleHumanPolicy stale_policy = StaleHumanPolicy::kStop;
   double speed_bound_m_s = 2.0;       ///< human approach speed for inflation (ISO 13855 uses 2 m/s for hands). [m/s]
+  /// Grow every capsule by its age x speed_bound_m_s also while fresh: the person has moved
+  /// since the capture (transport latency plus the planner's own step).
+  bool inflate_by_age = true;
   double max_inflation_m = 0.3;       ///< beyond this the inflate policy stops too. [m]
   bool required = true;               ///< before the first message the human counts as stale
   std::chrono::milliseconds max_future{100};  ///< capture times further ahead of our clock are rejected

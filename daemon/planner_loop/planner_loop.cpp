@@ -135,12 +135,12 @@ void PlannerLoop::assembleObstacles(std::int64_t now_ns) {
   const HumanInputConfig& h = config_.human;
   const double age_s = have_human_ ? static_cast<double>(now_ns - human_.capture_ns) * 1e-9 : -1.0;
   const bool stale = have_human_ ? age_s > std::chrono::duration<double>(h.max_age).count() : h.required;
-  human_inflation_m_ = 0.0;
+  // Where the person can be by now: the capsules grown by how far a body part can have moved
+  // since the capture (always with inflate_by_age, else only under the stale inflate policy).
+  human_inflation_m_ = have_human_ && (h.inflate_by_age || stale) ? std::max(0.0, age_s) * h.speed_bound_m_s : 0.0;
   bool usable = have_human_;
-  if (stale && have_human_) {
-    human_inflation_m_ = age_s * h.speed_bound_m_s;
+  if (stale && have_human_)
     usable = h.stale_policy == StaleHumanPolicy::kInflate && human_inflation_m_ <= h.max_inflation_m;
-  }
   human_stale_ = stale && !usable;
   if (usable)
     for (int i = 0; i < human_.n; ++i)

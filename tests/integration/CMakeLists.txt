@@ -1,13 +1,13 @@
 # Integration tests across processes: the torque loop in this process against cosmik-simarm in
 # a child process over the UDP loopback CAN fallback.
-cosmik_add_test(torque_loop_simarm_test
+cosmik_add_test(torque_loop_simarm_test SERIAL
   SOURCES torque_loop_simarm_test.cpp
   LIBS cosmik_torque_loop cosmik_arm cosmik_model cosmik_rt Threads::Threads)
 target_compile_definitions(torque_loop_simarm_test PRIVATE COSMIK_SIMARM_BIN="$<TARGET_FILE:cosmik-simarm>")
 add_dependencies(torque_loop_simarm_test cosmik-simarm)
 
 # cosmikd + cosmik-simarm + cosmik-human as processes, LCM inside a private network namespace.
-cosmik_add_test(cosmikd_netns_test
+cosmik_add_test(cosmikd_netns_test SERIAL
   SOURCES cosmikd_netns_test.cpp cosmikd_stack.cpp
   LIBS cosmik_lcmtypes cosmik_test_child_process cosmik_test_private_netns nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(cosmikd_netns_test PRIVATE COSMIK_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")

@@ -114,15 +114,13 @@ DaemonStack::DaemonStack(const std::string& name, const StackOptions& options)
   std::ofstream(config_) << text;
   // The daemon's robot entry is a name, so the copied file resolves it like the original.
   if (!options.human_script.empty()) startHuman(options.human_script, options.human_args);
-  daemon_ = std::make_unique<ChildProcess>(std::vector<std::string>{binary("cosmikd"), "--config", config_},
-                                           (dir_ / "cosmikd.log").string());
-  // As in tools/demo: the simulated motors come up while the daemon is enabling them (the
-  // simulated arm has no brakes and would sag while waiting).
-  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  // As in tools/demo: joint brakes hold the simulated arm until the daemon has enabled it.
   simarm_ = std::make_unique<ChildProcess>(
       std::vector<std::string>{binary("cosmik-simarm"), "--config", config_, "--bus", "loopback:cosmik-arm:1/2",
-                               "--fifo-priority", "70"},
+                               "--fifo-priority", "70", "--brakes"},
       (dir_ / "simarm.log").string());
+  daemon_ = std::make_unique<ChildProcess>(std::vector<std::string>{binary("cosmikd"), "--config", config_},
+                                           (dir_ / "cosmikd.log").string());
 }
 
 void DaemonStack::startHuman(const std::string& script, const std::vector<std::string>& args) {

@@ -1,15 +1,18 @@
 // Two processes over the UDP loopback CAN fallback: this process runs the torque loop
 // (runTorqueLoop on a 1 kHz PeriodicLoop, SCHED_FIFO when permitted, memory locked) with
 // ArmDriver on node 0; cosmik-simarm, a child process, runs the MuJoCo arm behind the motors'
-// protocol on node 1 (the shipped motors on two buses: panda_sim_arm_two_buses.yaml says why). A
-// scripted planner thread publishes 1 s plans at 50 Hz with a heartbeat, as the MPPI thread would.
+// protocol on node 1, with the shipped motor config (drivers/arm/panda_sim_arm.yaml: seven motors
+// on one CAN FD bus). A scripted planner thread publishes 1 s plans at 50 Hz with a heartbeat, as
+// the MPPI thread would.
 //
-// One nominal row (hold the ready pose, then a joint-space move and back) and one row per injected
-// fault. Each fault row asserts the reaction that the shipped configs compose to: the driver
-// (drivers/arm/panda_sim_arm.yaml: missed_replies_fault = 3) latches a motor fault after three
-// missed replies in a row, the loop (TorqueLoopConfig::missed_reply_limit = 5) would call it
-// "missed replies" after five, and TorqueLoop::checkFaults tests the motor fault flag first, so
-// a silent motor is reported as FaultReason::kMotorFault on the third missed cycle.
+// One nominal row (hold the ready pose, then a joint-space move and back; no reply missed or late
+// except while a process was measurably held off the CPU, none at all under
+// COSMIK_STRICT_TIMING=1) and one row per injected fault, each asserting its reaction (DESIGN §5). Silence is judged
+// in one place: the driver reports missed replies (fresh, consecutive_missed) and flags a fault
+// only when a motor reports one (error code, or disabled while it should be enabled); the loop
+// faults with kMissedReplies, naming the lowest silent joint, once a motor has missed
+// TorqueLoopConfig::missed_reply_limit replies in a row. So a lossy bus, a dead motor and a
+// traffic stop over loopback (which carries no bus-off error frames) all end in kMissedReplies.
 #include <fcntl.h>
 #include <netinet/in.h>
 #include <pthread.h>
@@ -31,10 +34,13 @@
 #include <cstdlib>
 #include <limits>
 #include <memory>
+#include <sstream>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <system_error>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -43,6 +49,7 @@
 #include "daemon/torque_loop/torque_loop.hpp"
 #include "drivers/arm/arm_driver.hpp"
 #include "drivers/arm/arm_driver_config.hpp"
+#include "drivers/arm/make_bus.hpp"
 #include "drivers/can/loopback_bus.hpp"
 #include "drivers/sim/mujoco_arm.hpp"  // PlantConfig only: the plant constants cosmik-simarm runs with
 #include "planner/control/plan.hpp"
@@ -67,11 +74,10 @@ constexpr int kSimArmFifoPriority = 70;   // the "motors": below the torque thre
 constexpr int kPlannerFifoPriority = 20;  // planner threads run below the torque thread (DESIGN §4)
 
 std::string sourcePath(const std::string& rel) { return std::string(COSMIK_SOURCE_DIR) + "/" + rel; }
-/// The shipped motors on two buses; see the YAML for why the test does not use the one-bus file.
-/// COSMIK_IT_ARM_YAML selects another arm config (e.g. drivers/arm/panda_sim_arm.yaml).
+/// The shipped motors (one CAN FD bus); COSMIK_IT_ARM_YAML selects another arm config.
 std::string simArmYaml() {
   const char* env = std::getenv("COSMIK_IT_ARM_YAML");
-  return env != nullptr ? std::string(env) : sourcePath("tests/integration/panda_sim_arm_two_buses.yaml");
+  return env != nullptr ? std::string(env) : sourcePath("drivers/arm/panda_sim_arm.yaml");
 }
 std::string pandaYaml() { return sourcePath("planner/robots/panda/panda.yaml"); }
 
@@ -190,13 +196,41 @@ struct ExchangeRecord {
   std::array<bool, arm::kMaxJoints> fresh{};
   std::array<bool, arm::kMaxJoints> fault{};
   std::array<std::uint32_t, arm::kMaxJoints> consecutive_missed{};
+  /// Time left until the reply deadline when the last command of the exchange had been sent
+  /// (negative: sent too late for any reply to count). [ns]
+  std::int64_t slack_ns = 0;
+};
+
+/// A CanBus that forwards to another and keeps the time of its last send, to tell when the
+/// torque thread's commands actually left (the thread can be held off the CPU while sending).
+class SendTimingBus final : public can::CanBus {
+ public:
+  explicit SendTimingBus(std::unique_ptr<can::CanBus> bus) : bus_(std::move(bus)) {}
+  [[nodiscard]] bool send(const can::CanFrame& frame) override {
+    const bool ok = bus_->send(frame);
+    last_send_ = Clock::now();
+    return ok;
+  }
+  [[nodiscard]] int receive(can::CanFrame* out, int max, Clock::time_point deadline) override {
+    return bus_->receive(out, max, deadline);
+  }
+  [[nodiscard]] int takeErrorEvents(can::CanErrorEvent* out, int max) override { return bus_->takeErrorEvents(out, max); }
+  [[nodiscard]] can::BusStats stats() const override { return bus_->stats(); }
+  [[nodiscard]] std::string_view name() const override { return bus_->name(); }
+  /// Torque thread (the one that sends).
+  [[nodiscard]] Clock::time_point lastSend() const { return last_send_; }
+
+ private:
+  std::unique_ptr<can::CanBus> bus_;
+  Clock::time_point last_send_{};
 };
 
 /// ArmIo that forwards to the ArmDriver and records every exchange into preallocated storage
 /// (no allocation in the torque thread).
 class RecordingArmIo final : public arm::ArmIo {
  public:
-  RecordingArmIo(arm::ArmDriver& driver, std::size_t capacity) : driver_(driver), records_(capacity) {}
+  RecordingArmIo(arm::ArmDriver& driver, std::vector<const SendTimingBus*> buses, std::size_t capacity)
+      : driver_(driver), buses_(std::move(buses)), records_(capacity) {}
   [[nodiscard]] int dof() const override { return driver_.dof(); }
   [[nodiscard]] bool exchange(const arm::JointCommand& command, arm::JointFeedback& feedback,
                               Clock::time_point deadline) override {
@@ -204,6 +238,9 @@ class RecordingArmIo final : public arm::ArmIo {
     if (count_ < records_.size()) {
       ExchangeRecord& r = records_[count_++];
       r.ok = ok;
+      Clock::time_point last_send{};
+      for (const SendTimingBus* b : buses_) last_send = std::max(last_send, b->lastSend());
+      r.slack_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(deadline - last_send).count();
       r.bus_off = driver_.health().bus_off;
       r.fresh = feedback.fresh;
       r.fault = feedback.fault;
@@ -222,6 +259,7 @@ class RecordingArmIo final : public arm::ArmIo {
 
  private:
   arm::ArmDriver& driver_;
+  std::vector<const SendTimingBus*> buses_;
   std::vector<ExchangeRecord> records_;
   std::size_t count_ = 0;
 };
@@ -299,6 +337,9 @@ struct RowResult {
   std::uint64_t overruns = 0;
   std::array<arm::MotorCounters, kDof> motor{};
   std::string child_output;
+  /// When cosmik-simarm was held off the CPU (from its summary): start on CLOCK_MONOTONIC [ns]
+  /// and length [us].
+  std::vector<std::pair<std::int64_t, std::int64_t>> sim_held_off;
   bool child_clean_exit = false;
   std::int64_t last_beat_ns = 0;   ///< the planner's last heartbeat. [ns]
   std::int64_t last_plan_t_ns = 0; ///< t_start of the last plan published. [ns]
@@ -317,6 +358,20 @@ TorqueLoopConfig loopConfig(const arm::ArmDriverConfig& arm) {
   return c;
 }
 
+/// The "held off the CPU N times at [FROM_NS+US ...]" list of cosmik-simarm's summary.
+std::vector<std::pair<std::int64_t, std::int64_t>> parseHeldOff(const std::string& summary) {
+  std::vector<std::pair<std::int64_t, std::int64_t>> out;
+  const auto open = summary.find("held off the CPU");
+  if (open == std::string::npos) return out;
+  const auto begin = summary.find('[', open), end = summary.find(']', open);
+  if (begin == std::string::npos || end == std::string::npos) return out;
+  std::istringstream list(summary.substr(begin + 1, end - begin - 1));
+  std::int64_t from_ns = 0, length_us = 0;
+  char plus = 0;
+  while (list >> from_ns >> plus >> length_us) out.emplace_back(from_ns, length_us);
+  return out;
+}
+
 /// Runs one row: spawns cosmik-simarm on a fresh loopback bus, waits for it, enables from the
 /// torque thread right before the loop starts (an enabled motor without commands applies no
 /// torque, so the arm would sag), runs, stops everything and collects what happened.
@@ -331,7 +386,14 @@ RowResult runRow(const RowConfig& cfg, const model::RobotDescription& desc) {
     args.insert(args.end(), {"--bus", "loopback:" + bus + ":1/2"});
   }
   args.insert(args.end(), cfg.simarm_flags.begin(), cfg.simarm_flags.end());
-  std::unique_ptr<arm::ArmDriver> driver = arm::makeArmDriver(config);
+  std::vector<std::unique_ptr<can::CanBus>> buses;
+  std::vector<const SendTimingBus*> timed_buses;
+  for (const arm::BusConfig& b : config.buses) {
+    auto bus = std::make_unique<SendTimingBus>(arm::makeBus(b.uri, b.fd()));
+    timed_buses.push_back(bus.get());
+    buses.push_back(std::move(bus));
+  }
+  auto driver = std::make_unique<arm::ArmDriver>(config, std::move(buses));
 
   const bool rt_permitted = rt::realtimeSchedulingPermitted();
   // As the daemon does at start-up: no page fault in the torque thread once it runs.
@@ -341,7 +403,7 @@ RowResult runRow(const RowConfig& cfg, const model::RobotDescription& desc) {
 
 
   const std::size_t capacity = static_cast<std::size_t>((cfg.run_s + 5.0) * 1000.0);
-  RecordingArmIo io(*driver, capacity);
+  RecordingArmIo io(*driver, timed_buses, capacity);
   auto plans = std::make_unique<rt::TripleBuffer<control::Plan>>();
   auto state = std::make_unique<rt::TripleBuffer<RobotStateSample>>();
   auto telemetry = std::make_unique<TelemetryRing>();
@@ -470,6 +532,7 @@ RowResult runRow(const RowConfig& cfg, const model::RobotDescription& desc) {
   r.last_plan_t_ns = last_plan_t_ns.load();
   r.plans_published = plans_published.load();
   r.child_output = child.stop();
+  r.sim_held_off = parseHeldOff(r.child_output);
   r.child_clean_exit = child.exitedCleanly();
   return r;
 }
@@ -506,6 +569,29 @@ std::uint32_t worstConsecutiveMiss(const RowResult& r, std::size_t from, std::si
   for (std::size_t i = from; i < std::min(to, r.records.size()); ++i)
     for (int j = 0; j < kDof; ++j) worst = std::max(worst, r.records[i].consecutive_missed[static_cast<std::size_t>(j)]);
   return worst;
+}
+
+/// The reply budget the rows run with. [ns]
+std::int64_t replyBudgetNs() {
+  static const std::int64_t budget_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                            loopConfig(arm::loadArmDriverConfigFile(simArmYaml())).reply_budget).count();
+  return budget_ns;
+}
+
+/// Commands sent with less than this left until their reply deadline are not expected to get
+/// their replies in time (each answer crosses the kernel twice and wakes two processes): the
+/// torque thread was held off.
+constexpr std::int64_t kMinSlackNs = 200'000;
+
+/// True when the host explains why exchange i missed a reply: the torque thread sent its
+/// commands with less than kMinSlackNs to go, or cosmik-simarm was held off the CPU during the cycle (a late
+/// plant step is seen only at its deadline: the stall may have begun one step earlier).
+bool missExplainedByHost(const RowResult& r, std::size_t i) {
+  if (r.records[i].slack_ns < kMinSlackNs) return true;
+  const std::int64_t cycle_ns = r.telemetry[i].t_ns, deadline_ns = cycle_ns + replyBudgetNs();
+  for (const auto& [from_ns, length_us] : r.sim_held_off)
+    if (from_ns - kPeriodNs <= deadline_ns && from_ns + length_us * 1000 >= cycle_ns) return true;
+  return false;
 }
 
 void printRow(const std::string& name, const RowResult& r) {
@@ -546,9 +632,31 @@ void printRow(const std::string& name, const RowResult& r) {
     }
     std::printf("[%s] first cycle: max |v| %.3f rad/s, max |q - q_ready| %.4f rad\n", name.c_str(), v0, dq0);
   }
-  std::printf("[%s] driver: replies %llu, late %llu, missed %llu\n", name.c_str(), static_cast<unsigned long long>(replies),
-              static_cast<unsigned long long>(late), static_cast<unsigned long long>(missed));
-  std::printf("[%s] %s", name.c_str(), r.child_output.c_str());
+  std::size_t miss_cycles = 0, stall_cycles = 0;
+  for (std::size_t i = 0; i < std::min(r.records.size(), r.telemetry.size()); ++i) {
+    bool all = true;
+    for (int j = 0; j < kDof; ++j) all = all && r.records[i].fresh[static_cast<std::size_t>(j)];
+    miss_cycles += all ? 0 : 1;
+    stall_cycles += !all && missExplainedByHost(r, i) ? 1 : 0;
+  }
+  std::printf("[%s] driver: replies %llu, late %llu, missed %llu; cycles with a miss %zu, of which during a host stall "
+              "%zu (cosmik-simarm held off the CPU %zu times)\n",
+              name.c_str(), static_cast<unsigned long long>(replies), static_cast<unsigned long long>(late),
+              static_cast<unsigned long long>(missed), miss_cycles, stall_cycles, r.sim_held_off.size());
+  // The child's summary without its list of held-off times (printed as a count).
+  const std::string out = r.child_output;
+  const auto list = out.find(" at [");
+  std::printf("[%s] %s\n", name.c_str(), out.substr(0, list == std::string::npos ? out.find('\n') : list).c_str());
+}
+
+/// Index of the first exchange in which every joint answered, or -1.
+long firstCompleteFeedback(const RowResult& r) {
+  for (std::size_t i = 0; i < r.records.size(); ++i) {
+    bool all = r.records[i].ok;
+    for (int j = 0; j < kDof; ++j) all = all && r.records[i].fresh[static_cast<std::size_t>(j)];
+    if (all) return static_cast<long>(i);
+  }
+  return -1;
 }
 
 /// What holds in every row: one telemetry record and one exchange per cycle on the 1 ms grid
@@ -569,6 +677,7 @@ void expectCommonInvariants(const RowResult& r) {
   std::string first_limit;
   // The loop reports q = 0 for a joint it has never heard from: that is no measurement.
   std::array<bool, kDof> heard{};
+  const long complete = firstCompleteFeedback(r);
   for (std::size_t i = 0; i < r.telemetry.size(); ++i) {
     const TelemetrySample& s = r.telemetry[i];
     if (i < r.records.size())
@@ -580,11 +689,14 @@ void expectCommonInvariants(const RowResult& r) {
     for (int j = 0; j < kDof; ++j) {
       const model::JointLimits& l = limits(j);
       if (!heard[static_cast<std::size_t>(j)] || s.mode == LoopMode::kDisabled) continue;
-      // A joint without a usable reply in a fault cycle gets motor-side damping (kd, no torque
-      // command); tau_cmd then only estimates what the motor applies, and the motor saturates it.
+      // A joint without a usable reply in a fault cycle, and every joint before the first complete
+      // feedback, gets motor-side damping (kd, no torque command); tau_cmd then only estimates
+      // what the motor applies, and the motor saturates it.
       const auto sj = static_cast<std::size_t>(j);
       const bool lost = i < r.records.size() && (!(r.records[i].ok && r.records[i].fresh[sj]) || r.records[i].fault[sj]);
-      const bool torque_ok = (s.mode == LoopMode::kFault && lost) || std::abs(s.tau_cmd_Nm[j]) <= l.tau_max_Nm;
+      const bool pose_known = complete >= 0 && static_cast<std::size_t>(complete) <= i;
+      const bool torque_ok =
+          (s.mode == LoopMode::kFault && (lost || !pose_known)) || std::abs(s.tau_cmd_Nm[j]) <= l.tau_max_Nm;
       const bool ok = s.q_rad[j] >= l.q_min_rad && s.q_rad[j] <= l.q_max_rad &&
                       std::abs(s.v_rad_s[j]) <= (1.0 + defaults.v_fault_fraction) * l.v_max_rad_s &&
                       std::isfinite(s.tau_cmd_Nm[j]) && torque_ok;
@@ -599,10 +711,11 @@ void expectCommonInvariants(const RowResult& r) {
   EXPECT_NE(r.child_output.find("simarm: frames in"), std::string::npos) << r.child_output;
 }
 
-/// Checks the reaction to a fault latched at telemetry index `f`: kFault for exactly
-/// fault_damping_time (one cycle of slack for the grid), gravity minus damping on every joint
-/// with a usable reply and motor-side damping only on the others, then kDisabled with zero
-/// commands and the reason latched, and telemetry still flowing.
+/// Checks the reaction to a fault latched at telemetry index `f`: kFault for fault_damping_time
+/// (disabled in the first cycle at or after it), gravity minus damping on every joint
+/// with a usable reply and motor-side damping only on the others (on all joints while no
+/// complete feedback has been seen: the pose for the gravity torque is unknown), then kDisabled
+/// with zero commands and the reason latched, and telemetry still flowing.
 void expectDampingStopThenDisabled(const RowResult& r, long f, FaultReason reason, int joint) {
   ASSERT_GE(f, 0) << "no fault";
   const TorqueLoopConfig defaults;
@@ -616,26 +729,36 @@ void expectDampingStopThenDisabled(const RowResult& r, long f, FaultReason reaso
   ASSERT_GE(d, 0) << "never disabled";
   const std::int64_t damping_ns = r.telemetry[static_cast<std::size_t>(d)].t_ns - first.t_ns;
   EXPECT_GE(damping_ns, defaults.fault_damping_time.count());
-  EXPECT_LE(damping_ns, defaults.fault_damping_time.count() + kPeriodNs);
+  // Disabled in the first cycle at or after the damping time (cycles skipped after a late
+  // wake-up leave no sample, so the bound is on the cycle before).
+  ASSERT_GT(d, f);
+  EXPECT_LT(r.telemetry[static_cast<std::size_t>(d - 1)].t_ns - first.t_ns, defaults.fault_damping_time.count());
   model::RneaWorkspace ws(kDof);
   Eigen::VectorXd q(kDof), g(kDof);
-  std::size_t bad_damping = 0;
+  const long complete = firstCompleteFeedback(r);
+  std::size_t bad_damping = 0, gravity_cycles = 0;
   for (long i = f; i < d; ++i) {
     const TelemetrySample& s = r.telemetry[static_cast<std::size_t>(i)];
     const ExchangeRecord& x = r.records[static_cast<std::size_t>(i)];
     if (s.mode != LoopMode::kFault) ++bad_damping;
+    const bool pose_known = complete >= 0 && complete <= i;
+    gravity_cycles += pose_known ? 1 : 0;
     for (int j = 0; j < kDof; ++j) q[j] = s.q_rad[j];
     model::gravityTorque(panda().model, q, g, ws);
     for (int j = 0; j < kDof; ++j) {
       const auto sj = static_cast<std::size_t>(j);
       const bool lost = !(x.ok && x.fresh[sj]) || x.fault[sj];
       const double kd = gains.kd_Nms_rad[sj];
-      const double expect = lost ? -kd * s.v_rad_s[j]
-                                 : std::clamp(g[j] - kd * s.v_rad_s[j], -limits(j).tau_max_Nm, limits(j).tau_max_Nm);
+      const double expect = lost || !pose_known
+                                ? -kd * s.v_rad_s[j]
+                                : std::clamp(g[j] - kd * s.v_rad_s[j], -limits(j).tau_max_Nm, limits(j).tau_max_Nm);
       if (std::abs(s.tau_cmd_Nm[j] - expect) > 1e-6) ++bad_damping;
     }
   }
-  EXPECT_EQ(bad_damping, 0u) << "fault mode with g(q) - kd v on healthy joints, -kd v (motor side) on lost ones";
+  std::printf("fault at cycle %ld: %zu damping cycles with gravity compensation, %zu without (no complete feedback yet)\n",
+              f, gravity_cycles, static_cast<std::size_t>(d - f) - gravity_cycles);
+  EXPECT_EQ(bad_damping, 0u) << "fault mode with g(q) - kd v on healthy joints, -kd v (motor side) on lost ones "
+                                "and on all joints before a complete feedback";
   std::size_t disabled = 0, bad_disabled = 0;
   for (std::size_t i = static_cast<std::size_t>(d); i < r.telemetry.size(); ++i) {
     const TelemetrySample& s = r.telemetry[i];
@@ -662,8 +785,8 @@ int lowestJointAtMiss(const RowResult& r, long i, std::uint32_t limit) {
   return -1;
 }
 
-/// The shipped driver config's consecutive-miss limit (drivers/arm/panda_sim_arm.yaml).
-std::uint32_t driverMissLimit() { return arm::loadArmDriverConfigFile(simArmYaml()).missed_replies_fault; }
+/// Missed replies in a row that make the loop fault (the rows run loopConfig's value).
+std::uint32_t missLimit() { return loopConfig(arm::ArmDriverConfig{}).missed_reply_limit; }
 
 // ---- quantities of the bounds ---------------------------------------------------------------
 
@@ -699,50 +822,103 @@ double trackingBound(int j, double v_pk, double a_pk) {
 }
 
 
-/// The UDP fallback shares the host with everything else: on this 2-core machine at load 3-4,
-/// every few seconds both processes' traffic stops for >= 3 ms (measured: all seven motors miss
-/// three cycles in a row together, then answer again; the torque thread's wake-up is then up to
-/// 1-8 ms late even under SCHED_FIFO). The loop faults on it exactly as on a silent bus (that
-/// reaction is asserted here and in the traffic-stop row). An attempt with such a stall, and no
-/// other fault before it, is reported and repeated, up to three in all (then the row is
-/// skipped with that message); so is an attempt whose torque thread woke >= 10 ms late. With
-/// COSMIK_STRICT_TIMING=1 (a robot PC: PREEMPT_RT, isolated cores) the first attempt counts.
+/// Longest time between two cycles' releases: a late wake-up and a stall inside a cycle both
+/// show as deadlines the PeriodicLoop skipped. [ns]
+std::int64_t longestCycleGapNs(const RowResult& r) {
+  std::int64_t gap_ns = 0;
+  for (std::size_t i = 1; i < r.telemetry.size(); ++i) gap_ns = std::max(gap_ns, r.telemetry[i].t_ns - r.telemetry[i - 1].t_ns);
+  return std::max(gap_ns, static_cast<std::int64_t>(r.wake.max.count()));
+}
+
+/// Cycles in which every motor must have been silent, before answering again, for an attempt to
+/// count as a host stall. Fewer (one late reply, one silent cycle of the whole bus) is a defect.
+constexpr std::uint32_t kStallCycles = 3;
+
+/// The first exchange after which every motor had missed `cycles` replies in a row, if some motor
+/// answered again later (the whole bus fell silent, then came back); else -1.
+long wholeBusSilenceThenBack(const RowResult& r, std::uint32_t cycles) {
+  long silent = -1;
+  for (std::size_t i = 0; i < r.records.size(); ++i) {
+    bool all = true, any_fresh = false;
+    for (int j = 0; j < kDof; ++j) {
+      all = all && r.records[i].consecutive_missed[static_cast<std::size_t>(j)] >= cycles;
+      any_fresh = any_fresh || r.records[i].fresh[static_cast<std::size_t>(j)];
+    }
+    if (silent < 0 && all) silent = static_cast<long>(i);
+    if (silent >= 0 && any_fresh) return silent;
+  }
+  return -1;
+}
+
+/// The UDP fallback shares the host with everything else: on this 2-core machine at load 3-7, both
+/// processes are held off the CPU for several ms every few seconds even under SCHED_FIFO
+/// (measured: cosmik-simarm 100-500 times per 12 s row for > 0.3 ms; all seven motors silent
+/// together for >= 3 cycles, then answering again; the torque thread 1-8 ms late, at times 100 ms). Such an attempt is reported and repeated, up to
+/// three in all (then the row is skipped with that message): one whose torque thread was held off
+/// for >= 10 ms (late wake-up or a stall inside a cycle; its limits are not judged either), one in
+/// which every motor was silent for kStallCycles or more and then answered again, whether that made
+/// the loop fault (as on a silent bus: the reaction is asserted here and in the traffic-stop row)
+/// or, shorter than missed_reply_limit, not, and a missed-replies fault whose misses all fell into
+/// measured host stalls (missExplainedByHost). Anything else is
+/// judged by the row; the nominal row fails on one late reply outside a measured host stall. With
+/// COSMIK_STRICT_TIMING=1 (a robot PC: PREEMPT_RT, isolated cores) the first attempt counts and no
+/// miss is excused.
 RowResult runRowRetryingStalls(const RowConfig& cfg) {
   const char* strict_env = std::getenv("COSMIK_STRICT_TIMING");
   const bool strict = strict_env != nullptr && std::string(strict_env) == "1";
-  const std::uint32_t limit = driverMissLimit();
+  const std::uint32_t limit = missLimit();
   RowResult r;
   for (int attempt = 1;; ++attempt) {
     r = runRow(cfg, panda());
     printRow(cfg.name, r);
-    expectCommonInvariants(r);
-    const long f = firstIn(r, LoopMode::kFault);
+    // The tracking bound allows 3 ms of delay at peak speed; stalls of 6-9 ms were measured
+    // inside it, one of 18 ms was not. A torque thread held off for >= 10 ms leaves the arm
+    // without commands (beyond the motors' 50 ms timeout, they switch off and it falls): nothing
+    // about the loop can be judged from such an attempt.
+    const bool torque_stalled = longestCycleGapNs(r) >= 10 * kPeriodNs;
+    if (strict || !torque_stalled) expectCommonInvariants(r);
     if (strict) return r;
-    if (f < 0) {
-      // No fault, but the torque thread itself was held off the CPU for >= 10 ms: a host outage
-      // seen from the loop's side. The tracking bound allows 3 ms of delay at peak speed; stalls
-      // of 6-9 ms were measured inside it, one of 18 ms was not.
-      if (r.wake.max < std::chrono::milliseconds(10)) return r;
-      std::printf("[%s] attempt %d: host stall, the torque thread woke %.1f ms late: repeating\n", cfg.name.c_str(),
-                  attempt, 1e-6 * static_cast<double>(r.wake.max.count()));
-      if (attempt == 3) {
-        r.host_stalled = true;
+    const long f = firstIn(r, LoopMode::kFault);
+    if (torque_stalled && (f < 0 || cfg.simarm_flags.empty())) {
+      std::printf("[%s] attempt %d: host stall, the torque thread was held off for %.1f ms: repeating\n",
+                  cfg.name.c_str(), attempt, 1e-6 * static_cast<double>(longestCycleGapNs(r)));
+    } else if (f < 0) {
+      const long silence = wholeBusSilenceThenBack(r, kStallCycles);
+      if (silence >= 0) {
+        std::printf("[%s] attempt %d: host stall at %.3f s (all %d motors silent for %u cycles, then back): repeating\n",
+                    cfg.name.c_str(), attempt,
+                    seconds(r.telemetry[static_cast<std::size_t>(silence)].t_ns - r.telemetry.front().t_ns), kDof,
+                    r.records[static_cast<std::size_t>(silence)].consecutive_missed[0]);
+      } else {
         return r;
       }
-      continue;
+    } else {
+      if (f >= static_cast<long>(r.records.size())) return r;
+      bool whole_bus = true, came_back = false;
+      for (int j = 0; j < kDof; ++j)
+        whole_bus = whole_bus && r.records[static_cast<std::size_t>(f)].consecutive_missed[static_cast<std::size_t>(j)] >= limit;
+      for (std::size_t i = static_cast<std::size_t>(f); i < r.records.size(); ++i)
+        for (int j = 0; j < kDof; ++j) came_back = came_back || r.records[i].fresh[static_cast<std::size_t>(j)];
+      // A missed-replies fault whose misses all fell into measured host stalls is one too, even
+      // when part of the bus still answered (an injected fault's misses are not measured stalls).
+      bool stalled_misses = r.telemetry[static_cast<std::size_t>(f)].fault_reason == FaultReason::kMissedReplies;
+      for (long i = std::max(0L, f - static_cast<long>(limit) + 1); stalled_misses && i <= f; ++i)
+        stalled_misses = missExplainedByHost(r, static_cast<std::size_t>(i));
+      const double t_s = seconds(r.telemetry[static_cast<std::size_t>(f)].t_ns - r.telemetry.front().t_ns);
+      if (whole_bus && came_back) {
+        std::printf("[%s] attempt %d: host stall at %.3f s (all %d motors %u cycles silent, then back): faulted as "
+                    "documented, repeating\n",
+                    cfg.name.c_str(), attempt, t_s, kDof, limit);
+        expectDampingStopThenDisabled(r, f, FaultReason::kMissedReplies, 0);
+      } else if (stalled_misses) {
+        std::printf("[%s] attempt %d: host stall at %.3f s (joint %d missed %u replies in a row while a process was "
+                    "held off the CPU): faulted as documented, repeating\n",
+                    cfg.name.c_str(), attempt, t_s, r.telemetry[static_cast<std::size_t>(f)].fault_joint + 1, limit);
+        expectDampingStopThenDisabled(r, f, FaultReason::kMissedReplies, r.telemetry[static_cast<std::size_t>(f)].fault_joint);
+      } else {
+        return r;  // a motor, or a bus that stayed silent: asserted by the row
+      }
     }
-    if (f >= static_cast<long>(r.records.size())) return r;
-    bool whole_bus = true, came_back = false;
-    for (int j = 0; j < kDof; ++j)
-      whole_bus = whole_bus && r.records[static_cast<std::size_t>(f)].consecutive_missed[static_cast<std::size_t>(j)] >= limit;
-    for (std::size_t i = static_cast<std::size_t>(f); i < r.records.size(); ++i)
-      for (int j = 0; j < kDof; ++j) came_back = came_back || r.records[i].fresh[static_cast<std::size_t>(j)];
-    if (!whole_bus || !came_back) return r;  // a motor, or a bus that stayed silent: asserted by the row
-    std::printf("[%s] attempt %d: host stall at %.3f s (all %d motors %u cycles silent, then back): faulted as "
-                "documented, repeating\n",
-                cfg.name.c_str(), attempt, seconds(r.telemetry[static_cast<std::size_t>(f)].t_ns - r.telemetry.front().t_ns),
-                kDof, limit);
-    expectDampingStopThenDisabled(r, f, FaultReason::kMotorFault, 0);
     if (attempt == 3) {
       r.host_stalled = true;
       return r;
@@ -751,9 +927,10 @@ RowResult runRowRetryingStalls(const RowConfig& cfg) {
 }
 
 /// Ends a row whose every attempt met a host stall: skipped, visibly, rather than judged.
-#define COSMIK_SKIP_IF_HOST_STALLED(r)                                                                      \
-  if ((r).host_stalled) GTEST_SKIP() << "three attempts, each with a >= 3 ms host stall of the loopback bus " \
-                                        "(machine too loaded); COSMIK_STRICT_TIMING=1 makes this a failure"
+#define COSMIK_SKIP_IF_HOST_STALLED(r)                                                                  \
+  if ((r).host_stalled)                                                                                 \
+  GTEST_SKIP() << "three attempts, each with a host stall (a process held off the CPU for several ms: " \
+                  "machine too loaded); COSMIK_STRICT_TIMING=1 makes this a failure"
 
 // ---- rows -------------------------------------------------------------------------------------
 
@@ -790,8 +967,20 @@ TEST(TorqueLoopSimArm, HoldsThenTracksAScriptedPlanForTwelveSecondsWithoutAFault
   EXPECT_GE(seconds(r.telemetry[static_cast<std::size_t>(stopping)].t_ns - r.telemetry[static_cast<std::size_t>(tracking)].t_ns), 9.8)
       << "tracked the two shuttle periods";
 
-  // Hold: the first feedback latched the hold (the arm was passive until the loop's second
-  // command); after a 0.5 s catch transient it sits within the static part of the bound.
+  // Hold: the first complete feedback latched the hold, not an earlier partial one (the arm was
+  // passive until the loop's second command); after a 0.5 s catch transient it sits within the
+  // static part of the bound.
+  const long complete = firstCompleteFeedback(r);
+  ASSERT_GE(complete, 0);
+  std::size_t early_reference = 0, latch_mismatch = 0;
+  for (long i = 0; i < complete; ++i)
+    for (int j = 0; j < kDof; ++j) early_reference += r.telemetry[static_cast<std::size_t>(i)].q_ref_rad[j] != 0.0;
+  for (int j = 0; j < kDof; ++j) {
+    const TelemetrySample& latched = r.telemetry[static_cast<std::size_t>(complete)];
+    latch_mismatch += latched.q_ref_rad[j] != latched.q_rad[j];
+  }
+  EXPECT_EQ(early_reference, 0u) << "no hold reference before the first complete feedback (cycle " << complete << ")";
+  EXPECT_EQ(latch_mismatch, 0u) << "the hold latched the first complete feedback";
   Eigen::VectorXd hold_err = Eigen::VectorXd::Zero(kDof), track_err = Eigen::VectorXd::Zero(kDof);
   double sag = 0.0, transient = 0.0;
   const TelemetrySample& held = r.telemetry[static_cast<std::size_t>(tracking - 1)];
@@ -829,10 +1018,9 @@ TEST(TorqueLoopSimArm, HoldsThenTracksAScriptedPlanForTwelveSecondsWithoutAFault
                                              r.telemetry[static_cast<std::size_t>(tracking)].q_ref_rad[0]));
   EXPECT_NEAR(excursion, shape.amplitude_rad, 0.01);
 
-  // Replies: none lost (each command is answered, on time or picked up late at the start of the
-  // next cycle; only the last cycle's late replies are never read), none missing for more than
-  // two cycles in a row (three latch a motor fault in the driver). How many are late is the
-  // scheduler's business on this shared machine: printed, not asserted.
+  // Replies: without injected faults every command is answered within its cycle's deadline.
+  // cosmik-simarm answers each command as it arrives, so a missed or late reply is a defect
+  // unless the host held one of the processes off the CPU at that time.
   const std::size_t n = r.records.size();
   const std::size_t late_cycles = cyclesWithMiss(r, 0, n);
   std::uint64_t replies = 0, late = 0, missed = 0;
@@ -841,20 +1029,47 @@ TEST(TorqueLoopSimArm, HoldsThenTracksAScriptedPlanForTwelveSecondsWithoutAFault
     late += m.late_replies;
     missed += m.missed;
   }
-  std::printf("[nominal] %zu exchanges: cycles with a late reply %zu (%.2f %%), late replies %llu of %llu, worst run of "
-              "missed cycles %u, driver-counted misses %llu\n",
-              n, late_cycles, 100.0 * static_cast<double>(late_cycles) / static_cast<double>(n),
-              static_cast<unsigned long long>(late), static_cast<unsigned long long>(replies),
-              worstConsecutiveMiss(r, 0, n), static_cast<unsigned long long>(missed));
-  EXPECT_LE(worstConsecutiveMiss(r, 0, n), driverMissLimit() - 1);
-  // The probing before the loop also got replies (disable frames, >= 7): counting from 7 * n - 7
-  // is conservative.
-  EXPECT_GE(replies, 7u * n - 7u) << "a reply was lost, not just late";
-  EXPECT_LE(missed - late, 7u) << "every reply missing from its cycle arrived later (but the last cycle's)";
-  if (!r.fifo) std::printf("[nominal] warning: no SCHED_FIFO; late replies are the scheduler's\n");
+  std::printf("[nominal] %zu exchanges: cycles with a missed reply %zu, late replies %llu of %llu, worst run of missed "
+              "cycles %u, driver-counted misses %llu, loop-counted misses %llu\n",
+              n, late_cycles, static_cast<unsigned long long>(late), static_cast<unsigned long long>(replies),
+              worstConsecutiveMiss(r, 0, n), static_cast<unsigned long long>(missed),
+              static_cast<unsigned long long>(last.counters.missed_replies));
+  // A cycle with a miss is the host's doing when the torque thread began it too late or
+  // cosmik-simarm was held off the CPU meanwhile (both measured); any other is a defect.
+  std::size_t explained = 0, unexplained = 0;
+  for (std::size_t i = 0; i < std::min(n, r.telemetry.size()); ++i) {
+    bool all = true;
+    for (int j = 0; j < kDof; ++j) all = all && r.records[i].fresh[static_cast<std::size_t>(j)];
+    if (all) continue;
+    if (missExplainedByHost(r, i)) {
+      ++explained;
+      continue;
+    }
+    if (unexplained++ >= 20) continue;
+    std::string joints;
+    for (int j = 0; j < kDof; ++j)
+      if (!r.records[i].fresh[static_cast<std::size_t>(j)]) joints += std::to_string(j + 1);
+    std::printf("[nominal] cycle %zu: joints %s missed, commands sent %.0f us before the deadline, no host stall\n", i,
+                joints.c_str(), 1e-3 * static_cast<double>(r.records[i].slack_ns));
+  }
+  std::printf("[nominal] cycles with a miss: %zu during a measured host stall (cosmik-simarm held off the CPU %zu "
+              "times), %zu without\n",
+              explained, r.sim_held_off.size(), unexplained);
+  EXPECT_EQ(unexplained, 0u) << "replies missed although neither process was held off the CPU";
+  EXPECT_LE(missed - late, 7u) << "every reply missing at its deadline arrived later (but the last cycle's)";
+  EXPECT_EQ(last.counters.missed_replies, missed) << "the loop counts what the driver counts";
+  EXPECT_GE(replies, 7u * n - 7u) << "every exchange answered by all seven motors";
+  const char* strict = std::getenv("COSMIK_STRICT_TIMING");
+  if (strict != nullptr && std::string(strict) == "1") {  // a robot PC: no host stall is excused
+    EXPECT_EQ(late_cycles, 0u) << "cycles with a reply missing at the deadline";
+    EXPECT_EQ(missed, 0u) << "driver: replies missed at the deadline";
+    EXPECT_EQ(late, 0u) << "driver: replies that came after the deadline";
+    EXPECT_EQ(last.counters.missed_replies, 0u) << "loop: missed replies";
+  }
+  if (!r.fifo) std::printf("[nominal] warning: no SCHED_FIFO\n");
 }
 
-TEST(TorqueLoopSimArm, DropRateFaultsAtTheFirstThirdMissInARow) {
+TEST(TorqueLoopSimArm, DropRateFaultsAsMissedRepliesAtTheLimit) {
   RowConfig cfg;
   cfg.name = "drop";
   cfg.simarm_flags = {"--drop-rate", "0.2", "--seed", "7"};
@@ -863,14 +1078,15 @@ TEST(TorqueLoopSimArm, DropRateFaultsAtTheFirstThirdMissInARow) {
   const RowResult r = runRowRetryingStalls(cfg);
   COSMIK_SKIP_IF_HOST_STALLED(r);
   ASSERT_TRUE(r.enabled) << r.enable_error;  // enableAll repeats the enable frames
-  // 20 % per direction loses 36 % of a motor's replies: 1-2 misses in a row are counted and
-  // ridden through (the loop keeps its last finite state), the third latches the driver's motor
-  // fault, and the loop reports it at once (motor fault before its own 5-cycle miss limit).
-  const std::uint32_t limit = driverMissLimit();
+  // 20 % per direction loses 36 % of a motor's replies: up to missed_reply_limit - 1 misses in a
+  // row are counted and ridden through (the loop keeps its last finite state); the loop faults
+  // with kMissedReplies in the cycle a motor reaches the limit, naming the lowest such joint.
+  // The motors report no error, so the driver flags no motor fault.
+  const std::uint32_t limit = missLimit();
   const long x = firstConsecutiveMiss(r, limit);
   ASSERT_GE(x, 0);
   const long f = firstIn(r, LoopMode::kFault);
-  EXPECT_EQ(f, x) << "fault in the cycle of the " << limit << "rd miss in a row";
+  EXPECT_EQ(f, x) << "fault in the cycle of miss number " << limit << " in a row";
   std::printf("[drop] fault at cycle %ld after %llu counted misses in %zu cycles with a miss\n", f,
               static_cast<unsigned long long>(f > 0 ? r.telemetry[static_cast<std::size_t>(f - 1)].counters.missed_replies : 0),
               cyclesWithMiss(r, 0, static_cast<std::size_t>(std::max(f, 0L))));
@@ -878,7 +1094,11 @@ TEST(TorqueLoopSimArm, DropRateFaultsAtTheFirstThirdMissInARow) {
     EXPECT_GT(r.telemetry[static_cast<std::size_t>(f - 1)].counters.missed_replies, 0u);
     EXPECT_GT(cyclesWithMiss(r, 0, static_cast<std::size_t>(f)), 0u) << "misses before the fault were ridden through";
   }
-  expectDampingStopThenDisabled(r, f, FaultReason::kMotorFault, lowestJointAtMiss(r, x, limit));
+  std::size_t motor_fault_flags = 0;
+  for (const ExchangeRecord& e : r.records)
+    for (int j = 0; j < kDof; ++j) motor_fault_flags += e.fault[static_cast<std::size_t>(j)] ? 1 : 0;
+  EXPECT_EQ(motor_fault_flags, 0u) << "lost frames are not a motor-reported error";
+  expectDampingStopThenDisabled(r, f, FaultReason::kMissedReplies, lowestJointAtMiss(r, x, limit));
 }
 
 TEST(TorqueLoopSimArm, DeadMotorFailsTheEnableThenFaultsNamingItsJoint) {
@@ -886,8 +1106,9 @@ TEST(TorqueLoopSimArm, DeadMotorFailsTheEnableThenFaultsNamingItsJoint) {
   cfg.name = "dead";
   cfg.simarm_flags = {"--dead-motor", "3"};  // 1-based: panda_joint3, joint index 2
   cfg.run_s = 3.0;
-  // Shorter than the motors' 50 ms communication timeout: the healthy ones answered the first
-  // enable round and must still be enabled when the loop's first command arrives.
+  // Short: while enableAll waits for joint 3 the enabled motors have no torque command and the
+  // arm falls. (That enableAll keeps the answering motors from timing out when it waits longer
+  // than their 50 ms communication timeout is asserted in tests/drivers/arm/arm_driver_test.cpp.)
   cfg.enable_timeout = 30ms;
   const RowResult r = runRowRetryingStalls(cfg);
   COSMIK_SKIP_IF_HOST_STALLED(r);
@@ -899,14 +1120,25 @@ TEST(TorqueLoopSimArm, DeadMotorFailsTheEnableThenFaultsNamingItsJoint) {
   for (const ExchangeRecord& x : r.records) fresh3 += x.fresh[2] ? 1 : 0;
   EXPECT_EQ(fresh3, 0u);
   EXPECT_NE(r.child_output.find("panda_joint3=dead"), std::string::npos) << r.child_output;
+  EXPECT_EQ(r.child_output.find("comm-loss"), std::string::npos) << r.child_output;
   // Run anyway (as a daemon that ignored the failed enable would): no complete feedback, so no
-  // hold is latched and the loop sends zero torque until the driver latches joint 3's motor
-  // fault on its third missed reply, which the loop reports in that same cycle.
-  const std::uint32_t limit = driverMissLimit();
+  // hold is latched and the loop sends zero torque until joint 3 has missed missed_reply_limit
+  // replies in a row; then it faults with kMissedReplies naming joint 3. The pose was never
+  // known, so the damping stop is motor-side damping without gravity torque on every joint.
+  const std::uint32_t limit = missLimit();
   const long f = firstIn(r, LoopMode::kFault);
   EXPECT_EQ(f, static_cast<long>(limit) - 1);
   EXPECT_EQ(firstConsecutiveMiss(r, limit), f);
-  expectDampingStopThenDisabled(r, f, FaultReason::kMotorFault, 2);
+  EXPECT_EQ(firstCompleteFeedback(r), -1);
+  for (long i = 0; i < f; ++i) {
+    EXPECT_EQ(r.telemetry[static_cast<std::size_t>(i)].mode, LoopMode::kHold) << "cycle " << i;
+    for (int j = 0; j < kDof; ++j) EXPECT_EQ(r.telemetry[static_cast<std::size_t>(i)].tau_cmd_Nm[j], 0.0) << "cycle " << i;
+  }
+  std::size_t motor_fault_flags = 0;
+  for (const ExchangeRecord& e : r.records)
+    for (int j = 0; j < kDof; ++j) motor_fault_flags += e.fault[static_cast<std::size_t>(j)] ? 1 : 0;
+  EXPECT_EQ(motor_fault_flags, 0u) << "a silent motor is missing, not reporting an error";
+  expectDampingStopThenDisabled(r, f, FaultReason::kMissedReplies, 2);
 }
 
 TEST(TorqueLoopSimArm, TrafficStopFaultsAsSilentMotorsNotBusOffOverLoopback) {
@@ -920,8 +1152,9 @@ TEST(TorqueLoopSimArm, TrafficStopFaultsAsSilentMotorsNotBusOffOverLoopback) {
   ASSERT_TRUE(r.enabled) << r.enable_error;
   EXPECT_NE(r.child_output.find("traffic stopped"), std::string::npos) << r.child_output;
   // The UDP fallback has no error frames, so the bus never reports bus-off: every motor falls
-  // silent at once, the driver latches all of them on the third missed cycle and the loop names
-  // the lowest joint index. (kBusOff needs SocketCAN or the in-process medium.)
+  // silent at once, all reach missed_reply_limit in the same cycle and the loop faults with
+  // kMissedReplies naming the lowest joint index. (kBusOff needs SocketCAN or the in-process
+  // medium; the torque loop test covers that reaction.)
   std::size_t bus_off = 0, not_ok = 0;
   for (const ExchangeRecord& x : r.records) {
     bus_off += x.bus_off ? 1 : 0;
@@ -929,7 +1162,7 @@ TEST(TorqueLoopSimArm, TrafficStopFaultsAsSilentMotorsNotBusOffOverLoopback) {
   }
   EXPECT_EQ(bus_off, 0u);
   EXPECT_EQ(not_ok, 0u) << "sending still works; only replies stop";
-  const std::uint32_t limit = driverMissLimit();
+  const std::uint32_t limit = missLimit();
   const long x = firstConsecutiveMiss(r, limit);
   ASSERT_GE(x, 0);
   const long f = firstIn(r, LoopMode::kFault);
@@ -945,7 +1178,8 @@ TEST(TorqueLoopSimArm, TrafficStopFaultsAsSilentMotorsNotBusOffOverLoopback) {
   for (std::size_t i = static_cast<std::size_t>(f); i < r.records.size(); ++i)
     for (int j = 0; j < kDof; ++j) fresh_after += r.records[i].fresh[static_cast<std::size_t>(j)] ? 1 : 0;
   EXPECT_EQ(fresh_after, 0u) << "replies after the traffic stopped";
-  expectDampingStopThenDisabled(r, f, FaultReason::kMotorFault, lowestJointAtMiss(r, x, limit));
+  EXPECT_EQ(lowestJointAtMiss(r, x, limit), 0);
+  expectDampingStopThenDisabled(r, f, FaultReason::kMissedReplies, 0);
   for (const TelemetrySample& s : r.telemetry) EXPECT_NE(s.fault_reason, FaultReason::kBusOff);
 }
 
@@ -977,7 +1211,8 @@ TEST(TorqueLoopSimArm, SilentPlannerStopsTheMovingArmWithinLimitsThenHolds) {
   const TelemetrySample& s0 = r.telemetry[static_cast<std::size_t>(stopping)];
   EXPECT_TRUE(s0.events & kEventHeartbeatLost);
   EXPECT_GT(s0.t_ns - r.last_beat_ns, defaults.heartbeat_timeout.count());
-  EXPECT_LE(s0.t_ns - r.last_beat_ns, defaults.heartbeat_timeout.count() + kPeriodNs);
+  EXPECT_LE(r.telemetry[static_cast<std::size_t>(stopping - 1)].t_ns - r.last_beat_ns, defaults.heartbeat_timeout.count())
+      << "the cycle before the stop was within the timeout (cycles skipped after a late wake-up leave no sample)";
   std::size_t wrong_mode = 0;
   for (long i = stopping; i < hold; ++i) wrong_mode += r.telemetry[static_cast<std::size_t>(i)].mode != LoopMode::kStopping;
   for (std::size_t i = static_cast<std::size_t>(hold); i < r.telemetry.size(); ++i)

@@ -13,6 +13,7 @@
 #include "drivers/arm/make_bus.hpp"
 #include "drivers/sim/mujoco_arm.hpp"
 #include "planner/model/robot_description.hpp"
+#include "rt/thread_setup.hpp"
 #include "tools/simarm/sim_motor_bus.hpp"
 
 namespace {
@@ -62,6 +63,8 @@ int main(int argc, char** argv) {
   std::vector<std::string> fault_motors;
   double bus_off_after = -1.0;
   unsigned long seed = 1;
+  int fifo_priority = 0;
+  bool brakes = false;
   app.add_option("--bus", bus_uris,
                  "bus per configured bus, in order: socketcan:IFACE, loopback:NAME:INDEX/COUNT")->required();
   app.add_option("--config", config_path, "arm driver YAML (motors, ids, ranges)");
@@ -75,6 +78,11 @@ int main(int argc, char** argv) {
   app.add_option("--fault-motor", fault_motors, "J:CODE, joint number (1-based) reporting Damiao error CODE (e.g. 3:0xA)");
   app.add_option("--bus-off-after", bus_off_after, "stop all traffic after S seconds");
   app.add_option("--seed", seed, "seed of the frame-drop generator");
+  app.add_flag("--brakes", brakes, "holding brakes on every joint while its motor gives no torque (else a disabled arm falls)");
+  app.add_option("--fifo-priority", fifo_priority,
+                 "run the motors at this SCHED_FIFO priority (1..99) when permitted, so that the simulated "
+                 "hardware is not held off the CPU more than real motors are; 0: SCHED_OTHER")
+      ->check(CLI::Range(0, 99));
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -89,6 +97,7 @@ int main(int argc, char** argv) {
 
     simarm::SimArmOptions options;
     options.comm_timeout = std::chrono::milliseconds(comm_timeout_ms);
+    options.brakes = brakes;
     options.drop_rate = drop_rate;
     options.reply_delay = std::chrono::microseconds(static_cast<long>(reply_delay_ms * 1000.0));
     options.dead_motor = dead_motor - 1;
@@ -111,6 +120,12 @@ int main(int argc, char** argv) {
       if (bus_uris[b].rfind("inprocess:", 0) == 0) options.bus_off_media.push_back(arm::inProcessMedium(bus_uris[b].substr(10)));
     }
     simarm::SimMotorBus sim(config, std::move(buses), plant, options);
+    if (fifo_priority > 0) {
+      rt::ThreadConfig tc;
+      tc.fifo_priority = fifo_priority;
+      for (const std::string& w : rt::configureCurrentThread(tc, rt::RealtimePolicy::kIgnore))
+        std::fprintf(stderr, "cosmik-simarm: warning: %s\n", w.c_str());
+    }
     g_sim = &sim;
     struct sigaction sa {};
     sa.sa_handler = onSignal;

@@ -1,0 +1,3 @@
+cosmik_add_test(planner_loop_test
+  SOURCES planner_loop_test.cpp
+  LIBS cosmik_daemon cosmik_torque_loop_testing)

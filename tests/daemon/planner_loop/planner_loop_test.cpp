@@ -1,0 +1,265 @@
+// The planner thread's decisions, iteration by iteration on a virtual clock: when it plans and
+// publishes, how it judges the age of human data under each stale policy, operator pause and
+// resume, goal reached and goal abandoned.
+#include <gtest/gtest.h>
+
+#include <memory>
+
+#include "daemon/config/daemon_config.hpp"
+#include "daemon/planner_loop/planner_loop.hpp"
+#include "drivers/sim/mujoco_arm.hpp"
+#include "tests/daemon/torque_loop/sim_arm_io.hpp"
+
+namespace cosmik::daemon {
+namespace {
+
+constexpr std::int64_t kMs = 1'000'000;
+
+Eigen::VectorXd qReady() {
+  Eigen::VectorXd q(7);
+  q << 0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785;
+  return q;
+}
+
+class PlannerLoopTest : public ::testing::Test {
+ protected:
+  void SetUp() override { build(); }
+
+  void build() {
+    config_ = loadDaemonConfig(std::string(COSMIK_SOURCE_DIR) + "/daemon/cosmikd_sim.yaml");
+    config_.planner.samples = 64;
+    config_.planner.horizon = 20;
+    config_.planner.threads = 1;
+    edit_(config_);
+    plant_ = std::make_unique<sim::MujocoArm>(config_.robot.urdf_path, config_.robot.model);
+    io_ = std::make_unique<testing::SimArmIo>(*plant_);
+    loop_ = std::make_unique<TorqueLoop>(config_.robot.model, config_.gains, config_.torque_loop,
+                                         TorqueLoopPorts{*io_, plans_, heartbeat_, loop_states_, telemetry_});
+    planner_ = std::make_unique<PlannerLoop>(
+        config_, PlannerPorts{states_, humans_, scenes_, goals_, plans_, reports_, heartbeat_, *loop_});
+  }
+
+  /// The arm at rest at q in `mode`, measured at now.
+  void publishState(std::int64_t now_ns, const Eigen::VectorXd& q, LoopMode mode = LoopMode::kHold) {
+    RobotStateSample s;
+    s.t_ns = now_ns;
+    s.t_s = static_cast<double>(now_ns) * 1e-9;
+    s.dof = 7;
+    s.valid = true;
+    s.mode = mode;
+    for (int j = 0; j < 7; ++j) s.q_rad[static_cast<std::size_t>(j)] = q[j];
+    states_.writeFromWriter(s);
+  }
+
+  /// A forearm far from the arm, captured at capture_ns.
+  void publishHuman(std::int64_t capture_ns) {
+    HumanFrame h;
+    h.sequence = ++human_seq_;
+    h.receive_ns = capture_ns + 40 * kMs;
+    h.capture_ns = capture_ns;
+    h.n = 1;
+    h.capsules[0] = {{1.0, 0.6, 0.3}, {1.2, 0.6, 0.3}, 0.05, 6};
+    humans_.writeFromWriter(h);
+  }
+
+  void publishGoal(std::int64_t now_ns, std::int64_t id, const Eigen::VectorXd& q_goal) {
+    GoalFrame g;
+    g.goal_id = id;
+    g.receive_ns = now_ns;
+    g.joint_goal = true;
+    g.dof = 7;
+    for (int j = 0; j < 7; ++j) g.q_rad[static_cast<std::size_t>(j)] = q_goal[j];
+    g.joint_tolerance_rad = 0.02;
+    goals_.writeFromWriter(g);
+  }
+
+  const PlanReport& iterate(std::int64_t now_ns) {
+    planner_->iterate(now_ns);
+    return reports_.readFromReader();
+  }
+
+  std::uint64_t newestPlanSequence() { return plans_.readFromReader().sequence; }
+
+  std::function<void(DaemonConfig&)> edit_ = [](DaemonConfig&) {};
+  DaemonConfig config_;
+  std::unique_ptr<sim::MujocoArm> plant_;
+  std::unique_ptr<testing::SimArmIo> io_;
+  rt::TripleBuffer<control::Plan> plans_;
+  rt::TripleBuffer<RobotStateSample> states_, loop_states_;
+  rt::TripleBuffer<HumanFrame> humans_;
+  rt::TripleBuffer<SceneFrame> scenes_;
+  rt::TripleBuffer<GoalFrame> goals_;
+  rt::TripleBuffer<PlanReport> reports_;
+  PlannerHeartbeat heartbeat_;
+  TelemetryRing telemetry_;
+  std::unique_ptr<TorqueLoop> loop_;
+  std::unique_ptr<PlannerLoop> planner_;
+  std::uint64_t human_seq_ = 0;
+};
+
+Eigen::VectorXd qAway() {
+  Eigen::VectorXd q = qReady();
+  q[0] = 0.6;
+  return q;
+}
+
+TEST_F(PlannerLoopTest, WithoutAGoalItBeatsButDoesNotPlan) {
+  const std::int64_t t = 10'000 * kMs;
+  publishState(t, qReady());
+  publishHuman(t - 50 * kMs);
+  const PlanReport& r = iterate(t);
+  EXPECT_EQ(r.idle, PlannerIdleReason::kNoGoal);
+  EXPECT_FALSE(r.planned);
+  EXPECT_EQ(newestPlanSequence(), 0u);
+  EXPECT_EQ(heartbeat_.lastBeatNs(), t);
+}
+
+TEST_F(PlannerLoopTest, PlansTowardsAGoalWithFreshHumanDataGrownByItsAge) {
+  std::int64_t t = 10'000 * kMs;
+  publishState(t, qReady());
+  publishHuman(t - 60 * kMs);
+  publishGoal(t, 5, qAway());
+  const PlanReport& r = iterate(t);
+  ASSERT_EQ(r.idle, PlannerIdleReason::kNone) << toString(r.idle);
+  EXPECT_TRUE(r.planned);
+  EXPECT_EQ(r.goal_id, 5);
+  EXPECT_EQ(r.goal_state, GoalState::kActive);
+  EXPECT_FALSE(r.human_stale);
+  EXPECT_NEAR(r.human_age_s, 0.060, 1e-9);
+  EXPECT_NEAR(r.human_inflation_m, 0.060 * config_.human.speed_bound_m_s, 1e-9);
+  EXPECT_EQ(newestPlanSequence(), 1u);
+  EXPECT_EQ(r.plan.sequence, 1u);
+  EXPECT_DOUBLE_EQ(r.plan.t_start_s, static_cast<double>(t) * 1e-9);
+  t += 20 * kMs;
+  publishState(t, qReady());
+  iterate(t);
+  EXPECT_EQ(newestPlanSequence(), 2u);
+}
+
+TEST_F(PlannerLoopTest, StopPolicyHoldsOffWhileTheHumanDataIsStaleAndResumesOnFreshData) {
+  std::int64_t t = 10'000 * kMs;
+  publishState(t, qReady());
+  publishHuman(t - 10 * kMs);
+  publishGoal(t, 5, qAway());
+  ASSERT_TRUE(iterate(t).planned);
+  // Past max_age (250 ms) without a new frame.
+  t += 300 * kMs;
+  publishState(t, qReady(), LoopMode::kTracking);
+  const PlanReport& stale = iterate(t);
+  EXPECT_EQ(stale.idle, PlannerIdleReason::kHumanStale);
+  EXPECT_TRUE(stale.human_stale);
+  EXPECT_FALSE(stale.planned);
+  EXPECT_EQ(stale.goal_state, GoalState::kActive) << "the goal waits for fresh data";
+  const std::uint64_t held = newestPlanSequence();
+  t += 20 * kMs;
+  iterate(t);
+  EXPECT_EQ(newestPlanSequence(), held) << "no plan while stale";
+  EXPECT_EQ(heartbeat_.lastBeatNs(), t) << "idle is not silent";
+  publishHuman(t - 30 * kMs);
+  t += 20 * kMs;
+  publishState(t, qReady());
+  EXPECT_TRUE(iterate(t).planned);
+  EXPECT_GT(newestPlanSequence(), held);
+}
+
+TEST_F(PlannerLoopTest, InflatePolicyPlansOnWithGrownCapsulesUpToItsBound) {
+  edit_ = [](DaemonConfig& c) {
+    c.human.stale_policy = StaleHumanPolicy::kInflate;
+    c.human.speed_bound_m_s = 1.0;
+    c.human.max_inflation_m = 0.4;
+  };
+  build();
+  std::int64_t t = 10'000 * kMs;
+  publishState(t, qReady());
+  publishHuman(t - 10 * kMs);
+  publishGoal(t, 5, qAway());
+  ASSERT_TRUE(iterate(t).planned);
+  t += 300 * kMs;  // 310 ms old: stale, grown by 0.31 m
+  publishState(t, qReady());
+  const PlanReport& grown = iterate(t);
+  EXPECT_TRUE(grown.human_stale);
+  EXPECT_TRUE(grown.planned);
+  EXPECT_NEAR(grown.human_inflation_m, 0.31, 1e-9);
+  t += 100 * kMs;  // 410 ms: beyond max_inflation
+  publishState(t, qReady());
+  const PlanReport& beyond = iterate(t);
+  EXPECT_EQ(beyond.idle, PlannerIdleReason::kHumanStale);
+  EXPECT_FALSE(beyond.planned);
+}
+
+TEST_F(PlannerLoopTest, NoHumanDataYetCountsAsStaleOnlyWhenRequired) {
+  std::int64_t t = 10'000 * kMs;
+  publishState(t, qReady());
+  publishGoal(t, 5, qAway());
+  EXPECT_EQ(iterate(t).idle, PlannerIdleReason::kHumanStale);
+  edit_ = [](DaemonConfig& c) { c.human.required = false; };
+  build();
+  publishState(t, qReady());
+  publishGoal(t, 5, qAway());
+  EXPECT_TRUE(iterate(t).planned);
+}
+
+TEST_F(PlannerLoopTest, OperatorPauseAndResume) {
+  std::int64_t t = 10'000 * kMs;
+  publishState(t, qReady());
+  publishHuman(t);
+  publishGoal(t, 5, qAway());
+  ASSERT_TRUE(iterate(t).planned);
+  planner_->requestPause();
+  t += 20 * kMs;
+  publishState(t, qReady());
+  publishHuman(t);
+  EXPECT_EQ(iterate(t).idle, PlannerIdleReason::kPaused);
+  planner_->requestResume();
+  t += 20 * kMs;
+  publishState(t, qReady());
+  publishHuman(t);
+  EXPECT_TRUE(iterate(t).planned);
+}
+
+TEST_F(PlannerLoopTest, AGoalIsReachedOnlyAfterTheArmSettlesWithinTolerance) {
+  std::int64_t t = 10'000 * kMs;
+  publishState(t, qReady());
+  publishHuman(t);
+  Eigen::VectorXd q_goal = qReady();
+  q_goal[0] += 0.01;  // within the 0.02 rad tolerance of where the arm is
+  publishGoal(t, 8, q_goal);
+  EXPECT_EQ(iterate(t).goal_state, GoalState::kActive);
+  for (int i = 0; i < 9; ++i) {  // 180 ms at rest: settle_time is 200 ms
+    t += 20 * kMs;
+    publishState(t, qReady());
+    publishHuman(t);
+    EXPECT_EQ(iterate(t).goal_state, GoalState::kActive) << i;
+  }
+  t += 40 * kMs;
+  publishState(t, qReady());
+  publishHuman(t);
+  const PlanReport& r = iterate(t);
+  EXPECT_EQ(r.goal_state, GoalState::kReached);
+  EXPECT_EQ(r.goals_reached, 1);
+  EXPECT_EQ(r.idle, PlannerIdleReason::kGoalReached);
+  EXPECT_FALSE(r.planned);
+}
+
+TEST_F(PlannerLoopTest, AFaultAbandonsTheGoal) {
+  std::int64_t t = 10'000 * kMs;
+  publishState(t, qReady());
+  publishHuman(t);
+  publishGoal(t, 5, qAway());
+  ASSERT_TRUE(iterate(t).planned);
+  t += 20 * kMs;
+  publishState(t, qReady(), LoopMode::kFault);
+  publishHuman(t);
+  const PlanReport& r = iterate(t);
+  EXPECT_EQ(r.goal_state, GoalState::kAbandoned);
+  EXPECT_EQ(r.idle, PlannerIdleReason::kArmNotReady);
+  // A new goal after the fault is cleared is pursued again.
+  t += 20 * kMs;
+  publishState(t, qReady());
+  publishHuman(t);
+  publishGoal(t, 6, qAway());
+  EXPECT_TRUE(iterate(t).planned);
+}
+
+}  // namespace
+}  // namespace cosmik::daemon
