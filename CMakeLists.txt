@@ -14,6 +14,11 @@ endif()
 set(COSMIK_ARCH "x86-64-v3" CACHE STRING "Value for -march (empty: compiler default)")
 option(COSMIK_WERROR "Treat warnings as errors" OFF)
 option(COSMIK_BUILD_TESTS "Build unit and integration tests" ON)
+# AddressSanitizer + UBSan on every target (tests/sanitize/run builds such a tree in
+# build-sanitize/). Tests that cannot run instrumented are left out of that tree.
+option(COSMIK_SANITIZE "Instrument everything with -fsanitize=address,undefined" OFF)
+# libFuzzer targets of the input decoders (tests/fuzz/run-fuzzers); needs clang and COSMIK_SANITIZE.
+option(COSMIK_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wno-psabi)
 if(COSMIK_WERROR)
@@ -21,6 +26,24 @@ if(COSMIK_WERROR)
 endif()
 if(COSMIK_ARCH)
   add_compile_options(-march=${COSMIK_ARCH})
+endif()
+if(COSMIK_SANITIZE)
+  # -O1 after the build type's -O3: a sanitized build is for finding bugs, not for speed.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -O1 -g)
+  add_link_options(-fsanitize=address,undefined)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # GCC 12's flow analysis under ASan reports uninitialised reads inside libstdc++ (std::regex,
+    # std::function) that the uninstrumented build does not; the sanitizer checks the real thing.
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
+endif()
+if(COSMIK_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang" OR NOT COSMIK_SANITIZE)
+    message(FATAL_ERROR "COSMIK_FUZZ needs CMAKE_CXX_COMPILER=clang++ and COSMIK_SANITIZE=ON")
+  endif()
+  # Coverage feedback from every project source; only the fuzz targets link the fuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
@@ -46,9 +69,14 @@ add_subdirectory(planner)
 add_subdirectory(drivers)
 add_subdirectory(daemon)
 add_subdirectory(tools)
+# Install rules and the .deb; after every folder that defines a program it installs.
+add_subdirectory(systemd)
 
 if(COSMIK_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+if(COSMIK_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

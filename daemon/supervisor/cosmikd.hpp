@@ -23,7 +23,6 @@ enum ExitCode : int {
   kExitOk = 0,            ///< SIGTERM/SIGINT: controlled stop, motors disabled
   kExitStartupFailed = 1, ///< motors, bus, LCM or real-time setup failed; nothing moved
   kExitBadConfig = 2,     ///< the configuration was refused
-  kExitRuntimeFault = 3,  ///< a loop died; motors disabled as far as the bus allowed
 };
 
 class Cosmikd {
