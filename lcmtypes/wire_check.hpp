@@ -4,8 +4,9 @@
 // bytes exist (an empty inner dimension consumes none), and a string length of 0 makes it read
 // out of bounds; one hostile datagram could allocate gigabytes or crash the receiver. This walks
 // the wire format without allocating and refuses negative counts, counts above the documented
-// MAX_*, strings longer than MAX_STRING_LENGTH, truncation and trailing bytes.
+// MAX_*, strings longer than MAX_STRING_LENGTH or with a NUL inside, truncation and trailing bytes.
 #include <cstdint>
+#include <cstring>
 
 #include "cosmik/command_t.hpp"
 #include "cosmik/goal_t.hpp"
@@ -58,6 +59,10 @@ class WireReader {
     if (n < 1 || n - 1 > max_chars) return fail("string length zero or above MAX_STRING_LENGTH");
     if (n > len_ - pos_) return fail("truncated");
     if (p_[pos_ + n - 1] != 0) return fail("string not NUL-terminated");
+    // LCM's encode() writes strlen() characters but getEncodedSize() counts size(): a decoded
+    // NUL inside a string would re-encode short, leaving bytes of the buffer unwritten.
+    if (std::memchr(p_ + pos_, 0, static_cast<std::size_t>(n - 1)) != nullptr)
+      return fail("string holds a NUL before its end");
     pos_ += n;
     return true;
   }

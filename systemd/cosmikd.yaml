@@ -38,7 +38,7 @@ torque_loop:
   max_plan_age_ms: 0          # a plan older than this counts as stale (0: only its horizon)
   heartbeat_timeout_ms: 100   # planner silent this long: stop the arm and hold
   max_plan_deviation_rad: 0.1 # plans starting further than this from the measured q are refused
-  missed_reply_limit: 3       # consecutive missed replies of one motor that make a fault
+  missed_reply_limit: 5       # consecutive missed replies of one motor that make a fault
   fault_damping_ms: 300       # damping stop before the motors are disabled on a fault
   # gains: {kp_Nm_rad: [7 values], kd_Nms_rad: [7 values]}   # default: tuned for the Panda
 

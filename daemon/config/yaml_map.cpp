@@ -103,8 +103,12 @@ YAML::Node YamlMap::node(const char* key) const { return has(key) ? node_[key] :
 
 void YamlMap::rejectUnknown(std::initializer_list<const char*> known) const {
   if (!node_.IsMap()) return;
+  std::vector<std::string> seen;
   for (const auto& kv : node_) {
     const std::string k = kv.first.as<std::string>();
+    // yaml-cpp keeps one of two equal keys without a word: the other's settings would be lost.
+    if (std::find(seen.begin(), seen.end(), k) != seen.end()) throw std::invalid_argument(keyPath(k.c_str()) + ": given twice");
+    seen.push_back(k);
     if (std::none_of(known.begin(), known.end(), [&](const char* c) { return k == c; })) {
       std::string all;
       for (const char* c : known) all += (all.empty() ? "" : ", ") + std::string(c);

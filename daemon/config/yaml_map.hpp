@@ -41,7 +41,7 @@ class YamlMap {
   /// The raw node under `key` (undefined when absent).
   [[nodiscard]] YAML::Node node(const char* key) const;
 
-  /// Fails on the first key not in `known`.
+  /// Fails on the first key not in `known`, and on a key given twice.
   void rejectUnknown(std::initializer_list<const char*> known) const;
 
   [[nodiscard]] const std::string& path() const { return path_; }

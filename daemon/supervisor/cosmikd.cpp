@@ -113,37 +113,45 @@ int Cosmikd::startUp() {
     return kExitStartupFailed;
   }
 
-  if (config_.enable_on_start) {
-    if (!driver_->enableAll(config_.enable_timeout)) {
-      logError("arm", "%s", driver_->lastError().c_str());
-      driver_->disableAll();
-      return kExitStartupFailed;
-    }
-    const arm::JointFeedback& fb = driver_->latest();
-    for (int j = 0; j < dof; ++j) {
-      const model::JointLimits& l = config_.robot.model.joints[static_cast<std::size_t>(j)].limits;
-      const double q = fb.q_rad[static_cast<std::size_t>(j)];
-      const double m = config_.torque_loop.q_fault_margin_rad;
-      if (!std::isfinite(q) || q < l.q_min_rad - m || q > l.q_max_rad + m) {
-        logError("arm", "joint %d (%s) at %.3f rad is outside its limits [%.3f, %.3f]: not starting", j + 1,
-                 config_.robot.model.joints[static_cast<std::size_t>(j)].name.c_str(), q, l.q_min_rad, l.q_max_rad);
-        driver_->disableAll();
-        return kExitStartupFailed;
-      }
-    }
-    motors_enabled_ = true;
-    logInfo("arm", "all %d motors enabled", dof);
-  }
-  // The motors time out when no command follows their enable: start the loop at once.
+  // The torque thread is set up first and waits parked: the motors' communication timeout runs
+  // from their enable, so the first cycle must follow it at once (arm_io.hpp).
   torque_thread_ = std::make_unique<TorqueThread>(*loop_, *torque_periodic_, config_.torque_thread, rt_policy_);
   try {
-    logWarnings("torque", torque_thread_->start());
+    logWarnings("torque", torque_thread_->startParked());
   } catch (const std::exception& e) {
     logError("torque", "torque thread setup failed: %s", e.what());
-    driver_->disableAll();
     return kExitStartupFailed;
   }
-  if (!motors_enabled_) loop_->requestDisableFromNonRT();
+  std::string refused;
+  if (config_.enable_on_start) {
+    if (!driver_->enableAll(config_.enable_timeout)) {
+      refused = driver_->lastError();
+    } else {
+      const arm::JointFeedback& fb = driver_->latest();
+      for (int j = 0; j < dof && refused.empty(); ++j) {
+        const model::JointLimits& l = config_.robot.model.joints[static_cast<std::size_t>(j)].limits;
+        const double q = fb.q_rad[static_cast<std::size_t>(j)];
+        const double m = config_.torque_loop.q_fault_margin_rad;
+        if (!std::isfinite(q) || q < l.q_min_rad - m || q > l.q_max_rad + m)
+          refused = "joint " + std::to_string(j + 1) + " (" + config_.robot.model.joints[static_cast<std::size_t>(j)].name +
+                    ") at " + std::to_string(q) + " rad is outside its limits [" + std::to_string(l.q_min_rad) + ", " +
+                    std::to_string(l.q_max_rad) + "]: not starting";
+      }
+      if (refused.empty()) {
+        torque_thread_->unpark();
+        motors_enabled_ = true;
+      }
+    }
+    if (!refused.empty()) {
+      driver_->disableAll();
+      logError("arm", "%s", refused.c_str());
+      return kExitStartupFailed;
+    }
+    logInfo("arm", "all %d motors enabled", dof);
+  } else {
+    loop_->requestDisableFromNonRT();  // hold nothing until ENABLE
+    torque_thread_->unpark();
+  }
   return kExitOk;
 }
 

@@ -10,7 +10,8 @@ TorqueThread::TorqueThread(TorqueLoop& loop, rt::PeriodicLoop& periodic, ThreadP
 
 TorqueThread::~TorqueThread() { stop(); }
 
-rt::SetupWarnings TorqueThread::start() {
+rt::SetupWarnings TorqueThread::startParked() {
+  park_request_.store(true, std::memory_order_release);
   std::future<rt::SetupWarnings> ready = ready_.get_future();
   thread_ = std::thread([this] { body(); });
   try {

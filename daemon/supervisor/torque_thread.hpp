@@ -20,10 +20,11 @@ class TorqueThread {
   TorqueThread(const TorqueThread&) = delete;
   TorqueThread& operator=(const TorqueThread&) = delete;
 
-  /// Starts the thread and returns once its real-time setup is done, with what could not be
-  /// applied (RealtimePolicy::kIgnore). Under kEnforce a failed setup is rethrown here and the
-  /// loop never runs.
-  rt::SetupWarnings start();
+  /// Starts the thread parked and returns once its real-time setup is done, with what could not
+  /// be applied (RealtimePolicy::kIgnore). Under kEnforce a failed setup is rethrown here and the
+  /// loop never runs. unpark() lets the first cycle run within microseconds: enable the motors
+  /// between the two, so that their communication timeout cannot pass before the first command.
+  rt::SetupWarnings startParked();
   /// Returns once the loop is parked between two cycles. While parked the arm gets no commands:
   /// park only around enabling or disabling the motors.
   void park();

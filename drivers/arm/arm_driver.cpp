@@ -84,7 +84,7 @@ void ArmDriver::handleFrame(int bus, const can::CanFrame& f, bool fresh) {
     if (fresh) {
       latest_.fresh[sj] = true;
       waiting_[sj] = false;
-    } else {
+    } else if (after_exchange_) {
       ++counters_[sj].late_replies;
     }
     return;
@@ -163,6 +163,7 @@ bool ArmDriver::exchange(const JointCommand& command, JointFeedback& feedback, C
     latest_.fault[sj] = latched_fault_[sj];
   }
   drainErrorEvents();
+  after_exchange_ = true;
   feedback = latest_;
   return sent > 0;
 }
@@ -177,6 +178,7 @@ std::string ArmDriver::describe(int joint) const {
 
 bool ArmDriver::enableAll(std::chrono::milliseconds timeout) {
   const auto give_up = Clock::now() + timeout;
+  after_exchange_ = false;
   latched_fault_.fill(false);
   latest_.consecutive_missed.fill(0);
   latest_.fresh.fill(false);
@@ -224,7 +226,11 @@ bool ArmDriver::enableAll(std::chrono::milliseconds timeout) {
       if (!silent.empty()) last_error_ += " no reply from " + silent + ";";
       if (!faulted.empty()) last_error_ += " not enabled: " + faulted + ";";
       last_error_.pop_back();
-      for (int j = 0; j < dof(); ++j) latest_.fault[static_cast<std::size_t>(j)] = !ok[static_cast<std::size_t>(j)];
+      // A motor that answered but is not enabled reports an error state; a silent one does not.
+      for (int j = 0; j < dof(); ++j) {
+        const auto sj = static_cast<std::size_t>(j);
+        latest_.fault[sj] = !ok[sj] && latest_.fresh[sj];
+      }
       return false;
     }
   }
@@ -236,6 +242,7 @@ bool ArmDriver::enableAll(std::chrono::milliseconds timeout) {
 
 void ArmDriver::disableAll() {
   expect_enabled_ = false;
+  after_exchange_ = false;
   waiting_.fill(false);
   for (int j = 0; j < dof(); ++j)
     if (sendFrame(j, can::disableFrame())) waiting_[static_cast<std::size_t>(j)] = true;

@@ -20,7 +20,7 @@ namespace cosmik::arm {
 struct MotorCounters {
   std::uint64_t replies = 0;              ///< replies decoded and routed to this motor
   std::uint64_t missed = 0;               ///< cycles whose reply did not arrive by the deadline
-  std::uint64_t late_replies = 0;         ///< replies that arrived after their cycle's deadline
+  std::uint64_t late_replies = 0;         ///< replies to exchange() that arrived after its deadline
   std::uint64_t non_finite_commands = 0;  ///< commands with NaN/inf, sent as passive commands
   std::uint64_t clamped_commands = 0;     ///< commands with a field clamped to the motor range
   std::uint64_t tx_failed = 0;            ///< command frames the bus refused
@@ -36,6 +36,8 @@ class ArmDriver final : public ArmIo {
   [[nodiscard]] int dof() const override { return static_cast<int>(config_.motors.size()); }
   [[nodiscard]] bool exchange(const JointCommand& command, JointFeedback& feedback,
                               std::chrono::steady_clock::time_point deadline) override;
+  /// Length of one enable round (frames to every motor, then their replies are collected).
+  static constexpr std::chrono::milliseconds kEnableRound{20};
   /// Sends enable frames to every motor in rounds of kEnableRound until every motor replied in
   /// the enabled state; each round goes to all motors, so none times out while another is still
   /// silent, and on success every motor has had a frame within the last kEnableRound (see
@@ -63,7 +65,6 @@ class ArmDriver final : public ArmIo {
   [[nodiscard]] can::CanBus& bus(int b) { return *buses_[static_cast<std::size_t>(b)]; }
 
  private:
-  static constexpr std::chrono::milliseconds kEnableRound{20};
   static constexpr int kRxBatch = 32;
   static constexpr int kErrorBatch = 16;
 
@@ -84,6 +85,9 @@ class ArmDriver final : public ArmIo {
   std::array<bool, kMaxJoints> latched_fault_{};  ///< a motor-reported error, until the next enableAll
   std::array<bool, kMaxJoints> waiting_{};
   bool expect_enabled_ = false;
+  /// The last call was exchange(): replies still coming in are late cycle replies, not answers
+  /// to enable or disable frames.
+  bool after_exchange_ = false;
   std::uint64_t unexpected_frames_ = 0;
   std::array<can::CanFrame, kRxBatch> rx_{};
   std::array<can::CanErrorEvent, kErrorBatch> errors_{};

@@ -33,6 +33,16 @@ double readPositive(const YAML::Node& map, const char* field, const std::string&
   return x;
 }
 
+// A duration in microseconds, > 0 and at most one second: a slower loop is a typo, and the bound
+// keeps the conversion to an integer count defined.
+std::chrono::microseconds readMicroseconds(const YAML::Node& map, const char* field, const std::string& key,
+                                           double fallback) {
+  constexpr double kMaxUs = 1e6;
+  const double us = readPositive(map, field, key, fallback);
+  if (us > kMaxUs) fail(key + "." + field, "must be at most 1000000 (1 s), got " + YAML::Dump(map[field]));
+  return std::chrono::microseconds(static_cast<long>(us));
+}
+
 can::MotorModel parseModel(const std::string& s, const std::string& key) {
   static const std::map<std::string, can::MotorModel> models{
       {"AK80-9", can::MotorModel::kAk80_9}, {"AK70-10", can::MotorModel::kAk70_10},
@@ -92,7 +102,7 @@ void validate(const ArmDriverConfig& c, const std::string& where) {
     if (m.command_id > can::kMaxExtendedId) fail(key + ".command_id", "above 0x1FFFFFFF");
     if (m.reply_id > can::kMaxExtendedId) fail(key + ".reply_id", "above 0x1FFFFFFF");
     if (m.reply_id == m.command_id) fail(key + ".reply_id", "equals its command_id");
-    if (!can::isValid(m.ranges)) fail(key + ".ranges", "every span must be finite and positive");
+    if (!can::isValid(m.ranges)) fail(key + ".ranges", "every span must be positive, every limit within +-1e6");
     if (m.direction != 1.0 && m.direction != -1.0) fail(key + ".direction", "must be 1 or -1");
     if (!std::isfinite(m.offset_rad)) fail(key + ".offset_rad", "must be finite");
     if (!std::isfinite(m.gear_ratio) || m.gear_ratio <= 0.0) fail(key + ".gear_ratio", "must be > 0");
@@ -116,9 +126,8 @@ ArmDriverConfig loadArmDriverConfig(const YAML::Node& arm, const std::string& wh
   if (!arm || !arm.IsMap()) fail(where, "must be a map");
   checkKeys(arm, where, {"period_us", "reply_deadline_us", "bus_load", "bus_load_limit", "buses", "motors"});
   ArmDriverConfig c;
-  c.period = std::chrono::microseconds(static_cast<long>(readPositive(arm, "period_us", where, 1000)));
-  c.reply_deadline =
-      std::chrono::microseconds(static_cast<long>(readPositive(arm, "reply_deadline_us", where, 800)));
+  c.period = readMicroseconds(arm, "period_us", where, 1000);
+  c.reply_deadline = readMicroseconds(arm, "reply_deadline_us", where, 800);
   if (arm["bus_load"]) {
     const std::string p = read<std::string>(arm["bus_load"], where + ".bus_load", "a string");
     if (p == "reject") c.bus_load_policy = BusLoadPolicy::kReject;

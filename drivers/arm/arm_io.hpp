@@ -26,7 +26,10 @@ struct JointFeedback {
   std::array<double, kMaxJoints> tau_Nm{};     ///< measured torque. [N m]
   std::array<bool, kMaxJoints> fresh{};        ///< a reply arrived this cycle
   std::array<std::uint8_t, kMaxJoints> status{};  ///< motor status/error code (model specific, 0 = none known)
-  std::array<bool, kMaxJoints> fault{};        ///< the motor reports an error state
+  /// The motor reports an error state (an error code, or disabled while it should be enabled).
+  /// Silence is not a fault here: it shows in `fresh` and `consecutive_missed`, and the caller
+  /// decides how many missed replies make a fault.
+  std::array<bool, kMaxJoints> fault{};
   std::array<std::uint32_t, kMaxJoints> consecutive_missed{};  ///< cycles without a reply in a row
   std::int64_t t_ns = 0;                       ///< CLOCK_MONOTONIC time of the exchange. [ns]
 };
@@ -46,8 +49,14 @@ class ArmIo {
   /// lock or throw. Returns false when the exchange could not be attempted at all.
   [[nodiscard]] virtual bool exchange(const JointCommand& command, JointFeedback& feedback,
                                       std::chrono::steady_clock::time_point deadline) = 0;
-  /// Enables or disables every motor (blocking, outside the loop). Never re-zeroes encoders.
+  /// Enables every motor (blocking, outside the loop). Never re-zeroes encoders. An enabled
+  /// motor that gets no frame for its communication timeout disables itself (Damiao: the
+  /// configurable CAN timeout; cosmik-simarm: 50 ms), so after a successful enableAll the caller
+  /// must make the first exchange within that timeout less the age of the motors' last frame
+  /// (ArmDriver: at most one enable round, 20 ms): enable from the torque thread right before
+  /// its first cycle, not before other start-up work.
   virtual bool enableAll(std::chrono::milliseconds timeout) = 0;
+  /// Disables every motor (blocking, outside the loop).
   virtual void disableAll() = 0;
   [[nodiscard]] virtual BusHealth health() const = 0;
 };

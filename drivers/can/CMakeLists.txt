@@ -6,6 +6,7 @@ add_library(cosmik_can
   bus_counters.cpp
   socket_util.cpp
   socketcan_bus.cpp
+  loopback_datagram.cpp
   loopback_bus.cpp
   inprocess_bus.cpp)
 target_include_directories(cosmik_can PUBLIC ${CMAKE_SOURCE_DIR})

@@ -6,20 +6,13 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <cstring>
 #include <system_error>
 
+#include "drivers/can/loopback_datagram.hpp"
 #include "drivers/can/socket_util.hpp"
 
 namespace cosmik::can {
 namespace {
-
-constexpr std::uint8_t kMagic0 = 'C';
-constexpr std::uint8_t kMagic1 = 'K';
-constexpr std::uint8_t kVersion = 1;
-constexpr std::size_t kHeader = 10;
-constexpr std::size_t kMaxDatagram = kHeader + kMaxFdLen;
-constexpr std::uint8_t kFlagExtended = 0x01, kFlagFd = 0x02, kFlagBrs = 0x04;
 
 sockaddr_in loopbackAddr(std::uint16_t port) {
   sockaddr_in a{};
@@ -85,17 +78,8 @@ bool LoopbackBus::send(const CanFrame& frame) {
     counters_.addTxInvalid();
     return false;
   }
-  std::uint8_t buf[kMaxDatagram];
-  buf[0] = kMagic0;
-  buf[1] = kMagic1;
-  buf[2] = kVersion;
-  buf[3] = static_cast<std::uint8_t>((frame.extended ? kFlagExtended : 0) |
-                                     (frame.fd ? kFlagFd : 0) | (frame.brs ? kFlagBrs : 0));
-  buf[4] = static_cast<std::uint8_t>(options_.node_index);
-  buf[5] = frame.len;
-  for (int i = 0; i < 4; ++i) buf[6 + i] = static_cast<std::uint8_t>(frame.id >> (8 * i));
-  std::memcpy(buf + kHeader, frame.data.data(), frame.len);
-  const std::size_t size = kHeader + frame.len;
+  LoopbackDatagram buf;
+  const std::size_t size = encodeLoopbackDatagram(frame, static_cast<std::uint8_t>(options_.node_index), buf);
 
   bool full = false;
   int other_err = 0;
@@ -104,7 +88,7 @@ bool LoopbackBus::send(const CanFrame& frame) {
     const sockaddr_in to = loopbackAddr(static_cast<std::uint16_t>(base_port_ + j));
     ssize_t n;
     do {
-      n = ::sendto(fd_, buf, size, MSG_DONTWAIT, reinterpret_cast<const sockaddr*>(&to), sizeof(to));
+      n = ::sendto(fd_, buf.data(), size, MSG_DONTWAIT, reinterpret_cast<const sockaddr*>(&to), sizeof(to));
     } while (n < 0 && errno == EINTR);
     if (n >= 0) continue;
     if (errno == EAGAIN || errno == EWOULDBLOCK || errno == ENOBUFS) {
@@ -128,7 +112,7 @@ bool LoopbackBus::send(const CanFrame& frame) {
 int LoopbackBus::receive(CanFrame* out, int max, std::chrono::steady_clock::time_point deadline) {
   int count = 0;
   while (count < max) {
-    std::uint8_t buf[kMaxDatagram + 1];  // one spare byte to detect oversize datagrams
+    std::uint8_t buf[kLoopbackMaxDatagramBytes + 1];  // one spare byte to detect oversize datagrams
     sockaddr_in from{};
     socklen_t from_len = sizeof(from);
     detail::RxMeta meta;
@@ -147,32 +131,22 @@ int LoopbackBus::receive(CanFrame* out, int max, std::chrono::steady_clock::time
     }
     if (meta.has_drop_count) counters_.setRxDroppedTotal(meta.drop_count);
 
-    // Accept only well-formed datagrams from 127.0.0.1 ports of this bus.
+    // Accept only well-formed datagrams from 127.0.0.1 ports of this bus that name their port's
+    // node as sender. (This node's own datagrams always parse: send() encodes valid frames only.)
     const int src_port = ntohs(from.sin_port);
     const int sender = src_port - base_port_;
     const bool from_bus = from_len == sizeof(from) && from.sin_family == AF_INET &&
                           from.sin_addr.s_addr == htonl(INADDR_LOOPBACK) && sender >= 0 &&
                           sender < options_.node_count;
-    if (!from_bus || (flags & MSG_TRUNC) != 0 || n < static_cast<ssize_t>(kHeader) ||
-        buf[0] != kMagic0 || buf[1] != kMagic1 || buf[2] != kVersion || buf[4] != sender ||
-        static_cast<std::size_t>(n) != kHeader + buf[5]) {
+    CanFrame f;
+    std::uint8_t sender_index = 0;
+    if (!from_bus || (flags & MSG_TRUNC) != 0 ||
+        !parseLoopbackDatagram({buf, static_cast<std::size_t>(n)}, f, sender_index) ||
+        sender_index != sender) {
       counters_.addRxInvalid();
       continue;
     }
     if (sender == options_.node_index && !options_.receive_own) continue;
-
-    CanFrame f;
-    f.extended = (buf[3] & kFlagExtended) != 0;
-    f.fd = (buf[3] & kFlagFd) != 0;
-    f.brs = (buf[3] & kFlagBrs) != 0;
-    f.len = buf[5];
-    f.id = 0;
-    for (int i = 0; i < 4; ++i) f.id |= static_cast<std::uint32_t>(buf[6 + i]) << (8 * i);
-    if (!isValid(f)) {
-      counters_.addRxInvalid();
-      continue;
-    }
-    std::memcpy(f.data.data(), buf + kHeader, f.len);
     f.rx_timestamp = meta.timestamp;
     out[count++] = f;
   }

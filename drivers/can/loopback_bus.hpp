@@ -18,7 +18,7 @@
 // Multicast is deliberately not used (it can leave the host if the routes allow it).
 //
 // Datagram: "C" "K" version(1) flags(bit0 extended, bit1 FD, bit2 BRS) sender_index len
-//           id(4 bytes, little-endian) data[len].
+//           id(4 bytes, little-endian) data[len] (loopback_datagram.hpp encodes and parses it).
 
 #include <cstdint>
 #include <string>

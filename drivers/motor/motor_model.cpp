@@ -5,7 +5,9 @@
 namespace cosmik::can {
 namespace {
 
-bool spanOk(double lo, double hi) { return std::isfinite(lo) && std::isfinite(hi) && hi > lo; }
+bool spanOk(double lo, double hi) {
+  return std::abs(lo) <= kMaxRangeMagnitude && std::abs(hi) <= kMaxRangeMagnitude && hi > lo;
+}
 
 }  // namespace
 

@@ -37,7 +37,12 @@ struct MotorRanges {
   return r;
 }
 
-// Every span finite and positive. Custom ranges must pass this before they reach the codec.
+// Largest |limit| a range may have. Real motors stay far below; the bound keeps the codec's
+// fixed-point arithmetic ((max - min) times 2^16 - 1) finite, so no value decodes to inf or NaN.
+inline constexpr double kMaxRangeMagnitude = 1e6;
+
+// Every span positive, every limit within +-kMaxRangeMagnitude. Custom ranges must pass this
+// before they reach the codec.
 [[nodiscard]] bool isValid(const MotorRanges& r);
 
 // Factory ranges of a model. Sources:

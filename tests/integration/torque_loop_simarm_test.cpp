@@ -32,6 +32,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <limits>
 #include <memory>
 #include <sstream>
@@ -337,7 +338,7 @@ struct RowResult {
   std::uint64_t overruns = 0;
   std::array<arm::MotorCounters, kDof> motor{};
   std::string child_output;
-  /// When cosmik-simarm was held off the CPU (from its summary): start on CLOCK_MONOTONIC [ns]
+  /// When cosmik-simarm was held off the CPU (its --held-off-log): start on CLOCK_MONOTONIC [ns]
   /// and length [us].
   std::vector<std::pair<std::int64_t, std::int64_t>> sim_held_off;
   bool child_clean_exit = false;
@@ -358,17 +359,12 @@ TorqueLoopConfig loopConfig(const arm::ArmDriverConfig& arm) {
   return c;
 }
 
-/// The "held off the CPU N times at [FROM_NS+US ...]" list of cosmik-simarm's summary.
-std::vector<std::pair<std::int64_t, std::int64_t>> parseHeldOff(const std::string& summary) {
+/// cosmik-simarm's --held-off-log file: "FROM_NS LENGTH_US" per line.
+std::vector<std::pair<std::int64_t, std::int64_t>> readHeldOff(const std::string& path) {
   std::vector<std::pair<std::int64_t, std::int64_t>> out;
-  const auto open = summary.find("held off the CPU");
-  if (open == std::string::npos) return out;
-  const auto begin = summary.find('[', open), end = summary.find(']', open);
-  if (begin == std::string::npos || end == std::string::npos) return out;
-  std::istringstream list(summary.substr(begin + 1, end - begin - 1));
+  std::ifstream in(path);
   std::int64_t from_ns = 0, length_us = 0;
-  char plus = 0;
-  while (list >> from_ns >> plus >> length_us) out.emplace_back(from_ns, length_us);
+  while (in >> from_ns >> length_us) out.emplace_back(from_ns, length_us);
   return out;
 }
 
@@ -386,6 +382,8 @@ RowResult runRow(const RowConfig& cfg, const model::RobotDescription& desc) {
     args.insert(args.end(), {"--bus", "loopback:" + bus + ":1/2"});
   }
   args.insert(args.end(), cfg.simarm_flags.begin(), cfg.simarm_flags.end());
+  const std::string held_off_path = "/tmp/cosmik_simarm_held_off_" + cfg.name + "_" + std::to_string(::getpid());
+  args.insert(args.end(), {"--held-off-log", held_off_path});
   std::vector<std::unique_ptr<can::CanBus>> buses;
   std::vector<const SendTimingBus*> timed_buses;
   for (const arm::BusConfig& b : config.buses) {
@@ -532,7 +530,8 @@ RowResult runRow(const RowConfig& cfg, const model::RobotDescription& desc) {
   r.last_plan_t_ns = last_plan_t_ns.load();
   r.plans_published = plans_published.load();
   r.child_output = child.stop();
-  r.sim_held_off = parseHeldOff(r.child_output);
+  r.sim_held_off = readHeldOff(held_off_path);
+  std::remove(held_off_path.c_str());
   r.child_clean_exit = child.exitedCleanly();
   return r;
 }
@@ -643,10 +642,7 @@ void printRow(const std::string& name, const RowResult& r) {
               "%zu (cosmik-simarm held off the CPU %zu times)\n",
               name.c_str(), static_cast<unsigned long long>(replies), static_cast<unsigned long long>(late),
               static_cast<unsigned long long>(missed), miss_cycles, stall_cycles, r.sim_held_off.size());
-  // The child's summary without its list of held-off times (printed as a count).
-  const std::string out = r.child_output;
-  const auto list = out.find(" at [");
-  std::printf("[%s] %s\n", name.c_str(), out.substr(0, list == std::string::npos ? out.find('\n') : list).c_str());
+  std::printf("[%s] %s\n", name.c_str(), r.child_output.substr(0, r.child_output.find('\n')).c_str());
 }
 
 /// Index of the first exchange in which every joint answered, or -1.

@@ -1,3 +1,3 @@
 cosmik_add_test(lcmtypes_test
   SOURCES message_roundtrip_test.cpp wire_check_test.cpp pubsub_netns_test.cpp
-  LIBS cosmik_lcmtypes)
+  LIBS cosmik_lcmtypes cosmik_test_private_netns)

@@ -115,6 +115,12 @@ TEST(LcmWireCheck, RefusesBadStrings) {
   no_nul[24 + 4 + command.source.size()] = 'x';
   EXPECT_FALSE(check<cosmik::command_t>(no_nul).ok);
 
+  std::vector<std::uint8_t> inner_nul = encode(command);  // would decode to a string that re-encodes short
+  inner_nul[24 + 4 + 3] = 0;
+  const WireCheck refused = check<cosmik::command_t>(inner_nul);
+  EXPECT_FALSE(refused.ok);
+  EXPECT_NE(std::string(refused.reason).find("NUL"), std::string::npos) << refused.reason;
+
   auto long_source = command;
   long_source.source = std::string(cosmik::command_t::MAX_STRING_LENGTH, 'a');
   EXPECT_TRUE(check<cosmik::command_t>(encode(long_source)).ok);

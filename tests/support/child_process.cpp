@@ -16,24 +16,42 @@ namespace {
 
 int decode(int status) { return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status); }
 
+int openForWriting(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (fd < 0) throw std::system_error(errno, std::generic_category(), "open " + path);
+  return fd;
+}
+
+std::string readAll(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
 }  // namespace
 
-ChildProcess::ChildProcess(std::vector<std::string> argv, std::string log_path) : log_path_(std::move(log_path)) {
+ChildProcess::ChildProcess(std::vector<std::string> argv, std::string log_path)
+    : ChildProcess(std::move(argv), log_path, log_path) {}
+
+ChildProcess::ChildProcess(std::vector<std::string> argv, std::string log_path, std::string stderr_path)
+    : log_path_(std::move(log_path)), stderr_path_(std::move(stderr_path)) {
   // Everything the child touches is built before fork: after it only async-signal-safe calls.
   std::vector<char*> args;
   for (std::string& a : argv) args.push_back(a.data());
   args.push_back(nullptr);
-  const int fd = ::open(log_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  if (fd < 0) throw std::system_error(errno, std::generic_category(), "open " + log_path_);
+  const int out_fd = openForWriting(log_path_);
+  const int err_fd = stderr_path_ == log_path_ ? out_fd : openForWriting(stderr_path_);
   pid_ = ::fork();
   if (pid_ < 0) throw std::system_error(errno, std::generic_category(), "fork");
   if (pid_ == 0) {
-    ::dup2(fd, STDOUT_FILENO);
-    ::dup2(fd, STDERR_FILENO);
+    ::dup2(out_fd, STDOUT_FILENO);
+    ::dup2(err_fd, STDERR_FILENO);
     ::execv(args[0], args.data());
     ::_exit(127);
   }
-  ::close(fd);
+  ::close(out_fd);
+  if (err_fd != out_fd) ::close(err_fd);
 }
 
 ChildProcess::~ChildProcess() {
@@ -68,11 +86,8 @@ int ChildProcess::stop(int signal, std::chrono::milliseconds timeout) {
   return *exit_;
 }
 
-std::string ChildProcess::log() const {
-  std::ifstream in(log_path_);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string ChildProcess::log() const { return readAll(log_path_); }
+
+std::string ChildProcess::stderrLog() const { return readAll(stderr_path_); }
 
 }  // namespace cosmik::test

@@ -1,6 +1,7 @@
 #pragma once
-// A program run by a test as a child process, its stdout and stderr in a log file: started in
-// the constructor, asked to stop with a signal, and killed in the destructor if still running.
+// A program run by a test as a child process, its stdout and stderr in a log file (or stderr in
+// a file of its own): started in the constructor, asked to stop with a signal, and killed in the
+// destructor if still running.
 #include <sys/types.h>
 
 #include <chrono>
@@ -14,6 +15,8 @@ class ChildProcess {
  public:
   /// Starts argv[0] (a path) with its arguments; output goes to `log_path`. Throws on fork failure.
   ChildProcess(std::vector<std::string> argv, std::string log_path);
+  /// The same with stderr in `stderr_path`, for tests that parse stdout alone.
+  ChildProcess(std::vector<std::string> argv, std::string log_path, std::string stderr_path);
   ~ChildProcess();
   ChildProcess(const ChildProcess&) = delete;
   ChildProcess& operator=(const ChildProcess&) = delete;
@@ -25,14 +28,17 @@ class ChildProcess {
   /// Waits up to `timeout` for the child to end by itself; nullopt when it is still running.
   std::optional<int> waitFor(std::chrono::milliseconds timeout);
   [[nodiscard]] bool running();
-  /// The log so far.
+  /// The log so far (stdout only when stderr has a file of its own).
   [[nodiscard]] std::string log() const;
   [[nodiscard]] const std::string& logPath() const { return log_path_; }
+  /// Stderr so far: the whole log unless the constructor was given `stderr_path`.
+  [[nodiscard]] std::string stderrLog() const;
 
  private:
   pid_t pid_ = -1;
   std::optional<int> exit_;
   std::string log_path_;
+  std::string stderr_path_;
 };
 
 }  // namespace cosmik::test

@@ -32,8 +32,15 @@ constexpr const char* kLoopbackMulticast = "ip link set lo up && ip link set lo 
 NetnsOutcome enterPrivateNetns() {
   if (const char* parent = std::getenv(kParentNetnsEnv); parent != nullptr) {
     // Refuse to send multicast from the namespace we were started in.
-    if (netnsInode().empty() || netnsInode() == parent) return NetnsOutcome::kChildFailed;
-    return shellSucceeds(kLoopbackMulticast) ? NetnsOutcome::kInside : NetnsOutcome::kChildFailed;
+    if (netnsInode().empty() || netnsInode() == parent) {
+      ADD_FAILURE() << "refusing to use multicast outside a private network namespace";
+      return NetnsOutcome::kChildFailed;
+    }
+    if (!shellSucceeds(kLoopbackMulticast)) {
+      ADD_FAILURE() << "could not set up multicast on the namespace's loopback: " << kLoopbackMulticast;
+      return NetnsOutcome::kChildFailed;
+    }
+    return NetnsOutcome::kInside;
   }
   if (!shellSucceeds(std::string("unshare -n sh -c '") + kLoopbackMulticast + "' >/dev/null 2>&1"))
     return NetnsOutcome::kUnavailable;

@@ -11,6 +11,9 @@
 
 namespace cosmik::test {
 
+/// LCM's default group and port; ttl=0 keeps every datagram on this host.
+inline constexpr const char* kTestLcmUrl = "udpm://239.255.76.67:7667?ttl=0";
+
 enum class NetnsOutcome {
   kInside,       ///< this process is the child inside the namespace: run the test
   kChildPassed,  ///< the test ran in a child and passed
@@ -18,7 +21,8 @@ enum class NetnsOutcome {
   kUnavailable,  ///< no `unshare -n` here (not root, no user namespaces) or no `ip`
 };
 
-/// Inside the child: also brings up lo with a multicast route.
+/// Inside the child: also brings up lo with a multicast route; a child still in its parent's
+/// namespace, or whose route fails, records the reason as a test failure.
 NetnsOutcome enterPrivateNetns();
 
 }  // namespace cosmik::test

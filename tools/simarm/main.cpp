@@ -65,6 +65,7 @@ int main(int argc, char** argv) {
   unsigned long seed = 1;
   int fifo_priority = 0;
   bool brakes = false;
+  std::string held_off_log;
   app.add_option("--bus", bus_uris,
                  "bus per configured bus, in order: socketcan:IFACE, loopback:NAME:INDEX/COUNT")->required();
   app.add_option("--config", config_path, "arm driver YAML (motors, ids, ranges)");
@@ -78,6 +79,7 @@ int main(int argc, char** argv) {
   app.add_option("--fault-motor", fault_motors, "J:CODE, joint number (1-based) reporting Damiao error CODE (e.g. 3:0xA)");
   app.add_option("--bus-off-after", bus_off_after, "stop all traffic after S seconds");
   app.add_option("--seed", seed, "seed of the frame-drop generator");
+  app.add_option("--held-off-log", held_off_log, "write when this process was held off the CPU to FILE on exit");
   app.add_flag("--brakes", brakes, "holding brakes on every joint while its motor gives no torque (else a disabled arm falls)");
   app.add_option("--fifo-priority", fifo_priority,
                  "run the motors at this SCHED_FIFO priority (1..99) when permitted, so that the simulated "
@@ -135,6 +137,12 @@ int main(int argc, char** argv) {
     sim.run(std::chrono::nanoseconds(static_cast<long>(seconds * 1e9)));
     g_sim = nullptr;
     std::printf("%s\n", sim.summary().c_str());
+    if (!held_off_log.empty()) {
+      std::FILE* f = std::fopen(held_off_log.c_str(), "w");
+      if (f == nullptr) throw std::runtime_error("--held-off-log: cannot write " + held_off_log);
+      sim.writeHeldOffLog(f);
+      std::fclose(f);
+    }
     std::fflush(stdout);
     return 0;
   } catch (const std::exception& e) {

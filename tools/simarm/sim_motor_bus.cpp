@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <ctime>
 #include <stdexcept>
 
 #include "drivers/motor/damiao_status.hpp"
@@ -54,8 +55,13 @@ void SimMotorBus::run(std::chrono::nanoseconds duration) {
     if (!traffic_stopped_.load(std::memory_order_relaxed) && options_.bus_off_after_s >= 0.0 &&
         now - start >= std::chrono::duration<double>(options_.bus_off_after_s))
       stopTraffic();
+    if (now - next > kHeldOff) logHeldOff(next, now);
     int steps = 0;
     while (now >= next && steps < options_.max_catch_up) {
+      // Frames that came in meanwhile are answered before each step, and refresh the motors'
+      // communication timeout first: a process held off the CPU must not time its motors out on
+      // commands waiting in its socket (a real motor's controller had them in time).
+      serveQueued();
       stepPlant(now);
       next += dt;
       ++steps;
@@ -69,18 +75,26 @@ void SimMotorBus::run(std::chrono::nanoseconds duration) {
 
 void SimMotorBus::serveUntil(Clock::time_point until) {
   for (;;) {
-    Clock::time_point now = Clock::now();
+    const Clock::time_point now = Clock::now();
     sendDue(now);
     if (now >= until) return;
     Clock::time_point wait = until;
     if (pending_count_ > 0) wait = std::min(wait, pending_[pending_head_].due);
     // Several buses are polled in short slices so no bus waits behind another.
     if (buses_.size() > 1) wait = std::min(wait, now + std::chrono::microseconds(100));
-    for (std::size_t b = 0; b < buses_.size(); ++b) {
-      const int n = buses_[b]->receive(rx_.data(), static_cast<int>(rx_.size()), b == 0 ? wait : Clock::time_point{});
-      now = Clock::now();
-      for (int i = 0; i < n; ++i) handleFrame(static_cast<int>(b), rx_[static_cast<std::size_t>(i)], now);
-    }
+    // receive() returns when `max` frames arrived or its deadline passed: wait for one frame
+    // only, so a command is answered when it arrives, not when a batch is full or the next plant
+    // step is due.
+    if (buses_[0]->receive(rx_.data(), 1, wait) == 1) handleFrame(0, rx_[0], Clock::now());
+    serveQueued();
+  }
+}
+
+void SimMotorBus::serveQueued() {
+  for (std::size_t b = 0; b < buses_.size(); ++b) {
+    const int n = buses_[b]->receive(rx_.data(), static_cast<int>(rx_.size()), Clock::time_point{});
+    const Clock::time_point now = Clock::now();
+    for (int i = 0; i < n; ++i) handleFrame(static_cast<int>(b), rx_[static_cast<std::size_t>(i)], now);
   }
 }
 
@@ -109,8 +123,20 @@ void SimMotorBus::handleFrame(int bus, const can::CanFrame& f, Clock::time_point
       m.stats.commands.fetch_add(1, std::memory_order_relaxed);
     }
     reply(j, f, now);
+    noteAnswerTime(f);
     return;
   }
+}
+
+void SimMotorBus::noteAnswerTime(const can::CanFrame& request) {
+  // From the kernel's receive time (CLOCK_REALTIME) to the answer having been sent or queued.
+  if (request.rx_timestamp.count() <= 0) return;
+  timespec ts{};
+  ::clock_gettime(CLOCK_REALTIME, &ts);
+  const auto taken = std::chrono::seconds(ts.tv_sec) + std::chrono::nanoseconds(ts.tv_nsec) - request.rx_timestamp;
+  if (taken <= kHeldOff) return;
+  const Clock::time_point end = Clock::now();
+  logHeldOff(end - std::chrono::duration_cast<Clock::duration>(taken), end);
 }
 
 void SimMotorBus::reply(int joint, const can::CanFrame& request, Clock::time_point now) {
@@ -177,6 +203,20 @@ void SimMotorBus::stepPlant(Clock::time_point now) {
     }
     m.tau_motor_Nm = tau_m;
     tau_joint_Nm_[sj] = m.config.direction * m.config.gear_ratio * tau_m;
+    const bool powered = m.stats.enabled.load(std::memory_order_relaxed) && m.fault_code == 0;
+    if (options_.brakes && !powered) {
+      if (!m.braked) m.q_brake_rad = plant_.q()[sj];
+      m.braked = true;
+      // A stiff spring-damper to the engage position, limited to twice the motor's peak torque
+      // (a brake slips when overloaded). Gains keep the explicit coupling stable at 1 kHz on
+      // the lightest joint.
+      constexpr double kBrakeStiffness_Nm_rad = 1000.0, kBrakeDamping_Nms_rad = 20.0;
+      const double limit = 2.0 * m.config.gear_ratio * m.config.ranges.t_max_nm;
+      tau_joint_Nm_[sj] = std::clamp(kBrakeStiffness_Nm_rad * (m.q_brake_rad - plant_.q()[sj]) -
+                                         kBrakeDamping_Nms_rad * plant_.v()[sj], -limit, limit);
+    } else {
+      m.braked = false;
+    }
   }
   plant_.step(tau_joint_Nm_);
   steps_.fetch_add(1, std::memory_order_relaxed);
@@ -189,6 +229,24 @@ void SimMotorBus::stopTraffic() {
   ef.len = CAN_ERR_DLC;
   for (const auto& medium : options_.bus_off_media)
     if (medium) medium->injectErrorFrame(ef);
+}
+
+void SimMotorBus::logHeldOff(Clock::time_point from, Clock::time_point to) {
+  const auto ns = [](Clock::time_point t) {
+    return std::chrono::duration_cast<std::chrono::nanoseconds>(t.time_since_epoch()).count();
+  };
+  const std::uint64_t n = held_off_.load(std::memory_order_relaxed);
+  if (n > 0 && n <= kMaxHeldOffLog) {  // the same time seen twice (several waiting commands): extend
+    HeldOff& last = held_off_log_[n - 1];
+    const std::int64_t last_end_ns = last.from_ns + last.length_us * 1000;
+    if (ns(from) <= last_end_ns) {
+      last.length_us = (std::max(last_end_ns, ns(to)) - last.from_ns) / 1000;
+      return;
+    }
+  }
+  held_off_.store(n + 1, std::memory_order_relaxed);
+  if (n < kMaxHeldOffLog)
+    held_off_log_[n] = {ns(from), std::chrono::duration_cast<std::chrono::microseconds>(to - from).count()};
 }
 
 std::string SimMotorBus::summary() const {
@@ -205,7 +263,18 @@ std::string SimMotorBus::summary() const {
     if (m.stats.comm_losses.load() > 0) s += "(comm-loss x" + std::to_string(m.stats.comm_losses.load()) + ")";
     if (m.stats.set_zero_frames.load() > 0) s += "(set-zero x" + std::to_string(m.stats.set_zero_frames.load()) + ")";
   }
+  s += ", held off the CPU " + std::to_string(heldOff()) + " times";
+  std::int64_t longest_us = 0;
+  for (std::size_t k = 0; k < std::min<std::uint64_t>(heldOff(), kMaxHeldOffLog); ++k)
+    longest_us = std::max(longest_us, held_off_log_[k].length_us);
+  if (heldOff() > 0) s += " (longest " + std::to_string(longest_us) + " us)";
   return s;
+}
+
+void SimMotorBus::writeHeldOffLog(std::FILE* out) const {
+  for (std::size_t k = 0; k < std::min<std::uint64_t>(heldOff(), kMaxHeldOffLog); ++k)
+    std::fprintf(out, "%lld %lld\n", static_cast<long long>(held_off_log_[k].from_ns),
+                 static_cast<long long>(held_off_log_[k].length_us));
 }
 
 }  // namespace cosmik::simarm

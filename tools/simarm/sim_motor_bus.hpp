@@ -13,6 +13,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <cstdio>
 #include <memory>
 #include <random>
 #include <string>
@@ -33,6 +34,10 @@ namespace cosmik::simarm {
 struct SimArmOptions {
   /// A motor without any frame for this long disables itself (zero torque, reports disabled).
   std::chrono::milliseconds comm_timeout{50};
+  /// Each joint has a holding brake that engages whenever its motor gives no torque (disabled,
+  /// timed out, faulted) and holds the joint where it was, like the Panda's brakes; off: a
+  /// disabled arm falls under gravity.
+  bool brakes = false;
   double drop_rate = 0.0;                      ///< probability a frame is lost, each direction
   std::chrono::microseconds reply_delay{0};    ///< added before every reply
   int dead_motor = -1;                         ///< joint index that never answers (-1: none)
@@ -71,12 +76,23 @@ class SimMotorBus {
   [[nodiscard]] std::uint64_t framesDropped() const { return dropped_.load(std::memory_order_relaxed); }
   [[nodiscard]] std::uint64_t plantSteps() const { return steps_.load(std::memory_order_relaxed); }
   [[nodiscard]] std::uint64_t gridRestarts() const { return restarts_.load(std::memory_order_relaxed); }
+  /// Times the process was held off the CPU for more than kHeldOff (a plant step came that late
+  /// after its deadline, or a command's answer that late after the command arrived): replies due
+  /// meanwhile were late through no fault of the protocol. Overlapping times count once.
+  [[nodiscard]] std::uint64_t heldOff() const { return held_off_.load(std::memory_order_relaxed); }
   [[nodiscard]] bool trafficStopped() const { return traffic_stopped_.load(std::memory_order_relaxed); }
-  /// One line: frames in/out/dropped, plant steps, per-motor enable state.
+  /// One line: frames in/out/dropped, plant steps, per-motor enable state, how often (and at
+  /// most how long) the process was held off the CPU. After run() only.
   [[nodiscard]] std::string summary() const;
+  /// The first kMaxHeldOffLog held-off times, one per line: "FROM_NS LENGTH_US" (start on
+  /// CLOCK_MONOTONIC [ns], length [us]), for tests that excuse late replies. After run() only.
+  void writeHeldOffLog(std::FILE* out) const;
 
  private:
   using Clock = std::chrono::steady_clock;
+  /// A plant step, or a command's answer, this late means the process was held off the CPU: it
+  /// is several plant steps' compute (the whole process uses ~20 % of a core at 1 kHz).
+  static constexpr std::chrono::microseconds kHeldOff{300};
   struct Motor {
     arm::MotorConfig config;
     can::MitCommand command;           ///< latest MIT command, motor side
@@ -84,8 +100,16 @@ class SimMotorBus {
     std::uint8_t fault_code = 0;       ///< injected Damiao error (0: none)
     bool dead = false;
     double tau_motor_Nm = 0.0;         ///< torque applied in the last step, motor side
+    bool braked = false;               ///< holding brake engaged (SimArmOptions::brakes)
+    double q_brake_rad = 0.0;          ///< joint position the brake holds. [rad]
     SimMotorStats stats;
   };
+  /// A time the process was not serving: start on CLOCK_MONOTONIC and length.
+  struct HeldOff {
+    std::int64_t from_ns = 0;
+    std::int64_t length_us = 0;
+  };
+  static constexpr std::size_t kMaxHeldOffLog = 4096;
   struct PendingReply {
     Clock::time_point due;
     int bus = 0;
@@ -93,11 +117,16 @@ class SimMotorBus {
   };
 
   void serveUntil(Clock::time_point until);
+  /// Answers the frames already queued on every bus, without waiting.
+  void serveQueued();
   void handleFrame(int bus, const can::CanFrame& frame, Clock::time_point now);
   void reply(int joint, const can::CanFrame& request, Clock::time_point now);
   void sendDue(Clock::time_point now);
   void stepPlant(Clock::time_point now);
   void stopTraffic();
+  /// Logs a held-off time when answering `request` took longer than kHeldOff since it arrived.
+  void noteAnswerTime(const can::CanFrame& request);
+  void logHeldOff(Clock::time_point from, Clock::time_point to);
   bool drop() { return options_.drop_rate > 0.0 && uniform_(rng_) < options_.drop_rate; }
 
   arm::ArmDriverConfig config_;
@@ -114,7 +143,8 @@ class SimMotorBus {
   std::uniform_real_distribution<double> uniform_{0.0, 1.0};
   std::atomic<bool> stop_{false};
   std::atomic<bool> traffic_stopped_{false};
-  std::atomic<std::uint64_t> frames_in_{0}, frames_out_{0}, dropped_{0}, steps_{0}, restarts_{0};
+  std::atomic<std::uint64_t> frames_in_{0}, frames_out_{0}, dropped_{0}, steps_{0}, restarts_{0}, held_off_{0};
+  std::array<HeldOff, kMaxHeldOffLog> held_off_log_{};
 };
 
 }  // namespace cosmik::simarm

@@ -50,7 +50,7 @@ TEST(DaemonConfig, ShippedFilesLoadWithTheirDocumentedValues) {
   EXPECT_TRUE(prod.require_rt);
   EXPECT_FALSE(prod.accept_remote_commands);
   EXPECT_EQ(prod.torque_thread.fifo_priority, 80);
-  EXPECT_EQ(prod.torque_loop.missed_reply_limit, 3u);
+  EXPECT_EQ(prod.torque_loop.missed_reply_limit, 5u);
   EXPECT_EQ(prod.lcm.url, "udpm://239.255.76.67:7667?ttl=0");
   EXPECT_EQ(prod.planner.samples, 1000);
 
@@ -82,8 +82,9 @@ TEST(DaemonConfig, EveryMistakeNamesItsKey) {
       {"bus: arm0, command_id: 0x07", "bus: arm9, command_id: 0x07", "arm.motors\\[6\\].bus"},
       {"human:\n", "human:\n  box: {min_m: [0, 0, 0], max_m: [1, -1, 1]}\n", "human.box.max_m: must exceed min_m"},
       {"human:\n", "human:\n  max_age_ms: -5\n", "human.max_age_ms: must be > 0"},
-      {"human:\n", "planner:\n  mppi: {samples: 0}\nhuman:\n", "planner.mppi.samples"},
-      {"human:\n", "planner:\n  priority: 90\nhuman:\n", "planner.priority: must be below the torque thread's \\(80\\)"},
+      {"    samples: 512", "    samples: 0", "planner.mppi.samples"},
+      {"planner:\n", "planner:\n  priority: 90\n", "planner.priority: must be below the torque thread's \\(80\\)"},
+      {"human:\n", "planner:\n  priority: 0\nhuman:\n", "planner: given twice"},
       {"human:\n", "human:\n  body_model: {min_confidence: 2}\n", "human.body_model.min_confidence"},
       {"human:\n", "lcm:\n  robot_state_rate_hz: 50\nhuman:\n", "lcm.robot_state_rate_hz: must be in \\[100, 1000\\]"},
       {"human:\n", "scene:\n  capsules: [{p0_m: [0, 0, 0], p1_m: [1, 0], radius_m: 0.1}]\nhuman:\n",

@@ -43,14 +43,17 @@ TEST(ArmDriverAllocation, TenThousandExchangesDoNotAllocate) {
   EXPECT_EQ(driver->counters(5).non_finite_commands, 10'010u);
   std::printf("fresh cycles: %d of 10000\n", fresh_cycles);
 
-  // The missed-reply and fault path: one motor silent, short deadline.
+  // The missed-reply and fault paths: one motor silent (short deadline), one reporting an error.
   fake.edit(3, [](auto& m) { m.silent = true; });
+  fake.edit(2, [](auto& m) { m.fault_code = 0xA; });
   counter.emplace(cosmik::test::AllocationCounter::Scope::kThisThread);
   for (int k = 0; k < 200; ++k) exchange(std::chrono::microseconds(300));
   EXPECT_EQ(counter->count(), 0u);
   counter.reset();
   EXPECT_EQ(driver->counters(3).missed, 200u);
-  EXPECT_TRUE(fb.fault[3]);
+  EXPECT_EQ(fb.consecutive_missed[3], 200u);
+  EXPECT_FALSE(fb.fault[3]) << "silence is not a motor-reported error";
+  EXPECT_TRUE(fb.fault[2]);
 }
 
 }  // namespace

@@ -2,7 +2,9 @@
 
 #include <linux/can/error.h>
 
+#include <atomic>
 #include <cmath>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -65,35 +67,76 @@ TEST(ArmDriver, JointSideValuesRoundTripThroughDirectionOffsetAndGear) {
   EXPECT_EQ(driver->counters(0).replies, 2u);  // enable + one exchange
 }
 
-TEST(ArmDriver, SilentMotorIsCountedAndFlaggedAfterNCycles) {
+TEST(ArmDriver, SilentMotorIsCountedButNotReportedAsAFault) {
   ArmDriverConfig c = fakeConfig(3, "arm-silent");
-  c.missed_replies_fault = 3;
   FakeMotors fake(c);
   auto driver = driverFor(c);
   ASSERT_TRUE(driver->enableAll(500ms)) << driver->lastError();
   fake.edit(1, [](auto& m) { m.silent = true; });
   JointCommand cmd;
   JointFeedback fb;
-  for (std::uint32_t k = 1; k <= 5; ++k) {
+  // Silence shows in fresh and consecutive_missed only; the caller picks the limit.
+  for (std::uint32_t k = 1; k <= 10; ++k) {
     ASSERT_TRUE(driver->exchange(cmd, fb, std::chrono::steady_clock::now() + 20ms));
     EXPECT_FALSE(fb.fresh[1]);
     EXPECT_EQ(fb.consecutive_missed[1], k);
-    EXPECT_EQ(fb.fault[1], k >= 3) << "cycle " << k;
+    EXPECT_FALSE(fb.fault[1]) << "cycle " << k;
     EXPECT_TRUE(fb.fresh[0] && fb.fresh[2]);
     EXPECT_EQ(fb.consecutive_missed[0], 0u);
     EXPECT_FALSE(fb.fault[0] || fb.fault[2]);
   }
-  EXPECT_EQ(driver->counters(1).missed, 5u);
+  EXPECT_EQ(driver->counters(1).missed, 10u);
   EXPECT_EQ(driver->counters(0).missed, 0u);
-  // The fault stays latched after the motor answers again, until the next enable.
   fake.edit(1, [](auto& m) { m.silent = false; });
   ASSERT_TRUE(driver->exchange(cmd, fb, std::chrono::steady_clock::now() + 20ms));
   EXPECT_TRUE(fb.fresh[1]);
   EXPECT_EQ(fb.consecutive_missed[1], 0u);
+  EXPECT_FALSE(fb.fault[1]);
+}
+
+TEST(ArmDriver, MotorErrorStaysLatchedUntilTheNextEnable) {
+  ArmDriverConfig c = fakeConfig(2, "arm-latch");
+  FakeMotors fake(c);
+  auto driver = driverFor(c);
+  ASSERT_TRUE(driver->enableAll(500ms)) << driver->lastError();
+  JointCommand cmd;
+  JointFeedback fb;
+  fake.edit(1, [](auto& m) { m.fault_code = 0x8; });  // over-voltage, for one cycle
+  ASSERT_TRUE(driver->exchange(cmd, fb, std::chrono::steady_clock::now() + 20ms));
   EXPECT_TRUE(fb.fault[1]);
-  ASSERT_TRUE(driver->enableAll(500ms));
+  fake.edit(1, [](auto& m) { m.fault_code = 0; });
+  ASSERT_TRUE(driver->exchange(cmd, fb, std::chrono::steady_clock::now() + 20ms));
+  EXPECT_TRUE(fb.fresh[1]);
+  EXPECT_EQ(fb.status[1], 1);
+  EXPECT_TRUE(fb.fault[1]) << "a reported error is latched, not forgotten with the next good reply";
+  EXPECT_FALSE(fb.fault[0]);
+  ASSERT_TRUE(driver->enableAll(500ms)) << driver->lastError();
   ASSERT_TRUE(driver->exchange(cmd, fb, std::chrono::steady_clock::now() + 20ms));
   EXPECT_FALSE(fb.fault[1]);
+}
+
+TEST(ArmDriver, EnableKeepsAnsweringMotorsAliveWhileWaitingForASlowOne) {
+  ArmDriverConfig c = fakeConfig(3, "arm-enable-slow");
+  FakeMotors fake(c);
+  fake.edit(2, [](auto& m) { m.silent = true; });
+  auto driver = driverFor(c);
+  std::atomic<std::int64_t> woke_ns{0};
+  std::thread late([&] {
+    std::this_thread::sleep_for(70ms);  // beyond a 50 ms motor communication timeout
+    woke_ns.store(std::chrono::steady_clock::now().time_since_epoch().count());
+    fake.edit(2, [](auto& m) { m.silent = false; });
+  });
+  const bool enabled = driver->enableAll(500ms);
+  late.join();
+  ASSERT_TRUE(enabled) << driver->lastError();
+  // Joints 1 and 2 answered the first round; they got enable frames again until joint 3 answered,
+  // so their communication timeout restarted after joint 3 came up.
+  for (int j = 0; j < 2; ++j) {
+    const FakeMotors::Motor m = fake.get(j);
+    EXPECT_GE(m.enable_frames, 3u) << "joint " << j + 1;
+    EXPECT_GE(m.last_frame.time_since_epoch().count(), woke_ns.load()) << "joint " << j + 1;
+  }
+  EXPECT_GE(fake.get(2).enable_frames, 1u);
 }
 
 TEST(ArmDriver, EnableNamesTheSilentMotors) {

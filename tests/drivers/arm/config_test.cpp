@@ -74,11 +74,15 @@ TEST(ArmDriverConfig, ErrorsNameTheKey) {
   EXPECT_EQ(errorOf(replaced(kBase, "direction: -1", "direction: 2")), "arm.motors[0].direction: must be 1 or -1");
   EXPECT_EQ(errorOf(replaced(kBase, "reply_deadline_us: 700", "reply_deadline_us: 1700")),
             "arm.reply_deadline_us: must be in (0, period_us]");
+  EXPECT_EQ(errorOf(replaced(kBase, "period_us: 1000", "period_us: 1e300")),
+            "arm.period_us: must be at most 1000000 (1 s), got 1e300");
   EXPECT_EQ(errorOf(replaced(kBase, "bus_load: warn", "bus_load: maybe")), "arm.bus_load: must be 'reject' or 'warn', got 'maybe'");
   // The miss limit is the torque loop's (one threshold): an old driver key is refused, not ignored.
   EXPECT_EQ(errorOf(replaced(kBase, "bus_load: warn", "bus_load: warn\n  missed_replies_fault: 3")),
             "arm.missed_replies_fault: unknown key");
   EXPECT_EQ(errorOf(replaced(kBase, "t_max_nm: 40", "t_max_nm: 40, tmax: 3")), "arm.motors[2].ranges.tmax: unknown key");
+  EXPECT_EQ(errorOf(replaced(kBase, "t_max_nm: 40", "t_max_nm: 1e305")),
+            "arm.motors[2].ranges: every span must be positive, every limit within +-1e6");
   EXPECT_EQ(errorOf(replaced(kBase, "model: AK80-9", "model: AK80-9, reply_id2: 1")), "arm.motors[3].reply_id2: unknown key");
   EXPECT_EQ(errorOf(replaced(kBase, "command_id: 0x04, reply_id: 0x14, model: AK80-9", "command_id: 0x04, reply_id: 0x04, model: AK80-9")),
             "arm.motors[3].reply_id: equals its command_id");

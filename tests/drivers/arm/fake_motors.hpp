@@ -4,6 +4,7 @@
 // motor-side state and records what it was sent. Runs in its own thread; a test fixture.
 #include <array>
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <mutex>
 #include <string>
@@ -28,7 +29,9 @@ class FakeMotors {
     can::MitCommand last_command;                 ///< decoded, motor side
     std::array<std::uint8_t, 8> last_data{};      ///< raw bytes of the last frame
     std::uint64_t commands = 0;
+    std::uint64_t enable_frames = 0;
     std::uint64_t set_zero = 0;
+    std::chrono::steady_clock::time_point last_frame{};  ///< arrival of the last frame answered
   };
 
   /// One endpoint per configured bus (bus b of `config` must be "inprocess:NAME").
@@ -73,9 +76,13 @@ class FakeMotors {
       Motor& m = motors_[j];
       if (m.silent) return;
       std::copy(f.data.begin(), f.data.begin() + 8, m.last_data.begin());
+      m.last_frame = std::chrono::steady_clock::now();
       const std::span<const std::uint8_t> data(f.data.data(), 8);
       if (can::isSpecialFrame(data)) {
-        if (f.data[7] == 0xFC) m.enabled = true;
+        if (f.data[7] == 0xFC) {
+          m.enabled = true;
+          ++m.enable_frames;
+        }
         if (f.data[7] == 0xFD) m.enabled = false;
         if (f.data[7] == 0xFE) ++m.set_zero;
       } else if (auto c = simarm::decodeMitCommand(data, mc.ranges)) {

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
 
 namespace cosmik::can {
@@ -45,6 +46,15 @@ TEST(MotorModel, CustomRangesAreValidated) {
   EXPECT_FALSE(isValid(r));
   r = symmetricRanges(12.5, 10.0, 1.0);
   r.kd_max = -1.0;
+  EXPECT_FALSE(isValid(r));
+  r = symmetricRanges(12.5, 10.0, 1.0);
+  r.p_min_rad = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(isValid(r));
+  // Finite but absurd: (max - min) * 65535 overflows, so decoded positions would be inf.
+  EXPECT_TRUE(isValid(symmetricRanges(kMaxRangeMagnitude, 10.0, 1.0)));
+  EXPECT_FALSE(isValid(symmetricRanges(1e304, 10.0, 1.0)));
+  r = symmetricRanges(12.5, 10.0, 1.0);
+  r.t_max_nm = std::nextafter(kMaxRangeMagnitude, 2 * kMaxRangeMagnitude);
   EXPECT_FALSE(isValid(r));
 }
 

@@ -4,20 +4,25 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <csignal>
 #include <cstdio>
+#include <optional>
+#include <string>
 #include <thread>
 #include <vector>
 
 #include <lcm/lcm-cpp.hpp>
 
 #include "lcmtypes/wire_check.hpp"
-#include "tests/tools/lcm_netns.hpp"
+#include "tests/support/child_process.hpp"
+#include "tests/support/private_netns.hpp"
 
 namespace cosmik::cli {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-using testing::Child;
+using test::ChildProcess;
+using test::kTestLcmUrl;
 
 template <class Msg>
 struct Receiver {
@@ -30,26 +35,31 @@ struct Receiver {
   }
 };
 
-/// Runs cosmik-cli to completion while handling LCM; returns its exit code.
-int runCli(lcm::LCM& lcm, std::vector<std::string> args, const std::string& name) {
-  args.insert(args.begin(), {COSMIK_CLI_BIN, "--lcm-url", testing::kTestLcmUrl});
-  const Child child = testing::spawn(args, ::testing::TempDir() + name);
+/// Starts cosmik-cli on the test URL; stdout and stderr go to `<TempDir>/<stem>.stdout`, `.stderr`.
+ChildProcess startCli(std::vector<std::string> args, const std::string& stem) {
+  args.insert(args.begin(), {COSMIK_CLI_BIN, "--lcm-url", kTestLcmUrl});
+  const std::string base = ::testing::TempDir() + stem;
+  return ChildProcess(std::move(args), base + ".stdout", base + ".stderr");
+}
+
+/// Runs cosmik-cli to completion while handling LCM; returns its exit code (negative: killed).
+int runCli(lcm::LCM& lcm, std::vector<std::string> args, const std::string& stem) {
+  ChildProcess child = startCli(std::move(args), stem);
   const auto deadline = Clock::now() + std::chrono::seconds(20);
-  int status = 0;
   while (Clock::now() < deadline) {
     lcm.handleTimeout(20);
-    if (waitpid(child.pid, &status, WNOHANG) == child.pid) {
+    if (const std::optional<int> code = child.waitFor(std::chrono::milliseconds(0))) {
       while (lcm.handleTimeout(100) > 0) {
       }
-      return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+      return *code;
     }
   }
-  return testing::waitExit(child, std::chrono::milliseconds(1));
+  return child.stop(SIGKILL, std::chrono::seconds(1));
 }
 
 TEST(CliNetns, GoalPoseAndCommandStopPublishExactlyTheExpectedMessages) {
-  COSMIK_RUN_IN_PRIVATE_NETNS("CliNetns.GoalPoseAndCommandStopPublishExactlyTheExpectedMessages");
-  lcm::LCM lcm(testing::kTestLcmUrl);
+  COSMIK_RUN_IN_PRIVATE_NETNS();
+  lcm::LCM lcm(kTestLcmUrl);
   ASSERT_TRUE(lcm.good());
   Receiver<goal_t> goals;
   Receiver<command_t> commands;
@@ -100,60 +110,61 @@ status_t status(std::int64_t goal_id, std::int8_t goal_state, std::int64_t seque
   return s;
 }
 
+/// How a `wait-goal` run ended.
+struct WaitGoalRun {
+  int exit_code;  ///< negative: killed
+  std::string stderr_text;
+};
+
 /// Starts `wait-goal 5` and publishes status_t at 10 Hz: goal 4 REACHED, goal 5 ACTIVE, then goal 5
-/// in final_state; returns the exit code.
-int waitGoalWhilePublishing(lcm::LCM& lcm, std::int8_t final_state, const std::string& timeout_s, const std::string& log) {
-  const Child child = testing::spawn({COSMIK_CLI_BIN, "--lcm-url", testing::kTestLcmUrl, "wait-goal", "5", "--timeout-s", timeout_s},
-                                     ::testing::TempDir() + log);
-  int status_code = 0;
+/// in final_state, until wait-goal ends.
+WaitGoalRun waitGoalWhilePublishing(lcm::LCM& lcm, std::int8_t final_state, const std::string& timeout_s,
+                                    const std::string& stem) {
+  ChildProcess child = startCli({"wait-goal", "5", "--timeout-s", timeout_s}, stem);
   for (int i = 0; i < 300; ++i) {
     // Another goal's REACHED must not end the wait; goal 5 is ACTIVE for 0.5 s, then final_state.
     const status_t s = i < 2 ? status(4, status_t::GOAL_REACHED, i) : status(5, i < 5 ? +status_t::GOAL_ACTIVE : final_state, i);
     EXPECT_EQ(lcm.publish("COSMIK_STATUS", &s), 0);
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    if (waitpid(child.pid, &status_code, WNOHANG) == child.pid) {
-      EXPECT_GE(i, 5) << "wait-goal ended before goal 5 had a final state: " << testing::readFile(child.stderr_path);
-      return WIFEXITED(status_code) ? WEXITSTATUS(status_code) : -1;
+    if (const std::optional<int> code = child.waitFor(std::chrono::milliseconds(0))) {
+      EXPECT_GE(i, 5) << "wait-goal ended before goal 5 had a final state: " << child.stderrLog();
+      return {*code, child.stderrLog()};
     }
   }
-  return testing::waitExit(child, std::chrono::seconds(1));
+  return {child.stop(SIGKILL, std::chrono::seconds(1)), child.stderrLog()};
 }
 
 TEST(CliNetns, WaitGoalExitsZeroOnReachedAndOneOnAbandonedOrTimeout) {
-  COSMIK_RUN_IN_PRIVATE_NETNS("CliNetns.WaitGoalExitsZeroOnReachedAndOneOnAbandonedOrTimeout");
-  lcm::LCM lcm(testing::kTestLcmUrl);
+  COSMIK_RUN_IN_PRIVATE_NETNS();
+  lcm::LCM lcm(kTestLcmUrl);
   ASSERT_TRUE(lcm.good());
-  EXPECT_EQ(waitGoalWhilePublishing(lcm, status_t::GOAL_REACHED, "20", "cli_wait_reached"), 0);
-  EXPECT_EQ(waitGoalWhilePublishing(lcm, status_t::GOAL_ABANDONED, "20", "cli_wait_abandoned"), 1);
-  const std::string why = testing::readFile(::testing::TempDir() + "cli_wait_abandoned.stderr");
-  EXPECT_NE(why.find("goal 5 abandoned: stopped by command"), std::string::npos) << why;
+  EXPECT_EQ(waitGoalWhilePublishing(lcm, status_t::GOAL_REACHED, "20", "cli_wait_reached").exit_code, 0);
+  const WaitGoalRun abandoned = waitGoalWhilePublishing(lcm, status_t::GOAL_ABANDONED, "20", "cli_wait_abandoned");
+  EXPECT_EQ(abandoned.exit_code, 1);
+  EXPECT_NE(abandoned.stderr_text.find("goal 5 abandoned: stopped by command"), std::string::npos) << abandoned.stderr_text;
   // Goal 5 stays ACTIVE: the 1.5 s timeout ends it.
   const auto t0 = Clock::now();
-  EXPECT_EQ(waitGoalWhilePublishing(lcm, status_t::GOAL_ACTIVE, "1.5", "cli_wait_timeout"), 1);
+  const WaitGoalRun timed_out = waitGoalWhilePublishing(lcm, status_t::GOAL_ACTIVE, "1.5", "cli_wait_timeout");
+  EXPECT_EQ(timed_out.exit_code, 1);
   EXPECT_LT(Clock::now() - t0, std::chrono::seconds(5));
-  const std::string timeout = testing::readFile(::testing::TempDir() + "cli_wait_timeout.stderr");
-  EXPECT_NE(timeout.find("timeout: goal 5 not reached; still ACTIVE"), std::string::npos) << timeout;
+  EXPECT_NE(timed_out.stderr_text.find("timeout: goal 5 not reached; still ACTIVE"), std::string::npos)
+      << timed_out.stderr_text;
 }
 
 TEST(CliNetns, StatusOncePrintsTheBlock) {
-  COSMIK_RUN_IN_PRIVATE_NETNS("CliNetns.StatusOncePrintsTheBlock");
-  lcm::LCM lcm(testing::kTestLcmUrl);
+  COSMIK_RUN_IN_PRIVATE_NETNS();
+  lcm::LCM lcm(kTestLcmUrl);
   ASSERT_TRUE(lcm.good());
-  const Child child = testing::spawn({COSMIK_CLI_BIN, "--lcm-url", testing::kTestLcmUrl, "status", "--once"},
-                                     ::testing::TempDir() + "cli_status_once");
-  int code = -1;
-  for (int i = 0; i < 50; ++i) {
+  ChildProcess child = startCli({"status", "--once"}, "cli_status_once");
+  std::optional<int> code;
+  for (int i = 0; i < 50 && !code; ++i) {
     const status_t s = status(9, status_t::GOAL_ACTIVE, i);
     EXPECT_EQ(lcm.publish("COSMIK_STATUS", &s), 0);
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    int st = 0;
-    if (waitpid(child.pid, &st, WNOHANG) == child.pid) {
-      code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-      break;
-    }
+    code = child.waitFor(std::chrono::milliseconds(0));
   }
-  EXPECT_EQ(code, 0);
-  const std::string out = testing::readFile(child.stdout_path);
+  EXPECT_EQ(code.value_or(-1), 0) << "status --once must exit 0 within 5 s of status_t at 10 Hz";
+  const std::string out = child.log();
   EXPECT_NE(out.find("phase RUNNING"), std::string::npos) << out;
   EXPECT_NE(out.find("goal     9 ACTIVE"), std::string::npos) << out;
 }

@@ -3,20 +3,27 @@
 // frames were dropped; SIGTERM ends it cleanly with a summary.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <csignal>
+#include <cstdio>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include <lcm/lcm-cpp.hpp>
 
 #include "lcmtypes/wire_check.hpp"
-#include "tests/tools/lcm_netns.hpp"
+#include "tests/support/child_process.hpp"
+#include "tests/support/private_netns.hpp"
 
 namespace cosmik::human {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+using test::ChildProcess;
+using test::kTestLcmUrl;
 
 template <class Msg>
 struct Receiver {
@@ -35,17 +42,23 @@ struct Receiver {
   }
 };
 
-void spin(lcm::LCM& lcm, const testing::Child& child, std::chrono::seconds limit) {
+/// Starts cosmik-human on the test URL; stdout and stderr go to `<TempDir>/<stem>.stdout`, `.stderr`.
+ChildProcess startHuman(std::vector<std::string> args, const std::string& stem) {
+  args.insert(args.begin(), {COSMIK_HUMAN_BIN, "--lcm-url", kTestLcmUrl});
+  const std::string base = ::testing::TempDir() + stem;
+  return ChildProcess(std::move(args), base + ".stdout", base + ".stderr");
+}
+
+void spin(lcm::LCM& lcm, ChildProcess& child, std::chrono::seconds limit) {
   const auto deadline = Clock::now() + limit;
   while (Clock::now() < deadline) {
     lcm.handleTimeout(50);
-    int status = 0;
-    if (waitpid(child.pid, &status, WNOHANG) == child.pid) {
+    if (const std::optional<int> code = child.waitFor(std::chrono::milliseconds(0))) {
       // Drain the datagrams still queued on the socket before judging the exit.
       while (lcm.handleTimeout(100) > 0) {
       }
-      ASSERT_TRUE(WIFEXITED(status)) << "cosmik-human died, wait status " << status;
-      EXPECT_EQ(WEXITSTATUS(status), 0) << testing::readFile(child.stderr_path);
+      ASSERT_GE(*code, 0) << "cosmik-human died of signal " << -*code;
+      EXPECT_EQ(*code, 0) << child.stderrLog();
       return;
     }
   }
@@ -57,17 +70,15 @@ double rateHz(const std::vector<double>& t_s) {
 }
 
 TEST(HumanNetns, PublishesValidCapsulesAt20To30Hz) {
-  COSMIK_RUN_IN_PRIVATE_NETNS("HumanNetns.PublishesValidCapsulesAt20To30Hz");
-  lcm::LCM lcm(testing::kTestLcmUrl);
+  COSMIK_RUN_IN_PRIVATE_NETNS();
+  lcm::LCM lcm(kTestLcmUrl);
   ASSERT_TRUE(lcm.good());
   Receiver<human_capsules_t> rx;
   lcm.subscribe("COSMIK_HUMAN_CAPSULES", &Receiver<human_capsules_t>::onRaw, &rx);
-  const testing::Child child = testing::spawn({COSMIK_HUMAN_BIN, "--script", "block-rest", "--seconds", "4",
-                                               "--lcm-url", testing::kTestLcmUrl, "--seed", "3"},
-                                              ::testing::TempDir() + "human_netns_capsules");
+  ChildProcess child = startHuman({"--script", "block-rest", "--seconds", "4", "--seed", "3"}, "human_netns_capsules");
   spin(lcm, child, std::chrono::seconds(30));
   EXPECT_EQ(rx.rejected, 0);
-  ASSERT_GE(rx.messages.size(), 80U) << testing::readFile(child.stderr_path);
+  ASSERT_GE(rx.messages.size(), 80U) << child.stderrLog();
   const double rate = rateHz(rx.arrival_s);
   std::printf("received %zu frames at %.2f Hz (arrival clock)\n", rx.messages.size(), rate);
   EXPECT_GE(rate, 20.0);
@@ -93,25 +104,23 @@ TEST(HumanNetns, PublishesValidCapsulesAt20To30Hz) {
     }
   }
   // The summary's dropped count equals the gaps the subscriber saw (nothing is lost on loopback).
-  const std::string summary = testing::readFile(child.stderr_path);
+  const std::string summary = child.stderrLog();
   EXPECT_NE(summary.find("dropped " + std::to_string(gaps) + " "), std::string::npos) << summary;
   std::printf("%s", summary.c_str());
 }
 
 TEST(HumanNetns, KeypointsOutputAndCleanSigterm) {
-  COSMIK_RUN_IN_PRIVATE_NETNS("HumanNetns.KeypointsOutputAndCleanSigterm");
-  lcm::LCM lcm(testing::kTestLcmUrl);
+  COSMIK_RUN_IN_PRIVATE_NETNS();
+  lcm::LCM lcm(kTestLcmUrl);
   ASSERT_TRUE(lcm.good());
   Receiver<human_keypoints_t> rx;
   lcm.subscribe("COSMIK_HUMAN_KEYPOINTS", &Receiver<human_keypoints_t>::onRaw, &rx);
-  const testing::Child child = testing::spawn({COSMIK_HUMAN_BIN, "--script", "ring", "--output", "keypoints",
-                                               "--rate-hz", "20", "--lcm-url", testing::kTestLcmUrl, "--print"},
-                                              ::testing::TempDir() + "human_netns_keypoints");
+  ChildProcess child =
+      startHuman({"--script", "ring", "--output", "keypoints", "--rate-hz", "20", "--print"}, "human_netns_keypoints");
   const auto until = Clock::now() + std::chrono::milliseconds(2500);
   while (Clock::now() < until) lcm.handleTimeout(50);
-  ASSERT_EQ(kill(child.pid, SIGTERM), 0);
-  EXPECT_EQ(testing::waitExit(child, std::chrono::seconds(5)), 0) << "SIGTERM must end cosmik-human with exit 0";
-  const std::string err = testing::readFile(child.stderr_path);
+  EXPECT_EQ(child.stop(SIGTERM, std::chrono::seconds(5)), 0) << "SIGTERM must end cosmik-human with exit 0";
+  const std::string err = child.stderrLog();
   EXPECT_NE(err.find("cosmik-human: published "), std::string::npos) << err;
   ASSERT_GE(rx.messages.size(), 30U);
   const double rate = rateHz(rx.arrival_s);
@@ -123,7 +132,7 @@ TEST(HumanNetns, KeypointsOutputAndCleanSigterm) {
     for (float c : m.confidence) EXPECT_TRUE(c >= 0.0F && c <= 1.0F);
   }
   // --print: one line per published frame.
-  const std::string out = testing::readFile(child.stdout_path);
+  const std::string out = child.log();
   const auto lines = static_cast<std::size_t>(std::count(out.begin(), out.end(), '\n'));
   EXPECT_GE(lines, rx.messages.size());
   EXPECT_EQ(out.rfind("seq=", 0), 0U);

@@ -137,8 +137,8 @@ TEST(SimArmLoopback, TwoProcessHoldAt1kHz) {
   EXPECT_LT(transient, 0.1);
   // Whether a reply makes the 800 us deadline is decided by the scheduler: both processes run
   // SCHED_OTHER on a shared machine. cosmik-simarm answers each command on arrival; measured on
-  // the 2-core build machine at load averages 6-7: 3 % of cycles had a late reply, up to 8 in a
-  // row, tracking how often this process itself woke late (>= 300 wake-ups 0.5 ms late in 3 s).
+  // the 2-core build machine at load averages 6-7: 0.1-3 % of cycles had a late reply, up to 8
+  // in a row, with this process itself waking 0.5 ms late 340-480 times in the 3 s.
   // This bound only catches replies that are late by construction; the bound a robot PC must
   // meet (SCHED_FIFO, isolated core: under 1 % of cycles, never the torque loop's miss limit in
   // a row) is asserted when COSMIK_STRICT_TIMING=1.
