@@ -21,7 +21,6 @@ add_library(cosmik_daemon STATIC
 target_include_directories(cosmik_daemon PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(cosmik_daemon PUBLIC cosmik_torque_loop cosmik_body_model cosmik_mppi cosmik_arm cosmik_lcmtypes
   cosmik_rt yaml-cpp Threads::Threads PkgConfig::SYSTEMD)
-target_compile_definitions(cosmik_daemon PRIVATE COSMIK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 add_executable(cosmikd main/main.cpp)
 target_link_libraries(cosmikd PRIVATE cosmik_daemon CLI11::CLI11)

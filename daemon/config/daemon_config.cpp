@@ -1,7 +1,6 @@
 #include "daemon/config/daemon_config.hpp"
 
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
 
@@ -252,12 +251,6 @@ DaemonConfig loadDaemonConfig(const std::string& path) {
   c.enable_timeout = readMs(top, "enable_timeout_ms", c.enable_timeout);
   c.status_period = readMs(top, "status_period_ms", c.status_period);
   return c;
-}
-
-std::string defaultDaemonConfigPath() {
-  if (const char* env = std::getenv("COSMIK_DATA_DIR"); env != nullptr && env[0] != '\0')
-    return (fs::path(env) / "systemd" / "cosmikd.yaml").string();
-  return (fs::path(COSMIK_SOURCE_DIR) / "systemd" / "cosmikd.yaml").string();
 }
 
 }  // namespace cosmik::daemon

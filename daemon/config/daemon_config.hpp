@@ -107,8 +107,4 @@ struct DaemonConfig {
 /// keys are errors (a typo must not silently leave a safety setting at its default).
 [[nodiscard]] DaemonConfig loadDaemonConfig(const std::string& path);
 
-/// The example configuration shipped with the project (systemd/cosmikd.yaml) under
-/// $COSMIK_DATA_DIR or the source tree.
-[[nodiscard]] std::string defaultDaemonConfigPath();
-
 }  // namespace cosmik::daemon

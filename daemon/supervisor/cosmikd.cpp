@@ -259,6 +259,8 @@ void Cosmikd::shutDown() {
   if (loop_->modeFromAnyThread() != LoopMode::kDisabled)
     logWarning("main", "the arm did not come to rest within %lld ms: disabling the motors anyway",
                static_cast<long long>(kShutdownStopTimeout.count()));
+  if (const FaultReason reason = loop_->faultReasonFromAnyThread(); reason != FaultReason::kNone)
+    logWarning("main", "fault during the stop: %s (joint %d)", toString(reason), loop_->faultJointFromAnyThread() + 1);
   torque_thread_->stop();
   if (motors_enabled_) driver_->disableAll();
   motors_enabled_ = false;

@@ -218,8 +218,10 @@ void TorqueLoop::updateMode() noexcept {
         enterHold(q_);
       }
       if (disable_pending_) {
-        disable_pending_ = false;
-        setMode(LoopMode::kDisabled);
+        if (armAtRest() || t_ns_ - hold_since_ns_ >= config_.disable_settle_timeout.count()) {
+          disable_pending_ = false;
+          setMode(LoopMode::kDisabled);
+        }
       } else if (plan_accepted_ && plan_.sequence > stopped_on_sequence_ && !planStale(plan_) && heartbeatFresh()) {
         setMode(LoopMode::kTracking);
       }
@@ -230,13 +232,8 @@ void TorqueLoop::updateMode() noexcept {
     case LoopMode::kStopping: {
       bool at_rest = true;
       for (int j = 0; j < n_; ++j) at_rest = at_rest && stop_v_[j] == 0.0;
-      if (at_rest) {
-        enterHold(stop_q_);
-        if (disable_pending_) {
-          disable_pending_ = false;
-          setMode(LoopMode::kDisabled);
-        }
-      }
+      // A pending disable waits in kHold until the measured arm has settled as well.
+      if (at_rest) enterHold(stop_q_);
       break;
     }
     case LoopMode::kFault:
@@ -412,6 +409,12 @@ bool TorqueLoop::planStale(const control::Plan& plan) const noexcept {
   return max_age_s > 0 && age_s > max_age_s;
 }
 
+bool TorqueLoop::armAtRest() const noexcept {
+  for (int j = 0; j < n_; ++j)
+    if (!(std::abs(v_[j]) <= config_.rest_speed_rad_s)) return false;
+  return true;
+}
+
 bool TorqueLoop::heartbeatFresh() const noexcept {
   const std::int64_t last = heartbeat_.lastBeatNs();
   return last != PlannerHeartbeat::kNever && t_ns_ - last <= config_.heartbeat_timeout.count();
@@ -426,6 +429,7 @@ void TorqueLoop::enterHold(const Eigen::VectorXd& q_hold_rad) noexcept {
   for (int j = 0; j < n_; ++j)
     hold_q_[j] = std::clamp(q_hold_rad[j], q_min_[j] + config_.q_clamp_margin_rad, q_max_[j] - config_.q_clamp_margin_rad);
   hold_latched_ = true;
+  if (mode_ != LoopMode::kHold) hold_since_ns_ = t_ns_;
   setMode(LoopMode::kHold);
 }
 

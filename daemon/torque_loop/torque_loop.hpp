@@ -57,7 +57,8 @@ class TorqueLoop {
 
   // ---- requests from other threads (one atomic store each; acted on at the next cycle) -----
 
-  /// Stop (if moving), then disable. For SIGTERM.
+  /// Stop (if moving), hold until the measured arm is at rest (rest_speed_rad_s, at most
+  /// disable_settle_timeout), then disable. For DISABLE and SIGTERM.
   void requestDisableFromNonRT() noexcept { disable_request_.store(true, std::memory_order_release); }
   /// Decelerate to rest (if tracking), then hold; plans up to and including
   /// `last_sequence_to_ignore` are not followed any more, a newer one resumes tracking. For the
@@ -101,6 +102,8 @@ class TorqueLoop {
   [[nodiscard]] PlanRejectReason validatePlan(const control::Plan& plan) const noexcept;
   [[nodiscard]] bool planStale(const control::Plan& plan) const noexcept;
   [[nodiscard]] bool heartbeatFresh() const noexcept;
+  /// Every measured joint speed at most rest_speed_rad_s.
+  [[nodiscard]] bool armAtRest() const noexcept;
   void setMode(LoopMode mode) noexcept;
   void enterHold(const Eigen::VectorXd& q_hold_rad) noexcept;
   void enterStopping() noexcept;
@@ -146,6 +149,7 @@ class TorqueLoop {
   Eigen::VectorXd hold_q_;        ///< [rad]
   Eigen::VectorXd stop_q_, stop_v_;  ///< stop profile state at this cycle. [rad], [rad/s]
   std::int64_t fault_start_ns_ = 0;
+  std::int64_t hold_since_ns_ = 0;  ///< when the current kHold began
   FaultReason fault_reason_ = FaultReason::kNone;
   int fault_joint_ = -1;
   bool disable_pending_ = false;

@@ -47,6 +47,10 @@ struct TorqueLoopConfig {
   /// healthy motor misses 5 in a row with probability ~(2p)^5 per cycle: at p = 1 % once in
   /// ~90 h per motor, where a limit of 3 would fault once in ~2 min.
   std::uint32_t missed_reply_limit = 5;
+  /// A disable waits in kHold until every measured joint speed is below this ... [rad/s]
+  double rest_speed_rad_s = 0.05;
+  /// ... or this long after the hold began.
+  std::chrono::nanoseconds disable_settle_timeout{std::chrono::milliseconds(500)};
   /// Duration of the damping stop before the loop disables.
   std::chrono::nanoseconds fault_damping_time{std::chrono::milliseconds(300)};
 };

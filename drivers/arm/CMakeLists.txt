@@ -5,5 +5,4 @@ add_library(cosmik_arm STATIC
   make_bus.cpp
   arm_driver.cpp)
 target_include_directories(cosmik_arm PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(cosmik_arm PUBLIC cosmik_can cosmik_motor cosmik_rt yaml-cpp)
-target_compile_definitions(cosmik_arm PRIVATE COSMIK_SOURCE_DATA_DIR="${COSMIK_SOURCE_DATA_DIR}")
+target_link_libraries(cosmik_arm PUBLIC cosmik_can cosmik_motor cosmik_rt yaml-cpp PRIVATE cosmik_model)

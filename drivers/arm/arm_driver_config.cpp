@@ -8,6 +8,7 @@
 
 #include "drivers/arm/arm_io.hpp"
 #include "drivers/can/can_frame.hpp"
+#include "planner/model/data_dir.hpp"
 
 namespace cosmik::arm {
 namespace {
@@ -216,10 +217,6 @@ ArmDriverConfig loadArmDriverConfigFile(const std::string& path) {
   return loadArmDriverConfig(root["arm"], path + ": arm");
 }
 
-std::string defaultSimArmYaml() {
-  const char* dir = std::getenv("COSMIK_DATA_DIR");
-  const std::string base = (dir != nullptr && *dir != '\0') ? dir : COSMIK_SOURCE_DATA_DIR;
-  return base + "/drivers/arm/panda_sim_arm.yaml";
-}
+std::string defaultSimArmYaml() { return model::dataPath("drivers/arm/panda_sim_arm.yaml"); }
 
 }  // namespace cosmik::arm

@@ -1,5 +1,6 @@
 # Robot model, URDF loading, kinematics and dynamics.
 add_library(cosmik_model STATIC
+  data_dir.cpp
   urdf_loader.cpp
   robot_description.cpp
   kinematics.cpp

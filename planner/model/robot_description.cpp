@@ -8,11 +8,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "planner/model/data_dir.hpp"
 #include "planner/model/urdf_loader.hpp"
-
-#ifndef COSMIK_SOURCE_DATA_DIR
-#error "COSMIK_SOURCE_DATA_DIR must be defined by the build (repository root)"
-#endif
 
 namespace cosmik::model {
 namespace {
@@ -176,15 +173,9 @@ RobotDescription loadRobotDescription(const std::string& yaml_path) {
 }
 
 std::string defaultRobotYaml() {
-  namespace fs = std::filesystem;
-  if (const char* env = std::getenv("COSMIK_DATA_DIR"); env != nullptr && env[0] != '\0') {
-    const fs::path candidate = fs::path(env) / kDefaultRobotRelative;
-    if (!fs::exists(candidate))
-      throw ModelError(std::string("COSMIK_DATA_DIR=") + env + ": no " + kDefaultRobotRelative +
-                       " there");
-    return candidate.string();
-  }
-  return (fs::path(COSMIK_SOURCE_DATA_DIR) / kDefaultRobotRelative).string();
+  const std::string path = dataPath(kDefaultRobotRelative);
+  if (!std::filesystem::exists(path)) throw ModelError(dataDir() + ": no " + kDefaultRobotRelative + " there");
+  return path;
 }
 
 }  // namespace cosmik::model

@@ -34,9 +34,8 @@ struct RobotDescription {
 /// "panda.yaml: capsules[3].radius: must be > 0, got -0.1"; URDF errors come from loadUrdf.
 RobotDescription loadRobotDescription(const std::string& yaml_path);
 
-/// Path of the default robot YAML (planner/robots/panda/panda.yaml) under $COSMIK_DATA_DIR when
-/// that variable is set and non-empty, else under the source tree the library was built from.
-/// Throws ModelError when $COSMIK_DATA_DIR is set but holds no such file.
+/// Path of the default robot YAML (planner/robots/panda/panda.yaml) under dataDir() (data_dir.hpp).
+/// Throws ModelError when it is not there.
 std::string defaultRobotYaml();
 
 }  // namespace cosmik::model

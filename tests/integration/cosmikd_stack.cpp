@@ -35,7 +35,7 @@ double DaemonObserver::now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-DaemonObserver::DaemonObserver() : lcm_(kLcmUrl) {
+DaemonObserver::DaemonObserver() : lcm_(kTestLcmUrl) {
   if (!lcm_.good()) throw std::runtime_error("LCM not available");
   lcm_.subscribe("COSMIK_ROBOT_STATE", &DaemonObserver::onState, this);
   lcm_.subscribe("COSMIK_STATUS", &DaemonObserver::onStatus, this);

@@ -21,10 +21,10 @@
 #include "cosmik/robot_state_t.hpp"
 #include "cosmik/status_t.hpp"
 #include "tests/support/child_process.hpp"
+#include "tests/support/private_netns.hpp"
 
 namespace cosmik::test {
 
-inline constexpr const char* kLcmUrl = "udpm://239.255.76.67:7667?ttl=0";
 
 struct StateRecord {
   double t_s = 0.0;  ///< receive time, steady clock. [s]

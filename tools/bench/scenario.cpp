@@ -7,17 +7,13 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "planner/model/data_dir.hpp"
 #include "tools/bench/inverse_kinematics.hpp"
 
 namespace cosmik::bench {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string dataDir() {
-  if (const char* env = std::getenv("COSMIK_DATA_DIR"); env && *env) return env;
-  return COSMIK_SOURCE_DATA_DIR;
-}
 
 /// Reads YAML with errors that name the file and key.
 class Reader {
@@ -63,7 +59,9 @@ class Reader {
 
   Eigen::Quaterniond quatWxyz(const YAML::Node& n, const std::string& key) const {
     const Eigen::VectorXd v = vector(n, key, 4);
-    if (v.norm() < 1e-6) fail(key, "quaternion must not be zero");
+    const double norm = v.norm();
+    if (norm < 1e-6) fail(key, "quaternion must not be zero");
+    if (!std::isfinite(norm)) fail(key, "quaternion too large to normalise");  // would become zero
     return Eigen::Quaterniond(v[0], v[1], v[2], v[3]).normalized();
   }
 
@@ -148,7 +146,7 @@ void readObstacle(const Reader& rd, const YAML::Node& n, const std::string& key,
 
 std::string resolvePath(const std::string& name_or_path) {
   if (fs::exists(name_or_path) && fs::is_regular_file(name_or_path)) return name_or_path;
-  const fs::path shipped = fs::path(dataDir()) / "tools" / "scenarios" / (name_or_path + ".yaml");
+  const fs::path shipped = fs::path(model::dataDir()) / "tools" / "scenarios" / (name_or_path + ".yaml");
   if (fs::exists(shipped)) return shipped.string();
   std::ostringstream os;
   os << "scenario '" << name_or_path << "': no such file, and not a shipped scenario (known:";
@@ -190,7 +188,7 @@ mppi::Scene Scenario::sceneAt(double t_s) const {
 
 std::vector<std::string> shippedScenarioNames() {
   std::vector<std::string> names;
-  const fs::path dir = fs::path(dataDir()) / "tools" / "scenarios";
+  const fs::path dir = fs::path(model::dataDir()) / "tools" / "scenarios";
   if (fs::is_directory(dir))
     for (const auto& e : fs::directory_iterator(dir))
       if (e.path().extension() == ".yaml") names.push_back(e.path().stem().string());

@@ -602,19 +602,33 @@ TEST(TorqueLoop, FaultBeforeTheFirstCompleteFeedbackCommandsNoGravityTorque) {
   EXPECT_EQ(rig.last.fault_reason, FaultReason::kMissedReplies);
 }
 
-TEST(TorqueLoop, DisableRequestStopsHoldsThenDisables) {
+TEST(TorqueLoop, DisableRequestStopsHoldsUntilTheArmIsAtRestThenDisables) {
   LoopRig rig;
   moveForHalfASecond(rig);
   rig.loop.requestDisableFromNonRT();
   std::vector<LoopMode> seen;
-  for (int k = 0; k < 500; ++k) {
+  double speed_at_disable = -1.0;
+  int hold_cycles = 0;
+  for (int k = 0; k < 1500; ++k) {
     rig.beat();
     rig.cycle();
-    if (seen.empty() || seen.back() != rig.last.mode) seen.push_back(rig.last.mode);
+    if (seen.empty() || seen.back() != rig.last.mode) {
+      seen.push_back(rig.last.mode);
+      if (rig.last.mode == LoopMode::kDisabled) {
+        speed_at_disable = 0.0;
+        for (int j = 0; j < kDof; ++j) speed_at_disable = std::max(speed_at_disable, std::abs(rig.last.v_rad_s[j]));
+      }
+    }
+    hold_cycles += rig.last.mode == LoopMode::kHold ? 1 : 0;
   }
-  ASSERT_EQ(seen.size(), 2u);  // the hold lasts zero cycles: hold and disable happen together
+  ASSERT_EQ(seen.size(), 3u);
   EXPECT_EQ(seen[0], LoopMode::kStopping);
-  EXPECT_EQ(seen[1], LoopMode::kDisabled);
+  EXPECT_EQ(seen[1], LoopMode::kHold);
+  EXPECT_EQ(seen[2], LoopMode::kDisabled);
+  // The hold lasts until the measured arm has settled, and never past the settle timeout.
+  const TorqueLoopConfig defaults;
+  EXPECT_LE(speed_at_disable, defaults.rest_speed_rad_s);
+  EXPECT_LE(hold_cycles, std::chrono::duration_cast<std::chrono::milliseconds>(defaults.disable_settle_timeout).count() + 1);
   EXPECT_EQ(rig.last.fault_reason, FaultReason::kNone);
   EXPECT_EQ(rig.loop.modeFromAnyThread(), LoopMode::kDisabled);
 }

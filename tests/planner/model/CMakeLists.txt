@@ -1,5 +1,6 @@
 cosmik_add_test(model_test
   SOURCES
+    data_dir_test.cpp
     urdf_loader_test.cpp
     robot_description_test.cpp
     kinematics_test.cpp

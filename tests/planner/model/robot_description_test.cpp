@@ -113,18 +113,6 @@ TEST(RobotDescriptionTest, SelfPairsCanCollideSomewhereInTheJointRange) {
   EXPECT_GT(in_contact, 0);
 }
 
-TEST(RobotDescriptionTest, DefaultYamlPrefersDataDirEnvironment) {
-  ::unsetenv("COSMIK_DATA_DIR");
-  EXPECT_EQ(std::filesystem::canonical(defaultRobotYaml()),
-            std::filesystem::canonical(test::pandaYamlPath()));
-  ::setenv("COSMIK_DATA_DIR", COSMIK_SOURCE_DIR, 1);
-  EXPECT_EQ(std::filesystem::canonical(defaultRobotYaml()),
-            std::filesystem::canonical(test::pandaYamlPath()));
-  ::setenv("COSMIK_DATA_DIR", "/nonexistent-cosmik", 1);
-  EXPECT_THROW((void)defaultRobotYaml(), ModelError);
-  ::unsetenv("COSMIK_DATA_DIR");
-}
-
 class BadYamlTest : public ::testing::Test {
  protected:
   std::string dir = (std::filesystem::temp_directory_path() /
