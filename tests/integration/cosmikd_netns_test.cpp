@@ -231,12 +231,18 @@ TEST(CosmikdNetns, MalformedInputAndATenKilohertzFloodLeaveTheLoopsOnTime) {
   obs.lcm().publish("COSMIK_COMMAND", &bad);
   ASSERT_TRUE(obs.waitForStatus(
       [&](const status_t& s) {
-        return s.rejected_human_capsules >= before.rejected_human_capsules + 5 && s.rejected_goals >= before.rejected_goals + 2 &&
+        // Four of the five bad capsule messages for sure: the 10,000-capsule one (570 kB in LCM
+        // fragments) may already be dropped by the kernel's receive buffer; its wire check is in
+        // input_validation_test.
+        return s.rejected_human_capsules >= before.rejected_human_capsules + 4 && s.rejected_goals >= before.rejected_goals + 2 &&
                s.rejected_commands >= before.rejected_commands + 2 && s.rejected_scenes >= before.rejected_scenes + 1 &&
                s.rejected_human_keypoints >= before.rejected_human_keypoints + 1;
       },
       3s))
-      << "not every malformed message was counted";
+      << "not every malformed message was counted: human capsules " << obs.status()->rejected_human_capsules - before.rejected_human_capsules
+      << ", keypoints " << obs.status()->rejected_human_keypoints - before.rejected_human_keypoints << ", goals "
+      << obs.status()->rejected_goals - before.rejected_goals << ", commands " << obs.status()->rejected_commands - before.rejected_commands
+      << ", scenes " << obs.status()->rejected_scenes - before.rejected_scenes << "; last: " << obs.status()->last_rejection;
   EXPECT_NE(obs.status()->last_rejection.find("COSMIK_"), std::string::npos);
 
   // Then a goal and, while it is pursued, 3 s of valid human frames at 10 kHz on top of the
