@@ -36,6 +36,10 @@ if(COSMIK_SANITIZE)
     # GCC 12's flow analysis under ASan reports uninitialised reads inside libstdc++ (std::regex,
     # std::function) that the uninstrumented build does not; the sanitizer checks the real thing.
     add_compile_options(-Wno-maybe-uninitialized)
+    # GCC 12's -fsanitize=vptr miscompiles calls through a pointer to member function made inside
+    # a polymorphic class (LCM's subscription callbacks): false "member access within null
+    # pointer" reports, and a crash once those are silenced. clang's vptr check is fine.
+    add_compile_options(-fno-sanitize=vptr)
   endif()
 endif()
 if(COSMIK_FUZZ)

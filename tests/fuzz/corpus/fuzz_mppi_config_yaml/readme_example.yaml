@@ -1,0 +1,1 @@
+{samples: 1000, weights: {goal_position: 200}}

@@ -1,0 +1,1 @@
+{samples: 64, horizont: 10}
