@@ -55,8 +55,10 @@ def main():
     fig, (ax_c, ax_v) = plt.subplots(2, 1, sharex=True, figsize=(9, 6))
     for path in runs:
         t, clear, speed = load(path)
-        ax_c.plot(t, clear, label=path.stem)
-        ax_v.plot(t, speed, label=path.stem)
+        # A timeline is one daemon run against the person's true capsules.
+        label = "cosmikd, true clearance to the person" if path.stem == "timeline" else path.stem
+        ax_c.plot(t, clear, label=label)
+        ax_v.plot(t, speed, label=label)
     ax_c.axhline(0.0, color="red", linewidth=1, linestyle="--", label="contact")
     ax_c.set_ylabel("min clearance [cm]")
     ax_c.legend(fontsize=8)
