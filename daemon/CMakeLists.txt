@@ -9,6 +9,7 @@ add_library(cosmik_daemon STATIC
   config/daemon_config.cpp
   config/yaml_map.cpp
   inputs/input_validation.cpp
+  inputs/keypoint_capsules.cpp
   lcm_io/latency_window.cpp
   lcm_io/lcm_bridge.cpp
   lcm_io/operator_command.cpp

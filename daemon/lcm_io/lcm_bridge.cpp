@@ -15,6 +15,7 @@
 #include "cosmik/scene_t.hpp"
 #include "cosmik/status_t.hpp"
 #include "daemon/inputs/input_validation.hpp"
+#include "daemon/inputs/keypoint_capsules.hpp"
 #include "daemon/log/log.hpp"
 #include "lcmtypes/wire_check.hpp"
 
@@ -139,35 +140,10 @@ void LcmBridge::onHumanKeypoints(const lcm::ReceiveBuffer* rbuf, const std::stri
     ++rejections_.undecodable;
     return reject(rejections_.human_keypoints, channel, w.reason);
   }
-  if (msg.frame_id != kWorldFrame)
-    return reject(rejections_.human_keypoints, channel, "frame_id: '" + msg.frame_id + "', only 'world' is accepted");
-  if (std::string e = human_input::readKeypointFrame(msg, keypoint_frame_); !e.empty())
-    return reject(rejections_.human_keypoints, channel, e);
   // Capsules from the body model are checked like an estimator's own capsules.
-  body_builder_.build(keypoint_frame_, body_capsules_);
-  if (body_capsules_.size() > static_cast<std::size_t>(kMaxHumanCapsules))
-    return reject(rejections_.human_keypoints, channel,
-                  std::to_string(body_capsules_.size()) + " capsules from the body model, at most 64");
   human_capsules_t caps;
-  caps.utime = msg.utime;
-  caps.source = msg.source;
-  caps.sequence = msg.sequence;
-  caps.frame_id = msg.frame_id;
-  caps.n_capsules = static_cast<std::int32_t>(body_capsules_.size());
-  caps.p_a_m.resize(body_capsules_.size());
-  caps.p_b_m.resize(body_capsules_.size());
-  caps.radius_m.resize(body_capsules_.size());
-  caps.body_part.resize(body_capsules_.size());
-  caps.n_position_std = 0;
-  for (std::size_t i = 0; i < body_capsules_.size(); ++i) {
-    const human_input::BodyCapsule& c = body_capsules_[i];
-    for (int k = 0; k < 3; ++k) {
-      caps.p_a_m[i][static_cast<std::size_t>(k)] = c.p_a_m[k];
-      caps.p_b_m[i][static_cast<std::size_t>(k)] = c.p_b_m[k];
-    }
-    caps.radius_m[i] = c.radius_m;
-    caps.body_part[i] = static_cast<std::int8_t>(c.part);
-  }
+  if (std::string e = capsulesFromKeypoints(msg, body_builder_, keypoint_scratch_, caps); !e.empty())
+    return reject(rejections_.human_keypoints, channel, e);
   if (std::string e = checkHumanCapsules(caps, config_.human, now, *human_scratch_); !e.empty())
     return reject(rejections_.human_keypoints, channel, e);
   last_human_capture_ns_ = human_scratch_->capture_ns;

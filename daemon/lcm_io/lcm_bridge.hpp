@@ -16,7 +16,7 @@
 
 #include "daemon/config/daemon_config.hpp"
 #include "daemon/human_input/capsule_builder.hpp"
-#include "daemon/human_input/keypoint_frame.hpp"
+#include "daemon/inputs/keypoint_capsules.hpp"
 #include "daemon/inputs/input_frames.hpp"
 #include "daemon/lcm_io/latency_window.hpp"
 #include "daemon/lcm_io/operator_command.hpp"
@@ -90,8 +90,7 @@ class LcmBridge {
   std::atomic<bool> stop_{false};
 
   human_input::CapsuleBuilder body_builder_;
-  human_input::KeypointFrame keypoint_frame_;
-  std::vector<human_input::BodyCapsule> body_capsules_;
+  KeypointScratch keypoint_scratch_;
   std::unique_ptr<HumanFrame> human_scratch_;
   std::unique_ptr<SceneFrame> scene_scratch_;
 
