@@ -226,12 +226,13 @@ void Cosmikd::enableMotors() {
   // the old mode for a new fault.
   const auto give_up = Clock::now() + milliseconds(200);
   while (ok && loop_->modeFromAnyThread() == LoopMode::kDisabled && Clock::now() < give_up) std::this_thread::sleep_for(milliseconds(1));
+  std::string why = ok ? "" : driver_->lastError();
   if (ok && loop_->modeFromAnyThread() == LoopMode::kDisabled) {
     ok = false;
-    logError("arm", "ENABLE: the torque loop got no complete feedback within 200 ms");
+    why = "the torque loop got no complete feedback within 200 ms";
   }
   if (!ok) {
-    logError("arm", "ENABLE failed: %s", driver_->lastError().c_str());
+    logError("arm", "ENABLE failed: %s", why.c_str());
     torque_thread_->park();
     driver_->disableAll();
     torque_thread_->unpark();

@@ -333,7 +333,9 @@ void TorqueLoop::limitReference() noexcept {
 
 void TorqueLoop::buildCommand() noexcept {
   if (mode_ == LoopMode::kFault) return buildDampingCommand();
-  if (!reference_active_) return buildZeroCommand();
+  // Enabled motors before the first complete feedback (no hold yet): damping only, never a free
+  // arm; disabled motors get nothing.
+  if (!reference_active_) return mode_ == LoopMode::kDisabled ? buildZeroCommand() : buildDampingCommand();
   const bool host = config_.pd_location == PdLocation::kHost;
   bool finite = true;
   for (int j = 0; j < n_; ++j) {

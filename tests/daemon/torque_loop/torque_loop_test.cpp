@@ -533,11 +533,13 @@ TEST(TorqueLoop, FailedExchangesFaultAfterTheLimit) {
   EXPECT_EQ(rig.last.counters.failed_exchanges, 5u);
 }
 
-/// True when the pending command is all zero (no gains, no torque).
-bool zeroCommand(const arm::JointCommand& cmd) {
-  bool zero = true;
-  for (int j = 0; j < kDof; ++j) zero = zero && cmd.kp_Nm_rad[j] == 0.0 && cmd.kd_Nms_rad[j] == 0.0 && cmd.tau_ff_Nm[j] == 0.0;
-  return zero;
+/// True when the pending command is motor-side damping only: no position gain, no torque.
+bool dampingOnlyCommand(const arm::JointCommand& cmd) {
+  const control::FollowerGains gains = control::defaultPandaGains();
+  bool damping = true;
+  for (int j = 0; j < kDof; ++j)
+    damping = damping && cmd.kp_Nm_rad[j] == 0.0 && cmd.kd_Nms_rad[j] == gains.kd_Nms_rad[j] && cmd.tau_ff_Nm[j] == 0.0;
+  return damping;
 }
 
 TEST(TorqueLoop, HoldLatchesAtTheFirstCompleteFeedbackNotBefore) {
@@ -548,9 +550,10 @@ TEST(TorqueLoop, HoldLatchesAtTheFirstCompleteFeedbackNotBefore) {
     EXPECT_EQ(rig.last.mode, LoopMode::kHold);
     for (int j = 0; j < kDof; ++j) {
       EXPECT_EQ(rig.last.q_ref_rad[j], 0.0) << "no hold reference before a complete feedback, joint " << j;
-      EXPECT_EQ(rig.last.tau_cmd_Nm[j], 0.0) << "joint " << j;
+      // The enabled motors damp (kd on the motor), they neither hold a guessed pose nor let go.
+      EXPECT_DOUBLE_EQ(rig.last.tau_cmd_Nm[j], -control::defaultPandaGains().kd_Nms_rad[j] * rig.last.v_rad_s[j]) << "joint " << j;
     }
-    EXPECT_TRUE(zeroCommand(rig.loop.pendingCommand())) << "cycle " << k;
+    EXPECT_TRUE(dampingOnlyCommand(rig.loop.pendingCommand())) << "cycle " << k;
   }
   rig.io.drop_reply[3] = false;
   rig.cycle();

@@ -1,0 +1,215 @@
+#include "tests/hil/bus_trace_check.hpp"
+
+#include <gtest/gtest.h>
+#include <linux/can/error.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+
+#include "drivers/motor/damiao_status.hpp"
+#include "drivers/motor/mit_codec.hpp"
+#include "tools/simarm/motor_side_codec.hpp"
+
+namespace cosmik::hil {
+namespace {
+
+// Two Damiao motors on vcan0: enough for rounds, ordering and matching.
+arm::ArmDriverConfig twoMotors() {
+  return arm::loadArmDriverConfig(YAML::Load(R"(
+    buses: [{name: vcan0, uri: "socketcan:vcan0", bitrate: 1000000, data_bitrate: 5000000}]
+    motors:
+      - {joint: j1, bus: vcan0, command_id: 0x01, reply_id: 0x11, model: DM4340}
+      - {joint: j2, bus: vcan0, command_id: 0x02, reply_id: 0x12, model: DM4340}
+  )"), "arm");
+}
+
+/// Builds recordings the way the driver and the motors fill the bus.
+class Trace {
+ public:
+  explicit Trace(arm::ArmDriverConfig c) : config_(std::move(c)) {}
+
+  Trace& command(int j, const std::array<std::uint8_t, 8>& payload) {
+    return frame(config_.motors[static_cast<std::size_t>(j)].command_id, payload);
+  }
+  Trace& mit(int j, double kp, double t_ff_Nm) {
+    can::MitCommand c;
+    c.kp_nm_per_rad = kp;
+    c.t_ff_nm = t_ff_Nm;
+    return command(j, can::encodeCommand(c, config_.motors[static_cast<std::size_t>(j)].ranges));
+  }
+  Trace& reply(int j, can::DamiaoStatus status = can::DamiaoStatus::kEnabled, int motor_id = -1) {
+    const arm::MotorConfig& m = config_.motors[static_cast<std::size_t>(j)];
+    const auto id = static_cast<std::uint8_t>(motor_id >= 0 ? motor_id : static_cast<int>(m.command_id & 0x0F));
+    return frame(m.reply_id, simarm::encodeDamiaoReply(id, static_cast<std::uint8_t>(status), 0.1, 0.0, 0.0, m.ranges));
+  }
+  /// One round: a command to every motor, each answered.
+  Trace& round(const std::array<std::uint8_t, 8>& payload, can::DamiaoStatus status = can::DamiaoStatus::kEnabled) {
+    for (int j = 0; j < 2; ++j) command(j, payload).reply(j, status);
+    return *this;
+  }
+  Trace& mitRound(double kp, double t_ff_Nm) {
+    for (int j = 0; j < 2; ++j) mit(j, kp, t_ff_Nm).reply(j);
+    return *this;
+  }
+  Trace& errorFrame(canid_t classes) {
+    LoggedFrame f;
+    f.interface = "vcan0";
+    f.is_error = true;
+    f.error.can_id = CAN_ERR_FLAG | classes;
+    f.error.len = CAN_ERR_DLC;
+    frames_.push_back(f);
+    return *this;
+  }
+  Trace& frame(std::uint32_t id, const std::array<std::uint8_t, 8>& payload) {
+    LoggedFrame f;
+    f.interface = "vcan0";
+    f.frame.id = id;
+    f.frame.fd = true;
+    f.frame.brs = true;
+    f.frame.len = 8;
+    std::copy(payload.begin(), payload.end(), f.frame.data.begin());
+    frames_.push_back(f);
+    return *this;
+  }
+  [[nodiscard]] BusTraceReport check() const { return checkBusTrace(frames_, config_); }
+
+ private:
+  arm::ArmDriverConfig config_;
+  std::vector<LoggedFrame> frames_;
+};
+
+/// Enable round, holding rounds, a disable round: what a clean start and stop put on the bus.
+Trace cleanRun() {
+  Trace t(twoMotors());
+  t.round(can::enableFrame()).mitRound(0.0, 1.5).mitRound(0.0, 1.4).mitRound(0.0, 1.3);
+  t.round(can::disableFrame(), can::DamiaoStatus::kDisabled).mitRound(0.0, 0.0);
+  return t;
+}
+
+TEST(BusTraceCheck, CleanRunPasses) {
+  const BusTraceReport r = cleanRun().check();
+  EXPECT_TRUE(r.protocolOk(2));
+  EXPECT_EQ(r.frames_seen, 24);
+  EXPECT_EQ(r.commands, 12);
+  EXPECT_EQ(r.replies, 12);
+  EXPECT_EQ(r.cycles, 6);
+  EXPECT_EQ(r.motors_enabled, 2);
+  EXPECT_EQ(r.missed_replies, 0);
+  EXPECT_FALSE(r.busOffOk()) << "no bus-off in this recording";
+}
+
+TEST(BusTraceCheck, ARoundWithoutOneMotorFails) {
+  Trace t(twoMotors());
+  t.round(can::enableFrame()).mitRound(0.0, 1.0);
+  t.mit(1, 0.0, 1.0).reply(1);  // joint 1's command is missing from this round
+  t.mitRound(0.0, 1.0);
+  const BusTraceReport r = t.check();
+  EXPECT_EQ(r.incomplete_cycles, 1);
+  EXPECT_FALSE(r.protocolOk(2));
+}
+
+TEST(BusTraceCheck, OutOfOrderRoundFails) {
+  Trace t(twoMotors());
+  t.round(can::enableFrame());
+  t.mit(1, 0.0, 1.0).reply(1).mit(0, 0.0, 1.0).reply(0);
+  EXPECT_EQ(t.check().incomplete_cycles, 1);
+}
+
+TEST(BusTraceCheck, UnansweredCommandAndStrayReplyAreCounted) {
+  Trace missed(twoMotors());
+  missed.round(can::enableFrame()).mit(0, 0.0, 1.0).mit(1, 0.0, 1.0).reply(1);
+  EXPECT_EQ(missed.check().missed_replies, 1);
+  EXPECT_FALSE(missed.check().protocolOk(2));
+
+  Trace stray(twoMotors());
+  stray.round(can::enableFrame()).reply(0);
+  EXPECT_EQ(stray.check().unmatched_replies, 1);
+  EXPECT_FALSE(stray.check().protocolOk(2));
+}
+
+TEST(BusTraceCheck, LateRepliesStillMatchTheirCommands) {
+  // A stalled motor answers two commands at once: both matched, nothing missed.
+  Trace t(twoMotors());
+  t.round(can::enableFrame());
+  t.mit(0, 0.0, 1.0).mit(1, 0.0, 1.0).mit(0, 0.0, 1.0).mit(1, 0.0, 1.0);
+  t.reply(0).reply(1).reply(0).reply(1);
+  const BusTraceReport r = t.check();
+  EXPECT_EQ(r.late_replies, 2);
+  EXPECT_EQ(r.missed_replies, 0);
+  EXPECT_TRUE(r.protocolOk(2));
+}
+
+TEST(BusTraceCheck, WrongIdsAndMotorNibblesFail) {
+  Trace unknown = cleanRun();
+  unknown.frame(0x33, can::disableFrame());
+  EXPECT_EQ(unknown.check().unknown_frames, 1);
+  EXPECT_FALSE(unknown.check().protocolOk(2));
+
+  Trace nibble(twoMotors());
+  nibble.round(can::enableFrame()).mit(0, 0.0, 1.0).reply(0, can::DamiaoStatus::kEnabled, 5);
+  EXPECT_EQ(nibble.check().undecodable, 1);
+}
+
+TEST(BusTraceCheck, MotorThatNeverReportsEnabledFails) {
+  Trace t(twoMotors());
+  t.command(0, can::enableFrame()).reply(0).command(1, can::enableFrame()).reply(1, can::DamiaoStatus::kOverCurrent);
+  t.mitRound(0.0, 1.0);
+  const BusTraceReport r = t.check();
+  EXPECT_EQ(r.motors_enabled, 1);
+  EXPECT_FALSE(r.protocolOk(2));
+}
+
+TEST(BusTraceCheck, SetZeroIsNeverAccepted) {
+  Trace t = cleanRun();
+  t.round(can::setZeroFrame());
+  EXPECT_EQ(t.check().zeroing_frames, 2);
+  EXPECT_FALSE(t.check().protocolOk(2));
+}
+
+TEST(BusTraceCheck, BusOffFollowedByDampingDisableAndPassiveCommandsPasses) {
+  Trace t(twoMotors());
+  t.round(can::enableFrame()).mitRound(0.0, 1.0).errorFrame(CAN_ERR_BUSOFF);
+  t.mitRound(0.0, 0.5).mitRound(0.0, 0.2);  // damping stop
+  t.round(can::disableFrame(), can::DamiaoStatus::kDisabled).mitRound(0.0, 0.0).mitRound(0.0, 0.0);
+  const BusTraceReport r = t.check();
+  EXPECT_EQ(r.error_frames, 1);
+  EXPECT_EQ(r.bus_off_frames, 1);
+  EXPECT_TRUE(r.busOffOk());
+  EXPECT_EQ(r.cycles_bus_off_to_disable, 3);
+  EXPECT_TRUE(r.protocolOk(2));
+}
+
+TEST(BusTraceCheck, BusOffWithoutDisableFails) {
+  Trace t(twoMotors());
+  t.round(can::enableFrame()).errorFrame(CAN_ERR_BUSOFF).mitRound(0.0, 1.0).mitRound(0.0, 1.0);
+  EXPECT_FALSE(t.check().busOffOk());
+  // Other error classes are counted, but are no bus-off.
+  Trace warning(twoMotors());
+  warning.round(can::enableFrame()).errorFrame(CAN_ERR_CRTL).round(can::disableFrame(), can::DamiaoStatus::kDisabled);
+  EXPECT_EQ(warning.check().error_frames, 1);
+  EXPECT_FALSE(warning.check().busOffOk());
+}
+
+TEST(BusTraceCheck, TorqueOrGainsToADisabledMotorFail) {
+  Trace t(twoMotors());
+  t.round(can::enableFrame()).round(can::disableFrame(), can::DamiaoStatus::kDisabled).mitRound(0.0, 2.0);
+  EXPECT_EQ(t.check().active_commands_while_disabled, 2);
+  EXPECT_FALSE(t.check().protocolOk(2));
+  Trace gains(twoMotors());
+  gains.round(can::enableFrame()).round(can::disableFrame(), can::DamiaoStatus::kDisabled).mitRound(5.0, 0.0);
+  EXPECT_EQ(gains.check().active_commands_while_disabled, 2);
+  Trace reenabled(twoMotors());
+  reenabled.round(can::enableFrame()).round(can::disableFrame(), can::DamiaoStatus::kDisabled);
+  reenabled.round(can::enableFrame()).mitRound(5.0, 2.0);
+  EXPECT_EQ(reenabled.check().active_commands_while_disabled, 0);
+}
+
+TEST(BusTraceCheck, MixedRoundFails) {
+  Trace t(twoMotors());
+  t.round(can::enableFrame());
+  t.command(0, can::disableFrame()).reply(0, can::DamiaoStatus::kDisabled).mit(1, 0.0, 1.0).reply(1);
+  EXPECT_EQ(t.check().mixed_cycles, 1);
+}
+
+}  // namespace
+}  // namespace cosmik::hil

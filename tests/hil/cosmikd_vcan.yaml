@@ -1,0 +1,60 @@
+# cosmikd and cosmik-simarm on vcan0 inside the emulated VM of tests/hil/vcan-vm: the real
+# SocketCAN path (CAN FD frames, kernel error frames) on a kernel that has CAN. The VM is
+# emulated (QEMU TCG), several times slower than the host and not real-time, so the planner is
+# small and the timing limits are generous: the run asserts behaviour, not latency.
+#   cosmik-simarm --config tests/hil/cosmikd_vcan.yaml --bus socketcan:vcan0 --brakes
+robot: panda
+
+arm:
+  # 100 Hz instead of 1 kHz: at 1 kHz the emulated VM cannot carry the daemon, the simulated
+  # arm and candump at once (frames queue up and overflow socket buffers), and the simulated
+  # motors' replies take milliseconds to come back.
+  period_us: 10000
+  reply_deadline_us: 8000
+  buses:
+    - {name: vcan0, uri: "socketcan:vcan0", bitrate: 1000000, data_bitrate: 5000000}
+  motors:
+    - {joint: panda_joint1, bus: vcan0, command_id: 0x01, reply_id: 0x11, model: DM8009, gear_ratio: 2.0}
+    - {joint: panda_joint2, bus: vcan0, command_id: 0x02, reply_id: 0x12, model: DM8009, gear_ratio: 2.0}
+    - {joint: panda_joint3, bus: vcan0, command_id: 0x03, reply_id: 0x13, model: DM8009, gear_ratio: 2.0}
+    - {joint: panda_joint4, bus: vcan0, command_id: 0x04, reply_id: 0x14, model: DM8009, gear_ratio: 2.0}
+    - {joint: panda_joint5, bus: vcan0, command_id: 0x05, reply_id: 0x15, model: DM4340}
+    - {joint: panda_joint6, bus: vcan0, command_id: 0x06, reply_id: 0x16, model: DM4340}
+    - {joint: panda_joint7, bus: vcan0, command_id: 0x07, reply_id: 0x17, model: DM4340}
+
+torque_loop:
+  # SCHED_OTHER: an emulated vCPU is many times slower, so a SCHED_FIFO loop at 1 kHz starves the
+  # guest kernel's softirq threads that carry vcan's frames (send buffers fill, frames drop).
+  priority: 0
+  # PD on the (simulated) motors, which run it at every plant step: the emulated loop is held off
+  # the CPU for tens of milliseconds now and then, too long for a host-side PD at 1 kHz.
+  pd_location: motor
+  reply_budget_us: 8000
+  missed_reply_limit: 100     # 1 s of silence: the simulated arm is held off the CPU for up to ~0.9 s
+  heartbeat_timeout_ms: 1000  # the planner, too, is held off the CPU for long stretches
+  # A plant held off the CPU falls behind the reference and the motors' PD pushes up to their
+  # own limit; fault only at twice the URDF effort limits (default 1.2 times).
+  tau_fault_fraction: 1.0
+
+planner:
+  mppi:
+    # A planning step of the default size takes seconds under emulation; this one takes about a
+    # tenth of a second, still more than its 40 ms period: plans arrive late and are followed
+    # from the reference they were planned from (replan.mode reference).
+    samples: 32
+    horizon: 20
+    dt_s: 0.04
+    threads: 1
+    # A third of the rated joint speeds: late plans and a plant held off the CPU leave smaller
+    # tracking errors.
+    velocity_limit_fraction: 0.3
+    acceleration_limit_fraction: 0.3
+
+lcm:
+  robot_state_rate_hz: 100    # the lowest allowed: every subscriber decodes each message
+
+human:
+  required: false             # nobody in the VM: no capsules, and none are waited for
+
+accept_remote_commands: true  # the VM's script drives the daemon with cosmik-cli
+require_rt: false
