@@ -24,18 +24,19 @@ cosmik_add_fuzzer(fuzz_mppi_config_yaml LIBS cosmik_mppi)
 cosmik_add_fuzzer(fuzz_robot_description LIBS cosmik_model yaml-cpp)
 cosmik_add_fuzzer(fuzz_scenario LIBS cosmik_bench_lib)
 
-# ---- Daemon configuration (cosmikd --config, daemon/config/) ---------------------------------
-# Its fuzz target is added here once that loader's library exists:
-#   cosmik_add_fuzzer(fuzz_daemon_config LIBS <the daemon config library>)
-# with fuzz_daemon_config.cpp next to this file and seeds (the shipped example configs) in
-# corpus/fuzz_daemon_config/. run-fuzzers picks every target listed here up by itself.
+# ---- The daemon: its configuration (cosmikd --config) and its LCM input checks ----------------
+cosmik_add_fuzzer(fuzz_daemon_config LIBS cosmik_daemon)
+cosmik_add_fuzzer(fuzz_daemon_inputs LIBS cosmik_daemon)
+# Seeds of fuzz_daemon_inputs, stamped for its receive time (run-fuzzers refreshes them every run).
+add_executable(make_daemon_input_seeds make_daemon_input_seeds.cpp)
+target_link_libraries(make_daemon_input_seeds PRIVATE cosmik_daemon)
 # -----------------------------------------------------------------------------------------------
 
 # Seeds of fuzz_lcm_decode from the generated types (run-fuzzers refreshes them every run).
 add_executable(make_lcm_seeds make_lcm_seeds.cpp)
 target_link_libraries(make_lcm_seeds PRIVATE cosmik_lcmtypes)
 
-add_custom_target(cosmik_fuzzers DEPENDS ${COSMIK_FUZZ_TARGETS} make_lcm_seeds)
+add_custom_target(cosmik_fuzzers DEPENDS ${COSMIK_FUZZ_TARGETS} make_lcm_seeds make_daemon_input_seeds)
 # The list run-fuzzers iterates over, one target name per line.
 list(JOIN COSMIK_FUZZ_TARGETS "\n" _fuzz_target_lines)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/fuzz_targets.txt "${_fuzz_target_lines}\n")

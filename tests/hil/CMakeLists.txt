@@ -2,7 +2,7 @@
 # recording, and its tests.
 add_library(cosmik_hil_check STATIC candump_log.cpp bus_trace_check.cpp)
 target_include_directories(cosmik_hil_check PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(cosmik_hil_check PUBLIC cosmik_arm cosmik_motor cosmik_can cosmik_simarm_lib)
+target_link_libraries(cosmik_hil_check PUBLIC cosmik_arm cosmik_motor cosmik_can)
 
 add_executable(candump-check candump_check_main.cpp)
 target_link_libraries(candump-check PRIVATE cosmik_hil_check CLI11::CLI11)

@@ -11,7 +11,7 @@
 #include "drivers/can/can_error.hpp"
 #include "drivers/motor/damiao_status.hpp"
 #include "drivers/motor/mit_codec.hpp"
-#include "tools/simarm/motor_side_codec.hpp"
+#include "drivers/motor/motor_side_codec.hpp"
 
 namespace cosmik::hil {
 namespace {
@@ -155,7 +155,7 @@ class TraceChecker {
       note("set-zero frame to joint " + std::to_string(joint + 1));
     }
     if (kind == CommandKind::kMit) {
-      const auto c = simarm::decodeMitCommand(data, m.ranges);
+      const auto c = can::decodeMitCommand(data, m.ranges);
       if (!c) {
         ++r_.undecodable;
         note("MIT command to joint " + std::to_string(joint + 1) + " does not decode");

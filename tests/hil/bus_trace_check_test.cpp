@@ -8,7 +8,7 @@
 
 #include "drivers/motor/damiao_status.hpp"
 #include "drivers/motor/mit_codec.hpp"
-#include "tools/simarm/motor_side_codec.hpp"
+#include "drivers/motor/motor_side_codec.hpp"
 
 namespace cosmik::hil {
 namespace {
@@ -40,7 +40,7 @@ class Trace {
   Trace& reply(int j, can::DamiaoStatus status = can::DamiaoStatus::kEnabled, int motor_id = -1) {
     const arm::MotorConfig& m = config_.motors[static_cast<std::size_t>(j)];
     const auto id = static_cast<std::uint8_t>(motor_id >= 0 ? motor_id : static_cast<int>(m.command_id & 0x0F));
-    return frame(m.reply_id, simarm::encodeDamiaoReply(id, static_cast<std::uint8_t>(status), 0.1, 0.0, 0.0, m.ranges));
+    return frame(m.reply_id, can::encodeDamiaoReply(id, static_cast<std::uint8_t>(status), 0.1, 0.0, 0.0, m.ranges));
   }
   /// One round: a command to every motor, each answered.
   Trace& round(const std::array<std::uint8_t, 8>& payload, can::DamiaoStatus status = can::DamiaoStatus::kEnabled) {

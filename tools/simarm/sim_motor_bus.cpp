@@ -8,7 +8,7 @@
 #include <stdexcept>
 
 #include "drivers/motor/damiao_status.hpp"
-#include "tools/simarm/motor_side_codec.hpp"
+#include "drivers/motor/motor_side_codec.hpp"
 
 namespace cosmik::simarm {
 
@@ -118,7 +118,7 @@ void SimMotorBus::handleFrame(int bus, const can::CanFrame& f, Clock::time_point
         case 0xFE: m.stats.set_zero_frames.fetch_add(1, std::memory_order_relaxed); break;
         default: break;  // clear-error: injected faults persist
       }
-    } else if (const auto c = decodeMitCommand(data, m.config.ranges)) {
+    } else if (const auto c = can::decodeMitCommand(data, m.config.ranges)) {
       m.command = *c;
       m.stats.commands.fetch_add(1, std::memory_order_relaxed);
     }
@@ -156,7 +156,7 @@ void SimMotorBus::reply(int joint, const can::CanFrame& request, Clock::time_poi
   r.frame.fd = request.fd;
   r.frame.brs = request.brs;
   r.frame.len = 8;
-  const auto payload = encodeDamiaoReply(static_cast<std::uint8_t>(m.config.command_id & 0x0F), status, p_motor,
+  const auto payload = can::encodeDamiaoReply(static_cast<std::uint8_t>(m.config.command_id & 0x0F), status, p_motor,
                                          v_motor, m.tau_motor_Nm, m.config.ranges);
   std::copy(payload.begin(), payload.end(), r.frame.data.begin());
   m.stats.replies.fetch_add(1, std::memory_order_relaxed);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <limits>
 #include <vector>
@@ -73,6 +74,9 @@ TEST(HumanCapsulesInput, EachBadFieldIsRefusedAndTheLastGoodFrameKept) {
       {"std count", [](human_capsules_t& m) { m.n_position_std = 1; m.position_std_m = {kNaN}; }, "position_std_m[0]"},
       {"future", [](human_capsules_t& m) { m.utime = kNowWallUs + 5'000'000; }, "utime: 5000 ms in the future"},
       {"distant past", [](human_capsules_t& m) { m.utime = kNowWallUs - 3'600'000'000LL; }, "stale on arrival"},
+      // The age and lead are computed without overflow for any int64 on the wire.
+      {"earliest utime", [](human_capsules_t& m) { m.utime = std::numeric_limits<std::int64_t>::min(); }, "stale on arrival"},
+      {"latest utime", [](human_capsules_t& m) { m.utime = std::numeric_limits<std::int64_t>::max(); }, "in the future"},
   };
   HumanFrame out;
   ASSERT_EQ(check(forearm(), out), "");
@@ -84,6 +88,13 @@ TEST(HumanCapsulesInput, EachBadFieldIsRefusedAndTheLastGoodFrameKept) {
     EXPECT_NE(reason.find(c.reason), std::string::npos) << c.what << ": " << reason;
     EXPECT_EQ(std::memcmp(&before, &out, sizeof out), 0) << c.what << " changed the last good frame";
   }
+}
+
+TEST(CaptureTime, LiesBetweenBootAndArrivalForAnyTimestamp) {
+  EXPECT_EQ(captureMonotonicNs(kNowWallUs - 40'000, kNow), kNow.monotonic_ns - 40'000'000);
+  EXPECT_EQ(captureMonotonicNs(kNowWallUs + 40'000, kNow), kNow.monotonic_ns);  // never after arrival
+  EXPECT_EQ(captureMonotonicNs(std::numeric_limits<std::int64_t>::max(), kNow), kNow.monotonic_ns);
+  EXPECT_EQ(captureMonotonicNs(std::numeric_limits<std::int64_t>::min(), kNow), 0);  // never before boot
 }
 
 TEST(HumanCapsulesInput, TenThousandCapsulesNeverGetPastTheWireCheck) {

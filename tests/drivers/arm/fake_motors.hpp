@@ -1,6 +1,6 @@
 #pragma once
 // A set of scripted MIT motors on an in-process medium, speaking the motor side of the protocol
-// (tools/simarm/motor_side_codec): each answers every frame to its command id with its scripted
+// (drivers/motor/motor_side_codec): each answers every frame to its command id with its scripted
 // motor-side state and records what it was sent. Runs in its own thread; a test fixture.
 #include <array>
 #include <atomic>
@@ -15,7 +15,7 @@
 #include "drivers/arm/make_bus.hpp"
 #include "drivers/can/inprocess_bus.hpp"
 #include "drivers/motor/damiao_status.hpp"
-#include "tools/simarm/motor_side_codec.hpp"
+#include "drivers/motor/motor_side_codec.hpp"
 
 namespace cosmik::arm::testing {
 
@@ -85,7 +85,7 @@ class FakeMotors {
         }
         if (f.data[7] == 0xFD) m.enabled = false;
         if (f.data[7] == 0xFE) ++m.set_zero;
-      } else if (auto c = simarm::decodeMitCommand(data, mc.ranges)) {
+      } else if (auto c = can::decodeMitCommand(data, mc.ranges)) {
         m.last_command = *c;
         ++m.commands;
       }
@@ -97,7 +97,7 @@ class FakeMotors {
       r.fd = f.fd;
       r.brs = f.brs;
       r.len = 8;
-      const auto payload = simarm::encodeDamiaoReply(static_cast<std::uint8_t>(mc.command_id & 0xF), status, m.p_rad,
+      const auto payload = can::encodeDamiaoReply(static_cast<std::uint8_t>(mc.command_id & 0xF), status, m.p_rad,
                                                      m.v_rad_s, m.t_nm, mc.ranges);
       std::copy(payload.begin(), payload.end(), r.data.begin());
       (void)buses_[static_cast<std::size_t>(bus)]->send(r);

@@ -1,0 +1,101 @@
+# cosmikd configuration (installed as /etc/cosmik/cosmikd.yaml). Every key is listed with its
+# default unless marked "required"; unknown keys are refused, so a typo cannot silently leave a
+# safety setting at its default. Check a file with `cosmikd --check-config --config FILE`.
+# Units are in the key names; all positions are in the robot base frame ("world").
+
+robot: panda                  # a shipped robot (planner/robots/NAME/NAME.yaml) or a path to a robot YAML
+
+# Motors and buses (required). Format of drivers/arm/panda_sim_arm.yaml: 7 DM-series MIT motors
+# on one CAN FD link at 1/5 Mbit/s (set up by systemd/80-can0.network).
+arm:
+  period_us: 1000             # torque loop period
+  reply_deadline_us: 800
+  bus_load: reject            # reject | warn: a configuration whose frames do not fit the period
+  bus_load_limit: 1.0
+  buses:
+    - {name: can0, uri: "socketcan:can0", bitrate: 1000000, data_bitrate: 5000000}
+  motors:
+    - {joint: panda_joint1, bus: can0, command_id: 0x01, reply_id: 0x11, model: DM8009, gear_ratio: 2.0}
+    - {joint: panda_joint2, bus: can0, command_id: 0x02, reply_id: 0x12, model: DM8009, gear_ratio: 2.0}
+    - {joint: panda_joint3, bus: can0, command_id: 0x03, reply_id: 0x13, model: DM8009, gear_ratio: 2.0}
+    - {joint: panda_joint4, bus: can0, command_id: 0x04, reply_id: 0x14, model: DM8009, gear_ratio: 2.0}
+    - {joint: panda_joint5, bus: can0, command_id: 0x05, reply_id: 0x15, model: DM4340}
+    - {joint: panda_joint6, bus: can0, command_id: 0x06, reply_id: 0x16, model: DM4340}
+    - {joint: panda_joint7, bus: can0, command_id: 0x07, reply_id: 0x17, model: DM4340}
+
+torque_loop:
+  priority: 80                # SCHED_FIFO priority of the torque thread (1..99)
+  cpus: []                    # CPUs to pin it to, e.g. [3] on an isolated core
+  pd_location: host           # host: the loop sends torque only, clamped to the URDF effort limits |
+                              # motor: MIT-mode PD on the motors (their torque is then limited only by
+                              # the motor's own T_MAX: set it in the firmware; the loop faults above 1.2 tau_max)
+  reply_budget_us: 500        # replies are collected until this long after the cycle start
+  q_clamp_margin_rad: 0.0     # position references stay this far inside the URDF limits
+  q_fault_margin_rad: 0.05    # fault when a joint is this far beyond its limit
+  v_fault_fraction: 0.2       # fault when |v| > (1 + this) v_max
+  tau_fault_fraction: 0.2     # fault when |tau measured| > (1 + this) tau_max
+  stop_accel_fraction: 0.8    # stops decelerate at this fraction of each joint's a_max
+  max_plan_age_ms: 0          # a plan older than this counts as stale (0: only its horizon)
+  heartbeat_timeout_ms: 100   # planner silent this long: stop the arm and hold
+  max_plan_deviation_rad: 0.1 # plans starting further than this from the measured q are refused
+  missed_reply_limit: 5       # consecutive missed replies of one motor that make a fault
+  fault_damping_ms: 300       # damping stop before the motors are disabled on a fault
+  # gains: {kp_Nm_rad: [7 values], kd_Nms_rad: [7 values]}   # default: tuned for the Panda
+
+planner:
+  priority: 0                 # 0: SCHED_OTHER; else a FIFO priority below the torque thread's
+  cpus: []
+  mppi:                       # any key of planner/mppi/mppi_config.hpp, e.g.
+    samples: 1000             # K rollouts
+    horizon: 50               # T stages
+    dt_s: 0.02                # stage length = planning period
+    threads: 2
+    scoring: cat              # cat (COSMIK-MPPI) | vanilla
+  replan:
+    mode: reference           # reference: plan on from the tracked plan | measured
+    max_position_error_rad: 0.05
+    max_velocity_error_rad_s: 0.5
+
+lcm:
+  url: "udpm://239.255.76.67:7667?ttl=0"   # ttl=0: no datagram leaves this machine
+  robot_state_rate_hz: 200
+  channels:
+    human_capsules: COSMIK_HUMAN_CAPSULES
+    human_keypoints: COSMIK_HUMAN_KEYPOINTS
+    scene: COSMIK_SCENE
+    goal: COSMIK_GOAL
+    command: COSMIK_COMMAND
+    robot_state: COSMIK_ROBOT_STATE
+    plan: COSMIK_PLAN
+    status: COSMIK_STATUS
+
+human:
+  max_age_ms: 250             # capture-to-now age beyond which human data is stale
+  stale_policy: stop          # stop: rest and hold until fresh data | inflate: plan against the
+                              # last capsules grown by age x speed_bound_m_s (up to max_inflation_m)
+  speed_bound_m_s: 2.0        # how fast a body part may approach (ISO 13855: 2 m/s for hands)
+  inflate_by_age: true        # grow fresh capsules by age x speed_bound_m_s too (latency compensation)
+  max_inflation_m: 0.3
+  required: true              # before the first human message the human counts as stale
+  max_future_ms: 100          # capture times further ahead of this machine's clock are refused
+  max_radius_m: 0.5           # larger capsule radii are refused as absurd
+  box: {min_m: [-2.5, -2.5, -1.5], max_m: [2.5, 2.5, 2.5]}   # every endpoint must be inside (z = 0: robot base)
+  # body_model: {...}         # keypoints -> capsules, see daemon/human_input/body_model_yaml.hpp
+
+goals:
+  box: {min_m: [-0.9, -0.9, 0.0], max_m: [0.9, 0.9, 1.2]}    # TCP targets must be inside
+  settle_speed_rad_s: 0.05    # a goal within tolerance is reached once the arm is this slow ...
+  settle_time_ms: 200         # ... for this long
+  max_position_tolerance_m: 0.1
+
+scene:                        # obstacles known at start; a scene_t message replaces them
+  capsules: []                # {p0_m: [x, y, z], p1_m: [x, y, z], radius_m: r}
+  spheres: []                 # {center_m: [x, y, z], radius_m: r}
+  boxes: []                   # {center_m: [x, y, z], half_extents_m: [hx, hy, hz], quat_wxyz: [1, 0, 0, 0]}
+                              # (the surface the robot stands on is not an obstacle: link1's capsule reaches below z = 0)
+
+accept_remote_commands: false # ENABLE and RESUME over LCM (STOP, HOLD, DISABLE are always accepted)
+require_rt: true              # missing SCHED_FIFO / mlockall permission is fatal
+enable_on_start: true         # enable the motors at start (false: wait for ENABLE)
+enable_timeout_ms: 1000
+status_period_ms: 20          # status_t at the planner rate
