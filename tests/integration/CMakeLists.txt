@@ -12,3 +12,10 @@ cosmik_add_test(cosmikd_netns_test SERIAL
   LIBS cosmik_lcmtypes cosmik_test_child_process cosmik_test_private_netns nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(cosmikd_netns_test PRIVATE COSMIK_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
 add_dependencies(cosmikd_netns_test cosmikd cosmik-simarm cosmik-human cosmik-pick-place)
+
+# cosmikd refusing to start: bad configuration, missing bus, silent motors.
+cosmik_add_test(cosmikd_startup_test
+  SOURCES cosmikd_startup_test.cpp
+  LIBS cosmik_test_child_process cosmik_test_private_netns)
+target_compile_definitions(cosmikd_startup_test PRIVATE COSMIK_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+add_dependencies(cosmikd_startup_test cosmikd)
