@@ -1118,9 +1118,10 @@ TEST(TorqueLoopSimArm, DeadMotorFailsTheEnableThenFaultsNamingItsJoint) {
   EXPECT_NE(r.child_output.find("panda_joint3=dead"), std::string::npos) << r.child_output;
   EXPECT_EQ(r.child_output.find("comm-loss"), std::string::npos) << r.child_output;
   // Run anyway (as a daemon that ignored the failed enable would): no complete feedback, so no
-  // hold is latched and the loop sends zero torque until joint 3 has missed missed_reply_limit
-  // replies in a row; then it faults with kMissedReplies naming joint 3. The pose was never
-  // known, so the damping stop is motor-side damping without gravity torque on every joint.
+  // hold is latched and the loop sends motor-side damping only (no gravity torque for a pose it
+  // does not know, no hold of a guessed one) until joint 3 has missed missed_reply_limit replies
+  // in a row; then it faults with kMissedReplies naming joint 3, and the damping stop is the same
+  // motor-side damping on every joint.
   const std::uint32_t limit = missLimit();
   const long f = firstIn(r, LoopMode::kFault);
   EXPECT_EQ(f, static_cast<long>(limit) - 1);
@@ -1128,7 +1129,9 @@ TEST(TorqueLoopSimArm, DeadMotorFailsTheEnableThenFaultsNamingItsJoint) {
   EXPECT_EQ(firstCompleteFeedback(r), -1);
   for (long i = 0; i < f; ++i) {
     EXPECT_EQ(r.telemetry[static_cast<std::size_t>(i)].mode, LoopMode::kHold) << "cycle " << i;
-    for (int j = 0; j < kDof; ++j) EXPECT_EQ(r.telemetry[static_cast<std::size_t>(i)].tau_cmd_Nm[j], 0.0) << "cycle " << i;
+    const TelemetrySample& t = r.telemetry[static_cast<std::size_t>(i)];
+    for (int j = 0; j < kDof; ++j)
+      EXPECT_DOUBLE_EQ(t.tau_cmd_Nm[j], -control::defaultPandaGains().kd_Nms_rad[j] * t.v_rad_s[j]) << "cycle " << i;
   }
   std::size_t motor_fault_flags = 0;
   for (const ExchangeRecord& e : r.records)
