@@ -206,17 +206,7 @@ void readScene(const YamlMap& m, mppi::Scene& s) {
   }
 }
 
-}  // namespace
-
-DaemonConfig loadDaemonConfig(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw std::invalid_argument(path + ": cannot read the file");
-  } catch (const YAML::Exception& e) {
-    throw std::invalid_argument(path + ": not valid YAML: " + e.what());
-  }
+DaemonConfig readDaemonConfig(const YAML::Node& root, const std::string& path) {
   const YamlMap top(root, path + ":");
   if (!root.IsMap()) throw std::invalid_argument(path + ": expected a map of settings");
   top.rejectUnknown({"robot", "arm", "torque_loop", "planner", "lcm", "human", "goals", "scene",
@@ -251,6 +241,26 @@ DaemonConfig loadDaemonConfig(const std::string& path) {
   c.enable_timeout = readMs(top, "enable_timeout_ms", c.enable_timeout);
   c.status_period = readMs(top, "status_period_ms", c.status_period);
   return c;
+}
+
+}  // namespace
+
+DaemonConfig loadDaemonConfig(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw std::invalid_argument(path + ": cannot read the file");
+  } catch (const YAML::Exception& e) {
+    throw std::invalid_argument(path + ": not valid YAML: " + e.what());
+  }
+  // The sections read by other modules' loaders (arm, planner, body model) may let yaml-cpp's
+  // conversion errors through (a list as a key); its message still gives line and column.
+  try {
+    return readDaemonConfig(root, path);
+  } catch (const YAML::Exception& e) {
+    throw std::invalid_argument(path + ": " + e.what());
+  }
 }
 
 }  // namespace cosmik::daemon

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace cosmik::daemon {
 namespace {
@@ -45,11 +46,20 @@ std::string checkCapsule(const V3& a, const V3& b, double radius, const HumanInp
   return "";
 }
 
+/// a - b, saturated at the int64 range: an estimator's utime is any int64 on the wire.
+std::int64_t saturatingSub(std::int64_t a, std::int64_t b) {
+  std::int64_t d = 0;
+  if (!__builtin_sub_overflow(a, b, &d)) return d;
+  return b < 0 ? std::numeric_limits<std::int64_t>::max() : std::numeric_limits<std::int64_t>::min();
+}
+
 }  // namespace
 
 std::int64_t captureMonotonicNs(std::int64_t utime_us, ReceiveTime now) {
-  const std::int64_t latency_ns = std::max<std::int64_t>(0, (now.wall_us - utime_us) * 1000);
-  return now.monotonic_ns - latency_ns;
+  // Clamped before scaling to ns (utime is any int64 on the wire): from arrival back to boot at most.
+  const std::int64_t latency_us =
+      std::clamp<std::int64_t>(saturatingSub(now.wall_us, utime_us), 0, now.monotonic_ns / 1000);
+  return now.monotonic_ns - latency_us * 1000;
 }
 
 std::string checkHumanCapsules(const human_capsules_t& msg, const HumanInputConfig& config, ReceiveTime now,
@@ -57,10 +67,10 @@ std::string checkHumanCapsules(const human_capsules_t& msg, const HumanInputConf
   if (msg.frame_id != kWorldFrame) return "frame_id: '" + msg.frame_id + "', only 'world' is accepted";
   if (msg.n_capsules < 0 || msg.n_capsules > kMaxHumanCapsules) return "n_capsules: outside 0..64";
   if (msg.n_position_std != 0 && msg.n_position_std != msg.n_capsules) return "n_position_std: must be 0 or n_capsules";
-  const std::int64_t ahead_us = msg.utime - now.wall_us;
+  const std::int64_t ahead_us = saturatingSub(msg.utime, now.wall_us);
   if (ahead_us > std::chrono::duration_cast<std::chrono::microseconds>(config.max_future).count())
     return "utime: " + std::to_string(ahead_us / 1000) + " ms in the future";
-  const std::int64_t age_us = now.wall_us - msg.utime;
+  const std::int64_t age_us = saturatingSub(now.wall_us, msg.utime);
   if (age_us > std::chrono::duration_cast<std::chrono::microseconds>(config.max_age).count())
     return "utime: " + std::to_string(age_us / 1000) + " ms old, stale on arrival";
   for (int i = 0; i < msg.n_capsules; ++i) {

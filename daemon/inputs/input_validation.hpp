@@ -48,7 +48,8 @@ inline constexpr double kStdDevInflation = 3.0;
 [[nodiscard]] std::string checkCommand(const command_t& msg, bool accept_remote_commands);
 
 /// The capture instant of a frame stamped `utime_us` on the estimator's wall clock, as a
-/// CLOCK_MONOTONIC time: arrival minus the implied transport latency, never after arrival.
+/// CLOCK_MONOTONIC time: arrival minus the implied transport latency, never after arrival nor
+/// before boot (0), whatever `utime_us` holds.
 [[nodiscard]] std::int64_t captureMonotonicNs(std::int64_t utime_us, ReceiveTime now);
 
 }  // namespace cosmik::daemon

@@ -100,7 +100,6 @@ class LcmBridge {
 
   TelemetrySample latest_{};
   bool have_telemetry_ = false;
-  std::int64_t last_valid_feedback_ns_ = -1;
   std::int64_t next_state_ns_ = 0, next_status_ns_ = 0;
   std::int64_t state_sequence_ = 0, status_sequence_ = 0;
   std::uint64_t last_plan_sequence_ = 0;

@@ -2,7 +2,8 @@
 // (daemon/lcm_io/lcm_bridge.cpp): decodeChecked, then checkHumanCapsules / checkScene /
 // checkGoal / checkCommand, and for human_keypoints_t capsulesFromKeypoints (readKeypointFrame
 // and the body model) then checkHumanCapsules. Byte 0 picks the type (daemon_input_format.hpp).
-// What a check accepts must be finite, inside the configured boxes and within capacity.
+// What a check accepts must be finite, inside the configured boxes and within capacity; what it
+// rejects leaves the output alone.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -55,7 +56,10 @@ void humanCapsules(const std::uint8_t* data, int size) {
   human_capsules_t msg;
   if (!lcmtypes::decodeChecked(data, size, msg).ok) return;
   auto frame = std::make_unique<daemon::HumanFrame>();
-  if (!daemon::checkHumanCapsules(msg, g_config->human, kFuzzReceiveTime, *frame).empty()) return;
+  if (!daemon::checkHumanCapsules(msg, g_config->human, kFuzzReceiveTime, *frame).empty()) {
+    FUZZ_CHECK(frame->receive_ns == 0 && frame->n == 0);  // a rejection keeps the last good frame
+    return;
+  }
   checkHumanFrame(*frame, g_config->human);
   for (int i = 0; i < frame->n; ++i) {
     const auto si = static_cast<std::size_t>(i);
@@ -89,7 +93,10 @@ void scene(const std::uint8_t* data, int size) {
   scene_t msg;
   if (!lcmtypes::decodeChecked(data, size, msg).ok) return;
   auto f = std::make_unique<daemon::SceneFrame>();
-  if (!daemon::checkScene(msg, g_config->human, kFuzzReceiveTime, *f).empty()) return;
+  if (!daemon::checkScene(msg, g_config->human, kFuzzReceiveTime, *f).empty()) {
+    FUZZ_CHECK(f->receive_ns == 0 && f->n_capsules == 0 && f->n_spheres == 0 && f->n_boxes == 0);
+    return;
+  }
   const daemon::WorldBox& box = g_config->human.box;
   FUZZ_CHECK(f->n_capsules >= 0 && f->n_capsules <= daemon::kMaxSceneCapsules);
   FUZZ_CHECK(f->n_spheres >= 0 && f->n_spheres <= daemon::kMaxSceneSpheres);
@@ -115,7 +122,10 @@ void goal(const std::uint8_t* data, int size) {
   goal_t msg;
   if (!lcmtypes::decodeChecked(data, size, msg).ok) return;
   daemon::GoalFrame g;
-  if (!daemon::checkGoal(msg, g_config->robot, g_config->goals, kFuzzReceiveTime, g).empty()) return;
+  if (!daemon::checkGoal(msg, g_config->robot, g_config->goals, kFuzzReceiveTime, g).empty()) {
+    FUZZ_CHECK(g.goal_id == -1 && g.receive_ns == 0);
+    return;
+  }
   FUZZ_CHECK(g.goal_id == msg.goal_id && g.receive_ns == kFuzzReceiveTime.monotonic_ns);
   if (g.joint_goal) {
     const auto& joints = g_config->robot.model.joints;

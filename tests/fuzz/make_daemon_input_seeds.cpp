@@ -34,9 +34,29 @@ bool write(const std::string& dir, const std::string& name, DaemonInput kind, co
   return static_cast<bool>(out);
 }
 
+/// n points in front of the robot, inside the default human box (the samples' rows are not). [m]
+std::vector<std::vector<double>> pointsInBox(int n, double z_m) {
+  std::vector<std::vector<double>> p;
+  for (int i = 0; i < n; ++i) p.push_back({0.8 + 0.01 * i, -0.3 + 0.01 * i, z_m});
+  return p;
+}
+
 human_capsules_t capsules(int n, bool with_std) {
   human_capsules_t m = makeCapsules(n, with_std);
   m.utime = kFreshUtime;
+  m.p_a_m = pointsInBox(n, 0.4);
+  m.p_b_m = pointsInBox(n, 0.7);
+  m.radius_m.assign(static_cast<std::size_t>(n), 0.05);
+  return m;
+}
+
+scene_t scene() {
+  scene_t m = makeScene();
+  m.capsule_p_a_m = pointsInBox(m.n_capsules, 0.1);
+  m.capsule_p_b_m = pointsInBox(m.n_capsules, 0.2);
+  m.sphere_center_m = pointsInBox(m.n_spheres, 0.5);
+  m.box_center_m = pointsInBox(m.n_boxes, -0.05);
+  m.box_half_extents_m.assign(static_cast<std::size_t>(m.n_boxes), {0.3, 0.3, 0.05});
   return m;
 }
 
@@ -82,10 +102,12 @@ int main(int argc, char** argv) {
   stale.utime = fuzz::kFuzzReceiveTime.wall_us - 300'000;
   human_capsules_t earliest = capsules(5, false);
   earliest.utime = std::numeric_limits<std::int64_t>::min();
-  scene_t skewed_box = makeScene();
+  scene_t skewed_box = scene();
   skewed_box.box_quat_wxyz[1] = {0.5, 0.5, 0.5, 0.6};
   goal_t out_of_limits = jointGoal();
   out_of_limits.q_rad[3] = 0.0;
+  human_keypoints_t sample_keypoints = makeKeypoints();
+  sample_keypoints.utime = kFreshUtime;
   human_keypoints_t nan_wrist = keypoints(1, 0.9F);
   nan_wrist.p_m[9][0] = std::numeric_limits<double>::quiet_NaN();
 
@@ -95,7 +117,7 @@ int main(int argc, char** argv) {
                   write(dir, "human_capsules_t_radius", DaemonInput::kHumanCapsules, too_wide) &&
                   write(dir, "human_capsules_t_stale", DaemonInput::kHumanCapsules, stale) &&
                   write(dir, "human_capsules_t_earliest", DaemonInput::kHumanCapsules, earliest) &&
-                  write(dir, "scene_t", DaemonInput::kScene, makeScene()) &&
+                  write(dir, "scene_t", DaemonInput::kScene, scene()) &&
                   write(dir, "scene_t_quaternion", DaemonInput::kScene, skewed_box) &&
                   write(dir, "goal_t_pose", DaemonInput::kGoal, poseGoal()) &&
                   write(dir, "goal_t_joint", DaemonInput::kGoal, jointGoal()) &&
@@ -106,7 +128,7 @@ int main(int argc, char** argv) {
                   write(dir, "human_keypoints_t", DaemonInput::kHumanKeypoints, keypoints(2, 0.9F)) &&
                   write(dir, "human_keypoints_t_low_confidence", DaemonInput::kHumanKeypoints, keypoints(1, 0.3F)) &&
                   write(dir, "human_keypoints_t_nan", DaemonInput::kHumanKeypoints, nan_wrist) &&
-                  write(dir, "human_keypoints_t_sample", DaemonInput::kHumanKeypoints, makeKeypoints());
+                  write(dir, "human_keypoints_t_sample", DaemonInput::kHumanKeypoints, sample_keypoints);
   if (!ok) std::fprintf(stderr, "make_daemon_input_seeds: cannot write into %s\n", dir.c_str());
   return ok ? 0 : 1;
 }

@@ -91,6 +91,8 @@ TEST(DaemonConfig, EveryMistakeNamesItsKey) {
        "scene.capsules\\[0\\].p1_m: expected 3 numbers"},
       {"human:\n", "scene:\n  boxes: [{center_m: [0, 0, 0], half_extents_m: [1, 1, 1], quat_wxyz: [2, 0, 0, 0]}]\nhuman:\n",
        "scene.boxes\\[0\\].quat_wxyz: expected a unit quaternion"},
+      // A list as a key inside a section another module's loader reads: still invalid_argument.
+      {"  period_us: 1000", "  [period_us]: 1000", "line 8, column 3: bad conversion"},
   };
   for (const Case& c : cases) {
     const std::string path = variant(c.from, c.to);
