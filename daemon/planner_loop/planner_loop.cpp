@@ -91,7 +91,6 @@ void PlannerLoop::readInputs(std::int64_t) {
 
 void PlannerLoop::adoptGoal(const GoalFrame& goal) {
   goal_ = goal;
-  have_goal_ = true;
   if (goal.joint_goal) {
     Eigen::VectorXd q(dof_);
     for (int j = 0; j < dof_; ++j) q[j] = goal.q_rad[static_cast<std::size_t>(j)];
@@ -228,7 +227,7 @@ void PlannerLoop::updateGoalProgress(std::int64_t now_ns) {
   }
   const mppi::Clearance c = probe_.evaluate(q, obstacles_);
   report_.measured_min_clearance_m = c.scene_m;
-  if (!have_goal_) return;
+  if (!hasGoal()) return;
   const Eigen::Isometry3d& X = probe_.X_world_tcp();
   goal_position_error_m_ = (X.translation() - planner_goal_.p_world_tcp).norm();
   bool within = false;
@@ -258,11 +257,11 @@ void PlannerLoop::updateGoalProgress(std::int64_t now_ns) {
 void PlannerLoop::publishReport(std::int64_t now_ns) {
   report_.iteration = iteration_;
   report_.t_ns = now_ns;
-  report_.goal_id = have_goal_ ? goal_.goal_id : -1;
+  report_.goal_id = hasGoal() ? goal_.goal_id : -1;
   report_.goal_state = goal_state_;
   report_.goals_reached = goals_reached_;
-  report_.goal_position_error_m = have_goal_ ? goal_position_error_m_ : -1.0;
-  report_.goal_orientation_error_rad = have_goal_ ? goal_orientation_error_rad_ : -1.0;
+  report_.goal_position_error_m = hasGoal() ? goal_position_error_m_ : -1.0;
+  report_.goal_orientation_error_rad = hasGoal() ? goal_orientation_error_rad_ : -1.0;
   ports_.reports_out.writeFromWriter(report_);
 }
 

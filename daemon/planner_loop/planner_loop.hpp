@@ -66,6 +66,8 @@ class PlannerLoop {
   void stopPublishing();
   void updateGoalProgress(std::int64_t now_ns);
   void publishReport(std::int64_t now_ns);
+  /// A goal has been received (it stays the last one, whatever its state).
+  [[nodiscard]] bool hasGoal() const { return goal_state_ != GoalState::kNone; }
 
   const DaemonConfig& config_;
   PlannerPorts ports_;
@@ -81,7 +83,6 @@ class PlannerLoop {
   SceneFrame scene_{};
   bool have_scene_ = false;     ///< a scene_t replaced the configured static scene
   GoalFrame goal_{};
-  bool have_goal_ = false;
   std::int64_t last_goal_receive_ns_ = -1;
   mppi::Goal planner_goal_;
 

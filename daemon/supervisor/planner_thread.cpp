@@ -2,6 +2,8 @@
 
 #include <chrono>
 
+#include "daemon/supervisor/thread_start.hpp"
+
 namespace cosmik::daemon {
 namespace {
 
@@ -21,14 +23,7 @@ PlannerThread::PlannerThread(const DaemonConfig& config, PlannerPorts ports, rt:
 PlannerThread::~PlannerThread() { stop(); }
 
 rt::SetupWarnings PlannerThread::start() {
-  std::future<rt::SetupWarnings> ready = ready_.get_future();
-  thread_ = std::thread([this] { body(); });
-  try {
-    return ready.get();
-  } catch (...) {
-    thread_.join();
-    throw;
-  }
+  return startAndAwaitSetup(thread_, ready_, [this] { body(); });
 }
 
 void PlannerThread::body() {

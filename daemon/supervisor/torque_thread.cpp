@@ -1,5 +1,6 @@
 #include "daemon/supervisor/torque_thread.hpp"
 
+#include "daemon/supervisor/thread_start.hpp"
 #include "daemon/torque_loop/run_torque_loop.hpp"
 
 namespace cosmik::daemon {
@@ -12,14 +13,7 @@ TorqueThread::~TorqueThread() { stop(); }
 
 rt::SetupWarnings TorqueThread::startParked() {
   park_request_.store(true, std::memory_order_release);
-  std::future<rt::SetupWarnings> ready = ready_.get_future();
-  thread_ = std::thread([this] { body(); });
-  try {
-    return ready.get();
-  } catch (...) {
-    thread_.join();
-    throw;
-  }
+  return startAndAwaitSetup(thread_, ready_, [this] { body(); });
 }
 
 void TorqueThread::body() {
