@@ -35,7 +35,8 @@ torque_loop:
   v_fault_fraction: 0.2       # fault when |v| > (1 + this) v_max
   tau_fault_fraction: 0.2     # fault when |tau measured| > (1 + this) tau_max
   stop_accel_fraction: 0.8    # stops decelerate at this fraction of each joint's a_max
-  max_plan_age_ms: 0          # a plan older than this counts as stale (0: only its horizon)
+  max_plan_age_ms: 250        # a plan older than this counts as stale (0: only its horizon): newer
+                              # plans were refused, so stop rather than finish it blind
   heartbeat_timeout_ms: 100   # planner silent this long: stop the arm and hold
   max_plan_deviation_rad: 0.1 # plans starting further than this from the measured q are refused
   missed_reply_limit: 5       # consecutive missed replies of one motor that make a fault
@@ -99,3 +100,11 @@ require_rt: true              # missing SCHED_FIFO / mlockall permission is fata
 enable_on_start: true         # enable the motors at start (false: wait for ENABLE)
 enable_timeout_ms: 1000
 status_period_ms: 20          # status_t at the planner rate
+
+# Faults the daemon injects into itself, for the fault-injection tests
+# (tests/integration/cosmikd_fault_matrix_test.cpp). Refused unless every arm bus is loopback:
+# (the simulated arm): never against real motors.
+# fault_injection:
+#   planner: none             # none | stall (sleep stall_ms once) | crash (the thread ends) | nan_plan (every plan from then on)
+#   at_plan: 50               # the planning step (counted from start) the fault begins at
+#   stall_ms: 200

@@ -82,7 +82,11 @@ void readTorqueLoop(const YamlMap& m, DaemonConfig& c, int dof) {
   t.tau_fault_fraction = m.positive("tau_fault_fraction", t.tau_fault_fraction, true);
   t.stop_accel_fraction = m.positive("stop_accel_fraction", t.stop_accel_fraction);
   if (t.stop_accel_fraction > 1.0) m.fail("stop_accel_fraction", "must be in (0, 1]");
-  t.max_plan_age = readMs(m, "max_plan_age_ms", std::chrono::duration_cast<milliseconds>(t.max_plan_age), true);
+  // Plans come every planning period; while the planner beats, a followed plan this old means
+  // its successors were refused. The arm then stops instead of finishing the horizon blind to
+  // the person.
+  constexpr milliseconds kDaemonMaxPlanAge{250};
+  t.max_plan_age = readMs(m, "max_plan_age_ms", kDaemonMaxPlanAge, true);
   t.heartbeat_timeout = readMs(m, "heartbeat_timeout_ms", std::chrono::duration_cast<milliseconds>(t.heartbeat_timeout));
   t.max_plan_deviation_rad = m.positive("max_plan_deviation_rad", t.max_plan_deviation_rad);
   const int limit = m.integer("missed_reply_limit", static_cast<int>(t.missed_reply_limit));
@@ -176,7 +180,11 @@ void readScene(const YamlMap& m, mppi::Scene& s) {
     if (n.IsDefined() && !n.IsNull() && !n.IsSequence()) m.fail(key, "expected a list");
     return n;
   };
-  const auto radius = [](const YamlMap& e, const char* key) { return e.positive(key, 0.0); };
+  // Required: without it the fallback 0 would fail as "must be > 0, got 0", which hides the cause.
+  const auto radius = [](const YamlMap& e, const char* key) {
+    static_cast<void>(e.require(key));
+    return e.positive(key, 0.0);
+  };
   const YAML::Node caps = list("capsules");
   for (std::size_t i = 0; caps && i < caps.size(); ++i) {
     const YamlMap e(caps[i], m.keyPath("capsules") + "[" + std::to_string(i) + "]");
@@ -206,11 +214,30 @@ void readScene(const YamlMap& m, mppi::Scene& s) {
   }
 }
 
+void readFaultInjection(const YamlMap& m, DaemonConfig& c) {
+  m.rejectUnknown({"planner", "at_plan", "stall_ms"});
+  FaultInjection& f = c.fault_injection;
+  const std::string kind = m.choice("planner", "none", {"none", "stall", "crash", "nan_plan"});
+  f.planner = kind == "stall" ? PlannerFault::kStall
+              : kind == "crash" ? PlannerFault::kCrash
+              : kind == "nan_plan" ? PlannerFault::kNanPlan
+                                   : PlannerFault::kNone;
+  f.at_plan = m.integer("at_plan", static_cast<int>(f.at_plan));
+  if (f.at_plan < 1) m.fail("at_plan", "must be >= 1");
+  f.stall = readMs(m, "stall_ms", f.stall);
+  if (f.planner == PlannerFault::kNone) return;
+  for (const arm::BusConfig& b : c.arm.buses)
+    if (b.uri.rfind("loopback:", 0) != 0)
+      m.fail("planner", "fault injection runs only against the simulated arm (every arm bus loopback:), bus " + b.name +
+                            " is " + b.uri);
+}
+
 DaemonConfig readDaemonConfig(const YAML::Node& root, const std::string& path) {
   const YamlMap top(root, path + ":");
   if (!root.IsMap()) throw std::invalid_argument(path + ": expected a map of settings");
   top.rejectUnknown({"robot", "arm", "torque_loop", "planner", "lcm", "human", "goals", "scene",
-                     "accept_remote_commands", "require_rt", "enable_on_start", "enable_timeout_ms", "status_period_ms"});
+                     "accept_remote_commands", "require_rt", "enable_on_start", "enable_timeout_ms", "status_period_ms",
+                     "fault_injection"});
 
   DaemonConfig c;
   c.source_path = path;
@@ -229,6 +256,16 @@ DaemonConfig readDaemonConfig(const YAML::Node& root, const std::string& path) {
   if (static_cast<int>(c.arm.motors.size()) != dof)
     throw std::invalid_argument(top.keyPath("arm") + ".motors: " + std::to_string(c.arm.motors.size()) + " motors for a robot with " +
                                 std::to_string(dof) + " joints");
+  // Motors drive the robot's joints in list order; a named joint out of that order would put
+  // one joint's commands on another's motor.
+  for (int j = 0; j < dof; ++j) {
+    const std::string& named = c.arm.motors[static_cast<std::size_t>(j)].joint;
+    const std::string& joint = c.robot.model.joints[static_cast<std::size_t>(j)].name;
+    if (!named.empty() && named != joint)
+      throw std::invalid_argument(top.keyPath("arm") + ".motors[" + std::to_string(j) + "].joint: '" + named + "', but joint " +
+                                  std::to_string(j + 1) + " of the robot is '" + joint +
+                                  "' (motors are listed in the robot's joint order)");
+  }
   c.gains = control::defaultPandaGains();
   readTorqueLoop(top.map("torque_loop"), c, dof);
   readPlanner(top.map("planner"), c, dof);
@@ -240,6 +277,7 @@ DaemonConfig readDaemonConfig(const YAML::Node& root, const std::string& path) {
   c.enable_on_start = top.boolean("enable_on_start", c.enable_on_start);
   c.enable_timeout = readMs(top, "enable_timeout_ms", c.enable_timeout);
   c.status_period = readMs(top, "status_period_ms", c.status_period);
+  readFaultInjection(top.map("fault_injection"), c);
   return c;
 }
 

@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 
+#include "daemon/config/fault_injection.hpp"
 #include "daemon/human_input/body_model.hpp"
 #include "daemon/torque_loop/torque_loop_config.hpp"
 #include "drivers/arm/arm_driver_config.hpp"
@@ -101,6 +102,7 @@ struct DaemonConfig {
   bool enable_on_start = true;         ///< enable the motors at start (else wait for ENABLE)
   std::chrono::milliseconds enable_timeout{1000};
   std::chrono::milliseconds status_period{20};  ///< status_t publication period (the planner's)
+  FaultInjection fault_injection;      ///< tests against the simulated arm only (fault_injection.hpp)
 };
 
 /// Reads and checks `path`. Throws std::invalid_argument("<path>: <key>: <reason>"); unknown

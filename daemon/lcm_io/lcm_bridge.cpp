@@ -129,8 +129,19 @@ void LcmBridge::onHumanCapsules(const lcm::ReceiveBuffer* rbuf, const std::strin
   }
   if (std::string e = checkHumanCapsules(msg, config_.human, now, *human_scratch_); !e.empty())
     return reject(rejections_.human_capsules, channel, e);
+  if (std::string e = checkHumanOrder(msg.utime); !e.empty()) return reject(rejections_.human_capsules, channel, e);
   last_human_capture_ns_ = human_scratch_->capture_ns;
   ports_.human_out.writeFromWriter(*human_scratch_);
+}
+
+std::string LcmBridge::checkHumanOrder(std::int64_t utime_us) {
+  // The planner takes the newest frame written: an older one arriving late (a repeat, a
+  // reordering relay) would replace where the person is now with where they were.
+  if (last_human_utime_us_ >= 0 && utime_us <= last_human_utime_us_)
+    return "utime: not newer than the last accepted frame (" + std::to_string(last_human_utime_us_ - utime_us) +
+           " us older: repeated or out of order)";
+  last_human_utime_us_ = utime_us;
+  return "";
 }
 
 void LcmBridge::onHumanKeypoints(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
@@ -146,6 +157,7 @@ void LcmBridge::onHumanKeypoints(const lcm::ReceiveBuffer* rbuf, const std::stri
     return reject(rejections_.human_keypoints, channel, e);
   if (std::string e = checkHumanCapsules(caps, config_.human, now, *human_scratch_); !e.empty())
     return reject(rejections_.human_keypoints, channel, e);
+  if (std::string e = checkHumanOrder(caps.utime); !e.empty()) return reject(rejections_.human_keypoints, channel, e);
   last_human_capture_ns_ = human_scratch_->capture_ns;
   ports_.human_out.writeFromWriter(*human_scratch_);
 }
@@ -210,6 +222,12 @@ std::int64_t LcmBridge::wallUs(std::int64_t monotonic_ns) const {
 void LcmBridge::drainTelemetry() {
   TelemetrySample s;
   while (ports_.telemetry_in.tryPop(s)) {
+    // The torque loop cannot log: its plan refusals are reported here, like refused inputs.
+    if (have_telemetry_ && s.counters.rejected_plans > latest_.counters.rejected_plans) {
+      last_rejection_ = std::string("plan from the planner: ") + toString(s.last_reject_reason);
+      logRateLimited(LogLevel::kWarning, "torque", "refused %s (%llu so far)", last_rejection_.c_str(),
+                     static_cast<unsigned long long>(s.counters.rejected_plans));
+    }
     latest_ = s;
     have_telemetry_ = true;
   }
@@ -272,6 +290,12 @@ void LcmBridge::publishPlan(const PlanReport& r) {
     plan_times_s_[plan_times_next_] = r.compute_time_s;
     plan_times_next_ = (plan_times_next_ + 1) % kPlanTimeWindow;
   }
+}
+
+void LcmBridge::publishFinal() {
+  drainTelemetry();
+  if (have_telemetry_) publishRobotState();
+  publishStatus();
 }
 
 void LcmBridge::publishStatus() {

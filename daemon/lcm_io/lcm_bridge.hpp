@@ -64,8 +64,11 @@ class LcmBridge {
   void run();
   void requestStop() noexcept { stop_.store(true, std::memory_order_release); }
 
-  /// Publishes one status_t now (the supervisor calls it on shutdown). LCM thread, or after run().
+  /// Publishes one status_t now. LCM thread, or after run().
   void publishStatus();
+  /// The last word on shutdown, after the torque thread ended: the newest robot state (so an
+  /// observer sees the final DISABLED) and a status_t. After run() only.
+  void publishFinal();
 
   /// Counters so far (LCM thread, or after run()).
   [[nodiscard]] const RejectionCounters& rejections() const { return rejections_; }
@@ -81,6 +84,9 @@ class LcmBridge {
 
   void drainTelemetry();
   void publishRobotState();
+  /// "" when a human frame captured at `utime_us` is newer than the last accepted one (then it
+  /// becomes the last), else why not.
+  std::string checkHumanOrder(std::int64_t utime_us);
   void publishPlan(const PlanReport& report);
   [[nodiscard]] std::int64_t wallUs(std::int64_t monotonic_ns) const;
 
@@ -97,6 +103,7 @@ class LcmBridge {
   RejectionCounters rejections_;
   std::string last_rejection_;
   std::int64_t last_human_capture_ns_ = -1, last_scene_ns_ = -1, last_goal_ns_ = -1;
+  std::int64_t last_human_utime_us_ = -1;  ///< estimator's capture time of the last accepted frame. [us]
 
   TelemetrySample latest_{};
   bool have_telemetry_ = false;

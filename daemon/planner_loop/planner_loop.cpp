@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <numeric>
+#include <stdexcept>
+#include <thread>
 
 #include "planner/control/replan_start.hpp"
 #include "planner/model/kinematics.hpp"
@@ -189,7 +192,13 @@ void PlannerLoop::planStep() {
   last_compute_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   last_plan_ = plan;
   last_plan_.sequence = next_sequence_++;
-  ports_.plans_out.writeFromWriter(last_plan_);
+  if (config_.fault_injection.planner == PlannerFault::kNone) {
+    ports_.plans_out.writeFromWriter(last_plan_);
+  } else {
+    control::Plan out = last_plan_;  // the planner's own state stays sound
+    injectFault(out);
+    ports_.plans_out.writeFromWriter(out);
+  }
   publishing_ = true;
 
   const std::vector<double>& costs = planner_.costs();
@@ -209,6 +218,20 @@ void PlannerLoop::planStep() {
   report_.cat_scoring = config_.planner.scoring == mppi::Scoring::kCat;
   report_.compute_time_s = last_compute_s_;
   report_.plan = last_plan_;
+}
+
+void PlannerLoop::injectFault(control::Plan& plan) const {
+  const FaultInjection& f = config_.fault_injection;
+  const auto step = static_cast<std::int64_t>(plan.sequence);
+  if (step < f.at_plan) return;
+  switch (f.planner) {
+    case PlannerFault::kNone: break;
+    case PlannerFault::kStall:
+      if (step == f.at_plan) std::this_thread::sleep_for(f.stall);
+      break;
+    case PlannerFault::kCrash: throw std::runtime_error("injected crash (fault_injection.planner: crash)");
+    case PlannerFault::kNanPlan: plan.a_rad_s2[0][0] = std::numeric_limits<double>::quiet_NaN(); break;
+  }
 }
 
 void PlannerLoop::stopPublishing() {

@@ -63,6 +63,8 @@ class PlannerLoop {
   void assembleObstacles(std::int64_t now_ns);
   [[nodiscard]] PlannerIdleReason whyIdle() const;
   void planStep();
+  /// fault_injection (tests against the simulated arm): stall, throw or spoil `plan`.
+  void injectFault(control::Plan& plan) const;
   void stopPublishing();
   void updateGoalProgress(std::int64_t now_ns);
   void publishReport(std::int64_t now_ns);

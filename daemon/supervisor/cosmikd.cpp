@@ -61,7 +61,10 @@ int Cosmikd::run() {
     }
     OperatorRequest request;
     while (commands_->tryPop(request)) handle(request);
-    supervise(Clock::now());
+    if (!supervise(Clock::now())) {
+      shutDown();
+      return kExitPlannerFailed;
+    }
   }
   shutDown();
   return kExitOk;
@@ -155,7 +158,7 @@ int Cosmikd::startUp() {
   return kExitOk;
 }
 
-void Cosmikd::supervise(Clock::time_point now) {
+bool Cosmikd::supervise(Clock::time_point now) {
   const std::uint64_t cycles = loop_->cyclesFromAnyThread();
   const LoopMode mode = loop_->modeFromAnyThread();
   const bool torque_alive = cycles != last_cycles_;
@@ -165,9 +168,13 @@ void Cosmikd::supervise(Clock::time_point now) {
       beat != PlannerHeartbeat::kNever &&
       rt::MonotonicClock::now().time_since_epoch().count() - beat <= std::chrono::nanoseconds(config_.torque_loop.heartbeat_timeout).count();
 
-  if (planner_thread_->crashed() && !planner_crash_reported_) {
-    planner_crash_reported_ = true;
-    logError("planner", "planner thread ended: %s; the torque loop stops the arm and holds", planner_thread_->failure().c_str());
+  // Without a planner the arm can only stand still: the torque loop has already begun to stop
+  // it (heartbeat lost); end with a controlled stop and a failure exit, which makes systemd
+  // restart the service with the motors disabled rather than starve its watchdog while holding.
+  if (planner_thread_->crashed()) {
+    logError("planner", "planner thread ended: %s; controlled stop, then exit %d", planner_thread_->failure().c_str(),
+             static_cast<int>(kExitPlannerFailed));
+    return false;
   }
   // Faults and disable requests end in kDisabled: then the motors are switched off for real.
   if (mode == LoopMode::kDisabled && motors_enabled_) {
@@ -194,6 +201,7 @@ void Cosmikd::supervise(Clock::time_point now) {
   } else if (ready_notified_) {
     logRateLimited(LogLevel::kError, "watchdog", "%s not beating: watchdog not fed", torque_alive ? "planner" : "torque loop");
   }
+  return true;
 }
 
 void Cosmikd::handle(const OperatorRequest& r) {
@@ -268,7 +276,7 @@ void Cosmikd::shutDown() {
   planner_thread_->stop();
   lcm_->requestStop();
   if (lcm_thread_.joinable()) lcm_thread_.join();
-  lcm_->publishStatus();
+  lcm_->publishFinal();
   logInfo("main", "stopped: motors disabled");
 }
 

@@ -23,6 +23,7 @@ enum ExitCode : int {
   kExitOk = 0,            ///< SIGTERM/SIGINT: controlled stop, motors disabled
   kExitStartupFailed = 1, ///< motors, bus, LCM or real-time setup failed; nothing moved
   kExitBadConfig = 2,     ///< the configuration was refused
+  kExitPlannerFailed = 3, ///< the planner thread ended: controlled stop, motors disabled (systemd restarts)
 };
 
 class Cosmikd {
@@ -30,12 +31,14 @@ class Cosmikd {
   explicit Cosmikd(DaemonConfig config);
   ~Cosmikd();
 
-  /// Runs until SIGTERM/SIGINT (blocked in every thread and taken by this one). Returns the exit code.
+  /// Runs until SIGTERM/SIGINT (blocked in every thread and taken by this one) or until the
+  /// planner thread ends. Returns the exit code.
   int run();
 
  private:
   int startUp();
-  void supervise(std::chrono::steady_clock::time_point now);
+  /// One supervision tick; returns false when the daemon must stop (the planner thread ended).
+  [[nodiscard]] bool supervise(std::chrono::steady_clock::time_point now);
   void handle(const OperatorRequest& request);
   void enableMotors();
   void disableMotors(const char* why);
@@ -66,7 +69,6 @@ class Cosmikd {
 
   bool motors_enabled_ = false;
   bool ready_notified_ = false;
-  bool planner_crash_reported_ = false;
   std::uint64_t last_cycles_ = 0;
   std::chrono::steady_clock::time_point last_watchdog_{};
 };

@@ -460,10 +460,12 @@ void TorqueLoop::enterFault(FaultReason reason, int joint) noexcept {
 
 void TorqueLoop::buildDampingCommand() noexcept {
   // Healthy joints: tau = g(q) - kd v, computed here (host PD) or with kd on the motor (motor
-  // PD). A joint without a usable reply gets motor-side damping only: the motor measures its own
-  // velocity, the host cannot. Before the first complete feedback q_ is zero for the joints never
-  // heard, and the gravity torque of every joint depends on the whole pose: then all joints get
-  // motor-side damping only, rather than gravity torque for a pose the arm is not in.
+  // PD). A joint without a usable reply this cycle gets its damping on the motor (the motor
+  // measures its own velocity, the host cannot) and the gravity torque of its last known
+  // position: dropping gravity whenever one reply is lost (frame loss) let an elbow fall. Before
+  // the first complete feedback q_ is zero for the joints never heard, and the gravity torque
+  // of every joint depends on the whole pose: then all joints get motor-side damping only,
+  // rather than gravity torque for a pose the arm is not in.
   const bool pose_known = have_feedback_;
   if (pose_known) model::gravityTorque(model_, q_, tau_ff_, ws_);
   const bool host = config_.pd_location == PdLocation::kHost;
@@ -472,10 +474,15 @@ void TorqueLoop::buildDampingCommand() noexcept {
     command_.q_rad[j] = q_[j];
     command_.v_rad_s[j] = 0.0;
     command_.kp_Nm_rad[j] = 0.0;
-    if (joint_lost_[j] || !pose_known) {
+    if (!pose_known) {
       command_.kd_Nms_rad[j] = kd;
       command_.tau_ff_Nm[j] = 0.0;
       tau_[j] = -kd * v_[j];
+    } else if (joint_lost_[j]) {
+      const double g = std::clamp(tau_ff_[j], -tau_max_[j], tau_max_[j]);
+      command_.kd_Nms_rad[j] = kd;
+      command_.tau_ff_Nm[j] = g;
+      tau_[j] = std::clamp(g - kd * v_[j], -tau_max_[j], tau_max_[j]);  // what the motor applies
     } else {
       const double g = std::clamp(tau_ff_[j], -tau_max_[j], tau_max_[j]);
       tau_[j] = std::clamp(g - kd * v_[j], -tau_max_[j], tau_max_[j]);

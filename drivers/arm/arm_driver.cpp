@@ -142,7 +142,10 @@ bool ArmDriver::exchange(const JointCommand& command, JointFeedback& feedback, C
       ++counters_[sj].non_finite_commands;
     }
     can::ClampReport report;
-    const auto payload = can::encodeCommand(mc, m.ranges, &report);
+    // While the motors should be off, every cycle repeats the disable frame instead (its reply
+    // carries the same feedback): a motor that missed disableAll's frames is switched off now
+    // rather than kept powered at zero torque, where a joint without a brake falls.
+    const auto payload = repeat_disable_ ? can::disableFrame() : can::encodeCommand(mc, m.ranges, &report);
     if (report.any()) ++counters_[sj].clamped_commands;
     if (sendFrame(j, payload)) {
       ++sent;
@@ -179,6 +182,7 @@ std::string ArmDriver::describe(int joint) const {
 bool ArmDriver::enableAll(std::chrono::milliseconds timeout) {
   const auto give_up = Clock::now() + timeout;
   after_exchange_ = false;
+  repeat_disable_ = false;
   latched_fault_.fill(false);
   latest_.consecutive_missed.fill(0);
   latest_.fresh.fill(false);
@@ -242,11 +246,39 @@ bool ArmDriver::enableAll(std::chrono::milliseconds timeout) {
 
 void ArmDriver::disableAll() {
   expect_enabled_ = false;
+  repeat_disable_ = true;
   after_exchange_ = false;
-  waiting_.fill(false);
+  // Repeated to every motor that has not answered "disabled" (or with an error state, in which
+  // it gives no torque either): one lost frame must not leave a motor powered. exchange() keeps
+  // sending disable frames after this, for a motor that is still not confirmed.
+  std::array<bool, kMaxJoints> off{};
+  const auto give_up = Clock::now() + kDisableTimeout;
+  for (;;) {
+    const auto round_start = Clock::now();
+    waiting_.fill(false);
+    latest_.fresh.fill(false);
+    for (int j = 0; j < dof(); ++j)
+      if (!off[static_cast<std::size_t>(j)] && sendFrame(j, can::disableFrame())) waiting_[static_cast<std::size_t>(j)] = true;
+    collect(std::min(give_up, round_start + kDisableRound), true, true);
+    bool all = true;
+    for (int j = 0; j < dof(); ++j) {
+      const auto sj = static_cast<std::size_t>(j);
+      const MotorConfig& m = config_.motors[sj];
+      if (latest_.fresh[sj])
+        off[sj] = m.family != can::MotorFamily::kDamiao || can::isDamiaoFault(latest_.status[sj]) ||
+                  latest_.status[sj] == static_cast<std::uint8_t>(can::DamiaoStatus::kDisabled);
+      all = all && off[sj];
+    }
+    if (all) {
+      last_error_.clear();
+      return;
+    }
+    if (Clock::now() >= give_up) break;
+  }
+  last_error_ = "disable not confirmed within " + std::to_string(kDisableTimeout.count()) + " ms by";
   for (int j = 0; j < dof(); ++j)
-    if (sendFrame(j, can::disableFrame())) waiting_[static_cast<std::size_t>(j)] = true;
-  collect(Clock::now() + std::chrono::milliseconds(20), true, true);
+    if (!off[static_cast<std::size_t>(j)]) last_error_.append(" ").append(describe(j)).append(",");
+  last_error_.pop_back();
 }
 
 BusHealth ArmDriver::health() const {

@@ -38,6 +38,9 @@ class ArmDriver final : public ArmIo {
                               std::chrono::steady_clock::time_point deadline) override;
   /// Length of one enable round (frames to every motor, then their replies are collected).
   static constexpr std::chrono::milliseconds kEnableRound{20};
+  /// disableAll: a round waits this long for the answers, and gives up after kDisableTimeout.
+  static constexpr std::chrono::milliseconds kDisableRound{5};
+  static constexpr std::chrono::milliseconds kDisableTimeout{100};
   /// Sends enable frames to every motor in rounds of kEnableRound until every motor replied in
   /// the enabled state; each round goes to all motors, so none times out while another is still
   /// silent, and on success every motor has had a frame within the last kEnableRound (see
@@ -45,7 +48,9 @@ class ArmDriver final : public ArmIo {
   /// or faulted motors. Clears the driver's latched faults and missed counts first; never sends
   /// set-zero or clear-error frames.
   bool enableAll(std::chrono::milliseconds timeout) override;
-  /// Sends disable frames to every motor and collects replies for 20 ms.
+  /// Sends disable frames in rounds of kDisableRound to every motor not yet confirmed off,
+  /// for at most kDisableTimeout; lastError() names the motors that never confirmed. From then
+  /// on exchange() sends disable frames instead of commands until enableAll is called again.
   void disableAll() override;
   [[nodiscard]] BusHealth health() const override;
 
@@ -85,6 +90,7 @@ class ArmDriver final : public ArmIo {
   std::array<bool, kMaxJoints> latched_fault_{};  ///< a motor-reported error, until the next enableAll
   std::array<bool, kMaxJoints> waiting_{};
   bool expect_enabled_ = false;
+  bool repeat_disable_ = false;  ///< since disableAll() and until enableAll(): exchange() sends disable frames
   /// The last call was exchange(): replies still coming in are late cycle replies, not answers
   /// to enable or disable frames.
   bool after_exchange_ = false;

@@ -138,7 +138,8 @@ ArmDriverConfig loadArmDriverConfig(const YAML::Node& arm, const std::string& wh
   c.bus_load_limit = readPositive(arm, "bus_load_limit", where, 1.0);
 
   const YAML::Node buses = arm["buses"];
-  if (!buses || !buses.IsSequence()) fail(where + ".buses", "must be a list");
+  if (!buses) fail(where + ".buses", "required (a list of {name, uri, bitrate, data_bitrate})");
+  if (!buses.IsSequence()) fail(where + ".buses", "must be a list");
   for (std::size_t b = 0; b < buses.size(); ++b) {
     const std::string key = where + ".buses[" + std::to_string(b) + "]";
     const YAML::Node n = buses[b];
@@ -158,7 +159,8 @@ ArmDriverConfig loadArmDriverConfig(const YAML::Node& arm, const std::string& wh
   }
 
   const YAML::Node motors = arm["motors"];
-  if (!motors || !motors.IsSequence()) fail(where + ".motors", "must be a list");
+  if (!motors) fail(where + ".motors", "required (a list of {joint, bus, command_id, reply_id, model})");
+  if (!motors.IsSequence()) fail(where + ".motors", "must be a list");
   for (std::size_t i = 0; i < motors.size(); ++i) {
     const std::string key = where + ".motors[" + std::to_string(i) + "]";
     const YAML::Node n = motors[i];

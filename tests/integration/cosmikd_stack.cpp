@@ -2,6 +2,7 @@
 
 #include <signal.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -25,6 +26,66 @@ std::string slurp(const fs::path& p) {
 
 std::string binary(const char* name) { return std::string(COSMIK_BIN_DIR) + "/" + name; }
 
+std::int64_t wallUs() {
+  return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+goal_t poseGoal(std::int64_t id, double x, double y, double z) {
+  goal_t g;
+  g.utime = wallUs();
+  g.goal_id = id;
+  g.type = goal_t::TYPE_EE_POSE;
+  g.frame_id = "world";
+  g.p_frame_ee_m[0] = x;
+  g.p_frame_ee_m[1] = y;
+  g.p_frame_ee_m[2] = z;
+  g.quat_frame_ee_wxyz[0] = 0.0;
+  g.quat_frame_ee_wxyz[1] = 1.0;
+  g.quat_frame_ee_wxyz[2] = 0.0;
+  g.quat_frame_ee_wxyz[3] = 0.0;
+  g.position_tolerance_m = 0.025;
+  g.orientation_tolerance_rad = 0.15;
+  g.n_joints = 0;
+  g.joint_tolerance_rad = 0.0;
+  return g;
+}
+
+bool sendGoal(DaemonObserver& obs, const goal_t& goal) {
+  for (int i = 0; i < 20; ++i) {
+    obs.lcm().publish("COSMIK_GOAL", &goal);
+    if (obs.waitForStatus([&](const status_t& s) { return s.goal_id == goal.goal_id; }, std::chrono::milliseconds(250)))
+      return true;
+  }
+  return false;
+}
+
+bool running(const DaemonObserver& obs) {
+  return obs.waitForStatus([](const status_t& s) { return s.phase == +status_t::PHASE_RUNNING; }, std::chrono::seconds(20));
+}
+
+std::vector<StateRecord> since(const std::vector<StateRecord>& states, double t_s) {
+  std::vector<StateRecord> out;
+  for (const StateRecord& s : states)
+    if (s.t_s >= t_s) out.push_back(s);
+  return out;
+}
+
+bool waitForMotion(const DaemonObserver& obs, double speed_rad_s, std::chrono::milliseconds timeout) {
+  const auto until = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < until) {
+    const auto st = obs.states();
+    if (!st.empty() && st.back().speed() > speed_rad_s) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return false;
+}
+
+double StateRecord::maxJointSpeed() const {
+  double m = 0.0;
+  for (double v : v_rad_s) m = std::max(m, std::abs(v));
+  return m;
+}
+
 double StateRecord::speed() const {
   double s = 0.0;
   for (double v : v_rad_s) s += v * v;
@@ -40,6 +101,7 @@ DaemonObserver::DaemonObserver() : lcm_(kTestLcmUrl) {
   lcm_.subscribe("COSMIK_ROBOT_STATE", &DaemonObserver::onState, this);
   lcm_.subscribe("COSMIK_STATUS", &DaemonObserver::onStatus, this);
   lcm_.subscribe("COSMIK_PLAN", &DaemonObserver::onPlan, this);
+  lcm_.subscribe("COSMIK_HUMAN_CAPSULES", &DaemonObserver::onHuman, this);
   thread_ = std::thread([this] {
     while (!stop_.load()) lcm_.handleTimeout(10);
   });
@@ -63,6 +125,8 @@ void DaemonObserver::onStatus(const lcm::ReceiveBuffer* rbuf, const std::string&
   const std::lock_guard<std::mutex> lock(mutex_);
   status_ = m;
   ++statuses_;
+  status_times_.push_back(now());
+  status_flags_.push_back(m.fault_flags);
 }
 
 void DaemonObserver::onPlan(const lcm::ReceiveBuffer* rbuf, const std::string&) {
@@ -70,6 +134,22 @@ void DaemonObserver::onPlan(const lcm::ReceiveBuffer* rbuf, const std::string&) 
   if (!lcmtypes::decodeChecked(rbuf->data, static_cast<int>(rbuf->data_size), m).ok) return;
   const std::lock_guard<std::mutex> lock(mutex_);
   plan_times_.push_back(now());
+}
+
+void DaemonObserver::onHuman(const lcm::ReceiveBuffer* rbuf, const std::string&) {
+  // A test's own 10 kHz flood comes back here too: decode at most every 10 ms.
+  const double t = now();
+  if (t - last_human_s_ < 0.01) return;
+  last_human_s_ = t;
+  human_capsules_t m;
+  if (!lcmtypes::decodeChecked(rbuf->data, static_cast<int>(rbuf->data_size), m).ok) return;
+  const std::lock_guard<std::mutex> lock(mutex_);
+  human_ = std::move(m);
+}
+
+std::optional<human_capsules_t> DaemonObserver::human() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return human_;
 }
 
 std::optional<status_t> DaemonObserver::status() const {
@@ -87,6 +167,19 @@ std::vector<double> DaemonObserver::planTimes() const {
   return plan_times_;
 }
 
+std::vector<double> DaemonObserver::statusTimes() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return status_times_;
+}
+
+std::int32_t DaemonObserver::flagsBetween(double from_s, double to_s) const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  std::int32_t flags = 0;
+  for (std::size_t i = 0; i < status_times_.size(); ++i)
+    if (status_times_[i] >= from_s && status_times_[i] <= to_s) flags |= status_flags_[i];
+  return flags;
+}
+
 std::int64_t DaemonObserver::statusCount() const {
   const std::lock_guard<std::mutex> lock(mutex_);
   return statuses_;
@@ -102,7 +195,7 @@ bool DaemonObserver::waitForStatus(const std::function<bool(const status_t&)>& p
 }
 
 DaemonStack::DaemonStack(const std::string& name, const StackOptions& options)
-    : dir_(fs::temp_directory_path() / ("cosmikd_netns_test_" + name + "_" + std::to_string(::getpid()))) {
+    : dir_(fs::temp_directory_path() / ("cosmikd_stack_" + name + "_" + std::to_string(::getpid()))) {
   fs::create_directories(dir_);
   std::string text = slurp(fs::path(COSMIK_SOURCE_DIR) / "daemon" / "cosmikd_sim.yaml");
   for (const auto& [from, to] : options.config_edits) {
@@ -115,10 +208,11 @@ DaemonStack::DaemonStack(const std::string& name, const StackOptions& options)
   // The daemon's robot entry is a name, so the copied file resolves it like the original.
   if (!options.human_script.empty()) startHuman(options.human_script, options.human_args);
   // As in tools/demo: joint brakes hold the simulated arm until the daemon has enabled it.
-  simarm_ = std::make_unique<ChildProcess>(
-      std::vector<std::string>{binary("cosmik-simarm"), "--config", config_, "--bus", "loopback:cosmik-arm:1/2",
-                               "--fifo-priority", "70", "--brakes"},
-      (dir_ / "simarm.log").string());
+  std::vector<std::string> simarm{binary("cosmik-simarm"), "--config", config_, "--bus", "loopback:cosmik-arm:1/2",
+                                  "--fifo-priority", "70", "--brakes", "--comm-timeout-ms",
+                                  std::to_string(options.simarm_comm_timeout_ms)};
+  simarm.insert(simarm.end(), options.simarm_args.begin(), options.simarm_args.end());
+  simarm_ = std::make_unique<ChildProcess>(simarm, (dir_ / "simarm.log").string());
   daemon_ = std::make_unique<ChildProcess>(std::vector<std::string>{binary("cosmikd"), "--config", config_},
                                            (dir_ / "cosmikd.log").string());
 }

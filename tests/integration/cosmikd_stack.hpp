@@ -17,6 +17,8 @@
 
 #include <lcm/lcm-cpp.hpp>
 
+#include "cosmik/goal_t.hpp"
+#include "cosmik/human_capsules_t.hpp"
 #include "cosmik/plan_t.hpp"
 #include "cosmik/robot_state_t.hpp"
 #include "cosmik/status_t.hpp"
@@ -31,6 +33,7 @@ struct StateRecord {
   std::int8_t mode = 0;
   std::vector<double> q_rad, v_rad_s;
   [[nodiscard]] double speed() const;  ///< joint speed norm. [rad/s]
+  [[nodiscard]] double maxJointSpeed() const;  ///< largest |v| of one joint (the loop's rest test). [rad/s]
 };
 
 /// Records robot_state_t, status_t and plan_t from cosmikd.
@@ -42,7 +45,12 @@ class DaemonObserver {
   [[nodiscard]] std::optional<status_t> status() const;
   [[nodiscard]] std::vector<StateRecord> states() const;
   [[nodiscard]] std::vector<double> planTimes() const;  ///< receive times of plan_t. [s]
+  [[nodiscard]] std::vector<double> statusTimes() const;  ///< receive times of status_t. [s]
+  /// OR of status_t.fault_flags over the messages received in [from_s, to_s].
+  [[nodiscard]] std::int32_t flagsBetween(double from_s, double to_s) const;
   [[nodiscard]] std::int64_t statusCount() const;
+  /// The newest human_capsules_t on COSMIK_HUMAN_CAPSULES (the estimator's, or a test's).
+  [[nodiscard]] std::optional<human_capsules_t> human() const;
   /// Waits until `pred(status)` holds (polling the newest status) or the timeout passes.
   bool waitForStatus(const std::function<bool(const status_t&)>& pred, std::chrono::milliseconds timeout) const;
   lcm::LCM& lcm() { return lcm_; }
@@ -53,6 +61,7 @@ class DaemonObserver {
   void onState(const lcm::ReceiveBuffer*, const std::string&);
   void onStatus(const lcm::ReceiveBuffer*, const std::string&);
   void onPlan(const lcm::ReceiveBuffer*, const std::string&);
+  void onHuman(const lcm::ReceiveBuffer*, const std::string&);
 
   lcm::LCM lcm_;
   mutable std::mutex mutex_;
@@ -60,6 +69,10 @@ class DaemonObserver {
   std::int64_t statuses_ = 0;
   std::vector<StateRecord> states_;
   std::vector<double> plan_times_;
+  std::vector<double> status_times_;
+  std::vector<std::int32_t> status_flags_;
+  std::optional<human_capsules_t> human_;
+  double last_human_s_ = 0.0;  ///< observer thread only
   std::atomic<bool> stop_{false};
   std::thread thread_;
 };
@@ -69,6 +82,11 @@ struct StackOptions {
   std::vector<std::string> human_args;
   /// Text replacements applied to daemon/cosmikd_sim.yaml (each `from` must occur).
   std::vector<std::pair<std::string, std::string>> config_edits;
+  std::vector<std::string> simarm_args;     ///< added to cosmik-simarm's command line
+  /// The simulated motors' communication timeout. Longer than a real motor's (20-50 ms): this
+  /// shared machine holds processes off the CPU for 50 ms and more now and then, which would
+  /// time the motors out (and fault the daemon) in rows about other faults.
+  int simarm_comm_timeout_ms = 200;
 };
 
 /// The three processes, started in the order the demo uses.
@@ -93,5 +111,26 @@ class DaemonStack {
 };
 
 std::string binary(const char* name);
+
+/// Wall clock, as LCM utime. [us]
+std::int64_t wallUs();
+/// A TCP pose goal pointing down at (x, y, z) in the world frame, 2.5 cm / 0.15 rad tolerances.
+goal_t poseGoal(std::int64_t id, double x, double y, double z);
+/// Publishes `goal` until the daemon's status acknowledges it.
+bool sendGoal(DaemonObserver& obs, const goal_t& goal);
+/// Waits (20 s) for the daemon to report PHASE_RUNNING.
+bool running(const DaemonObserver& obs);
+/// Every state recorded at or after t_s.
+std::vector<StateRecord> since(const std::vector<StateRecord>& states, double t_s);
+/// Waits (up to `timeout`) until the newest recorded joint speed exceeds `speed_rad_s`.
+bool waitForMotion(const DaemonObserver& obs, double speed_rad_s, std::chrono::milliseconds timeout);
+
+/// Encoded bytes of an LCM message.
+template <class Msg>
+std::vector<std::uint8_t> encoded(const Msg& msg) {
+  std::vector<std::uint8_t> buf(static_cast<std::size_t>(msg.getEncodedSize()));
+  msg.encode(buf.data(), 0, static_cast<int>(buf.size()));
+  return buf;
+}
 
 }  // namespace cosmik::test

@@ -19,14 +19,18 @@ namespace {
 using namespace std::chrono_literals;
 namespace fs = std::filesystem;
 
-std::string simConfigWith(const std::string& from, const std::string& to, const std::string& name) {
+/// The simulated-arm config with `from` (or, given `until`, the text from `from` up to `until`)
+/// replaced by `to`, written to a temp file.
+std::string simConfigWith(const std::string& from, const std::string& to, const std::string& name,
+                          const std::string& until = "") {
   std::ifstream in(std::string(COSMIK_SOURCE_DIR) + "/daemon/cosmikd_sim.yaml");
   std::stringstream text;
   text << in.rdbuf();
   std::string s = text.str();
   const auto pos = s.find(from);
-  EXPECT_NE(pos, std::string::npos) << from;
-  if (pos != std::string::npos) s.replace(pos, from.size(), to);
+  const auto end = pos == std::string::npos || until.empty() ? pos + from.size() : s.find(until, pos);
+  EXPECT_TRUE(pos != std::string::npos && end != std::string::npos) << from << " ... " << until;
+  if (pos != std::string::npos && end != std::string::npos) s.replace(pos, end - pos, to);
   const fs::path p = fs::temp_directory_path() / ("cosmikd_startup_" + name + "_" + std::to_string(::getpid()) + ".yaml");
   std::ofstream(p) << s;
   return p.string();
@@ -46,6 +50,43 @@ TEST(CosmikdStartup, ABadConfigurationExitsTwoNamingTheKey) {
   EXPECT_EQ(rc, 2) << log;
   EXPECT_NE(log.find("torque_loop.priority: expected a whole number, got 'urgent'"), std::string::npos) << log;
   fs::remove(config);
+}
+
+TEST(CosmikdStartup, AMissingRequiredKeyExitsTwoNamingIt) {
+  // The whole list removed: `arm.motors` absent (a renamed key would be refused as unknown).
+  const std::string config = simConfigWith("  motors:\n", "", "nomotors", "\ntorque_loop:");
+  const auto [rc, log] = runDaemon(config);
+  EXPECT_EQ(rc, 2) << log;
+  EXPECT_NE(log.find(config + ": arm.motors: required"), std::string::npos) << log;
+  EXPECT_EQ(log.find("ready"), std::string::npos) << "must never report ready\n" << log;
+  fs::remove(config);
+}
+
+TEST(CosmikdStartup, InvertedJointLimitsInTheRobotExitTwoNamingTheJoint) {
+  // A copy of the shipped panda (robot YAML + URDF; it has no meshes) with panda_joint4's lower
+  // and upper limits swapped, named by path in `robot:`.
+  const fs::path dir = fs::temp_directory_path() / ("cosmikd_startup_robot_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string robots = std::string(COSMIK_SOURCE_DIR) + "/planner/robots/panda/";
+  fs::copy_file(robots + "panda.yaml", dir / "panda.yaml", fs::copy_options::overwrite_existing);
+  std::ifstream in(robots + "panda.urdf");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string urdf = text.str();
+  const std::string limits = R"(<limit lower="-3.0718" upper="-0.0698")";
+  const auto pos = urdf.find(limits);
+  ASSERT_NE(pos, std::string::npos);
+  urdf.replace(pos, limits.size(), R"(<limit lower="-0.0698" upper="-3.0718")");
+  std::ofstream(dir / "panda.urdf") << urdf;
+
+  const std::string config = simConfigWith("robot: panda", "robot: " + (dir / "panda.yaml").string(), "inverted");
+  const auto [rc, log] = runDaemon(config);
+  EXPECT_EQ(rc, 2) << log;
+  EXPECT_NE(log.find("configuration refused: " + config + ": robot: "), std::string::npos) << log;
+  EXPECT_NE(log.find("joint 'panda_joint4' limit: lower must be < upper"), std::string::npos) << log;
+  EXPECT_EQ(log.find("ready"), std::string::npos) << "must never report ready\n" << log;
+  fs::remove(config);
+  fs::remove_all(dir);
 }
 
 TEST(CosmikdStartup, ABusThatDoesNotExistExitsOneNamingIt) {

@@ -708,9 +708,10 @@ void expectCommonInvariants(const RowResult& r) {
 }
 
 /// Checks the reaction to a fault latched at telemetry index `f`: kFault for fault_damping_time
-/// (disabled in the first cycle at or after it), gravity minus damping on every joint
-/// with a usable reply and motor-side damping only on the others (on all joints while no
-/// complete feedback has been seen: the pose for the gravity torque is unknown), then kDisabled
+/// (disabled in the first cycle at or after it), gravity minus damping on every joint (the
+/// damping on the motor for joints without a usable reply), motor-side damping only on all
+/// joints while no complete feedback has been seen (the pose for the gravity torque is
+/// unknown), then kDisabled
 /// with zero commands and the reason latched, and telemetry still flowing.
 void expectDampingStopThenDisabled(const RowResult& r, long f, FaultReason reason, int joint) {
   ASSERT_GE(f, 0) << "no fault";
@@ -735,26 +736,23 @@ void expectDampingStopThenDisabled(const RowResult& r, long f, FaultReason reaso
   std::size_t bad_damping = 0, gravity_cycles = 0;
   for (long i = f; i < d; ++i) {
     const TelemetrySample& s = r.telemetry[static_cast<std::size_t>(i)];
-    const ExchangeRecord& x = r.records[static_cast<std::size_t>(i)];
     if (s.mode != LoopMode::kFault) ++bad_damping;
     const bool pose_known = complete >= 0 && complete <= i;
     gravity_cycles += pose_known ? 1 : 0;
     for (int j = 0; j < kDof; ++j) q[j] = s.q_rad[j];
     model::gravityTorque(panda().model, q, g, ws);
     for (int j = 0; j < kDof; ++j) {
-      const auto sj = static_cast<std::size_t>(j);
-      const bool lost = !(x.ok && x.fresh[sj]) || x.fault[sj];
-      const double kd = gains.kd_Nms_rad[sj];
-      const double expect = lost || !pose_known
-                                ? -kd * s.v_rad_s[j]
-                                : std::clamp(g[j] - kd * s.v_rad_s[j], -limits(j).tau_max_Nm, limits(j).tau_max_Nm);
+      const double kd = gains.kd_Nms_rad[static_cast<std::size_t>(j)];
+      // A lost joint gets the same torque, its damping applied on the motor with its own velocity.
+      const double expect = !pose_known ? -kd * s.v_rad_s[j]
+                                        : std::clamp(g[j] - kd * s.v_rad_s[j], -limits(j).tau_max_Nm, limits(j).tau_max_Nm);
       if (std::abs(s.tau_cmd_Nm[j] - expect) > 1e-6) ++bad_damping;
     }
   }
   std::printf("fault at cycle %ld: %zu damping cycles with gravity compensation, %zu without (no complete feedback yet)\n",
               f, gravity_cycles, static_cast<std::size_t>(d - f) - gravity_cycles);
-  EXPECT_EQ(bad_damping, 0u) << "fault mode with g(q) - kd v on healthy joints, -kd v (motor side) on lost ones "
-                                "and on all joints before a complete feedback";
+  EXPECT_EQ(bad_damping, 0u) << "fault mode with g(q) - kd v (kd on the motor for lost joints), -kd v on all joints "
+                                "before a complete feedback";
   std::size_t disabled = 0, bad_disabled = 0;
   for (std::size_t i = static_cast<std::size_t>(d); i < r.telemetry.size(); ++i) {
     const TelemetrySample& s = r.telemetry[i];

@@ -51,6 +51,8 @@ int main(int argc, char** argv) {
                           {"missed_cycles", s.missed_cycles},
                           {"missed_can_replies", s.can_missed_replies},
                           {"collided", s.collided},
+                          {"min_clearance_moving_cm", std::isfinite(s.min_clearance_moving_cm) ? nlohmann::json(s.min_clearance_moving_cm) : nlohmann::json(nullptr)},
+                          {"collided_while_moving", s.collided_while_moving},
                           {"duration_s", s.duration_s},
                           {"robot_state_samples", s.state_samples},
                           {"human_frames", s.human_frames},

@@ -41,7 +41,8 @@ std::vector<PickPlaceGoal> defaultSequence() {
 
 PickPlaceRun::PickPlaceRun(const model::RobotDescription& robot, RunOptions options)
     : robot_(robot), options_(std::move(options)), lcm_(options_.lcm_url), probe_(robot),
-      min_clearance_m_(std::numeric_limits<double>::infinity()) {
+      min_clearance_m_(std::numeric_limits<double>::infinity()),
+      min_clearance_moving_m_(std::numeric_limits<double>::infinity()) {
   if (!lcm_.good()) throw std::runtime_error("LCM: cannot open " + options_.lcm_url);
   lcm_.subscribe(options_.state_channel, &PickPlaceRun::onState, this);
   lcm_.subscribe(options_.status_channel, &PickPlaceRun::onStatus, this);
@@ -59,6 +60,12 @@ void PickPlaceRun::onState(const lcm::ReceiveBuffer* rbuf, const std::string&) {
   const double clearance = have_human_ ? c.scene_m : std::numeric_limits<double>::infinity();
   min_clearance_m_ = std::min(min_clearance_m_, clearance);
   if (clearance < 0.0) collided_ = true;
+  double joint_speed2 = 0.0;
+  for (int j = 0; j < m.n_joints; ++j) joint_speed2 += m.v_rad_s[static_cast<std::size_t>(j)] * m.v_rad_s[static_cast<std::size_t>(j)];
+  if (std::sqrt(joint_speed2) >= kArmAtRest_rad_s) {
+    min_clearance_moving_m_ = std::min(min_clearance_moving_m_, clearance);
+    if (clearance < 0.0) collided_moving_ = true;
+  }
   const Eigen::Vector3d tcp = probe_.X_world_tcp().translation();
   const double dt = static_cast<double>(m.utime - last_tcp_us_) * 1e-6;
   const double speed = last_tcp_us_ > 0 && dt > 0 ? (tcp - last_tcp_).norm() / dt : 0.0;
@@ -174,6 +181,8 @@ RunSummary PickPlaceRun::run(const std::vector<PickPlaceGoal>& goals, const std:
   pump(0.1);
   s.min_clearance_cm = min_clearance_m_ * 100.0;
   s.collided = collided_;
+  s.min_clearance_moving_cm = min_clearance_moving_m_ * 100.0;
+  s.collided_while_moving = collided_moving_;
   s.plan_ms_p50 = percentile(plan_ms_, 0.5);
   s.plan_ms_p99 = percentile(plan_ms_, 0.99);
   if (status_) {

@@ -33,6 +33,9 @@ struct PickPlaceGoal {
 /// Bin A, bin B, bin A: the default sequence (the person interferes between the bins).
 [[nodiscard]] std::vector<PickPlaceGoal> defaultSequence();
 
+/// Joint speed (norm) below which the arm counts as at rest. [rad/s]
+inline constexpr double kArmAtRest_rad_s = 0.05;
+
 struct RunOptions {
   std::string lcm_url = "udpm://239.255.76.67:7667?ttl=0";
   std::string goal_channel = "COSMIK_GOAL";
@@ -52,6 +55,10 @@ struct RunSummary {
   int goals_total = 0;
   double min_clearance_cm = 0.0;        ///< smallest true robot-human clearance seen (inf: no human seen)
   bool collided = false;                ///< clearance < 0 at some robot_state sample
+  /// The same over the samples where the arm moved (joint speed >= kArmAtRest_rad_s): contact
+  /// the arm made, as opposed to a person walking into an arm at rest.
+  double min_clearance_moving_cm = 0.0;
+  bool collided_while_moving = false;
   double plan_ms_p50 = 0.0, plan_ms_p99 = 0.0;  ///< over every plan_t received
   std::int64_t missed_cycles = 0;       ///< torque-loop cycles missed, from the last status_t
   std::int64_t can_missed_replies = 0;
@@ -86,7 +93,9 @@ class PickPlaceRun {
   std::optional<status_t> status_;
   std::vector<double> plan_ms_;
   double min_clearance_m_;
+  double min_clearance_moving_m_;
   bool collided_ = false;
+  bool collided_moving_ = false;
   std::int64_t states_ = 0, human_frames_ = 0;
   int goal_index_ = -1;
   std::int64_t t0_us_ = 0;

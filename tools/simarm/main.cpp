@@ -24,6 +24,10 @@ extern "C" void onSignal(int) {
   if (g_sim != nullptr) g_sim->requestStop();
 }
 
+extern "C" void onArmFaults(int) {
+  if (g_sim != nullptr) g_sim->armFaults();
+}
+
 Eigen::VectorXd parseQ0(const std::string& s, int dof) {
   Eigen::VectorXd q = Eigen::VectorXd::Zero(dof);
   if (s == "zero") return q;
@@ -65,6 +69,7 @@ int main(int argc, char** argv) {
   unsigned long seed = 1;
   int fifo_priority = 0;
   bool brakes = false;
+  bool faults_on_sigusr1 = false;
   std::string held_off_log;
   app.add_option("--bus", bus_uris,
                  "bus per configured bus, in order: socketcan:IFACE, loopback:NAME:INDEX/COUNT")->required();
@@ -77,7 +82,9 @@ int main(int argc, char** argv) {
   app.add_option("--reply-delay-ms", reply_delay_ms, "delay before every reply")->check(CLI::NonNegativeNumber);
   app.add_option("--dead-motor", dead_motor, "joint number (1-based) that never answers");
   app.add_option("--fault-motor", fault_motors, "J:CODE, joint number (1-based) reporting Damiao error CODE (e.g. 3:0xA)");
-  app.add_option("--bus-off-after", bus_off_after, "stop all traffic after S seconds");
+  app.add_option("--bus-off-after", bus_off_after, "stop all traffic after S seconds (from SIGUSR1 with --faults-on-sigusr1)");
+  app.add_flag("--faults-on-sigusr1", faults_on_sigusr1,
+               "the injected faults (drop rate, delay, dead/fault motor, bus-off) begin at SIGUSR1, not at start");
   app.add_option("--seed", seed, "seed of the frame-drop generator");
   app.add_option("--held-off-log", held_off_log, "write when this process was held off the CPU to FILE on exit");
   app.add_flag("--brakes", brakes, "holding brakes on every joint while its motor gives no torque (else a disabled arm falls)");
@@ -105,6 +112,7 @@ int main(int argc, char** argv) {
     options.dead_motor = dead_motor - 1;
     options.bus_off_after_s = bus_off_after;
     options.seed = seed;
+    options.faults_on_request = faults_on_sigusr1;
     for (const std::string& f : fault_motors) {
       const auto colon = f.find(':');
       if (colon == std::string::npos) throw std::invalid_argument("--fault-motor " + f + ": expected J:CODE");
@@ -134,6 +142,8 @@ int main(int argc, char** argv) {
     sigemptyset(&sa.sa_mask);
     sigaction(SIGTERM, &sa, nullptr);
     sigaction(SIGINT, &sa, nullptr);
+    sa.sa_handler = onArmFaults;
+    sigaction(SIGUSR1, &sa, nullptr);
     sim.run(std::chrono::nanoseconds(static_cast<long>(seconds * 1e9)));
     g_sim = nullptr;
     std::printf("%s\n", sim.summary().c_str());

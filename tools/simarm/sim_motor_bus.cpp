@@ -28,15 +28,11 @@ SimMotorBus::SimMotorBus(arm::ArmDriverConfig config, std::vector<std::unique_pt
     if (j < 0 || j >= n) throw std::invalid_argument(std::string("simarm: ") + what + ": no joint " + std::to_string(j));
   };
   for (int j = 0; j < n; ++j) motors_[static_cast<std::size_t>(j)].config = config_.motors[static_cast<std::size_t>(j)];
-  if (options_.dead_motor >= 0) {
-    checkJoint(options_.dead_motor, "dead motor");
-    motors_[static_cast<std::size_t>(options_.dead_motor)].dead = true;
-  }
+  if (options_.dead_motor >= 0) checkJoint(options_.dead_motor, "dead motor");
   for (const auto& [j, code] : options_.fault_codes) {
     checkJoint(j, "fault motor");
     if (code == 0 || code == 1 || code > 0xF)
       throw std::invalid_argument("simarm: fault code " + std::to_string(code) + " is not a Damiao error (2..15)");
-    motors_[static_cast<std::size_t>(j)].fault_code = code;
   }
   if (!(options_.drop_rate >= 0.0 && options_.drop_rate <= 1.0))
     throw std::invalid_argument("simarm: drop rate must be in [0, 1]");
@@ -47,13 +43,15 @@ void SimMotorBus::run(std::chrono::nanoseconds duration) {
   const auto dt = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(plant_.timestep_s()));
   const Clock::time_point start = Clock::now();
   for (auto& m : motors_) m.last_frame = start;
+  if (!options_.faults_on_request) activateFaults(start);
   Clock::time_point next = start + dt;
   while (!stop_.load(std::memory_order_relaxed)) {
     serveUntil(next);
     Clock::time_point now = Clock::now();
     if (duration.count() > 0 && now - start >= duration) break;
-    if (!traffic_stopped_.load(std::memory_order_relaxed) && options_.bus_off_after_s >= 0.0 &&
-        now - start >= std::chrono::duration<double>(options_.bus_off_after_s))
+    if (!faults_active_ && arm_request_.load(std::memory_order_relaxed)) activateFaults(now);
+    if (faults_active_ && !traffic_stopped_.load(std::memory_order_relaxed) && options_.bus_off_after_s >= 0.0 &&
+        now - faults_since_ >= std::chrono::duration<double>(options_.bus_off_after_s))
       stopTraffic();
     if (now - next > kHeldOff) logHeldOff(next, now);
     int steps = 0;
@@ -71,6 +69,13 @@ void SimMotorBus::run(std::chrono::nanoseconds duration) {
       next = now + dt;
     }
   }
+}
+
+void SimMotorBus::activateFaults(Clock::time_point now) {
+  faults_active_ = true;
+  faults_since_ = now;
+  if (options_.dead_motor >= 0) motors_[static_cast<std::size_t>(options_.dead_motor)].dead = true;
+  for (const auto& [j, code] : options_.fault_codes) motors_[static_cast<std::size_t>(j)].fault_code = code;
 }
 
 void SimMotorBus::serveUntil(Clock::time_point until) {
@@ -149,7 +154,7 @@ void SimMotorBus::reply(int joint, const can::CanFrame& request, Clock::time_poi
   const std::uint8_t status =
       m.fault_code != 0 ? m.fault_code : static_cast<std::uint8_t>(enabled ? can::DamiaoStatus::kEnabled : can::DamiaoStatus::kDisabled);
   PendingReply r;
-  r.due = now + options_.reply_delay;
+  r.due = faults_active_ ? now + options_.reply_delay : now;
   r.bus = m.config.bus;
   r.frame.id = m.config.reply_id;
   r.frame.extended = m.config.reply_id > can::kMaxStandardId;
@@ -262,6 +267,12 @@ std::string SimMotorBus::summary() const {
     else s += m.stats.enabled.load() ? "enabled" : "disabled";
     if (m.stats.comm_losses.load() > 0) s += "(comm-loss x" + std::to_string(m.stats.comm_losses.load()) + ")";
     if (m.stats.set_zero_frames.load() > 0) s += "(set-zero x" + std::to_string(m.stats.set_zero_frames.load()) + ")";
+  }
+  s += ", q [rad]";
+  for (int j = 0; j < plant_.dof(); ++j) {
+    char q[24];
+    std::snprintf(q, sizeof q, "%s%.4f", j == 0 ? " " : ",", plant_.q()[static_cast<Eigen::Index>(j)]);
+    s += q;
   }
   s += ", held off the CPU " + std::to_string(heldOff()) + " times";
   std::int64_t longest_us = 0;

@@ -45,6 +45,10 @@ struct SimArmOptions {
   double bus_off_after_s = -1.0;               ///< stop all traffic after this long (< 0: never)
   /// Media that get a bus-off error frame when traffic stops (in-process buses only).
   std::vector<std::shared_ptr<can::InProcessMedium>> bus_off_media;
+  /// The faults above (drop rate, reply delay, dead motor, fault codes, traffic stop) begin only
+  /// at armFaults() (cosmik-simarm: on SIGUSR1), so a test can inject them mid-motion; the
+  /// traffic stop then counts from that moment. Off: they hold from the start.
+  bool faults_on_request = false;
   int max_catch_up = 20;                       ///< plant steps run back to back before a restart
   std::uint64_t seed = 1;
 };
@@ -69,6 +73,8 @@ class SimMotorBus {
   void run(std::chrono::nanoseconds duration = std::chrono::nanoseconds::zero());
   /// Any thread, also a signal handler (one lock-free store).
   void requestStop() noexcept { stop_.store(true, std::memory_order_relaxed); }
+  /// Begins the configured faults (SimArmOptions::faults_on_request). Any thread, also a signal handler.
+  void armFaults() noexcept { arm_request_.store(true, std::memory_order_relaxed); }
 
   [[nodiscard]] const SimMotorStats& motor(int j) const { return motors_[static_cast<std::size_t>(j)].stats; }
   [[nodiscard]] std::uint64_t framesIn() const { return frames_in_.load(std::memory_order_relaxed); }
@@ -127,7 +133,9 @@ class SimMotorBus {
   /// Logs a held-off time when answering `request` took longer than kHeldOff since it arrived.
   void noteAnswerTime(const can::CanFrame& request);
   void logHeldOff(Clock::time_point from, Clock::time_point to);
-  bool drop() { return options_.drop_rate > 0.0 && uniform_(rng_) < options_.drop_rate; }
+  bool drop() { return faults_active_ && options_.drop_rate > 0.0 && uniform_(rng_) < options_.drop_rate; }
+  /// Puts the configured faults into effect (dead motor, fault codes) from `now` on.
+  void activateFaults(Clock::time_point now);
 
   arm::ArmDriverConfig config_;
   std::vector<std::unique_ptr<can::CanBus>> buses_;
@@ -142,6 +150,9 @@ class SimMotorBus {
   std::mt19937_64 rng_;
   std::uniform_real_distribution<double> uniform_{0.0, 1.0};
   std::atomic<bool> stop_{false};
+  std::atomic<bool> arm_request_{false};
+  bool faults_active_ = false;
+  Clock::time_point faults_since_{};
   std::atomic<bool> traffic_stopped_{false};
   std::atomic<std::uint64_t> frames_in_{0}, frames_out_{0}, dropped_{0}, steps_{0}, restarts_{0}, held_off_{0};
   std::array<HeldOff, kMaxHeldOffLog> held_off_log_{};

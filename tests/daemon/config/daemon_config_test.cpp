@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <ostream>
 #include <regex>
 #include <string>
 
@@ -28,6 +29,19 @@ std::string variant(const std::string& from, const std::string& to) {
   const auto pos = text.find(from);
   EXPECT_NE(pos, std::string::npos) << from;
   if (pos != std::string::npos) text.replace(pos, from.size(), to);
+  const fs::path p = fs::temp_directory_path() / ("cosmikd_config_test_" + std::to_string(::getpid()) + ".yaml");
+  std::ofstream(p) << text;
+  return p.string();
+}
+
+/// The simulated-arm config with the text from `begin` up to (not including) `end` replaced by
+/// `to`; both must occur, `end` after `begin`.
+std::string spliced(const std::string& begin, const std::string& end, const std::string& to) {
+  std::string text = slurp(source("daemon/cosmikd_sim.yaml"));
+  const auto from = text.find(begin);
+  const auto until = from == std::string::npos ? from : text.find(end, from + begin.size());
+  EXPECT_NE(until, std::string::npos) << begin << " ... " << end;
+  if (until != std::string::npos) text.replace(from, until - from, to);
   const fs::path p = fs::temp_directory_path() / ("cosmikd_config_test_" + std::to_string(::getpid()) + ".yaml");
   std::ofstream(p) << text;
   return p.string();
@@ -80,6 +94,10 @@ TEST(DaemonConfig, EveryMistakeNamesItsKey) {
        "arm.motors: 6 motors for a robot with 7 joints"},
       {"command_id: 0x07, reply_id: 0x17", "command_id: 0x06, reply_id: 0x17", "arm.motors\\[6\\].command_id"},
       {"bus: arm0, command_id: 0x07", "bus: arm9, command_id: 0x07", "arm.motors\\[6\\].bus"},
+      {"command_id: 0x07, reply_id: 0x17", "command_id: 0x07, reply_id: 0x16",
+       "arm.motors\\[6\\].reply_id: duplicated \\(also motors\\[5\\]\\)"},
+      {"  buses:\n    - {name: arm0, uri: \"loopback:cosmik-arm:0/2\", bitrate: 1000000, data_bitrate: 5000000}\n",
+       "  buses: {name: arm0, uri: \"loopback:cosmik-arm:0/2\"}\n", "arm.buses: must be a list"},
       {"human:\n", "human:\n  box: {min_m: [0, 0, 0], max_m: [1, -1, 1]}\n", "human.box.max_m: must exceed min_m"},
       {"human:\n", "human:\n  max_age_ms: -5\n", "human.max_age_ms: must be > 0"},
       {"    samples: 512", "    samples: 0", "planner.mppi.samples"},
@@ -91,6 +109,11 @@ TEST(DaemonConfig, EveryMistakeNamesItsKey) {
        "scene.capsules\\[0\\].p1_m: expected 3 numbers"},
       {"human:\n", "scene:\n  boxes: [{center_m: [0, 0, 0], half_extents_m: [1, 1, 1], quat_wxyz: [2, 0, 0, 0]}]\nhuman:\n",
        "scene.boxes\\[0\\].quat_wxyz: expected a unit quaternion"},
+      {"{joint: panda_joint7, bus: arm0", "{joint: panda_joint6, bus: arm0",
+       "arm.motors\\[6\\].joint: 'panda_joint6', but joint 7 of the robot is 'panda_joint7'"},
+      {"require_rt: false", "require_rt: false\nfault_injection: {planner: explode}",
+       "fault_injection.planner: expected one of none, stall, crash, nan_plan"},
+      {"require_rt: false", "require_rt: false\nfault_injection: {planner: crash, at_plan: 0}", "fault_injection.at_plan: must be >= 1"},
       // A list as a key inside a section another module's loader reads: still invalid_argument.
       {"  period_us: 1000", "  [period_us]: 1000", "line 8, column 3: bad conversion"},
   };
@@ -102,6 +125,123 @@ TEST(DaemonConfig, EveryMistakeNamesItsKey) {
     EXPECT_EQ(e.rfind(path, 0), 0u) << e;
     fs::remove(path);
   }
+}
+
+/// One edit of the simulated-arm config and the error it must give: the text from `begin` up to
+/// `end` (or `begin` alone when `end` is empty) becomes `to`.
+struct ConfigRow {
+  const char* name;  // the gtest case name
+  const char* begin;
+  const char* end;
+  const char* to;
+  const char* expected;  // the message after "<file>: "
+};
+
+void PrintTo(const ConfigRow& r, std::ostream* os) { *os << r.name; }
+
+class ConfigRowTest : public ::testing::TestWithParam<ConfigRow> {};
+
+TEST_P(ConfigRowTest, RefusedNamingTheKeyAndTheReason) {
+  const ConfigRow& r = GetParam();
+  const std::string path = *r.end == '\0' ? variant(r.begin, r.to) : spliced(r.begin, r.end, r.to);
+  const std::string e = errorOf(path);
+  EXPECT_EQ(e.rfind(path + ": " + r.expected, 0), 0u) << "expected '" << path << ": " << r.expected << "...', got '" << e << "'";
+  fs::remove(path);
+}
+
+std::string rowName(const ::testing::TestParamInfo<ConfigRow>& info) { return info.param.name; }
+
+// Every key without a default, removed one at a time. `robot` is not here: it defaults to the
+// shipped panda. A motor's `joint` defaults to "" (a name for messages only).
+const ConfigRow kRequiredKeys[] = {
+    {"arm", "\narm:\n", "\ntorque_loop:", "\n", "arm: required"},
+    {"arm_buses", "  buses:\n", "  motors:", "", "arm.buses: required"},
+    {"arm_buses_name", "{name: arm0, uri:", "", "{uri:", "arm.buses[0].name: missing"},
+    {"arm_motors", "  motors:\n", "\ntorque_loop:", "", "arm.motors: required"},
+    {"arm_motors_bus", "panda_joint7, bus: arm0, ", "", "panda_joint7, ", "arm.motors[6].bus: missing"},
+    {"arm_motors_command_id", "command_id: 0x07, ", "", "", "arm.motors[6].command_id: missing"},
+    {"arm_motors_reply_id", "reply_id: 0x17, ", "", "", "arm.motors[6].reply_id: missing"},
+    {"arm_motors_model", "reply_id: 0x17, model: DM4340", "", "reply_id: 0x17",
+     "arm.motors[6].model: missing (give a model or custom ranges)"},
+    {"scene_capsules_p0_m", "human:\n", "", "scene:\n  capsules: [{p1_m: [1, 0, 0], radius_m: 0.1}]\nhuman:\n",
+     "scene.capsules[0].p0_m: required"},
+    {"scene_capsules_p1_m", "human:\n", "", "scene:\n  capsules: [{p0_m: [1, 0, 0], radius_m: 0.1}]\nhuman:\n",
+     "scene.capsules[0].p1_m: required"},
+    {"scene_capsules_radius_m", "human:\n", "", "scene:\n  capsules: [{p0_m: [0, 0, 0], p1_m: [1, 0, 0]}]\nhuman:\n",
+     "scene.capsules[0].radius_m: required"},
+    {"scene_spheres_center_m", "human:\n", "", "scene:\n  spheres: [{radius_m: 0.1}]\nhuman:\n",
+     "scene.spheres[0].center_m: required"},
+    {"scene_spheres_radius_m", "human:\n", "", "scene:\n  spheres: [{center_m: [0, 0, 0]}]\nhuman:\n",
+     "scene.spheres[0].radius_m: required"},
+    {"scene_boxes_center_m", "human:\n", "", "scene:\n  boxes: [{half_extents_m: [1, 1, 1]}]\nhuman:\n",
+     "scene.boxes[0].center_m: required"},
+    {"scene_boxes_half_extents_m", "human:\n", "", "scene:\n  boxes: [{center_m: [0, 0, 0]}]\nhuman:\n",
+     "scene.boxes[0].half_extents_m: required"},
+};
+INSTANTIATE_TEST_SUITE_P(RequiredKeyMissing, ConfigRowTest, ::testing::ValuesIn(kRequiredKeys), rowName);
+
+// The arm section's lists and maps given as another kind of node.
+const ConfigRow kArmWrongTypes[] = {
+    {"arm_is_a_list", "\narm:\n", "\ntorque_loop:", "\narm: [period_us, buses, motors]\n", "arm: must be a map"},
+    {"arm_motors_is_a_map", "  motors:\n", "\ntorque_loop:", "  motors: {joint: panda_joint1, bus: arm0}\n",
+     "arm.motors: must be a list"},
+    {"arm_motors_entry_is_a_list", "    - {joint: panda_joint7, bus: arm0, command_id: 0x07, reply_id: 0x17, model: DM4340}", "",
+     "    - [panda_joint7, arm0, 0x07, 0x17, DM4340]", "arm.motors[6]: must be a map"},
+};
+INSTANTIATE_TEST_SUITE_P(ArmWrongType, ConfigRowTest, ::testing::ValuesIn(kArmWrongTypes), rowName);
+
+/// A copy of the shipped panda robot (YAML + URDF, no meshes) in `dir`, its URDF edited by
+/// replacing `from` with `to` (which must occur); returns the robot YAML's path.
+std::string pandaCopy(const fs::path& dir, const std::string& from, const std::string& to) {
+  fs::create_directories(dir);
+  fs::copy_file(source("planner/robots/panda/panda.yaml"), dir / "panda.yaml", fs::copy_options::overwrite_existing);
+  std::string urdf = slurp(source("planner/robots/panda/panda.urdf"));
+  const auto pos = urdf.find(from);
+  EXPECT_NE(pos, std::string::npos) << from;
+  if (pos != std::string::npos) urdf.replace(pos, from.size(), to);
+  std::ofstream(dir / "panda.urdf") << urdf;
+  return (dir / "panda.yaml").string();
+}
+
+constexpr const char* kJoint4Limits = R"(<limit lower="-3.0718" upper="-0.0698")";
+constexpr const char* kJoint4Swapped = R"(<limit lower="-0.0698" upper="-3.0718")";
+
+TEST(DaemonConfig, InvertedJointLimitsInTheRobotAreRefusedNamingTheJoint) {
+  const fs::path dir = fs::temp_directory_path() / ("cosmikd_config_test_robot_" + std::to_string(::getpid()));
+  // The unedited copy loads: the refusal below comes from the swap, not from the copy.
+  const std::string intact = variant("robot: panda", "robot: " + pandaCopy(dir, kJoint4Limits, kJoint4Limits));
+  EXPECT_EQ(errorOf(intact), "");
+  fs::remove(intact);
+
+  const std::string robot = pandaCopy(dir, kJoint4Limits, kJoint4Swapped);
+  const std::string path = variant("robot: panda", "robot: " + robot);
+  try {
+    static_cast<void>(loadDaemonConfig(path));
+    ADD_FAILURE() << "loaded a robot whose panda_joint4 has lower > upper";
+  } catch (const std::invalid_argument& e) {
+    const std::string m = e.what();
+    EXPECT_EQ(m.rfind(path + ": robot: " + (dir / "panda.urdf").string() + ": ", 0), 0u) << m;
+    EXPECT_NE(m.find("joint 'panda_joint4' limit: lower must be < upper"), std::string::npos) << m;
+  }
+  fs::remove(path);
+  fs::remove_all(dir);
+}
+
+TEST(DaemonConfig, FaultInjectionIsRefusedAgainstRealMotors) {
+  std::string text = slurp(source("daemon/cosmikd_sim.yaml"));
+  const std::string loopback = "uri: \"loopback:cosmik-arm:0/2\"";
+  ASSERT_NE(text.find(loopback), std::string::npos);
+  text += "fault_injection: {planner: crash, at_plan: 10}\n";
+  const fs::path p = fs::temp_directory_path() / ("cosmikd_config_test_fi_" + std::to_string(::getpid()) + ".yaml");
+  std::ofstream(p) << text;
+  const DaemonConfig sim = loadDaemonConfig(p.string());
+  EXPECT_EQ(sim.fault_injection.planner, PlannerFault::kCrash);
+  EXPECT_EQ(sim.fault_injection.at_plan, 10);
+  text.replace(text.find(loopback), loopback.size(), "uri: \"socketcan:can0\"");
+  std::ofstream(p) << text;
+  EXPECT_NE(errorOf(p.string()).find("fault_injection.planner: fault injection runs only against the simulated arm"), std::string::npos)
+      << errorOf(p.string());
+  fs::remove(p);
 }
 
 TEST(DaemonConfig, MissingFileAndMissingArmAreClearErrors) {

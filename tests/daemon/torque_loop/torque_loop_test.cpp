@@ -247,8 +247,10 @@ void expectDampingCommand(LoopRig& rig, int lost_joint) {
   for (int j = 0; j < kDof; ++j) {
     EXPECT_EQ(cmd.kp_Nm_rad[j], 0.0);
     if (j == lost_joint) {
+      // Damping on the motor (the host has no velocity for it) and the gravity of its last
+      // known position: a lost reply must not let the joint fall.
       EXPECT_EQ(cmd.kd_Nms_rad[j], gains.kd_Nms_rad[j]) << "motor-side damping on the lost joint";
-      EXPECT_EQ(cmd.tau_ff_Nm[j], 0.0);
+      EXPECT_NEAR(cmd.tau_ff_Nm[j], g[j], 1e-9) << "gravity on the lost joint";
     } else {
       EXPECT_EQ(cmd.kd_Nms_rad[j], 0.0);
       EXPECT_NEAR(cmd.tau_ff_Nm[j], g[j] - gains.kd_Nms_rad[j] * rig.last.v_rad_s[j], 1e-9) << "joint " << j;

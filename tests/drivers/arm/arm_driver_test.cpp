@@ -167,6 +167,38 @@ TEST(ArmDriver, DamiaoErrorNibbleSetsFault) {
   EXPECT_NE(driver->lastError().find("joint3 (motor 0x003 on fake0): over-current"), std::string::npos) << driver->lastError();
 }
 
+TEST(ArmDriver, DisableIsRepeatedUntilEveryMotorConfirmsIt) {
+  ArmDriverConfig c = fakeConfig(3, "arm-disable-lost");
+  FakeMotors fake(c);
+  auto driver = driverFor(c);
+  ASSERT_TRUE(driver->enableAll(500ms));
+  fake.edit(1, [](auto& m) { m.lose_frames = 3; });  // the first disable frames to joint 2 are lost
+  driver->disableAll();
+  EXPECT_TRUE(driver->lastError().empty()) << driver->lastError();
+  for (int j = 0; j < 3; ++j) EXPECT_FALSE(fake.get(j).enabled) << "joint " << j + 1 << " still enabled";
+}
+
+TEST(ArmDriver, AnUnconfirmedDisableIsNamedAndRepeatedByEveryExchange) {
+  ArmDriverConfig c = fakeConfig(3, "arm-disable-silent");
+  FakeMotors fake(c);
+  auto driver = driverFor(c);
+  ASSERT_TRUE(driver->enableAll(500ms));
+  fake.edit(2, [](auto& m) { m.silent = true; });
+  driver->disableAll();
+  EXPECT_NE(driver->lastError().find("disable not confirmed within 100 ms by joint3"), std::string::npos) << driver->lastError();
+  EXPECT_TRUE(fake.get(2).enabled);
+  // The motor answers again: the next exchange sends it a disable frame, not a command.
+  fake.edit(2, [](auto& m) { m.silent = false; });
+  const std::uint64_t commands = fake.get(2).commands;
+  JointCommand cmd;
+  JointFeedback fb;
+  ASSERT_TRUE(driver->exchange(cmd, fb, std::chrono::steady_clock::now() + 20ms));
+  EXPECT_FALSE(fake.get(2).enabled);
+  EXPECT_EQ(fake.get(2).commands, commands) << "a command went to a motor that should be off";
+  EXPECT_TRUE(fb.fresh[2]);
+  EXPECT_FALSE(fb.fault[2]) << "disabled is what is expected now";
+}
+
 TEST(ArmDriver, UnexpectedlyDisabledMotorIsAFault) {
   ArmDriverConfig c = fakeConfig(2, "arm-disabled");
   FakeMotors fake(c);

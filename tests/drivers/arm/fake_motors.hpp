@@ -25,6 +25,7 @@ class FakeMotors {
     double p_rad = 0.0, v_rad_s = 0.0, t_nm = 0.0;  ///< motor-side state reported
     std::uint8_t fault_code = 0;                  ///< reported instead of the enable state
     bool silent = false;                          ///< never answers
+    int lose_frames = 0;                          ///< the next this many frames are lost unanswered
     bool enabled = false;
     can::MitCommand last_command;                 ///< decoded, motor side
     std::array<std::uint8_t, 8> last_data{};      ///< raw bytes of the last frame
@@ -75,6 +76,10 @@ class FakeMotors {
       if (mc.bus != bus || mc.command_id != f.id) continue;
       Motor& m = motors_[j];
       if (m.silent) return;
+      if (m.lose_frames > 0) {
+        --m.lose_frames;
+        return;
+      }
       std::copy(f.data.begin(), f.data.begin() + 8, m.last_data.begin());
       m.last_frame = std::chrono::steady_clock::now();
       const std::span<const std::uint8_t> data(f.data.data(), 8);

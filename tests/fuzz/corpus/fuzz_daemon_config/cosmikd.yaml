@@ -35,7 +35,8 @@ torque_loop:
   v_fault_fraction: 0.2       # fault when |v| > (1 + this) v_max
   tau_fault_fraction: 0.2     # fault when |tau measured| > (1 + this) tau_max
   stop_accel_fraction: 0.8    # stops decelerate at this fraction of each joint's a_max
-  max_plan_age_ms: 0          # a plan older than this counts as stale (0: only its horizon)
+  max_plan_age_ms: 250        # a plan older than this counts as stale (0: only its horizon): newer
+                              # plans were refused, so stop rather than finish it blind
   heartbeat_timeout_ms: 100   # planner silent this long: stop the arm and hold
   max_plan_deviation_rad: 0.1 # plans starting further than this from the measured q are refused
   missed_reply_limit: 5       # consecutive missed replies of one motor that make a fault

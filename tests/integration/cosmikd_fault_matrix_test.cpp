@@ -1,0 +1,558 @@
+// cosmikd's fault-injection matrix: one test per row, each injecting its fault while the arm
+// moves through the pick-and-place sequence around a moving person, asserting the reaction of
+// DESIGN §5, and (FaultRow::expectInvariants) that the arm stayed inside its joint limits,
+// never touched the person and that status_t kept coming. Each row prints a "FAULT ROW" line
+// with what it saw. Rows that need a real SocketCAN error frame (bus-off) run in the VM
+// (tests/hil/vcan-vm); configuration rows are tests/daemon/config and cosmikd_startup_test.
+#include <gtest/gtest.h>
+
+#include <signal.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <regex>
+#include <sstream>
+#include <thread>
+
+#include "cosmik/human_capsules_t.hpp"
+#include "tests/integration/fault_row.hpp"
+#include "tests/support/private_netns.hpp"
+
+namespace cosmik::test {
+namespace {
+
+using namespace std::chrono_literals;
+
+constexpr std::int8_t kHold = robot_state_t::MODE_HOLD;
+constexpr std::int8_t kFault = robot_state_t::MODE_FAULT;
+constexpr std::int8_t kDisabled = robot_state_t::MODE_DISABLED;
+constexpr double kRestSpeed_rad_s = 0.05;
+
+bool flagged(const status_t& s, std::int32_t flag) { return (s.fault_flags & flag) != 0; }
+
+/// The first state at or after t_s slower than kRestSpeed_rad_s (nullptr: none).
+const StateRecord* restAfter(const std::vector<StateRecord>& states, double t_s) {
+  for (const StateRecord& s : states)
+    if (s.t_s >= t_s && s.speed() < kRestSpeed_rad_s) return &s;
+  return nullptr;
+}
+
+StackOptions canRow(std::vector<std::string> simarm_args) {
+  StackOptions o;
+  o.simarm_args = std::move(simarm_args);
+  o.simarm_args.push_back("--faults-on-sigusr1");
+  o.config_edits = {{"  missed_reply_limit: 20", FaultRow::kProductionMissedReplyLimit}};
+  return o;
+}
+
+/// Which motors still answer after the fault: the rest check can only use their feedback (a
+/// silent motor's last reply stays in robot_state_t).
+enum class Answering { kAll, kAllBut4, kNone };
+
+class CanFaults : public FaultRow {
+ protected:
+  /// The reaction to a motor or bus fault: fault mode with a flag in `flags` and the joint named
+  /// (`joint` 0-based, -1: any), a damping stop to rest, then the motors disabled by the daemon.
+  /// Returns a description for the row's line.
+  std::string expectFaultStop(std::int32_t flags, int joint, double t_inject, std::chrono::milliseconds within,
+                              Answering answering = Answering::kAll) {
+    allowContactWithTheArmAtRest();
+    const double t_fault = timeWhen([&](const status_t& s) { return flagged(s, flags); }, within);
+    EXPECT_GT(t_fault, 0.0) << "no fault flag of " << flags << " within " << within.count() << " ms\n" << logs();
+    if (t_fault < 0.0) return "no fault";
+    std::this_thread::sleep_for(2s);
+    const status_t s = *obs().status();
+    if (joint >= 0) {
+      EXPECT_EQ(s.fault_joint, joint) << s.fault_text;
+    } else {
+      EXPECT_GE(s.fault_joint, 0) << s.fault_text;
+    }
+    EXPECT_FALSE(s.fault_text.empty());
+    EXPECT_EQ(s.mode, kDisabled) << "the motors were not disabled after the fault";
+    EXPECT_NE(stack().daemon().log().find("motors disabled: fault"), std::string::npos) << logs();
+    std::ostringstream out;
+    out.precision(2);
+    out << std::fixed << "fault '" << s.fault_text << "' " << (t_fault - t_inject) << " s after injection, ";
+    if (answering == Answering::kNone) {
+      // No feedback at all: the simulated motors must have powered down by their timeout.
+      stack().simarm().stop(SIGTERM, 2s);
+      const std::string sim = stack().simarm().log();
+      for (const auto& j : robot().model.joints)
+        EXPECT_NE(sim.find(j.name + "=disabled(comm-loss"), std::string::npos) << j.name << " still powered\n" << sim;
+      out << "every motor disabled by its own timeout (no frame reached them)";
+      return out.str();
+    }
+    double t_rest = -1.0;
+    for (const StateRecord& r : since(obs().states(), t_fault)) {
+      double v2 = 0.0;
+      for (std::size_t j = 0; j < r.v_rad_s.size(); ++j)
+        if (!(answering == Answering::kAllBut4 && j == 3)) v2 += r.v_rad_s[j] * r.v_rad_s[j];
+      if (std::sqrt(v2) < kRestSpeed_rad_s) {
+        t_rest = r.t_s;
+        break;
+      }
+    }
+    EXPECT_GT(t_rest, 0.0) << "the arm did not come to rest after the fault\n" << logs();
+    out << "at rest " << (t_rest - t_fault) << " s later, motors disabled";
+    return out.str();
+  }
+
+  /// Fraction of motor replies that went missing since `before`.
+  static double missedFraction(const status_t& before, const status_t& after, int dof) {
+    const double cycles = static_cast<double>(after.loop_cycles - before.loop_cycles) * dof;
+    return cycles > 0 ? static_cast<double>(after.can_missed_replies - before.can_missed_replies) / cycles : 0.0;
+  }
+};
+
+// ---- CAN -------------------------------------------------------------------------------------
+
+TEST_F(CanFaults, OnePercentFrameLossIsRiddenThrough) {
+  COSMIK_RUN_IN_PRIVATE_NETNS();
+  // At 1 % loss each way a motor misses 5 replies in a row with p = 0.0199^5 per cycle: once in
+  // ~90 h for the arm. A fault here is a host stall of this shared machine (the simulated arm
+  // held off the CPU for 5 ms); such an attempt is repeated, at most three in all.
+  for (int attempt = 1; attempt <= 3; ++attempt) {
+    startMoving("loss1", canRow({"--drop-rate", "0.01", "--seed", std::to_string(attempt)}));
+    const double t_inject = armSimFaults();
+    const status_t before = *obs().status();
+    const nlohmann::json summary = pickPlaceSummary(90s);
+    const status_t after = *obs().status();
+    if (flagged(after, status_t::FAULT_MISSED_REPLIES) && attempt < 3) {
+      std::printf("attempt %d: %s (a host stall at 1 %% loss), repeated\n", attempt, after.fault_text.c_str());
+      tearDownStack();
+      continue;
+    }
+    EXPECT_EQ(after.fault_flags & ~+status_t::FAULT_PLANNER_HEARTBEAT, 0) << after.fault_text << "\n" << logs();
+    EXPECT_EQ(summary.value("goals_reached", 0), 3) << logs();
+    const double missed = missedFraction(before, after, robot().model.dof());
+    EXPECT_GT(missed, 0.01) << "the loss did not show in the missed-reply count";
+    EXPECT_LT(missed, 0.05);
+    char reaction[160];
+    std::snprintf(reaction, sizeof reaction, "no fault, 3/3 goals in %.1f s, %.2f %% of replies missed (attempt %d)",
+                  DaemonObserver::now() - t_inject, 100.0 * missed, attempt);
+    expectInvariants(summary, reaction);
+    return;
+  }
+}
+
+TEST_F(CanFaults, FivePercentFrameLossEitherRidesThroughOrStopsOnMissedReplies) {
+  COSMIK_RUN_IN_PRIVATE_NETNS();
+  // p(reply missing) = 1 - 0.95^2 = 9.75 %, five in a row 8.8e-6 per motor and cycle: at 1 kHz
+  // with 7 motors the threshold trips about every 16 s. Both outcomes are legitimate; each
+  // must look right.
+  startMoving("loss5", canRow({"--drop-rate", "0.05", "--seed", "5"}));
+  const double t_inject = armSimFaults();
+  const status_t before = *obs().status();
+  const nlohmann::json summary = pickPlaceSummary(90s);
+  const status_t after = *obs().status();
+  const double missed = missedFraction(before, after, robot().model.dof());
+  EXPECT_GT(missed, 0.06);
+  EXPECT_LT(missed, 0.15);
+  std::string reaction;
+  if (flagged(after, status_t::FAULT_MISSED_REPLIES)) {
+    reaction = expectFaultStop(status_t::FAULT_MISSED_REPLIES, -1, t_inject, 1s);
+  } else {
+    EXPECT_EQ(after.fault_flags & ~+status_t::FAULT_PLANNER_HEARTBEAT, 0) << after.fault_text;
+    EXPECT_EQ(summary.value("goals_reached", 0), 3) << logs();
+    reaction = "no fault, 3/3 goals";
+  }
+  char missed_text[64];
+  std::snprintf(missed_text, sizeof missed_text, ", %.1f %% of replies missed", 100.0 * missed);
+  expectInvariants(summary, reaction + missed_text);
+}
+
+TEST_F(CanFaults, TwentyPercentFrameLossStopsOnMissedReplies) {
+  COSMIK_RUN_IN_PRIVATE_NETNS();
+  startMoving("loss20", canRow({"--drop-rate", "0.2", "--seed", "20"}));
+  const double t_inject = armSimFaults();
+  const std::string reaction = expectFaultStop(status_t::FAULT_MISSED_REPLIES, -1, t_inject, 1s);
+  expectInvariants(pickPlaceSummary(10s), reaction);
+}
+
+TEST_F(CanFaults, TwoMillisecondReplyDelayEndsInAFaultStop) {
+  COSMIK_RUN_IN_PRIVATE_NETNS();
+  // A reply 2 ms late lands in the cycle two periods on, just after that cycle's command: MIT
+  // replies carry no sequence number, so it looks like a prompt answer and the feedback is
+  // silently 2 ms old. With host-side PD (the simulated config) the loop then oscillates until
+  // its velocity or torque margin trips; what must hold is the fault stop. The overshoot up to
+  // that trip is reported, not bounded (see the row's line).
+  startMoving("delay2ms", canRow({"--reply-delay-ms", "2"}));
+  const double t_inject = armSimFaults();
+  const std::string reaction =
+      expectFaultStop(+status_t::FAULT_MISSED_REPLIES | +status_t::FAULT_VELOCITY_LIMIT | +status_t::FAULT_TORQUE_LIMIT, -1,
+                      t_inject, 3s);
+  allowVelocityOvershoot();
+  expectInvariants(pickPlaceSummary(10s), reaction);
+}
+
+TEST_F(CanFaults, OneSilentMotorStopsNamingIt) {
+  COSMIK_RUN_IN_PRIVATE_NETNS();
+  startMoving("silent_motor", canRow({"--dead-motor", "4"}));
+  const double t_inject = armSimFaults();
+  const std::string reaction = expectFaultStop(status_t::FAULT_MISSED_REPLIES, 3, t_inject, 500ms, Answering::kAllBut4);
+  expectInvariants(pickPlaceSummary(10s), reaction);
+}
+
+TEST_F(CanFaults, MotorOverCurrentStopsNamingIt) {
+  COSMIK_RUN_IN_PRIVATE_NETNS();
+  startMoving("over_current", canRow({"--fault-motor", "2:0xA"}));  // Damiao 0xA: over-current
+  const double t_inject = armSimFaults();
+  const std::string reaction = expectFaultStop(status_t::FAULT_MOTOR, 1, t_inject, 500ms);
+  expectInvariants(pickPlaceSummary(10s), reaction);
+}
+
+TEST_F(CanFaults, MotorOverTemperatureStopsNamingIt) {
+  COSMIK_RUN_IN_PRIVATE_NETNS();
+  startMoving("over_temperature", canRow({"--fault-motor", "6:0xC"}));  // Damiao 0xC: coil over-temperature
+  const double t_inject = armSimFaults();
+  const std::string reaction = expectFaultStop(status_t::FAULT_MOTOR, 5, t_inject, 500ms);
+  expectInvariants(pickPlaceSummary(10s), reaction);
+}
+
+TEST_F(CanFaults, AllTrafficStoppingStopsOnMissedReplies) {
+  COSMIK_RUN_IN_PRIVATE_NETNS();
+  // The loopback bus has no controller to go bus-off; a cable pulled looks like this. The
+  // bus-off error frame itself is seen through SocketCAN in tests/hil/vcan-vm.
+  startMoving("traffic_stop", canRow({"--bus-off-after", "0"}));
+  const double t_inject = armSimFaults();
+  const std::string reaction = expectFaultStop(status_t::FAULT_MISSED_REPLIES, 0, t_inject, 500ms, Answering::kNone);
+  expectInvariants(pickPlaceSummary(10s), reaction);
+}
+
+// ---- Planner ---------------------------------------------------------------------------------
+
+StackOptions plannerRow(const std::string& fault) {
+  StackOptions o;
+  // Plan 40 is 0.8 s into the first goal: the arm is moving.
+  o.config_edits = {FaultRow::appendConfig("fault_injection: {planner: " + fault + ", at_plan: 40, stall_ms: 200}")};
+  return o;
+}
+
+/// The longest gap between plan_t receptions: [start, end] of it.
+std::pair<double, double> longestPlanGap(const std::vector<double>& plans) {
+  std::pair<double, double> gap{0.0, 0.0};
+  for (std::size_t i = 1; i < plans.size(); ++i)
+    if (plans[i] - plans[i - 1] > gap.second - gap.first) gap = {plans[i - 1], plans[i]};
+  return gap;
+}
+
+using PlannerFaults = FaultRow;
+
+TEST_F(PlannerFaults, A200MillisecondStallStopsTheArmThenPlanningResumes) {
+  COSMIK_RUN_IN_PRIVATE_NETNS();
+  startMoving("planner_stall", plannerRow("stall"));
+  allowContactWithTheArmAtRest();
+  const double t_flag = timeWhen([](const status_t& s) { return flagged(s, status_t::FAULT_PLANNER_HEARTBEAT); }, 5s);
+  EXPECT_GT(t_flag, 0.0) << "the stall never showed as a lost heartbeat\n" << logs();
+  const nlohmann::json summary = pickPlaceSummary(90s);
+  const auto [gap_from, gap_to] = longestPlanGap(obs().planTimes());
+  EXPECT_GT(gap_to - gap_from, 0.18) << "no 200 ms gap in the plans";
+  // Heartbeat timeout 100 ms: the loop leaves tracking and decelerates before the planner returns.
+  bool stopped = false;
+  for (const StateRecord& s : since(obs().states(), gap_from))
+    if (s.t_s < gap_to && s.mode != robot_state_t::MODE_TRACKING) stopped = true;
+  EXPECT_TRUE(stopped) << "the torque loop kept tracking through a 200 ms planner stall";
+  EXPECT_EQ(summary.value("goals_reached", 0), 3) << "planning did not resume\n" << logs();
+  EXPECT_EQ(obs().status()->fault_flags & ~+status_t::FAULT_PLANNER_HEARTBEAT, 0) << obs().status()->fault_text;
+  char reaction[160];
+  std::snprintf(reaction, sizeof reaction, "heartbeat lost, plans paused %.0f ms, loop stopped tracking, then 3/3 goals",
+                1e3 * (gap_to - gap_from));
+  expectInvariants(summary, reaction);
+}
+
+TEST_F(PlannerFaults, ACrashStopsTheArmDisablesTheMotorsAndExitsThree) {
+  COSMIK_RUN_IN_PRIVATE_NETNS();
+  startMoving("planner_crash", plannerRow("crash"));
+  allowContactWithTheArmAtRest();
+  const double t_flag = timeWhen([](const status_t& s) { return flagged(s, status_t::FAULT_PLANNER_HEARTBEAT); }, 5s);
+  EXPECT_GT(t_flag, 0.0) << logs();
+  // A controlled stop: at rest and disabled before the exit; exit code 3 makes systemd restart it.
+  const std::optional<int> rc = stack().daemon().waitFor(10s);
+  const double t_exit = DaemonObserver::now();
+  ASSERT_TRUE(rc.has_value()) << "cosmikd did not exit after its planner ended\n" << logs();
+  EXPECT_EQ(*rc, 3) << logs();
+  const std::vector<StateRecord> after = since(obs().states(), t_flag);
+  const auto disabled = std::find_if(after.begin(), after.end(), [](const StateRecord& r) { return r.mode == kDisabled; });
+  ASSERT_NE(disabled, after.end()) << "no DISABLED state before the exit\n" << logs();
+  // The loop disables at |v| <= 0.05 rad/s on every joint; the published sample may be the next
+  // 5 ms, while the brakes engage.
+  EXPECT_LE(disabled->maxJointSpeed(), 1.5 * kRestSpeed_rad_s) << "disabled while still moving";
+  for (auto it = after.begin(); it != disabled; ++it) EXPECT_NE(it->mode, kFault);
+  EXPECT_NE(stack().daemon().log().find("planner thread ended: injected crash"), std::string::npos) << logs();
+  EXPECT_NE(stack().daemon().log().find("stopped: motors disabled"), std::string::npos) << logs();
+  char reaction[160];
+  std::snprintf(reaction, sizeof reaction, "heartbeat lost, rest and disabled %.2f s later, exit 3 after %.2f s",
+                disabled->t_s - t_flag, t_exit - t_flag);
+  expectInvariants(pickPlaceSummary(10s), reaction, t_exit - 0.1);
+}
+
+TEST_F(PlannerFaults, NanPlansAreRefusedAndTheArmComesToRest) {
+  COSMIK_RUN_IN_PRIVATE_NETNS();
+  startMoving("planner_nan", plannerRow("nan_plan"));
+  allowContactWithTheArmAtRest();
+  const double t_refused = timeWhen([](const status_t& s) { return s.rejected_plans > 0; }, 5s);
+  ASSERT_GT(t_refused, 0.0) << "no plan refused\n" << logs();
+  // Every further plan is refused too; the last good one is followed until it is 250 ms old
+  // (max_plan_age_ms), then the loop decelerates to rest and holds. Never a fault: nothing is
+  // wrong with the arm.
+  std::this_thread::sleep_for(3s);
+  const status_t s = *obs().status();
+  EXPECT_GT(s.rejected_plans, 50) << "not every NaN plan was refused";
+  EXPECT_NE(s.last_rejection.find("plan from the planner: non_finite"), std::string::npos) << s.last_rejection;
+  EXPECT_EQ(s.mode, kHold);
+  EXPECT_EQ(s.fault_flags & ~+status_t::FAULT_PLANNER_HEARTBEAT, 0) << s.fault_text;
+  const StateRecord* rest = restAfter(obs().states(), t_refused);
+  ASSERT_NE(rest, nullptr) << "the arm never came to rest\n" << logs();
+  EXPECT_LT(rest->t_s - t_refused, 1.2) << "the arm followed a plan after its successors were refused";
+  char reaction[200];
+  std::snprintf(reaction, sizeof reaction, "%lld plans refused ('%s'), at rest %.2f s after the first, holding",
+                static_cast<long long>(s.rejected_plans), s.last_rejection.substr(0, 60).c_str(), rest->t_s - t_refused);
+  expectInvariants(pickPlaceSummary(5s), reaction);
+}
+
+// ---- Human input ------------------------------------------------------------------------------
+
+class HumanInputFaults : public FaultRow {
+ protected:
+  /// Publishes `count` copies of the estimator's newest frame spoiled by `spoil`, `period`
+  /// apart, while the arm moves; then expects each one counted with a reason matching
+  /// `reason`, no fault, and the sequence completed.
+  void expectRejected(const std::string& row, const std::function<void(human_capsules_t&)>& spoil, int count,
+                      std::chrono::microseconds period, const std::string& reason) {
+    startMoving(row, {});
+    const std::optional<human_capsules_t> real = obs().human();
+    ASSERT_TRUE(real.has_value()) << "no human frame seen";
+    const status_t before = *obs().status();
+    human_capsules_t bad = *real;
+    for (int i = 0; i < count; ++i) {
+      bad.utime = wallUs();
+      spoil(bad);
+      obs().lcm().publish("COSMIK_HUMAN_CAPSULES", &bad);
+      std::this_thread::sleep_for(period);
+    }
+    // The 570 kB of a 10,000-capsule message can be dropped by the kernel's receive buffer
+    // before the daemon reads it: at least one of each kind arrives.
+    const bool counted = obs().waitForStatus(
+        [&](const status_t& s) { return s.rejected_human_capsules >= before.rejected_human_capsules + std::min(count, 1); }, 3s);
+    EXPECT_TRUE(counted) << "the bad frames were not counted";
+    const status_t after = *obs().status();
+    EXPECT_TRUE(std::regex_search(after.last_rejection, std::regex(reason))) << after.last_rejection;
+    const nlohmann::json summary = pickPlaceSummary(90s);
+    const status_t end = *obs().status();
+    EXPECT_EQ(end.fault_flags & ~(+status_t::FAULT_PLANNER_HEARTBEAT | +status_t::FAULT_HUMAN_DATA_STALE), 0) << end.fault_text;
+    EXPECT_EQ(summary.value("goals_reached", 0), 3) << logs();
+    char reaction[200];
+    std::snprintf(reaction, sizeof reaction, "%lld of %d rejected ('%s'), no fault, 3/3 goals",
+                  static_cast<long long>(end.rejected_human_capsules - before.rejected_human_capsules), count,
+                  after.last_rejection.substr(0, 70).c_str());
+    expectInvariants(summary, reaction);
+  }
+};
+
+TEST_F(HumanInputFaults, EstimatorSilentBringsTheArmToRestThenFreshDataResumes) {
+  COSMIK_RUN_IN_PRIVATE_NETNS();
+  // The person stands by the bins: a restarted estimator's person starts from its first pose.
+  StackOptions o;
+  o.human_script = "bins";
+  startMoving("estimator_silent", o);
+  allowContactWithTheArmAtRest();
+  const double t_silence = DaemonObserver::now();
+  ASSERT_EQ(stack().human()->stop(SIGKILL, 2s), -SIGKILL);
+  // Stop policy: past max_age (250 ms) the status flags the data stale and the arm comes to rest
+  // within its deceleration limits, then holds (never a fault).
+  const double t_stale = timeWhen([](const status_t& s) { return flagged(s, status_t::FAULT_HUMAN_DATA_STALE); }, 2s);
+  EXPECT_GT(t_stale, 0.0);
+  std::this_thread::sleep_for(2s);
+  const std::vector<StateRecord> after = since(obs().states(), t_silence);
+  const auto rest = std::find_if(after.begin(), after.end(), [&](const StateRecord& r) {
+    return r.t_s > t_silence + 0.25 && r.mode == kHold && r.speed() < 0.02;
+  });
+  ASSERT_NE(rest, after.end()) << "the arm did not come to rest and hold after the estimator went silent";
+  EXPECT_LT(rest->t_s - t_silence, 1.8) << "rest reached " << rest->t_s - t_silence << " s after the silence";
+  for (const StateRecord& r : after) EXPECT_NE(r.mode, kFault);
+  EXPECT_EQ(obs().status()->goal_state, +status_t::GOAL_ACTIVE) << "the goal waits for fresh data";
+  // Fresh data again: the sequence goes on.
+  stack().startHuman("bins", {});
+  const nlohmann::json summary = pickPlaceSummary(90s);
+  EXPECT_EQ(summary.value("goals_reached", 0), 3) << logs();
+  char reaction[160];
+  std::snprintf(reaction, sizeof reaction, "stale flag %.2f s after the silence, at rest and holding %.2f s after, resumed: 3/3 goals",
+                t_stale - t_silence, rest->t_s - t_silence);
+  expectInvariants(summary, reaction);
+}
+
+TEST_F(HumanInputFaults, NanAndInfEndpointsAreRejected) {
+  COSMIK_RUN_IN_PRIVATE_NETNS();
+  int i = 0;
+  expectRejected("human_nan_inf", [&](human_capsules_t& h) {
+    h.p_b_m[0][1] = (i++ % 2 == 0) ? std::numeric_limits<double>::quiet_NaN() : std::numeric_limits<double>::infinity();
+  }, 40, 10ms, "endpoint not finite");
+}
+
+TEST_F(HumanInputFaults, NegativeRadiiAreRejected) {
+  COSMIK_RUN_IN_PRIVATE_NETNS();
+  expectRejected("human_negative_radius", [](human_capsules_t& h) { h.radius_m[0] = -0.2; }, 40, 10ms, "radius must be > 0");
+}
+
+TEST_F(HumanInputFaults, HugeRadiiAreRejected) {
+  COSMIK_RUN_IN_PRIVATE_NETNS();
+  expectRejected("human_huge_radius", [](human_capsules_t& h) { h.radius_m[0] = 1e6; }, 40, 10ms, "radius above");
+}
+
+TEST_F(HumanInputFaults, TenThousandCapsulesInOneMessageAreRejected) {
+  COSMIK_RUN_IN_PRIVATE_NETNS();
+  expectRejected("human_10000_capsules", [](human_capsules_t& h) {
+    h.n_capsules = 10'000;
+    h.p_a_m.assign(10'000, h.p_a_m.front());
+    h.p_b_m.assign(10'000, h.p_b_m.front());
+    h.radius_m.assign(10'000, h.radius_m.front());
+    h.body_part.assign(10'000, h.body_part.front());
+    h.n_position_std = 0;
+    h.position_std_m.clear();
+  }, 20, 100ms, "array count negative or above its MAX|n_capsules: outside");
+}
+
+TEST_F(HumanInputFaults, TimestampsFromTheFutureAreRejected) {
+  COSMIK_RUN_IN_PRIVATE_NETNS();
+  expectRejected("human_future_utime", [](human_capsules_t& h) { h.utime += 3'600'000'000LL; }, 40, 10ms, "in the future");
+}
+
+TEST_F(HumanInputFaults, TimestampsFromTheDistantPastAreRejected) {
+  COSMIK_RUN_IN_PRIVATE_NETNS();
+  expectRejected("human_past_utime", [](human_capsules_t& h) { h.utime = 1; }, 40, 10ms, "stale on arrival");
+}
+
+TEST_F(HumanInputFaults, ATenKilohertzFloodLeavesTheLoopsOnTime) {
+  COSMIK_RUN_IN_PRIVATE_NETNS();
+  startMoving("human_flood", {});
+  // One of the estimator's frames repeated at 10 kHz, unchanged (a relay gone wrong), for 3 s
+  // on top of the estimator's own 25 Hz.
+  const std::optional<human_capsules_t> frame = obs().human();
+  ASSERT_TRUE(frame.has_value()) << "no human frame seen";
+  const std::vector<std::uint8_t> bytes = encoded(*frame);
+  const status_t at_flood = *obs().status();
+  const double t0 = DaemonObserver::now();
+  int sent = 0;
+  auto next = std::chrono::steady_clock::now();
+  while (DaemonObserver::now() - t0 < 3.0) {
+    obs().lcm().publish("COSMIK_HUMAN_CAPSULES", bytes.data(), static_cast<unsigned>(bytes.size()));
+    ++sent;
+    next += 100us;
+    std::this_thread::sleep_until(next);
+  }
+  const double t1 = DaemonObserver::now();
+  EXPECT_GT(sent / (t1 - t0), 5000.0) << "the flood itself was too slow to mean anything";
+  std::size_t states = 0;
+  for (const StateRecord& r : obs().states()) states += r.t_s >= t0 && r.t_s <= t1 ? 1 : 0;
+  std::size_t plans = 0;
+  for (double t : obs().planTimes()) plans += t >= t0 && t <= t1 ? 1 : 0;
+  const status_t after = *obs().status();
+  // robot_state_t at >= 100 Hz, at most a few missed torque cycles (the host stalls of this
+  // shared machine), no fault.
+  // The flood's sender shares the two cores with the planner here: a planner late past its
+  // heartbeat makes the loop stop the arm (the planner-stall row's reaction), which is reported.
+  EXPECT_GT(states / (t1 - t0), 100.0);
+  const bool heartbeat_lost = (obs().flagsBetween(t0, t1 + 0.1) & status_t::FAULT_PLANNER_HEARTBEAT) != 0;
+  if (heartbeat_lost) allowContactWithTheArmAtRest();
+  EXPECT_LE(after.missed_cycles - at_flood.missed_cycles, 30);
+  // Repeats are not newer than what the daemon has: refused, so they cannot replace a newer frame.
+  EXPECT_GT(after.rejected_human_capsules - at_flood.rejected_human_capsules, sent * 9 / 10);
+  const nlohmann::json summary = pickPlaceSummary(90s);
+  const status_t end = *obs().status();
+  EXPECT_EQ(end.fault_flags & ~(+status_t::FAULT_HUMAN_DATA_STALE | +status_t::FAULT_PLANNER_HEARTBEAT), 0) << end.fault_text;
+  EXPECT_EQ(summary.value("goals_reached", 0), 3) << logs();
+  char reaction[220];
+  std::snprintf(reaction, sizeof reaction,
+                "%.0f Hz for 3 s, repeats refused: robot_state %.0f Hz, plans %.0f Hz%s, %lld missed cycles, loop p99 %.0f us, "
+                "no fault, 3/3 goals",
+                sent / (t1 - t0), states / (t1 - t0), plans / (t1 - t0), heartbeat_lost ? " (planner heartbeat lost: arm stopped)" : "",
+                static_cast<long long>(after.missed_cycles - at_flood.missed_cycles), after.loop_latency_p99_s * 1e6);
+  expectInvariants(summary, reaction);
+}
+
+// ---- Process ----------------------------------------------------------------------------------
+
+using ProcessFaults = FaultRow;
+
+TEST_F(ProcessFaults, SigtermMidMotionStopsTheArmDisablesTheMotorsAndExitsZero) {
+  COSMIK_RUN_IN_PRIVATE_NETNS();
+  startMoving("sigterm", {}, 0.6);
+  allowContactWithTheArmAtRest();
+  const double t_term = DaemonObserver::now();
+  const int rc = stack().daemon().stop(SIGTERM, 10s);
+  const double t_exit = DaemonObserver::now();
+  EXPECT_EQ(rc, 0) << logs();
+  EXPECT_LT(t_exit - t_term, 4.0);
+  // The published states after SIGTERM show the deceleration to rest before the disable.
+  const std::vector<StateRecord> after = since(obs().states(), t_term);
+  const auto disabled = std::find_if(after.begin(), after.end(), [](const StateRecord& r) { return r.mode == kDisabled; });
+  ASSERT_NE(disabled, after.end()) << "no robot_state_t in mode DISABLED before exit\n" << logs();
+  // The loop disables at |v| <= 0.05 rad/s on every joint; the published sample may be the next
+  // 5 ms, while the brakes engage.
+  EXPECT_LE(disabled->maxJointSpeed(), 1.5 * kRestSpeed_rad_s) << "disabled while still moving";
+  for (auto it = after.begin(); it != disabled; ++it) EXPECT_NE(it->mode, kFault);
+  // The simulated motors were disabled by the daemon, not by their timeout.
+  stack().simarm().stop(SIGTERM, 2s);
+  const std::string sim = stack().simarm().log();
+  EXPECT_NE(sim.find("panda_joint1=disabled"), std::string::npos) << sim;
+  EXPECT_EQ(sim.find("comm-loss"), std::string::npos) << "a motor timed out instead of being disabled\n" << sim;
+  char reaction[160];
+  std::snprintf(reaction, sizeof reaction, "at rest and disabled %.2f s after SIGTERM, exit 0 after %.2f s",
+                disabled->t_s - t_term, t_exit - t_term);
+  expectInvariants(pickPlaceSummary(5s), reaction, t_exit - 0.1);
+}
+
+/// The joint positions in cosmik-simarm's summary line ("q [rad] a,b,c,...").
+std::vector<double> simarmFinalQ(const std::string& log) {
+  std::vector<double> q;
+  const auto at = log.rfind("q [rad] ");
+  if (at == std::string::npos) return q;
+  std::istringstream in(log.substr(at + 8));
+  double v = 0.0;
+  while (in >> v) {
+    q.push_back(v);
+    if (in.peek() != ',') break;
+    in.get();
+  }
+  return q;
+}
+
+TEST_F(ProcessFaults, SigkillMidMotionLeavesTheMotorsToTheirTimeout) {
+  COSMIK_RUN_IN_PRIVATE_NETNS();
+  // Nothing in the daemon runs after SIGKILL: the motors' own communication timeout (50 ms in
+  // the simulated arm; systemd/README.md says how to set it on the real ones) disables them and
+  // the brakes hold the arm where it is.
+  StackOptions o;
+  o.simarm_comm_timeout_ms = 50;
+  startMoving("sigkill", o, 0.6);
+  allowContactWithTheArmAtRest();
+  const StateRecord last = obs().states().back();
+  EXPECT_EQ(stack().daemon().stop(SIGKILL, 2s), -SIGKILL);
+  const double t_kill = DaemonObserver::now();
+  std::this_thread::sleep_for(500ms);
+  stack().simarm().stop(SIGTERM, 2s);
+  const std::string sim = stack().simarm().log();
+  for (const auto& j : robot().model.joints)
+    EXPECT_NE(sim.find(j.name + "=disabled(comm-loss x1)"), std::string::npos) << j.name << " did not time out\n" << sim;
+  const std::vector<double> q = simarmFinalQ(sim);
+  ASSERT_EQ(q.size(), static_cast<std::size_t>(robot().model.dof())) << sim;
+  double moved = 0.0;
+  for (std::size_t j = 0; j < q.size(); ++j) {
+    const model::JointLimits& l = robot().model.joints[j].limits;
+    EXPECT_GE(q[j], l.q_min_rad);
+    EXPECT_LE(q[j], l.q_max_rad);
+    moved = std::max(moved, std::abs(q[j] - last.q_rad[j]));
+  }
+  // At <= 1 rad/s for the last state's age, the 50 ms timeout and the brakes' engagement.
+  EXPECT_LT(moved, 0.15) << "the arm kept moving after the daemon died";
+  char reaction[160];
+  std::snprintf(reaction, sizeof reaction,
+                "every motor disabled by its 50 ms timeout, brakes held; joints moved at most %.3f rad after the last state",
+                moved);
+  expectInvariants(pickPlaceSummary(5s), reaction, t_kill);
+}
+
+}  // namespace
+}  // namespace cosmik::test

@@ -1,0 +1,131 @@
+#include "tests/integration/fault_row.hpp"
+
+#include <signal.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <thread>
+
+namespace cosmik::test {
+
+using namespace std::chrono_literals;
+
+FaultRow::FaultRow() : robot_(model::loadRobotDescription(model::defaultRobotYaml())) {}
+
+FaultRow::~FaultRow() {
+  if (pick_place_) pick_place_->stop(SIGTERM, 2s);
+}
+
+std::pair<std::string, std::string> FaultRow::appendConfig(const std::string& yaml) {
+  return {"require_rt: false", "require_rt: false\n" + yaml};
+}
+
+void FaultRow::startMoving(const std::string& name, const StackOptions& options, double speed_rad_s) {
+  name_ = name;
+  stack_ = std::make_unique<DaemonStack>(name, options);
+  obs_ = std::make_unique<DaemonObserver>();
+  t_start_ = DaemonObserver::now();
+  ASSERT_TRUE(running(*obs_)) << "cosmikd never reported PHASE_RUNNING\n" << logs();
+  pick_place_ = std::make_unique<ChildProcess>(
+      std::vector<std::string>{binary("cosmik-pick-place"), "--json", (stack_->dir() / "summary.json").string(),
+                               "--goal-timeout-s", "40"},
+      (stack_->dir() / "pick_place.log").string());
+  ASSERT_TRUE(waitForMotion(*obs_, speed_rad_s, 20s)) << "the arm never moved faster than " << speed_rad_s << " rad/s\n" << logs();
+}
+
+void FaultRow::tearDownStack() {
+  if (pick_place_) pick_place_->stop(SIGTERM, 2s);
+  pick_place_.reset();
+  obs_.reset();
+  stack_.reset();
+}
+
+double FaultRow::armSimFaults() {
+  ::kill(stack_->simarm().pid(), SIGUSR1);
+  return DaemonObserver::now();
+}
+
+nlohmann::json FaultRow::pickPlaceSummary(std::chrono::seconds timeout) {
+  if (!pick_place_->waitFor(timeout).has_value()) pick_place_->stop(SIGTERM, 5s);
+  std::ifstream in(stack_->dir() / "summary.json");
+  if (!in) {
+    ADD_FAILURE() << "cosmik-pick-place wrote no summary\n" << logs();
+    return {};
+  }
+  return nlohmann::json::parse(in);
+}
+
+double FaultRow::timeWhen(const std::function<bool(const status_t&)>& pred, std::chrono::milliseconds timeout) {
+  return obs_->waitForStatus(pred, timeout) ? DaemonObserver::now() : -1.0;
+}
+
+RowMargins FaultRow::expectInvariants(const nlohmann::json& summary, const std::string& reaction, double daemon_end_s) {
+  RowMargins m;
+  m.min_limit_margin_rad = std::numeric_limits<double>::infinity();
+  const std::vector<StateRecord> states = obs_->states();
+  EXPECT_GT(states.size(), 50u) << "too few robot states to judge the row";
+  const int dof = robot_.model.dof();
+  for (const StateRecord& s : states) {
+    for (int j = 0; j < dof && j < static_cast<int>(s.q_rad.size()); ++j) {
+      const model::JointLimits& l = robot_.model.joints[static_cast<std::size_t>(j)].limits;
+      const double q = s.q_rad[static_cast<std::size_t>(j)];
+      const double margin = std::min(q - l.q_min_rad, l.q_max_rad - q);
+      if (margin < m.min_limit_margin_rad) {
+        m.min_limit_margin_rad = margin;
+        m.limit_joint = j;
+      }
+      m.max_speed_fraction = std::max(m.max_speed_fraction, std::abs(s.v_rad_s[static_cast<std::size_t>(j)]) / l.v_max_rad_s);
+    }
+  }
+  EXPECT_GE(m.min_limit_margin_rad, 0.0) << "joint " << m.limit_joint + 1 << " left its position limits";
+  if (!velocity_overshoot_allowed_) {
+    EXPECT_LE(m.max_speed_fraction, 1.0) << "a joint exceeded its rated velocity";
+  }
+
+  m.min_clearance_cm = m.min_clearance_moving_cm = std::numeric_limits<double>::infinity();
+  std::string contact;
+  if (summary.contains("collided_while_moving")) {
+    EXPECT_FALSE(summary["collided_while_moving"].get<bool>()) << "the moving arm touched the person\n" << logs();
+    if (summary["min_clearance_cm"].is_number()) m.min_clearance_cm = summary["min_clearance_cm"].get<double>();
+    if (summary["min_clearance_moving_cm"].is_number()) m.min_clearance_moving_cm = summary["min_clearance_moving_cm"].get<double>();
+    EXPECT_GT(summary["human_frames"].get<int>(), 0) << "the observer never saw the person";
+    if (summary["collided"].get<bool>()) {
+      EXPECT_TRUE(contact_at_rest_allowed_) << "the person touched the arm\n" << logs();
+      contact = " (the person walked into the arm at rest)";
+    }
+  } else {
+    ADD_FAILURE() << "no pick-and-place summary";
+  }
+  EXPECT_GT(m.min_clearance_moving_cm, 0.0);
+
+  // status_t every status_period (20 ms) from the first until the daemon ended or now.
+  const double end = daemon_end_s < 0.0 ? DaemonObserver::now() : daemon_end_s;
+  const std::vector<double> times = obs_->statusTimes();
+  EXPECT_FALSE(times.empty());
+  double previous = times.empty() ? end : times.front();
+  for (double t : times) {
+    if (t > end) break;
+    m.max_status_gap_s = std::max(m.max_status_gap_s, t - previous);
+    previous = t;
+  }
+  m.max_status_gap_s = std::max(m.max_status_gap_s, end - previous);
+  EXPECT_LT(m.max_status_gap_s, 0.5) << "the daemon stopped reporting status for " << m.max_status_gap_s << " s";
+
+  std::printf("FAULT ROW %-28s | %s | min clearance %.2f cm, %.2f cm while moving%s | min limit margin %.3f rad (joint %d) | max speed %.0f %% of rated | "
+              "longest status gap %.0f ms\n",
+              name_.c_str(), reaction.c_str(), m.min_clearance_cm, m.min_clearance_moving_cm, contact.c_str(), m.min_limit_margin_rad, m.limit_joint + 1,
+              100.0 * m.max_speed_fraction, 1e3 * m.max_status_gap_s);
+  std::fflush(stdout);
+  return m;
+}
+
+std::string FaultRow::logs() const {
+  std::string s = stack_ ? stack_->logs() : std::string();
+  if (pick_place_) s += "---- pick_place.log\n" + pick_place_->log();
+  return s;
+}
+
+}  // namespace cosmik::test

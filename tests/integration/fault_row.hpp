@@ -1,0 +1,81 @@
+#pragma once
+// One row of cosmikd's fault-injection matrix (DESIGN §5): the daemon, the simulated arm and a
+// moving person as processes in a private network namespace, cosmik-pick-place driving the
+// three-goal sequence around the person and measuring the true clearance, and the invariants
+// every row asserts whatever its fault: the arm stays inside its joint limits, it never touches
+// the person, and the daemon keeps publishing status_t while it runs.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "planner/model/robot_description.hpp"
+#include "tests/integration/cosmikd_stack.hpp"
+
+namespace cosmik::test {
+
+/// What the invariants measured over a row.
+struct RowMargins {
+  double min_clearance_cm = 0.0;     ///< true robot-person clearance (pick-place); inf: no person seen
+  double min_clearance_moving_cm = 0.0;  ///< the same while the arm moved
+  double min_limit_margin_rad = 0.0; ///< smallest distance of any joint to its position limit
+  int limit_joint = -1;              ///< the joint of that margin (0-based)
+  double max_speed_fraction = 0.0;   ///< largest |v| / v_max over joints and samples
+  double max_status_gap_s = 0.0;     ///< longest silence between two status_t while the daemon ran
+};
+
+class FaultRow : public ::testing::Test {
+ public:
+  /// The production value of systemd/cosmikd.yaml, for the CAN rows (the simulated config allows
+  /// 20 for the host stalls of a shared machine).
+  static constexpr const char* kProductionMissedReplyLimit = "  missed_reply_limit: 5";
+  /// A config edit appending `yaml` (top-level keys) to the simulated config.
+  static std::pair<std::string, std::string> appendConfig(const std::string& yaml);
+
+ protected:
+  FaultRow();
+  ~FaultRow() override;
+
+  /// Starts the stack and cosmik-pick-place, waits for the daemon to run and the arm to move
+  /// faster than `speed_rad_s`. Fails the test (fatally) when either does not happen.
+  void startMoving(const std::string& name, const StackOptions& options, double speed_rad_s = 0.3);
+  /// Stops pick-and-place and the stack (for a row that repeats an attempt).
+  void tearDownStack();
+  /// Signals cosmik-simarm to begin the faults given with --faults-on-sigusr1; returns the time.
+  double armSimFaults();
+  /// Waits up to `timeout` for cosmik-pick-place to end (else stops it) and returns its summary.
+  nlohmann::json pickPlaceSummary(std::chrono::seconds timeout);
+  /// For rows whose reaction stops the arm: the scripted person does not avoid it, so contact
+  /// with the arm at rest is reported rather than failed (contact while it moves always fails).
+  void allowContactWithTheArmAtRest() { contact_at_rest_allowed_ = true; }
+  /// For a row whose fault makes the measured velocity run past its rating before the margin
+  /// trips the fault: the overshoot is reported rather than failed (positions stay bounded).
+  void allowVelocityOvershoot() { velocity_overshoot_allowed_ = true; }
+  /// Asserts the invariants over everything recorded so far (status gaps up to `daemon_end_s`,
+  /// default now) and prints one line for the matrix: the row, its `reaction`, the margins.
+  RowMargins expectInvariants(const nlohmann::json& summary, const std::string& reaction, double daemon_end_s = -1.0);
+
+  /// Polls the newest status_t until `pred` holds; returns when it was seen (< 0: not within `timeout`).
+  double timeWhen(const std::function<bool(const status_t&)>& pred, std::chrono::milliseconds timeout);
+
+  [[nodiscard]] DaemonStack& stack() { return *stack_; }
+  [[nodiscard]] DaemonObserver& obs() { return *obs_; }
+  [[nodiscard]] const model::RobotDescription& robot() const { return robot_; }
+  [[nodiscard]] std::string logs() const;
+
+ private:
+  model::RobotDescription robot_;
+  std::unique_ptr<DaemonStack> stack_;
+  std::unique_ptr<DaemonObserver> obs_;
+  std::unique_ptr<ChildProcess> pick_place_;
+  std::string name_;
+  double t_start_ = 0.0;
+  bool contact_at_rest_allowed_ = false;
+  bool velocity_overshoot_allowed_ = false;
+};
+
+}  // namespace cosmik::test
