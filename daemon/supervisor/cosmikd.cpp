@@ -168,9 +168,9 @@ bool Cosmikd::supervise(Clock::time_point now) {
       beat != PlannerHeartbeat::kNever &&
       rt::MonotonicClock::now().time_since_epoch().count() - beat <= std::chrono::nanoseconds(config_.torque_loop.heartbeat_timeout).count();
 
-  // Without a planner the arm can only stand still: the torque loop has already begun to stop
-  // it (heartbeat lost); end with a controlled stop and a failure exit, which makes systemd
-  // restart the service with the motors disabled rather than starve its watchdog while holding.
+  // Without a planner the arm can only stand still: end with the controlled stop of shutDown()
+  // and a failure exit, which makes systemd restart the service with the motors disabled rather
+  // than starve its watchdog while holding.
   if (planner_thread_->crashed()) {
     logError("planner", "planner thread ended: %s; controlled stop, then exit %d", planner_thread_->failure().c_str(),
              static_cast<int>(kExitPlannerFailed));
@@ -256,6 +256,8 @@ void Cosmikd::disableMotors(const char* why) {
   torque_thread_->unpark();
   motors_enabled_ = false;
   logWarning("arm", "motors disabled: %s", why);
+  // The torque loop repeats the disable to those every cycle (ArmDriver::disableAll).
+  if (!driver_->lastError().empty()) logError("arm", "%s", driver_->lastError().c_str());
 }
 
 void Cosmikd::shutDown() {
@@ -271,7 +273,10 @@ void Cosmikd::shutDown() {
   if (const FaultReason reason = loop_->faultReasonFromAnyThread(); reason != FaultReason::kNone)
     logWarning("main", "fault during the stop: %s (joint %d)", toString(reason), loop_->faultJointFromAnyThread() + 1);
   torque_thread_->stop();
-  if (motors_enabled_) driver_->disableAll();
+  if (motors_enabled_) {
+    driver_->disableAll();
+    if (!driver_->lastError().empty()) logError("arm", "%s: their own communication timeout must switch them off", driver_->lastError().c_str());
+  }
   motors_enabled_ = false;
   planner_thread_->stop();
   lcm_->requestStop();

@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <regex>
 #include <sstream>
 #include <thread>
@@ -32,11 +33,11 @@ constexpr double kRestSpeed_rad_s = 0.05;
 
 bool flagged(const status_t& s, std::int32_t flag) { return (s.fault_flags & flag) != 0; }
 
-/// The first state at or after t_s slower than kRestSpeed_rad_s (nullptr: none).
-const StateRecord* restAfter(const std::vector<StateRecord>& states, double t_s) {
+/// The first state at or after t_s slower than kRestSpeed_rad_s.
+std::optional<StateRecord> restAfter(const std::vector<StateRecord>& states, double t_s) {
   for (const StateRecord& s : states)
-    if (s.t_s >= t_s && s.speed() < kRestSpeed_rad_s) return &s;
-  return nullptr;
+    if (s.t_s >= t_s && s.speed() < kRestSpeed_rad_s) return s;
+  return std::nullopt;
 }
 
 StackOptions canRow(std::vector<std::string> simarm_args) {
@@ -303,8 +304,8 @@ TEST_F(PlannerFaults, NanPlansAreRefusedAndTheArmComesToRest) {
   EXPECT_NE(s.last_rejection.find("plan from the planner: non_finite"), std::string::npos) << s.last_rejection;
   EXPECT_EQ(s.mode, kHold);
   EXPECT_EQ(s.fault_flags & ~+status_t::FAULT_PLANNER_HEARTBEAT, 0) << s.fault_text;
-  const StateRecord* rest = restAfter(obs().states(), t_refused);
-  ASSERT_NE(rest, nullptr) << "the arm never came to rest\n" << logs();
+  const std::optional<StateRecord> rest = restAfter(obs().states(), t_refused);
+  ASSERT_TRUE(rest.has_value()) << "the arm never came to rest\n" << logs();
   EXPECT_LT(rest->t_s - t_refused, 1.2) << "the arm followed a plan after its successors were refused";
   char reaction[200];
   std::snprintf(reaction, sizeof reaction, "%lld plans refused ('%s'), at rest %.2f s after the first, holding",
