@@ -15,6 +15,7 @@ add_library(cosmik_daemon STATIC
   lcm_io/operator_command.cpp
   log/log.cpp
   planner_loop/planner_loop.cpp
+  planner_loop/sample_budget.cpp
   supervisor/cosmikd.cpp
   supervisor/planner_thread.cpp
   supervisor/systemd_notify.cpp

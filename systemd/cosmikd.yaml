@@ -47,11 +47,17 @@ planner:
   priority: 0                 # 0: SCHED_OTHER; else a FIFO priority below the torque thread's
   cpus: []
   mppi:                       # any key of planner/mppi/mppi_config.hpp, e.g.
-    samples: 1000             # K rollouts
+    samples: 1000             # K rollouts, at most (see min_samples)
     horizon: 50               # T stages
     dt_s: 0.02                # stage length = planning period
     threads: 2
     scoring: cat              # cat (COSMIK-MPPI) | vanilla
+  # A planning step that takes longer than this share of the planning period lowers K for the
+  # next steps (down to min_samples; plan_t.n_rollouts shows it), and K grows back when steps
+  # are quick again: the planner keeps its rate on a slower or busier machine. min_samples equal
+  # to mppi.samples fixes K.
+  step_budget_fraction: 0.75
+  min_samples: 64
   replan:
     mode: reference           # reference: plan on from the tracked plan | measured
     max_position_error_rad: 0.05

@@ -112,7 +112,7 @@ void readTorqueLoop(const YamlMap& m, DaemonConfig& c, int dof) {
 }
 
 void readPlanner(const YamlMap& m, DaemonConfig& c, int dof) {
-  m.rejectUnknown({"priority", "cpus", "mppi", "replan"});
+  m.rejectUnknown({"priority", "cpus", "mppi", "step_budget_fraction", "min_samples", "replan"});
   c.planner_thread = readPlacement(m, c.planner_thread);
   if (c.planner_thread.fifo_priority >= c.torque_thread.fifo_priority && c.torque_thread.fifo_priority > 0)
     m.fail("priority", "must be below the torque thread's (" + std::to_string(c.torque_thread.fifo_priority) + ")");
@@ -121,6 +121,12 @@ void readPlanner(const YamlMap& m, DaemonConfig& c, int dof) {
   if (c.planner.horizon > control::kPlanMaxStages)
     throw std::invalid_argument(m.keyPath("mppi") + ".horizon: at most " + std::to_string(control::kPlanMaxStages) +
                                 " stages fit a plan");
+  SampleBudgetConfig& b = c.sample_budget;
+  b.step_fraction = m.positive("step_budget_fraction", b.step_fraction);
+  if (b.step_fraction > 1.0) m.fail("step_budget_fraction", "must be in (0, 1] (a share of the planning period)");
+  b.min_samples = m.integer("min_samples", b.min_samples);
+  if (b.min_samples < 1 || b.min_samples > c.planner.samples)
+    m.fail("min_samples", "must be in [1, mppi.samples = " + std::to_string(c.planner.samples) + "]");
   const YamlMap r = m.map("replan");
   r.rejectUnknown({"mode", "max_position_error_rad", "max_velocity_error_rad_s"});
   c.replan.mode = r.choice("mode", "reference", {"reference", "measured"}) == "reference"

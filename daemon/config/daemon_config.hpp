@@ -12,6 +12,7 @@
 
 #include "daemon/config/fault_injection.hpp"
 #include "daemon/human_input/body_model.hpp"
+#include "daemon/planner_loop/sample_budget.hpp"
 #include "daemon/torque_loop/torque_loop_config.hpp"
 #include "drivers/arm/arm_driver_config.hpp"
 #include "planner/control/plan_follower.hpp"
@@ -92,6 +93,7 @@ struct DaemonConfig {
   ThreadPlacement torque_thread{80, {}};
   ThreadPlacement planner_thread{0, {}};
   mppi::MppiConfig planner;
+  SampleBudgetConfig sample_budget;  ///< rollouts per step adapt to the planning period
   control::ReplanPolicy replan;
   LcmConfig lcm;
   HumanInputConfig human;

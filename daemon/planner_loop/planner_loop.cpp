@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <span>
 #include <stdexcept>
 #include <thread>
 
@@ -42,6 +43,7 @@ PlannerLoop::PlannerLoop(const DaemonConfig& config, PlannerPorts ports)
     : config_(config),
       ports_(ports),
       planner_(config.robot, config.planner),
+      sample_budget_(config.sample_budget, config.planner.samples, config.planner.dt_s),
       probe_(config.robot),
       dof_(config.robot.model.dof()) {
   obstacles_.capsules.reserve(static_cast<std::size_t>(config.planner.max_scene_capsules));
@@ -190,6 +192,8 @@ void PlannerLoop::planStep() {
   const auto t0 = std::chrono::steady_clock::now();
   const control::Plan& plan = planner_.optimize(x);
   last_compute_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const int step_samples = planner_.samples();
+  planner_.setActiveSamples(sample_budget_.next(step_samples, last_compute_s_));
   last_plan_ = plan;
   last_plan_.sequence = next_sequence_++;
   if (config_.fault_injection.planner == PlannerFault::kNone) {
@@ -201,8 +205,8 @@ void PlannerLoop::planStep() {
   }
   publishing_ = true;
 
-  const std::vector<double>& costs = planner_.costs();
-  const std::vector<float>& survival = planner_.survivals();
+  const std::span<const double> costs = planner_.costs();
+  const std::span<const float> survival = planner_.survivals();
   const mppi::StepStats& st = planner_.stats();
   report_.cost_min = *std::min_element(costs.begin(), costs.end());
   report_.cost_max = *std::max_element(costs.begin(), costs.end());
@@ -214,7 +218,7 @@ void PlannerLoop::planStep() {
   report_.survival_mean = std::accumulate(survival.begin(), survival.end(), 0.0) / static_cast<double>(survival.size());
   report_.terminated_fraction = st.colliding_fraction;
   report_.predicted_min_clearance_m = st.predicted_min_clearance_m;
-  report_.rollouts = planner_.samples();
+  report_.rollouts = step_samples;
   report_.cat_scoring = config_.planner.scoring == mppi::Scoring::kCat;
   report_.compute_time_s = last_compute_s_;
   report_.plan = last_plan_;

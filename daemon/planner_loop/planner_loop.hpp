@@ -15,6 +15,7 @@
 #include "daemon/config/daemon_config.hpp"
 #include "daemon/inputs/input_frames.hpp"
 #include "daemon/planner_loop/plan_report.hpp"
+#include "daemon/planner_loop/sample_budget.hpp"
 #include "daemon/torque_loop/planner_heartbeat.hpp"
 #include "daemon/torque_loop/robot_state_sample.hpp"
 #include "daemon/torque_loop/torque_loop.hpp"
@@ -74,6 +75,7 @@ class PlannerLoop {
   const DaemonConfig& config_;
   PlannerPorts ports_;
   mppi::MppiPlanner planner_;
+  SampleBudget sample_budget_;
   mppi::ClearanceProbe probe_;
   int dof_;
 

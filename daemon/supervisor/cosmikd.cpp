@@ -72,10 +72,11 @@ int Cosmikd::run() {
 
 int Cosmikd::startUp() {
   const int dof = config_.robot.model.dof();
-  logInfo("main", "config %s: robot %s (%d joints), %zu bus(es), torque loop %.0f Hz (FIFO %d), planner %.0f Hz, K=%d T=%d",
+  logInfo("main", "config %s: robot %s (%d joints), %zu bus(es), torque loop %.0f Hz (FIFO %d), planner %.0f Hz, K=%d (down to %d to keep a step within %.1f ms) T=%d",
           config_.source_path.c_str(), config_.robot_yaml.c_str(), dof, config_.arm.buses.size(),
           1.0 / std::chrono::duration<double>(config_.torque_loop.period).count(), config_.torque_thread.fifo_priority,
-          1.0 / config_.planner.dt_s, config_.planner.samples, config_.planner.horizon);
+          1.0 / config_.planner.dt_s, config_.planner.samples, config_.sample_budget.min_samples,
+          1e3 * config_.sample_budget.step_fraction * config_.planner.dt_s, config_.planner.horizon);
   try {
     logWarnings("rt", rt::lockProcessMemory(rt_policy_));
     if (!rt::realtimeSchedulingPermitted()) {

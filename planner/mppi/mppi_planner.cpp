@@ -15,11 +15,12 @@ MppiPlanner::MppiPlanner(const model::RobotDescription& robot, const MppiConfig&
   if (config_.horizon > control::kPlanMaxStages)
     throw std::invalid_argument("horizon: must be <= " + std::to_string(control::kPlanMaxStages));
 
-  blocks_ = (config_.samples + kLanes - 1) / kLanes;
+  const int blocks = (config_.samples + kLanes - 1) / kLanes;
+  setActiveSamples(config_.samples);
   kinematics_ = LaneKinematics(model_);
   collisions_.configure(robot.capsules, robot.self_pairs, config_.max_scene_capsules, config_.max_scene_spheres,
                         config_.max_scene_boxes);
-  rollouts_.reset(blocks_, config_.horizon, dof_);
+  rollouts_.reset(blocks, config_.horizon, dof_);
   prediction_.reset(1, config_.horizon, dof_);
   workspaces_.resize(static_cast<std::size_t>(config_.threads));
   pool_ = std::make_unique<WorkerPool>(config_.threads);
@@ -68,6 +69,11 @@ MppiPlanner::MppiPlanner(const model::RobotDescription& robot, const MppiConfig&
   rollout_task_ = [this](int block, int slot) {
     rolloutBlock(problem_, block, workspaces_[static_cast<std::size_t>(slot)], rollouts_);
   };
+}
+
+void MppiPlanner::setActiveSamples(int k) {
+  active_samples_ = std::clamp(k, 1, config_.samples);
+  active_blocks_ = (active_samples_ + kLanes - 1) / kLanes;
 }
 
 std::string MppiPlanner::setScene(const Scene& scene) { return collisions_.setScene(scene); }
@@ -129,18 +135,18 @@ void MppiPlanner::prepareProblem(const JointState& x0) {
   problem_.noise_key = config_.seed * 0x100000001B3ull + step_;
 }
 
-void MppiPlanner::sampleAndRollout() { pool_->run(blocks_, rollout_task_); }
+void MppiPlanner::sampleAndRollout() { pool_->run(active_blocks_, rollout_task_); }
 
 void MppiPlanner::scoreRollouts() {
   if (config_.scoring == Scoring::kCat) {
-    cat_.score(rollouts_, config_.samples, config_.discount, cost_.data(), survival_.data());
+    cat_.score(rollouts_, active_samples_, config_.discount, cost_.data(), survival_.data());
   } else {
-    vanilla_.score(rollouts_, config_.samples, config_.discount, cost_.data());
+    vanilla_.score(rollouts_, active_samples_, config_.discount, cost_.data());
   }
 }
 
 void MppiPlanner::computeWeights() {
-  const int K = config_.samples;
+  const int K = active_samples_;
   double best = std::numeric_limits<double>::infinity();
   for (int k = 0; k < K; ++k) best = std::min(best, cost_[k]);
   double sum = 0.0;
@@ -165,7 +171,7 @@ void MppiPlanner::computeWeights() {
 void MppiPlanner::updateMean() {
   const int T = config_.horizon;
   std::fill(accum_.begin(), accum_.end(), 0.0);
-  for (int k = 0; k < config_.samples; ++k) {
+  for (int k = 0; k < active_samples_; ++k) {
     const double eta = weight_[k];
     if (eta < 1e-12) continue;  // negligible contribution; skipping keeps the update cheap
     const int b = k / kLanes, l = k % kLanes;

@@ -6,6 +6,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -69,15 +70,20 @@ class MppiPlanner {
   [[nodiscard]] const StepStats& stats() const { return stats_; }
   [[nodiscard]] const MppiConfig& config() const { return config_; }
   [[nodiscard]] int pairCount() const { return collisions_.pairCount(); }
-  [[nodiscard]] int samples() const { return config_.samples; }
-  [[nodiscard]] int blocks() const { return blocks_; }
+  /// Sets the rollouts of the following steps to `k`, clamped to [1, config().samples]; a
+  /// planning loop that runs late lowers it to keep its period. Noise is keyed by block, so
+  /// the first k rollouts are the ones a planner built with samples = k would draw.
+  void setActiveSamples(int k);
+  /// Rollouts per step now (config().samples unless setActiveSamples lowered it).
+  [[nodiscard]] int samples() const { return active_samples_; }
+  [[nodiscard]] int blocks() const { return active_blocks_; }
   /// Mean acceleration sequence [stage][joint]. [rad/s^2]
   [[nodiscard]] const std::vector<float>& mean() const { return mean_; }
   /// Per-rollout scores and weights of the last step (for tests and diagnostics).
-  [[nodiscard]] const std::vector<double>& costs() const { return cost_; }
-  [[nodiscard]] const std::vector<double>& weights() const { return weight_; }
+  [[nodiscard]] std::span<const double> costs() const { return {cost_.data(), activeCount()}; }
+  [[nodiscard]] std::span<const double> weights() const { return {weight_.data(), activeCount()}; }
   /// Per-rollout survival S_T of the last step (CaT; all 1 under vanilla scoring).
-  [[nodiscard]] const std::vector<float>& survivals() const { return survival_; }
+  [[nodiscard]] std::span<const float> survivals() const { return {survival_.data(), activeCount()}; }
   [[nodiscard]] const RolloutBuffers& rollouts() const { return rollouts_; }
 
  private:
@@ -89,10 +95,13 @@ class MppiPlanner {
   void updateMean();
   void predictPlan(const JointState& x0);
 
+  [[nodiscard]] std::size_t activeCount() const { return static_cast<std::size_t>(active_samples_); }
+
   MppiConfig config_;
   model::RobotModel model_;
   int dof_ = 0;
-  int blocks_ = 0;
+  int active_samples_ = 0;  ///< K of the next step, <= config_.samples
+  int active_blocks_ = 0;   ///< lane blocks holding them
   LaneKinematics kinematics_;
   CollisionSet collisions_;
   RolloutProblem problem_;

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <optional>
 #include <regex>
@@ -100,6 +101,27 @@ class CanFaults : public FaultRow {
     return out.str();
   }
 
+  /// Whether this attempt is spoilt by a host stall and repeated (the stack is then torn down):
+  /// a missed-replies fault that the injected fault cannot have caused, because it was there
+  /// at injection or it names another joint or flag than `flags`/`joint` (-1: any joint).
+  /// Shared machines hold the simulated arm off the CPU for 5 ms now and then, which the
+  /// production threshold of 5 missed replies rightly calls a fault. The last of three
+  /// attempts is never repeated: its fault fails the row's own checks.
+  bool spoiltByAHostStall(std::int32_t flags, int joint, std::chrono::milliseconds within, int attempt) {
+    constexpr int kAttempts = 3;
+    if (attempt >= kAttempts) return false;
+    const auto anyFault = [](const status_t& s) { return (s.fault_flags & ~+status_t::FAULT_PLANNER_HEARTBEAT) != 0; };
+    const bool at_injection = anyFault(*obs().status());
+    if (!at_injection && timeWhen(anyFault, within) < 0.0) return false;
+    const status_t s = *obs().status();
+    const bool as_injected = flagged(s, flags) && (joint < 0 || s.fault_joint == joint);
+    if (!flagged(s, status_t::FAULT_MISSED_REPLIES) || (as_injected && !at_injection)) return false;
+    std::printf("attempt %d: '%s' %s (a host stall), repeated\n", attempt, s.fault_text.c_str(),
+                at_injection ? "before the injection" : "instead of the injected fault");
+    tearDownStack();
+    return true;
+  }
+
   /// Fraction of motor replies that went missing since `before`.
   static double missedFraction(const status_t& before, const status_t& after, int dof) {
     const double cycles = static_cast<double>(after.loop_cycles - before.loop_cycles) * dof;
@@ -113,14 +135,16 @@ TEST_F(CanFaults, OnePercentFrameLossIsRiddenThrough) {
   COSMIK_RUN_IN_PRIVATE_NETNS();
   // At 1 % loss each way a motor misses 5 replies in a row with p = 0.0199^5 per cycle: once in
   // ~90 h for the arm. A fault here is a host stall of this shared machine (the simulated arm
-  // held off the CPU for 5 ms); such an attempt is repeated, at most three in all.
-  for (int attempt = 1; attempt <= 3; ++attempt) {
+  // held off the CPU for 5 ms); such an attempt is repeated, at most five in all (this row
+  // needs the longest stretch without one: the whole three-goal sequence).
+  constexpr int kAttempts = 5;
+  for (int attempt = 1; attempt <= kAttempts; ++attempt) {
     startMoving("loss1", canRow({"--drop-rate", "0.01", "--seed", std::to_string(attempt)}));
     const double t_inject = armSimFaults();
     const status_t before = *obs().status();
     const nlohmann::json summary = pickPlaceSummary(90s);
     const status_t after = *obs().status();
-    if (flagged(after, status_t::FAULT_MISSED_REPLIES) && attempt < 3) {
+    if (flagged(after, status_t::FAULT_MISSED_REPLIES) && attempt < kAttempts) {
       std::printf("attempt %d: %s (a host stall at 1 %% loss), repeated\n", attempt, after.fault_text.c_str());
       tearDownStack();
       continue;
@@ -143,8 +167,12 @@ TEST_F(CanFaults, FivePercentFrameLossEitherRidesThroughOrStopsOnMissedReplies) 
   // p(reply missing) = 1 - 0.95^2 = 9.75 %, five in a row 8.8e-6 per motor and cycle: at 1 kHz
   // with 7 motors the threshold trips about every 16 s. Both outcomes are legitimate; each
   // must look right.
-  startMoving("loss5", canRow({"--drop-rate", "0.05", "--seed", "5"}));
-  const double t_inject = armSimFaults();
+  double t_inject = 0.0;
+  for (int attempt = 1;; ++attempt) {
+    startMoving("loss5", canRow({"--drop-rate", "0.05", "--seed", std::to_string(5 + attempt)}));
+    t_inject = armSimFaults();
+    if (!spoiltByAHostStall(status_t::FAULT_MISSED_REPLIES, -1, 0ms, attempt)) break;
+  }
   const status_t before = *obs().status();
   const nlohmann::json summary = pickPlaceSummary(90s);
   const status_t after = *obs().status();
@@ -166,8 +194,12 @@ TEST_F(CanFaults, FivePercentFrameLossEitherRidesThroughOrStopsOnMissedReplies) 
 
 TEST_F(CanFaults, TwentyPercentFrameLossStopsOnMissedReplies) {
   COSMIK_RUN_IN_PRIVATE_NETNS();
-  startMoving("loss20", canRow({"--drop-rate", "0.2", "--seed", "20"}));
-  const double t_inject = armSimFaults();
+  double t_inject = 0.0;
+  for (int attempt = 1;; ++attempt) {
+    startMoving("loss20", canRow({"--drop-rate", "0.2", "--seed", std::to_string(20 + attempt)}));
+    t_inject = armSimFaults();
+    if (!spoiltByAHostStall(status_t::FAULT_MISSED_REPLIES, -1, 0ms, attempt)) break;
+  }
   const std::string reaction = expectFaultStop(status_t::FAULT_MISSED_REPLIES, -1, t_inject, 1s);
   expectInvariants(pickPlaceSummary(10s), reaction);
 }
@@ -179,8 +211,12 @@ TEST_F(CanFaults, TwoMillisecondReplyDelayEndsInAFaultStop) {
   // silently 2 ms old. With host-side PD (the simulated config) the loop then oscillates until
   // its velocity or torque margin trips; what must hold is the fault stop. The overshoot up to
   // that trip is reported, not bounded (see the row's line).
-  startMoving("delay2ms", canRow({"--reply-delay-ms", "2"}));
-  const double t_inject = armSimFaults();
+  double t_inject = 0.0;
+  for (int attempt = 1;; ++attempt) {
+    startMoving("delay2ms", canRow({"--reply-delay-ms", "2"}));
+    t_inject = armSimFaults();
+    if (!spoiltByAHostStall(status_t::FAULT_MISSED_REPLIES, -1, 0ms, attempt)) break;
+  }
   const std::string reaction =
       expectFaultStop(+status_t::FAULT_MISSED_REPLIES | +status_t::FAULT_VELOCITY_LIMIT | +status_t::FAULT_TORQUE_LIMIT, -1,
                       t_inject, 3s);
@@ -190,24 +226,36 @@ TEST_F(CanFaults, TwoMillisecondReplyDelayEndsInAFaultStop) {
 
 TEST_F(CanFaults, OneSilentMotorStopsNamingIt) {
   COSMIK_RUN_IN_PRIVATE_NETNS();
-  startMoving("silent_motor", canRow({"--dead-motor", "4"}));
-  const double t_inject = armSimFaults();
+  double t_inject = 0.0;
+  for (int attempt = 1;; ++attempt) {
+    startMoving("silent_motor", canRow({"--dead-motor", "4"}));
+    t_inject = armSimFaults();
+    if (!spoiltByAHostStall(status_t::FAULT_MISSED_REPLIES, 3, 500ms, attempt)) break;
+  }
   const std::string reaction = expectFaultStop(status_t::FAULT_MISSED_REPLIES, 3, t_inject, 500ms, Answering::kAllBut4);
   expectInvariants(pickPlaceSummary(10s), reaction);
 }
 
 TEST_F(CanFaults, MotorOverCurrentStopsNamingIt) {
   COSMIK_RUN_IN_PRIVATE_NETNS();
-  startMoving("over_current", canRow({"--fault-motor", "2:0xA"}));  // Damiao 0xA: over-current
-  const double t_inject = armSimFaults();
+  double t_inject = 0.0;
+  for (int attempt = 1;; ++attempt) {
+    startMoving("over_current", canRow({"--fault-motor", "2:0xA"}));  // Damiao 0xA: over-current
+    t_inject = armSimFaults();
+    if (!spoiltByAHostStall(status_t::FAULT_MOTOR, 1, 500ms, attempt)) break;
+  }
   const std::string reaction = expectFaultStop(status_t::FAULT_MOTOR, 1, t_inject, 500ms);
   expectInvariants(pickPlaceSummary(10s), reaction);
 }
 
 TEST_F(CanFaults, MotorOverTemperatureStopsNamingIt) {
   COSMIK_RUN_IN_PRIVATE_NETNS();
-  startMoving("over_temperature", canRow({"--fault-motor", "6:0xC"}));  // Damiao 0xC: coil over-temperature
-  const double t_inject = armSimFaults();
+  double t_inject = 0.0;
+  for (int attempt = 1;; ++attempt) {
+    startMoving("over_temperature", canRow({"--fault-motor", "6:0xC"}));  // Damiao 0xC: coil over-temperature
+    t_inject = armSimFaults();
+    if (!spoiltByAHostStall(status_t::FAULT_MOTOR, 5, 500ms, attempt)) break;
+  }
   const std::string reaction = expectFaultStop(status_t::FAULT_MOTOR, 5, t_inject, 500ms);
   expectInvariants(pickPlaceSummary(10s), reaction);
 }
@@ -216,8 +264,12 @@ TEST_F(CanFaults, AllTrafficStoppingStopsOnMissedReplies) {
   COSMIK_RUN_IN_PRIVATE_NETNS();
   // The loopback bus has no controller to go bus-off; a cable pulled looks like this. The
   // bus-off error frame itself is seen through SocketCAN in tests/hil/vcan-vm.
-  startMoving("traffic_stop", canRow({"--bus-off-after", "0"}));
-  const double t_inject = armSimFaults();
+  double t_inject = 0.0;
+  for (int attempt = 1;; ++attempt) {
+    startMoving("traffic_stop", canRow({"--bus-off-after", "0"}));
+    t_inject = armSimFaults();
+    if (!spoiltByAHostStall(status_t::FAULT_MISSED_REPLIES, 0, 500ms, attempt)) break;
+  }
   const std::string reaction = expectFaultStop(status_t::FAULT_MISSED_REPLIES, 0, t_inject, 500ms, Answering::kNone);
   expectInvariants(pickPlaceSummary(10s), reaction);
 }
@@ -277,9 +329,12 @@ TEST_F(PlannerFaults, ACrashStopsTheArmDisablesTheMotorsAndExitsThree) {
   const std::vector<StateRecord> after = since(obs().states(), t_flag);
   const auto disabled = std::find_if(after.begin(), after.end(), [](const StateRecord& r) { return r.mode == kDisabled; });
   ASSERT_NE(disabled, after.end()) << "no DISABLED state before the exit\n" << logs();
-  // The loop disables at |v| <= 0.05 rad/s on every joint; the published sample may be the next
-  // 5 ms, while the brakes engage.
-  EXPECT_LE(disabled->maxJointSpeed(), 1.5 * kRestSpeed_rad_s) << "disabled while still moving";
+  // The loop disables at |v| <= 0.05 rad/s on every joint. robot_state_t samples the loop every
+  // 5 ms: the last sample before the disable or the first after it (the arm sagging onto its
+  // brakes) is within that of the decision, so one of the two must show the arm at rest.
+  ASSERT_NE(disabled, after.begin()) << "no robot_state_t between SIGTERM and the disable";
+  const double speed_at_disable = std::min(std::prev(disabled)->maxJointSpeed(), disabled->maxJointSpeed());
+  EXPECT_LE(speed_at_disable, 1.5 * kRestSpeed_rad_s) << "disabled while still moving";
   for (auto it = after.begin(); it != disabled; ++it) EXPECT_NE(it->mode, kFault);
   EXPECT_NE(stack().daemon().log().find("planner thread ended: injected crash"), std::string::npos) << logs();
   EXPECT_NE(stack().daemon().log().find("stopped: motors disabled"), std::string::npos) << logs();
@@ -490,9 +545,12 @@ TEST_F(ProcessFaults, SigtermMidMotionStopsTheArmDisablesTheMotorsAndExitsZero) 
   const std::vector<StateRecord> after = since(obs().states(), t_term);
   const auto disabled = std::find_if(after.begin(), after.end(), [](const StateRecord& r) { return r.mode == kDisabled; });
   ASSERT_NE(disabled, after.end()) << "no robot_state_t in mode DISABLED before exit\n" << logs();
-  // The loop disables at |v| <= 0.05 rad/s on every joint; the published sample may be the next
-  // 5 ms, while the brakes engage.
-  EXPECT_LE(disabled->maxJointSpeed(), 1.5 * kRestSpeed_rad_s) << "disabled while still moving";
+  // The loop disables at |v| <= 0.05 rad/s on every joint. robot_state_t samples the loop every
+  // 5 ms: the last sample before the disable or the first after it (the arm sagging onto its
+  // brakes) is within that of the decision, so one of the two must show the arm at rest.
+  ASSERT_NE(disabled, after.begin()) << "no robot_state_t between SIGTERM and the disable";
+  const double speed_at_disable = std::min(std::prev(disabled)->maxJointSpeed(), disabled->maxJointSpeed());
+  EXPECT_LE(speed_at_disable, 1.5 * kRestSpeed_rad_s) << "disabled while still moving";
   for (auto it = after.begin(); it != disabled; ++it) EXPECT_NE(it->mode, kFault);
   // The simulated motors were disabled by the daemon, not by their timeout.
   stack().simarm().stop(SIGTERM, 2s);

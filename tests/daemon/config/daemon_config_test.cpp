@@ -67,6 +67,8 @@ TEST(DaemonConfig, ShippedFilesLoadWithTheirDocumentedValues) {
   EXPECT_EQ(prod.torque_loop.missed_reply_limit, 5u);
   EXPECT_EQ(prod.lcm.url, "udpm://239.255.76.67:7667?ttl=0");
   EXPECT_EQ(prod.planner.samples, 1000);
+  EXPECT_EQ(prod.sample_budget.min_samples, 64);
+  EXPECT_DOUBLE_EQ(prod.sample_budget.step_fraction, 0.75);
 
   const DaemonConfig sim = loadDaemonConfig(source("daemon/cosmikd_sim.yaml"));
   EXPECT_EQ(sim.arm.buses.at(0).uri, "loopback:cosmik-arm:0/2");
@@ -102,6 +104,9 @@ TEST(DaemonConfig, EveryMistakeNamesItsKey) {
       {"human:\n", "human:\n  max_age_ms: -5\n", "human.max_age_ms: must be > 0"},
       {"    samples: 512", "    samples: 0", "planner.mppi.samples"},
       {"planner:\n", "planner:\n  priority: 90\n", "planner.priority: must be below the torque thread's \\(80\\)"},
+      {"planner:\n", "planner:\n  step_budget_fraction: 1.5\n", "planner.step_budget_fraction: must be in \\(0, 1\\]"},
+      {"planner:\n", "planner:\n  min_samples: 0\n", "planner.min_samples: must be in \\[1, mppi.samples = 512\\]"},
+      {"planner:\n", "planner:\n  min_samples: 600\n", "planner.min_samples: must be in \\[1, mppi.samples = 512\\]"},
       {"human:\n", "planner:\n  priority: 0\nhuman:\n", "planner: given twice"},
       {"human:\n", "human:\n  body_model: {min_confidence: 2}\n", "human.body_model.min_confidence"},
       {"human:\n", "lcm:\n  robot_state_rate_hz: 50\nhuman:\n", "lcm.robot_state_rate_hz: must be in \\[100, 1000\\]"},

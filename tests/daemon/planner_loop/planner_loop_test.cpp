@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <vector>
 
 #include "daemon/config/daemon_config.hpp"
 #include "daemon/planner_loop/planner_loop.hpp"
@@ -259,6 +260,31 @@ TEST_F(PlannerLoopTest, AFaultAbandonsTheGoal) {
   publishHuman(t);
   publishGoal(t, 6, qAway());
   EXPECT_TRUE(iterate(t).planned);
+}
+
+// A step slower than its share of the period lowers the rollouts of the next one (plan_t's
+// n_rollouts reports them), down to min_samples; min_samples = samples fixes K. The budget here
+// (20 ns) is one no step meets, so what follows does not depend on this machine's speed.
+TEST_F(PlannerLoopTest, RolloutsFollowTheStepBudget) {
+  for (const int floor : {32, 256}) {
+    edit_ = [floor](DaemonConfig& c) {
+      c.planner.samples = 256;
+      c.sample_budget.min_samples = floor;
+      c.sample_budget.step_fraction = 1e-6;
+    };
+    build();
+    std::int64_t t = 10'000 * kMs;
+    std::vector<int> rollouts;
+    for (int i = 0; i < 4; ++i, t += 20 * kMs) {
+      publishState(t, qReady());
+      publishHuman(t);
+      if (i == 0) publishGoal(t, 5, qAway());
+      const PlanReport& r = iterate(t);
+      ASSERT_TRUE(r.planned) << toString(r.idle);
+      rollouts.push_back(r.rollouts);
+    }
+    EXPECT_EQ(rollouts, (std::vector<int>{256, floor, floor, floor}));
+  }
 }
 
 }  // namespace

@@ -95,6 +95,42 @@ TEST(MppiPlanner, IsDeterministicForASeedWhateverTheThreadCount) {
   EXPECT_NE(other.mean(), means[0]);
 }
 
+// Fewer active rollouts are the first rollouts of the full set: the same plan as a planner
+// built with that many, and K can change between steps (the daemon's sample budget).
+TEST(MppiPlanner, FewerActiveSamplesPlanLikeAPlannerBuiltWithThatMany) {
+  const Eigen::Vector3d goal = tcpPosition(ready()) + Eigen::Vector3d(0.1, -0.2, -0.1);
+  MppiConfig small = smallConfig(Scoring::kCat);
+  small.samples = 96;
+  MppiPlanner built_small(panda(), small);
+  MppiConfig large = small;
+  large.samples = 1000;
+  MppiPlanner lowered(panda(), large);
+  lowered.setActiveSamples(96);
+  EXPECT_EQ(lowered.samples(), 96);
+  EXPECT_EQ(lowered.blocks(), 6);
+  JointState a{0.0, ready(), Eigen::VectorXd::Zero(7)}, b = a;
+  for (MppiPlanner* p : {&built_small, &lowered}) p->setGoal({goal, std::nullopt});
+  for (int i = 0; i < 5; ++i) {
+    a = advance(built_small.optimize(a), a.t_s + small.dt_s);
+    b = advance(lowered.optimize(b), b.t_s + small.dt_s);
+  }
+  EXPECT_EQ(built_small.mean(), lowered.mean());
+  ASSERT_EQ(lowered.costs().size(), 96u);
+  for (std::size_t k = 0; k < 96; ++k) EXPECT_EQ(lowered.costs()[k], built_small.costs()[k]) << k;
+  double sum = 0.0;
+  for (const double w : lowered.weights()) sum += w;
+  EXPECT_NEAR(sum, 1.0, 1e-12);
+
+  // Back up, and beyond the configured K: clamped to it.
+  lowered.setActiveSamples(5000);
+  EXPECT_EQ(lowered.samples(), 1000);
+  EXPECT_EQ(lowered.blocks(), 63);
+  lowered.optimize(b);
+  EXPECT_EQ(lowered.costs().size(), 1000u);
+  lowered.setActiveSamples(0);
+  EXPECT_EQ(lowered.samples(), 1);
+}
+
 // A reachable goal in free space: the closed loop of MPPI with perfect tracking converges.
 class Convergence : public ::testing::TestWithParam<Scoring> {};
 

@@ -47,11 +47,17 @@ planner:
   priority: 0                 # 0: SCHED_OTHER; else a FIFO priority below the torque thread's
   cpus: []
   mppi:                       # any key of planner/mppi/mppi_config.hpp, e.g.
-    samples: 1000             # K rollouts
+    samples: 1000             # K rollouts, at most (see min_samples)
     horizon: 50               # T stages
     dt_s: 0.02                # stage length = planning period
     threads: 2
     scoring: cat              # cat (COSMIK-MPPI) | vanilla
+  # A planning step that takes longer than this share of the planning period lowers K for the
+  # next steps (down to min_samples; plan_t.n_rollouts shows it), and K grows back when steps
+  # are quick again: the planner keeps its rate on a slower or busier machine. min_samples equal
+  # to mppi.samples fixes K.
+  step_budget_fraction: 0.75
+  min_samples: 64
   replan:
     mode: reference           # reference: plan on from the tracked plan | measured
     max_position_error_rad: 0.05
@@ -100,3 +106,11 @@ require_rt: true              # missing SCHED_FIFO / mlockall permission is fata
 enable_on_start: true         # enable the motors at start (false: wait for ENABLE)
 enable_timeout_ms: 1000
 status_period_ms: 20          # status_t at the planner rate
+
+# Faults the daemon injects into itself, for the fault-injection tests
+# (tests/integration/cosmikd_fault_matrix_test.cpp). Refused unless every arm bus is loopback:
+# (the simulated arm): never against real motors.
+# fault_injection:
+#   planner: none             # none | stall (sleep stall_ms once) | crash (the thread ends) | nan_plan (every plan from then on)
+#   at_plan: 50               # the planning step (counted from start) the fault begins at
+#   stall_ms: 200
