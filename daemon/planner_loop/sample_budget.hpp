@@ -6,7 +6,6 @@
 // machine (or a more crowded scene) then plans with fewer rollouts at the planning rate instead
 // of with all of them at a fraction of it, which would leave the arm following plans made for a
 // person who has moved on.
-#include "planner/mppi/mppi_config.hpp"
 
 namespace cosmik::daemon {
 
