@@ -1,5 +1,6 @@
 #include "daemon/config/daemon_config.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <stdexcept>
@@ -124,7 +125,8 @@ void readPlanner(const YamlMap& m, DaemonConfig& c, int dof) {
   SampleBudgetConfig& b = c.sample_budget;
   b.step_fraction = m.positive("step_budget_fraction", b.step_fraction);
   if (b.step_fraction > 1.0) m.fail("step_budget_fraction", "must be in (0, 1] (a share of the planning period)");
-  b.min_samples = m.integer("min_samples", b.min_samples);
+  // Unset, the floor is 64 or K itself when K is smaller (a planner with few rollouts keeps them).
+  b.min_samples = m.integer("min_samples", std::min(b.min_samples, c.planner.samples));
   if (b.min_samples < 1 || b.min_samples > c.planner.samples)
     m.fail("min_samples", "must be in [1, mppi.samples = " + std::to_string(c.planner.samples) + "]");
   const YamlMap r = m.map("replan");

@@ -70,6 +70,11 @@ TEST(DaemonConfig, ShippedFilesLoadWithTheirDocumentedValues) {
   EXPECT_EQ(prod.sample_budget.min_samples, 64);
   EXPECT_DOUBLE_EQ(prod.sample_budget.step_fraction, 0.75);
 
+  // The VM's planner has fewer rollouts than the default floor: the floor follows it.
+  const DaemonConfig vm = loadDaemonConfig(source("tests/hil/cosmikd_vcan.yaml"));
+  EXPECT_EQ(vm.planner.samples, 32);
+  EXPECT_EQ(vm.sample_budget.min_samples, 32);
+
   const DaemonConfig sim = loadDaemonConfig(source("daemon/cosmikd_sim.yaml"));
   EXPECT_EQ(sim.arm.buses.at(0).uri, "loopback:cosmik-arm:0/2");
   EXPECT_FALSE(sim.require_rt);

@@ -57,7 +57,7 @@ planner:
   # are quick again: the planner keeps its rate on a slower or busier machine. min_samples equal
   # to mppi.samples fixes K.
   step_budget_fraction: 0.75
-  min_samples: 64
+  min_samples: 64             # default: 64, or mppi.samples when that is smaller
   replan:
     mode: reference           # reference: plan on from the tracked plan | measured
     max_position_error_rad: 0.05
