@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <iterator>
 #include <limits>
 #include <optional>
@@ -39,6 +40,14 @@ std::optional<StateRecord> restAfter(const std::vector<StateRecord>& states, dou
   for (const StateRecord& s : states)
     if (s.t_s >= t_s && s.speed() < kRestSpeed_rad_s) return s;
   return std::nullopt;
+}
+
+/// The arm's speed when the loop disabled the motors at `disabled` (the first DISABLED state,
+/// not the first state recorded). The loop disables at |v| <= 0.05 rad/s on every joint;
+/// robot_state_t samples it every 5 ms, so the last sample before the disable or the first
+/// after it (the arm sagging onto its brakes) is within that of the decision: the slower one.
+double speedAtDisable(std::vector<StateRecord>::const_iterator disabled) {
+  return std::min(std::prev(disabled)->maxJointSpeed(), disabled->maxJointSpeed());
 }
 
 StackOptions canRow(std::vector<std::string> simarm_args) {
@@ -107,6 +116,17 @@ class CanFaults : public FaultRow {
   /// Shared machines hold the simulated arm off the CPU for 5 ms now and then, which the
   /// production threshold of 5 missed replies rightly calls a fault. The last of three
   /// attempts is never repeated: its fault fails the row's own checks.
+  /// Starts the row with `options(attempt)`, injects its fault and returns the injection time,
+  /// repeating the attempt while spoiltByAHostStall says so.
+  double startAndInject(const std::string& name, const std::function<StackOptions(int)>& options, std::int32_t flags,
+                        int joint, std::chrono::milliseconds within) {
+    for (int attempt = 1;; ++attempt) {
+      startMoving(name, options(attempt));
+      const double t_inject = armSimFaults();
+      if (!spoiltByAHostStall(flags, joint, within, attempt)) return t_inject;
+    }
+  }
+
   bool spoiltByAHostStall(std::int32_t flags, int joint, std::chrono::milliseconds within, int attempt) {
     constexpr int kAttempts = 3;
     if (attempt >= kAttempts) return false;
@@ -167,12 +187,9 @@ TEST_F(CanFaults, FivePercentFrameLossEitherRidesThroughOrStopsOnMissedReplies) 
   // p(reply missing) = 1 - 0.95^2 = 9.75 %, five in a row 8.8e-6 per motor and cycle: at 1 kHz
   // with 7 motors the threshold trips about every 16 s. Both outcomes are legitimate; each
   // must look right.
-  double t_inject = 0.0;
-  for (int attempt = 1;; ++attempt) {
-    startMoving("loss5", canRow({"--drop-rate", "0.05", "--seed", std::to_string(5 + attempt)}));
-    t_inject = armSimFaults();
-    if (!spoiltByAHostStall(status_t::FAULT_MISSED_REPLIES, -1, 0ms, attempt)) break;
-  }
+  const double t_inject =
+      startAndInject("loss5", [](int attempt) { return canRow({"--drop-rate", "0.05", "--seed", std::to_string(5 + attempt)}); },
+                     status_t::FAULT_MISSED_REPLIES, -1, 0ms);
   const status_t before = *obs().status();
   const nlohmann::json summary = pickPlaceSummary(90s);
   const status_t after = *obs().status();
@@ -194,12 +211,9 @@ TEST_F(CanFaults, FivePercentFrameLossEitherRidesThroughOrStopsOnMissedReplies) 
 
 TEST_F(CanFaults, TwentyPercentFrameLossStopsOnMissedReplies) {
   COSMIK_RUN_IN_PRIVATE_NETNS();
-  double t_inject = 0.0;
-  for (int attempt = 1;; ++attempt) {
-    startMoving("loss20", canRow({"--drop-rate", "0.2", "--seed", std::to_string(20 + attempt)}));
-    t_inject = armSimFaults();
-    if (!spoiltByAHostStall(status_t::FAULT_MISSED_REPLIES, -1, 0ms, attempt)) break;
-  }
+  const double t_inject =
+      startAndInject("loss20", [](int attempt) { return canRow({"--drop-rate", "0.2", "--seed", std::to_string(20 + attempt)}); },
+                     status_t::FAULT_MISSED_REPLIES, -1, 0ms);
   const std::string reaction = expectFaultStop(status_t::FAULT_MISSED_REPLIES, -1, t_inject, 1s);
   expectInvariants(pickPlaceSummary(10s), reaction);
 }
@@ -211,12 +225,9 @@ TEST_F(CanFaults, TwoMillisecondReplyDelayEndsInAFaultStop) {
   // silently 2 ms old. With host-side PD (the simulated config) the loop then oscillates until
   // its velocity or torque margin trips; what must hold is the fault stop. The overshoot up to
   // that trip is reported, not bounded (see the row's line).
-  double t_inject = 0.0;
-  for (int attempt = 1;; ++attempt) {
-    startMoving("delay2ms", canRow({"--reply-delay-ms", "2"}));
-    t_inject = armSimFaults();
-    if (!spoiltByAHostStall(status_t::FAULT_MISSED_REPLIES, -1, 0ms, attempt)) break;
-  }
+  const double t_inject =
+      startAndInject("delay2ms", [](int) { return canRow({"--reply-delay-ms", "2"}); },
+                     status_t::FAULT_MISSED_REPLIES, -1, 0ms);
   const std::string reaction =
       expectFaultStop(+status_t::FAULT_MISSED_REPLIES | +status_t::FAULT_VELOCITY_LIMIT | +status_t::FAULT_TORQUE_LIMIT, -1,
                       t_inject, 3s);
@@ -226,36 +237,29 @@ TEST_F(CanFaults, TwoMillisecondReplyDelayEndsInAFaultStop) {
 
 TEST_F(CanFaults, OneSilentMotorStopsNamingIt) {
   COSMIK_RUN_IN_PRIVATE_NETNS();
-  double t_inject = 0.0;
-  for (int attempt = 1;; ++attempt) {
-    startMoving("silent_motor", canRow({"--dead-motor", "4"}));
-    t_inject = armSimFaults();
-    if (!spoiltByAHostStall(status_t::FAULT_MISSED_REPLIES, 3, 500ms, attempt)) break;
-  }
+  const double t_inject =
+      startAndInject("silent_motor", [](int) { return canRow({"--dead-motor", "4"}); },
+                     status_t::FAULT_MISSED_REPLIES, 3, 500ms);
   const std::string reaction = expectFaultStop(status_t::FAULT_MISSED_REPLIES, 3, t_inject, 500ms, Answering::kAllBut4);
   expectInvariants(pickPlaceSummary(10s), reaction);
 }
 
 TEST_F(CanFaults, MotorOverCurrentStopsNamingIt) {
   COSMIK_RUN_IN_PRIVATE_NETNS();
-  double t_inject = 0.0;
-  for (int attempt = 1;; ++attempt) {
-    startMoving("over_current", canRow({"--fault-motor", "2:0xA"}));  // Damiao 0xA: over-current
-    t_inject = armSimFaults();
-    if (!spoiltByAHostStall(status_t::FAULT_MOTOR, 1, 500ms, attempt)) break;
-  }
+  // Damiao 0xA: over-current
+  const double t_inject =
+      startAndInject("over_current", [](int) { return canRow({"--fault-motor", "2:0xA"}); },
+                     status_t::FAULT_MOTOR, 1, 500ms);
   const std::string reaction = expectFaultStop(status_t::FAULT_MOTOR, 1, t_inject, 500ms);
   expectInvariants(pickPlaceSummary(10s), reaction);
 }
 
 TEST_F(CanFaults, MotorOverTemperatureStopsNamingIt) {
   COSMIK_RUN_IN_PRIVATE_NETNS();
-  double t_inject = 0.0;
-  for (int attempt = 1;; ++attempt) {
-    startMoving("over_temperature", canRow({"--fault-motor", "6:0xC"}));  // Damiao 0xC: coil over-temperature
-    t_inject = armSimFaults();
-    if (!spoiltByAHostStall(status_t::FAULT_MOTOR, 5, 500ms, attempt)) break;
-  }
+  // Damiao 0xC: coil over-temperature
+  const double t_inject =
+      startAndInject("over_temperature", [](int) { return canRow({"--fault-motor", "6:0xC"}); },
+                     status_t::FAULT_MOTOR, 5, 500ms);
   const std::string reaction = expectFaultStop(status_t::FAULT_MOTOR, 5, t_inject, 500ms);
   expectInvariants(pickPlaceSummary(10s), reaction);
 }
@@ -264,12 +268,9 @@ TEST_F(CanFaults, AllTrafficStoppingStopsOnMissedReplies) {
   COSMIK_RUN_IN_PRIVATE_NETNS();
   // The loopback bus has no controller to go bus-off; a cable pulled looks like this. The
   // bus-off error frame itself is seen through SocketCAN in tests/hil/vcan-vm.
-  double t_inject = 0.0;
-  for (int attempt = 1;; ++attempt) {
-    startMoving("traffic_stop", canRow({"--bus-off-after", "0"}));
-    t_inject = armSimFaults();
-    if (!spoiltByAHostStall(status_t::FAULT_MISSED_REPLIES, 0, 500ms, attempt)) break;
-  }
+  const double t_inject =
+      startAndInject("traffic_stop", [](int) { return canRow({"--bus-off-after", "0"}); },
+                     status_t::FAULT_MISSED_REPLIES, 0, 500ms);
   const std::string reaction = expectFaultStop(status_t::FAULT_MISSED_REPLIES, 0, t_inject, 500ms, Answering::kNone);
   expectInvariants(pickPlaceSummary(10s), reaction);
 }
@@ -329,12 +330,8 @@ TEST_F(PlannerFaults, ACrashStopsTheArmDisablesTheMotorsAndExitsThree) {
   const std::vector<StateRecord> after = since(obs().states(), t_flag);
   const auto disabled = std::find_if(after.begin(), after.end(), [](const StateRecord& r) { return r.mode == kDisabled; });
   ASSERT_NE(disabled, after.end()) << "no DISABLED state before the exit\n" << logs();
-  // The loop disables at |v| <= 0.05 rad/s on every joint. robot_state_t samples the loop every
-  // 5 ms: the last sample before the disable or the first after it (the arm sagging onto its
-  // brakes) is within that of the decision, so one of the two must show the arm at rest.
-  ASSERT_NE(disabled, after.begin()) << "no robot_state_t between SIGTERM and the disable";
-  const double speed_at_disable = std::min(std::prev(disabled)->maxJointSpeed(), disabled->maxJointSpeed());
-  EXPECT_LE(speed_at_disable, 1.5 * kRestSpeed_rad_s) << "disabled while still moving";
+  ASSERT_NE(disabled, after.begin()) << "no robot_state_t between the stop and the disable";
+  EXPECT_LE(speedAtDisable(disabled), 1.5 * kRestSpeed_rad_s) << "disabled while still moving";
   for (auto it = after.begin(); it != disabled; ++it) EXPECT_NE(it->mode, kFault);
   EXPECT_NE(stack().daemon().log().find("planner thread ended: injected crash"), std::string::npos) << logs();
   EXPECT_NE(stack().daemon().log().find("stopped: motors disabled"), std::string::npos) << logs();
@@ -545,12 +542,8 @@ TEST_F(ProcessFaults, SigtermMidMotionStopsTheArmDisablesTheMotorsAndExitsZero) 
   const std::vector<StateRecord> after = since(obs().states(), t_term);
   const auto disabled = std::find_if(after.begin(), after.end(), [](const StateRecord& r) { return r.mode == kDisabled; });
   ASSERT_NE(disabled, after.end()) << "no robot_state_t in mode DISABLED before exit\n" << logs();
-  // The loop disables at |v| <= 0.05 rad/s on every joint. robot_state_t samples the loop every
-  // 5 ms: the last sample before the disable or the first after it (the arm sagging onto its
-  // brakes) is within that of the decision, so one of the two must show the arm at rest.
-  ASSERT_NE(disabled, after.begin()) << "no robot_state_t between SIGTERM and the disable";
-  const double speed_at_disable = std::min(std::prev(disabled)->maxJointSpeed(), disabled->maxJointSpeed());
-  EXPECT_LE(speed_at_disable, 1.5 * kRestSpeed_rad_s) << "disabled while still moving";
+  ASSERT_NE(disabled, after.begin()) << "no robot_state_t between the stop and the disable";
+  EXPECT_LE(speedAtDisable(disabled), 1.5 * kRestSpeed_rad_s) << "disabled while still moving";
   for (auto it = after.begin(); it != disabled; ++it) EXPECT_NE(it->mode, kFault);
   // The simulated motors were disabled by the daemon, not by their timeout.
   stack().simarm().stop(SIGTERM, 2s);
