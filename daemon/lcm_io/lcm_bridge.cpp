@@ -88,7 +88,7 @@ void LcmBridge::run() {
     lcm_.handleTimeout(1);
     const std::int64_t now = clockNs(CLOCK_MONOTONIC);
     drainTelemetry();
-    if (now >= next_state_ns_ && have_telemetry_) {
+    if (now >= next_state_ns_ && have_telemetry_ && latest_.pose_known) {
       publishRobotState();
       next_state_ns_ = std::max(next_state_ns_ + state_period_ns, now);
     }
@@ -294,7 +294,7 @@ void LcmBridge::publishPlan(const PlanReport& r) {
 
 void LcmBridge::publishFinal() {
   drainTelemetry();
-  if (have_telemetry_) publishRobotState();
+  if (have_telemetry_ && latest_.pose_known) publishRobotState();
   publishStatus();
 }
 

@@ -13,7 +13,11 @@ struct RobotStateSample {
   std::int64_t t_ns = 0;   ///< cycle time on CLOCK_MONOTONIC (the controller's clock). [ns]
   double t_s = 0.0;        ///< the same instant in seconds, the time base of Plan::t_start_s. [s]
   int dof = 0;
-  bool valid = false;      ///< every joint replied with finite values this cycle
+  /// Every joint has been measured: a joint whose reply is missing this cycle carries its last
+  /// measurement, at most missed_reply_limit cycles old (more is a fault). The planner plans
+  /// from it; waiting for a cycle in which all joints answered would make it plan from states
+  /// a planning period old whenever frames are lost.
+  bool valid = false;
   LoopMode mode = LoopMode::kHold;
   std::uint64_t plan_sequence = 0;  ///< plan being followed (0 = none)
   std::array<double, arm::kMaxJoints> q_rad{};      ///< measured joint positions. [rad]

@@ -31,6 +31,9 @@ struct TelemetrySample {
   PlanRejectReason last_reject_reason = PlanRejectReason::kNone;
   std::uint32_t events = kEventNone;  ///< LoopEvent bits of this cycle
   int dof = 0;
+  /// A complete feedback has been seen: every joint of q, v, tau was measured. Before it, a joint
+  /// never heard reads 0, which is no measurement and must not be published as one.
+  bool pose_known = false;
   std::array<double, arm::kMaxJoints> q_rad{};            ///< measured. [rad]
   std::array<double, arm::kMaxJoints> v_rad_s{};          ///< measured. [rad/s]
   std::array<double, arm::kMaxJoints> tau_measured_Nm{};  ///< measured. [N m]

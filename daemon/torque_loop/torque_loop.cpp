@@ -129,7 +129,7 @@ void TorqueLoop::publishState() noexcept {
   s.t_ns = t_ns_;
   s.t_s = t_s_;
   s.dof = n_;
-  s.valid = feedback_valid_;
+  s.valid = have_feedback_;
   s.mode = mode_;
   s.plan_sequence = mode_ == LoopMode::kTracking ? plan_.sequence : 0;
   for (int j = 0; j < n_; ++j) {
@@ -363,6 +363,7 @@ void TorqueLoop::pushTelemetry() noexcept {
   s.last_reject_reason = last_reject_;
   s.events = events_;
   s.dof = n_;
+  s.pose_known = have_feedback_;
   for (int j = 0; j < n_; ++j) {
     s.q_rad[j] = q_[j];
     s.v_rad_s[j] = v_[j];

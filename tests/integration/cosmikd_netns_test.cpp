@@ -36,24 +36,36 @@ StackOptions withPerson(const std::string& script) {
 
 TEST(CosmikdNetns, ReachesThreeGoalsWithoutTouchingTheMovingPerson) {
   COSMIK_RUN_IN_PRIVATE_NETNS();
-  DaemonStack stack("goals", {});
-  const std::string json = (stack.dir() / "summary.json").string();
-  ChildProcess run({binary("cosmik-pick-place"), "--json", json, "--timeline", (stack.dir() / "timeline.csv").string()},
-                   (stack.dir() / "pick_place.log").string());
-  const std::optional<int> rc = run.waitFor(180s);
-  ASSERT_TRUE(rc.has_value()) << "pick-and-place did not finish in 180 s\n" << run.log() << stack.logs();
-  std::printf("%s", run.log().c_str());
-  const nlohmann::json s = nlohmann::json::parse(std::ifstream(json));
-  EXPECT_EQ(*rc, 0) << run.log() << stack.logs();
-  EXPECT_EQ(s["goals_reached"], 3);
-  EXPECT_EQ(s["goals_total"], 3);
-  EXPECT_FALSE(s["collided"].get<bool>());
-  ASSERT_TRUE(s["min_clearance_cm"].is_number()) << "the observer never saw the person";
-  EXPECT_GT(s["min_clearance_cm"].get<double>(), 0.0);
-  EXPECT_GT(s["human_frames"].get<int>(), 100);
-  // SIGTERM after the run: controlled stop, motors disabled, exit 0.
-  EXPECT_EQ(stack.daemon().stop(SIGTERM, 10s), 0) << stack.logs();
-  EXPECT_NE(stack.daemon().log().find("stopped: motors disabled"), std::string::npos) << stack.logs();
+  // A second attempt only after a fault the host's stall explains (hostStallBehindTheFault).
+  for (int attempt = 1;; ++attempt) {
+    waitForAQuietHost(HostStall::kQuietShare, 30s);
+    const double t_start = DaemonObserver::now();
+    DaemonStack stack("goals", {});
+    DaemonObserver obs;
+    const std::string json = (stack.dir() / "summary.json").string();
+    ChildProcess run({binary("cosmik-pick-place"), "--json", json, "--timeline", (stack.dir() / "timeline.csv").string()},
+                     (stack.dir() / "pick_place.log").string());
+    const std::optional<int> rc = run.waitFor(180s);
+    ASSERT_TRUE(rc.has_value()) << "pick-and-place did not finish in 180 s\n" << run.log() << stack.logs();
+    std::printf("%s", run.log().c_str());
+    const nlohmann::json s = nlohmann::json::parse(std::ifstream(json));
+    const bool spoilt = s.value("goals_reached", 0) != 3 || s.value("collided_while_moving", false);
+    if (const HostStall h = hostStallBehindTheFault(stack, obs, 20, t_start); h.faulted || (h.starved && spoilt)) {
+      std::printf("attempt %d: %s: %s\n", attempt, h.text.c_str(), h.stalled ? "a host stall" : "no host stall explains it");
+      if (h.stalled && attempt < 2) continue;
+    }
+    EXPECT_EQ(*rc, 0) << run.log() << stack.logs();
+    EXPECT_EQ(s["goals_reached"], 3);
+    EXPECT_EQ(s["goals_total"], 3);
+    EXPECT_FALSE(s["collided"].get<bool>());
+    ASSERT_TRUE(s["min_clearance_cm"].is_number()) << "the observer never saw the person";
+    EXPECT_GT(s["min_clearance_cm"].get<double>(), 0.0);
+    EXPECT_GT(s["human_frames"].get<int>(), 100);
+    // SIGTERM after the run: controlled stop, motors disabled, exit 0.
+    EXPECT_EQ(stack.daemon().stop(SIGTERM, 10s), 0) << stack.logs();
+    EXPECT_NE(stack.daemon().log().find("stopped: motors disabled"), std::string::npos) << stack.logs();
+    return;
+  }
 }
 
 TEST(CosmikdNetns, MalformedInputOnEveryChannelIsCountedAndAGoalIsStillReached) {

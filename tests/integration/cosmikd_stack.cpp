@@ -127,6 +127,7 @@ void DaemonObserver::onStatus(const lcm::ReceiveBuffer* rbuf, const std::string&
   ++statuses_;
   status_times_.push_back(now());
   status_flags_.push_back(m.fault_flags);
+  status_missed_cycles_.push_back(m.missed_cycles);
 }
 
 void DaemonObserver::onPlan(const lcm::ReceiveBuffer* rbuf, const std::string&) {
@@ -180,6 +181,22 @@ std::int32_t DaemonObserver::flagsBetween(double from_s, double to_s) const {
   return flags;
 }
 
+double DaemonObserver::firstFlagged(std::int32_t flags) const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  for (std::size_t i = 0; i < status_times_.size(); ++i)
+    if ((status_flags_[i] & flags) != 0) return status_times_[i];
+  return -1.0;
+}
+
+std::int64_t DaemonObserver::largestMissedCyclesRise(double from_s, double to_s) const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  std::int64_t rise = 0;
+  for (std::size_t i = 1; i < status_times_.size(); ++i)
+    if (status_times_[i] >= from_s && status_times_[i] <= to_s)
+      rise = std::max(rise, status_missed_cycles_[i] - status_missed_cycles_[i - 1]);
+  return rise;
+}
+
 std::int64_t DaemonObserver::statusCount() const {
   const std::lock_guard<std::mutex> lock(mutex_);
   return statuses_;
@@ -210,7 +227,8 @@ DaemonStack::DaemonStack(const std::string& name, const StackOptions& options)
   // As in tools/demo: joint brakes hold the simulated arm until the daemon has enabled it.
   std::vector<std::string> simarm{binary("cosmik-simarm"), "--config", config_, "--bus", "loopback:cosmik-arm:1/2",
                                   "--fifo-priority", "70", "--brakes", "--comm-timeout-ms",
-                                  std::to_string(options.simarm_comm_timeout_ms)};
+                                  std::to_string(options.simarm_comm_timeout_ms),
+                                  "--held-off-log", simarmHeldOffLog().string()};
   simarm.insert(simarm.end(), options.simarm_args.begin(), options.simarm_args.end());
   simarm_ = std::make_unique<ChildProcess>(simarm, (dir_ / "simarm.log").string());
   daemon_ = std::make_unique<ChildProcess>(std::vector<std::string>{binary("cosmikd"), "--config", config_},
@@ -227,6 +245,69 @@ DaemonStack::~DaemonStack() {
   if (daemon_) daemon_->stop(SIGTERM, std::chrono::milliseconds(5000));
   if (simarm_) simarm_->stop(SIGTERM, std::chrono::milliseconds(2000));
   if (human_) human_->stop(SIGTERM, std::chrono::milliseconds(2000));
+}
+
+HostStall hostStallBehindTheFault(DaemonStack& stack, const DaemonObserver& obs, int missed_reply_limit, double since_s) {
+  HostStall h;
+  const double share = obs.steal().stealShareBetween(since_s, DaemonObserver::now());
+  h.starved = share >= HostStall::kStealShare;
+  std::ostringstream out;
+  out.precision(1);
+  out << std::fixed << "the hypervisor took " << 100.0 * share << " % of the CPU time (steal) over the attempt";
+  const std::int32_t faults = ~(+status_t::FAULT_PLANNER_HEARTBEAT | +status_t::FAULT_HUMAN_DATA_STALE);
+  const std::optional<status_t> s = obs.status();
+  if (!s || (s->fault_flags & faults) == 0) {
+    h.stalled = h.starved;
+    h.text = out.str();
+    return h;
+  }
+  h.faulted = true;
+  const double t_fault = obs.firstFlagged(faults);
+  out << "; '" << s->fault_text << "': ";
+  const double steal_ms = obs.steal().stealMsBetween(t_fault - 0.5, t_fault + 0.05);
+  out << "the hypervisor took " << steal_ms << " ms of CPU time (steal) in the 0.5 s before; ";
+  h.stalled = steal_ms >= HostStall::kStealMs;
+  const std::int64_t skipped = obs.largestMissedCyclesRise(t_fault - 1.0, t_fault + 0.05);
+  if (skipped >= HostStall::kStalledCycles) {
+    h.stalled = true;
+    out << "the torque loop skipped " << skipped << " cycles at once in the second before";
+  }
+  const bool missed = (s->fault_flags & status_t::FAULT_MISSED_REPLIES) != 0;
+  const bool delayed = (s->fault_flags & (+status_t::FAULT_VELOCITY_LIMIT | +status_t::FAULT_TORQUE_LIMIT)) != 0;
+  if (missed || delayed) {
+    stack.simarm().stop(SIGTERM, std::chrono::milliseconds(2000));
+    // Hold-offs that ended in the half second before the fault was seen (status_t comes every
+    // 20 ms, so up to 50 ms after it): the longest, and their sum.
+    double longest_ms = 0.0;
+    double total_ms = 0.0;
+    std::ifstream log(stack.simarmHeldOffLog());
+    long long from_ns = 0;
+    long long length_us = 0;
+    while (log >> from_ns >> length_us) {
+      const double end_s = 1e-9 * static_cast<double>(from_ns) + 1e-6 * static_cast<double>(length_us);
+      if (end_s < t_fault - 0.5 || end_s > t_fault + 0.05) continue;
+      longest_ms = std::max(longest_ms, 1e-3 * static_cast<double>(length_us));
+      total_ms += 1e-3 * static_cast<double>(length_us);
+    }
+    out << (skipped >= HostStall::kStalledCycles ? "; " : "") << "in the 0.5 s before, cosmik-simarm was held off the CPU for " << total_ms
+        << " ms, at most " << longest_ms << " ms at once";
+    if (missed && longest_ms >= missed_reply_limit - 2) {
+      h.stalled = true;
+      out << " (the limit is " << missed_reply_limit << " missed replies)";
+    }
+    // Answers that late reach the loop a cycle or more after their command, as the same
+    // measurement the 2 ms reply-delay row makes end in this fault; a real motor answers in
+    // microseconds.
+    if (delayed && total_ms >= HostStall::kLateAnswersMs) {
+      h.stalled = true;
+      out << " (late feedback destabilises the host-side PD)";
+    }
+  } else if (!h.stalled) {
+    out << "the torque loop skipped at most " << skipped << " cycles at once in the second before";
+  }
+  h.stalled = h.stalled || h.starved;
+  h.text = out.str();
+  return h;
 }
 
 std::string DaemonStack::logs() const {

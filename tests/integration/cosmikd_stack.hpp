@@ -24,6 +24,7 @@
 #include "cosmik/status_t.hpp"
 #include "tests/support/child_process.hpp"
 #include "tests/support/private_netns.hpp"
+#include "tests/support/steal_recorder.hpp"
 
 namespace cosmik::test {
 
@@ -48,12 +49,19 @@ class DaemonObserver {
   [[nodiscard]] std::vector<double> statusTimes() const;  ///< receive times of status_t. [s]
   /// OR of status_t.fault_flags over the messages received in [from_s, to_s].
   [[nodiscard]] std::int32_t flagsBetween(double from_s, double to_s) const;
+  /// Receive time of the first status_t whose fault_flags has any bit of `flags` (< 0: none). [s]
+  [[nodiscard]] double firstFlagged(std::int32_t flags) const;
+  /// The largest rise of status_t.missed_cycles (torque-loop deadlines skipped) from one status_t
+  /// to the next among those received in [from_s, to_s].
+  [[nodiscard]] std::int64_t largestMissedCyclesRise(double from_s, double to_s) const;
   [[nodiscard]] std::int64_t statusCount() const;
   /// The newest human_capsules_t on COSMIK_HUMAN_CAPSULES (the estimator's, or a test's).
   [[nodiscard]] std::optional<human_capsules_t> human() const;
   /// Waits until `pred(status)` holds (polling the newest status) or the timeout passes.
   bool waitForStatus(const std::function<bool(const status_t&)>& pred, std::chrono::milliseconds timeout) const;
   lcm::LCM& lcm() { return lcm_; }
+  /// The hypervisor's steal time while this observer lived.
+  [[nodiscard]] const StealRecorder& steal() const { return steal_; }
 
   static double now();
 
@@ -71,10 +79,12 @@ class DaemonObserver {
   std::vector<double> plan_times_;
   std::vector<double> status_times_;
   std::vector<std::int32_t> status_flags_;
+  std::vector<std::int64_t> status_missed_cycles_;
   std::optional<human_capsules_t> human_;
   double last_human_s_ = 0.0;  ///< observer thread only
   std::atomic<bool> stop_{false};
   std::thread thread_;
+  StealRecorder steal_;
 };
 
 struct StackOptions {
@@ -101,6 +111,9 @@ class DaemonStack {
   void startHuman(const std::string& script, const std::vector<std::string>& args);
   [[nodiscard]] const std::filesystem::path& dir() const { return dir_; }
   [[nodiscard]] const std::string& config() const { return config_; }
+  /// cosmik-simarm's --held-off-log: written when it exits ("FROM_NS LENGTH_US" per line,
+  /// CLOCK_MONOTONIC, the clock of DaemonObserver::now()).
+  [[nodiscard]] std::filesystem::path simarmHeldOffLog() const { return dir_ / "simarm_held_off.log"; }
   /// Logs of every process, for failure messages.
   [[nodiscard]] std::string logs() const;
 
@@ -109,6 +122,35 @@ class DaemonStack {
   std::string config_;
   std::unique_ptr<ChildProcess> human_, daemon_, simarm_;
 };
+
+/// What the host did behind the fault the daemon reports, if anything. On a shared machine the
+/// hypervisor holds the whole VM off the CPU now and then (steal time; 10-300 ms seen), which a
+/// robot PC never does, and a fault that follows is the host's doing:
+///  - kStealMs of steal time or more in the 0.5 s before any fault;
+///  - with or without a fault, steal of kStealShare of the CPU time or more since `since_s`
+///    (the start of the attempt): the 1 kHz processes then measure the host, not the daemon
+///    (a quiet host here steals well under 1 %; busy phases 20-60 % were seen);
+///  - cosmik-simarm held off for missed_reply_limit - 2 ms or more in the 0.5 s before a
+///    missed-replies fault: its motors fell silent while the torque loop ran on;
+///  - cosmik-simarm held off for kLateAnswersMs in all in the 0.5 s before a velocity or torque
+///    limit fault: its late answers are feedback a cycle or more old, which makes the host-side
+///    PD oscillate (the 2 ms reply-delay row's reaction);
+///  - the torque loop skipping kStalledCycles cycles or more between two status_t in the second
+///    before any fault: it sent nothing, and the simulated motors kept the last torque meanwhile.
+struct HostStall {
+  static constexpr std::int64_t kStalledCycles = 20;
+  static constexpr double kLateAnswersMs = 10.0;
+  static constexpr double kStealMs = 20.0;
+  static constexpr double kStealShare = 0.05;
+  /// An attempt starts after a second under this share of steal (waitForAQuietHost).
+  static constexpr double kQuietShare = 0.02;
+  bool faulted = false;  ///< the newest status_t reports a fault (planner heartbeat, stale person aside)
+  bool starved = false;  ///< the hypervisor took kStealShare of the CPU time or more
+  bool stalled = false;  ///< the host is behind it
+  std::string text;      ///< the fault and what was found
+};
+/// Reads cosmik-simarm's held-off log, so stops it first when a fault is reported.
+HostStall hostStallBehindTheFault(DaemonStack& stack, const DaemonObserver& obs, int missed_reply_limit, double since_s);
 
 std::string binary(const char* name);
 

@@ -25,6 +25,7 @@ std::pair<std::string, std::string> FaultRow::appendConfig(const std::string& ya
 
 void FaultRow::startMoving(const std::string& name, const StackOptions& options, double speed_rad_s) {
   name_ = name;
+  waitForAQuietHost(HostStall::kQuietShare, std::chrono::seconds(30));
   stack_ = std::make_unique<DaemonStack>(name, options);
   obs_ = std::make_unique<DaemonObserver>();
   t_start_ = DaemonObserver::now();
@@ -56,6 +57,21 @@ nlohmann::json FaultRow::pickPlaceSummary(std::chrono::seconds timeout) {
     return {};
   }
   return nlohmann::json::parse(in);
+}
+
+bool FaultRow::repeatAfterAHostStall(int missed_reply_limit, int attempt, const nlohmann::json& summary, bool spoilt) {
+  const HostStall h = hostStallBehindTheFault(*stack_, *obs_, missed_reply_limit, t_start_);
+  if (!h.faulted) {
+    spoilt = spoilt || (summary.is_object() && (summary.value("goals_reached", 0) != 3 ||
+                                                summary.value("collided_while_moving", false)));
+    if (!h.starved || !spoilt) return false;
+  }
+  const bool repeat = h.stalled && attempt < kAttempts;
+  std::printf("attempt %d: %s: %s\n", attempt, h.text.c_str(),
+              repeat ? "a host stall, repeated" : h.stalled ? "a host stall, but the last attempt" : "no host stall explains it");
+  std::fflush(stdout);
+  if (repeat) tearDownStack();
+  return repeat;
 }
 
 double FaultRow::timeWhen(const std::function<bool(const status_t&)>& pred, std::chrono::milliseconds timeout) {

@@ -33,6 +33,11 @@ class FaultRow : public ::testing::Test {
   /// The production value of systemd/cosmikd.yaml, for the CAN rows (the simulated config allows
   /// 20 for the host stalls of a shared machine).
   static constexpr const char* kProductionMissedReplyLimit = "  missed_reply_limit: 5";
+  static constexpr int kProductionMissedReplies = 5;
+  /// missed_reply_limit of daemon/cosmikd_sim.yaml, which the other rows run with.
+  static constexpr int kSimMissedReplies = 20;
+  /// Attempts of a row whose earlier attempts a host stall spoilt (repeatAfterAHostStall).
+  static constexpr int kAttempts = 4;
   /// A config edit appending `yaml` (top-level keys) to the simulated config.
   static std::pair<std::string, std::string> appendConfig(const std::string& yaml);
 
@@ -58,6 +63,15 @@ class FaultRow : public ::testing::Test {
   /// Asserts the invariants over everything recorded so far (status gaps up to `daemon_end_s`,
   /// default now) and prints one line for the matrix: the row, its `reaction`, the margins.
   RowMargins expectInvariants(const nlohmann::json& summary, const std::string& reaction, double daemon_end_s = -1.0);
+
+  /// For an attempt that ended in a fault its own fault does not explain, or on a starved host:
+  /// when the host stalled the simulated arm or the torque loop just before the fault, or took
+  /// a large share of the CPU over the attempt (hostStallBehindTheFault), prints the evidence,
+  /// tears the attempt down and returns true (below kAttempts) for the caller to repeat it.
+  /// A starved attempt without a fault is repeated only when `summary` (cosmik-pick-place's, if
+  /// given) shows it spoilt: fewer than three goals, or contact while moving, or `spoilt`.
+  /// Otherwise prints why not (after a fault) and returns false: the attempt is judged as it is.
+  bool repeatAfterAHostStall(int missed_reply_limit, int attempt, const nlohmann::json& summary = {}, bool spoilt = false);
 
   /// Polls the newest status_t until `pred` holds; returns when it was seen (< 0: not within `timeout`).
   double timeWhen(const std::function<bool(const status_t&)>& pred, std::chrono::milliseconds timeout);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <random>
 #include <stdexcept>
 #include <vector>
 
@@ -302,6 +303,50 @@ TEST(TorqueLoop, MissedRepliesFaultDampsTheOtherJointsThenDisables) {
   EXPECT_EQ(rig.last.fault_reason, FaultReason::kMissedReplies) << "the reason stays latched";
 }
 
+/// Tracks the shuttle with every reply lost at random with probability `p_missing` (seeded, in
+/// simulated time: no host stall can add to the losses) until a fault or `seconds`; returns the
+/// cycles run.
+int trackWithRandomReplyLoss(LoopRig& rig, double p_missing, double seconds, unsigned seed) {
+  const CosineShuttle shuttle{qReady(), 0.3, rig.nowS()};
+  std::mt19937 rng(seed);
+  std::bernoulli_distribution lost(p_missing);
+  const int cycles = static_cast<int>(seconds * 1000);
+  for (int k = 0; k < cycles; ++k) {
+    if (k % 20 == 0) {
+      rig.beat();
+      rig.publishPlan(shuttle);
+    }
+    for (int j = 0; j < kDof; ++j) rig.io.drop_reply[static_cast<std::size_t>(j)] = lost(rng);
+    rig.cycle();
+    if (rig.last.mode == LoopMode::kFault) return k + 1;
+  }
+  return cycles;
+}
+
+// The fault matrix's frame-loss rows run the simulated motors as a process on a shared host,
+// where being held off the CPU silences them for milliseconds; here the loss is the only cause.
+// At the production limit of 5 in a row: 1 % frame loss each way (a reply missing with
+// p = 1 - 0.99^2) is ridden through, 20 % (p = 0.36) faults within a fraction of a second.
+TEST(TorqueLoop, OnePercentFrameLossIsRiddenThroughAndTwentyPercentFaultsAtTheProductionLimit) {
+  TorqueLoopConfig config;
+  config.missed_reply_limit = 5;
+  {
+    LoopRig rig(config);
+    const double p = 1.0 - 0.99 * 0.99;
+    EXPECT_EQ(trackWithRandomReplyLoss(rig, p, 30.0, 1), 30000) << toString(rig.last.fault_reason) << " on joint " << static_cast<int>(rig.last.fault_joint);
+    EXPECT_EQ(rig.last.counters.faults, 0u);
+    const double missed = static_cast<double>(rig.last.counters.missed_replies) / (30000.0 * kDof);
+    EXPECT_NEAR(missed, p, 0.002) << "the loss was not what was asked";
+  }
+  {
+    LoopRig rig(config);
+    const int cycles = trackWithRandomReplyLoss(rig, 1.0 - 0.8 * 0.8, 5.0, 2);
+    ASSERT_EQ(rig.last.mode, LoopMode::kFault);
+    EXPECT_EQ(rig.last.fault_reason, FaultReason::kMissedReplies);
+    EXPECT_LT(cycles, 300) << "20 % loss ran " << cycles << " cycles before its fault";
+  }
+}
+
 TEST(TorqueLoop, BusOffFaults) {
   LoopRig rig;
   moveForHalfASecond(rig);
@@ -556,10 +601,15 @@ TEST(TorqueLoop, HoldLatchesAtTheFirstCompleteFeedbackNotBefore) {
       EXPECT_DOUBLE_EQ(rig.last.tau_cmd_Nm[j], -control::defaultPandaGains().kd_Nms_rad[j] * rig.last.v_rad_s[j]) << "joint " << j;
     }
     EXPECT_TRUE(dampingOnlyCommand(rig.loop.pendingCommand())) << "cycle " << k;
+    EXPECT_FALSE(rig.last.pose_known) << "joint 4's 0 rad is no measurement (robot_state_t is not published)";
+    const RobotStateSample* st = rig.state->tryReadFromReader();
+    ASSERT_NE(st, nullptr);
+    EXPECT_FALSE(st->valid) << "the planner must not plan from joint 4 at 0 rad";
   }
   rig.io.drop_reply[3] = false;
   rig.cycle();
   ASSERT_EQ(rig.last.mode, LoopMode::kHold);
+  EXPECT_TRUE(rig.last.pose_known);
   Eigen::VectorXd q_hold(kDof);
   for (int j = 0; j < kDof; ++j) {
     EXPECT_EQ(rig.last.q_ref_rad[j], rig.last.q_rad[j]) << "held where the first complete feedback put it, joint " << j;
@@ -571,6 +621,14 @@ TEST(TorqueLoop, HoldLatchesAtTheFirstCompleteFeedbackNotBefore) {
     for (int j = 0; j < kDof; ++j) ASSERT_EQ(rig.last.q_ref_rad[j], q_hold[j]) << "latched once, cycle " << k;
   }
   EXPECT_EQ(rig.last.counters.faults, 0u);
+  // From then on a missed reply leaves the joint's last measurement in the planner's state.
+  const double q4 = rig.last.q_rad[3];
+  rig.io.drop_reply[3] = true;
+  rig.cycle();
+  const RobotStateSample* st = rig.state->tryReadFromReader();
+  ASSERT_NE(st, nullptr);
+  EXPECT_TRUE(st->valid);
+  EXPECT_EQ(st->q_rad[3], q4);
 }
 
 TEST(TorqueLoop, FaultBeforeTheFirstCompleteFeedbackCommandsNoGravityTorque) {

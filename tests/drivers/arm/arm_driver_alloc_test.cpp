@@ -1,5 +1,6 @@
 // exchange() over the in-process bus: no heap allocation in 10,000 cycles (counted on the
 // driver's thread only; the fake motors run in their own thread).
+#include <cstdint>
 #include <cstdio>
 #include <optional>
 
@@ -44,13 +45,15 @@ TEST(ArmDriverAllocation, TenThousandExchangesDoNotAllocate) {
   std::printf("fresh cycles: %d of 10000\n", fresh_cycles);
 
   // The missed-reply and fault paths: one motor silent (short deadline), one reporting an error.
+  // A host stall past 50 ms in the first part may have cost motor 4 a reply already.
+  const std::uint64_t missed_before = driver->counters(3).missed;
   fake.edit(3, [](auto& m) { m.silent = true; });
   fake.edit(2, [](auto& m) { m.fault_code = 0xA; });
   counter.emplace(cosmik::test::AllocationCounter::Scope::kThisThread);
   for (int k = 0; k < 200; ++k) exchange(std::chrono::microseconds(300));
   EXPECT_EQ(counter->count(), 0u);
   counter.reset();
-  EXPECT_EQ(driver->counters(3).missed, 200u);
+  EXPECT_EQ(driver->counters(3).missed - missed_before, 200u);
   EXPECT_EQ(fb.consecutive_missed[3], 200u);
   EXPECT_FALSE(fb.fault[3]) << "silence is not a motor-reported error";
   EXPECT_TRUE(fb.fault[2]);

@@ -71,7 +71,11 @@ class SimArmInProcess : public ::testing::Test {
 };
 
 TEST_F(SimArmInProcess, HoldsReadyPoseWithGravityCompensation) {
-  start();
+  // The holding loop is an ordinary thread that a loaded machine (ctest -j2, sanitizers) holds
+  // off for tens of milliseconds; the motors' timeout is the next test's subject, not this one's.
+  SimArmOptions o;
+  o.comm_timeout = 1s;
+  start(o);
   ASSERT_TRUE(driver->enableAll(2s)) << driver->lastError();
   arm::JointFeedback fb;
   std::uint64_t missed_cycles = 0;

@@ -1,0 +1,91 @@
+#include "tests/support/steal_recorder.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace cosmik::test {
+namespace {
+
+double nowS() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+
+}  // namespace
+
+double stealMs() {
+  // "cpu  user nice system idle iowait irq softirq steal ..." in USER_HZ ticks.
+  std::ifstream stat("/proc/stat");
+  std::string line;
+  if (!std::getline(stat, line) || line.rfind("cpu ", 0) != 0) return 0.0;
+  std::istringstream fields(line.substr(4));
+  unsigned long long v[8] = {};
+  for (unsigned long long& x : v)
+    if (!(fields >> x)) return 0.0;
+  return 1e3 * static_cast<double>(v[7]) / static_cast<double>(::sysconf(_SC_CLK_TCK));
+}
+
+bool waitForAQuietHost(double max_share, std::chrono::seconds timeout) {
+  const double cpus = static_cast<double>(std::thread::hardware_concurrency());
+  const double t0 = nowS();
+  double share = 0.0;
+  for (;;) {
+    const double before = stealMs();
+    std::this_thread::sleep_for(std::chrono::seconds(1));
+    share = (stealMs() - before) / (1e3 * cpus);
+    if (share < max_share) break;
+    if (nowS() - t0 >= static_cast<double>(timeout.count())) {
+      std::printf("host: the hypervisor still took %.0f %% of the CPU time after %.0f s of waiting; going ahead\n",
+                  100.0 * share, nowS() - t0);
+      std::fflush(stdout);
+      return false;
+    }
+  }
+  if (nowS() - t0 > 1.5) {
+    std::printf("host: waited %.0f s for a second with under %.0f %% steal\n", nowS() - t0, 100.0 * max_share);
+    std::fflush(stdout);
+  }
+  return true;
+}
+
+StealRecorder::StealRecorder() {
+  samples_.reserve(60'000);
+  thread_ = std::thread([this] {
+    while (!stop_.load(std::memory_order_relaxed)) {
+      const Sample s{nowS(), stealMs()};
+      {
+        const std::lock_guard<std::mutex> lock(mutex_);
+        samples_.push_back(s);
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+  });
+}
+
+StealRecorder::~StealRecorder() {
+  stop_.store(true);
+  thread_.join();
+}
+
+double StealRecorder::stealMsBetween(double from_s, double to_s) const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  // The last sample before `from_s` to the first after `to_s`: steal within a sampling interval
+  // is not placed more finely than that.
+  double first = -1.0;
+  double last = -1.0;
+  for (const Sample& s : samples_) {
+    if (s.t_s <= from_s || first < 0.0) first = s.steal_ms;
+    last = s.steal_ms;
+    if (s.t_s >= to_s) break;
+  }
+  return first < 0.0 ? 0.0 : last - first;
+}
+
+double StealRecorder::stealShareBetween(double from_s, double to_s) const {
+  const double cpu_ms = 1e3 * (to_s - from_s) * static_cast<double>(std::thread::hardware_concurrency());
+  return cpu_ms > 0.0 ? stealMsBetween(from_s, to_s) / cpu_ms : 0.0;
+}
+
+}  // namespace cosmik::test
