@@ -214,11 +214,17 @@ TEST_F(CanFaults, TwoMillisecondReplyDelayEndsInAFaultStop) {
   COSMIK_RUN_IN_PRIVATE_NETNS();
   // A reply 2 ms late lands in the cycle two periods on, just after that cycle's command: MIT
   // replies carry no sequence number, so it looks like a prompt answer and the feedback is
-  // silently 2 ms old. With host-side PD (the simulated config) the loop then oscillates until
+  // silently 2 ms old. With host-side PD (production's; this row's) the loop oscillates until
   // its velocity or torque margin trips; what must hold is the fault stop. The overshoot up to
   // that trip is reported, not bounded (see the row's line).
   const double t_inject =
-      startAndInject("delay2ms", [](int) { return canRow({"--reply-delay-ms", "2"}); },
+      startAndInject("delay2ms",
+                     [](int) {
+                       // Host-side PD, which the late feedback reaches (the production default).
+                       StackOptions o = canRow({"--reply-delay-ms", "2"});
+                       o.config_edits.emplace_back("  pd_location: motor", "  pd_location: host");
+                       return o;
+                     },
                      status_t::FAULT_MISSED_REPLIES, -1, 0ms);
   const std::string reaction =
       expectFaultStop(+status_t::FAULT_MISSED_REPLIES | +status_t::FAULT_VELOCITY_LIMIT | +status_t::FAULT_TORQUE_LIMIT, -1,

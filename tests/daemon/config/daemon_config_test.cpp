@@ -79,7 +79,7 @@ TEST(DaemonConfig, ShippedFilesLoadWithTheirDocumentedValues) {
   EXPECT_EQ(sim.arm.buses.at(0).uri, "loopback:cosmik-arm:0/2");
   EXPECT_FALSE(sim.require_rt);
   EXPECT_TRUE(sim.accept_remote_commands);
-  EXPECT_EQ(sim.torque_loop.pd_location, PdLocation::kHost);
+  EXPECT_EQ(sim.torque_loop.pd_location, PdLocation::kMotor);
   EXPECT_EQ(sim.human.stale_policy, StaleHumanPolicy::kStop);
 }
 
@@ -92,7 +92,7 @@ TEST(DaemonConfig, EveryMistakeNamesItsKey) {
       {"  priority: 80 ", "  priority: high ", "torque_loop.priority: expected a whole number, got 'high'"},
       {"  priority: 80 ", "  priority: 120 ", "torque_loop.priority: must be 0 .* or 1..99"},
       {"  missed_reply_limit: 20", "  missed_reply_limit: 0", "torque_loop.missed_reply_limit: must be >= 1"},
-      {"  missed_reply_limit: 20", "  pd_location: elsewhere", "torque_loop.pd_location: expected one of host, motor"},
+      {"  pd_location: motor", "  pd_location: elsewhere", "torque_loop.pd_location: expected one of host, motor"},
       {"  stale_policy: stop", "  stale_policy: ignore", "human.stale_policy: expected one of stop, inflate"},
       {"  stale_policy: stop", "  stale_polcy: stop", "human.stale_polcy: unknown key"},
       {"require_rt: false", "require_rt: maybe", "require_rt: expected true or false"},
