@@ -295,12 +295,11 @@ HostStall hostStallBehindTheFault(DaemonStack& stack, const DaemonObserver& obs,
       h.stalled = true;
       out << " (the limit is " << missed_reply_limit << " missed replies)";
     }
-    // Answers that late reach the loop a cycle or more after their command, as the same
-    // measurement the 2 ms reply-delay row makes end in this fault; a real motor answers in
-    // microseconds.
+    // Answers that late reach the loop a cycle or more after their command: old feedback, which
+    // the 2 ms reply-delay row shows ending in this fault; a real motor answers in microseconds.
     if (delayed && total_ms >= HostStall::kLateAnswersMs) {
       h.stalled = true;
-      out << " (late feedback destabilises the host-side PD)";
+      out << " (late answers are old feedback)";
     }
   } else if (!h.stalled) {
     out << "the torque loop skipped at most " << skipped << " cycles at once in the second before";

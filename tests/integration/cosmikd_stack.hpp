@@ -133,8 +133,8 @@ class DaemonStack {
 ///  - cosmik-simarm held off for missed_reply_limit - 2 ms or more in the 0.5 s before a
 ///    missed-replies fault: its motors fell silent while the torque loop ran on;
 ///  - cosmik-simarm held off for kLateAnswersMs in all in the 0.5 s before a velocity or torque
-///    limit fault: its late answers are feedback a cycle or more old, which makes the host-side
-///    PD oscillate (the 2 ms reply-delay row's reaction);
+///    limit fault: its late answers are feedback a cycle or more old, which makes a host-side PD
+///    oscillate (the 2 ms reply-delay row's reaction);
 ///  - the torque loop skipping kStalledCycles cycles or more between two status_t in the second
 ///    before any fault: it sent nothing, and the simulated motors kept the last torque meanwhile.
 struct HostStall {
