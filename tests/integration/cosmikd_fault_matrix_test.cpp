@@ -59,7 +59,9 @@ StackOptions canRow(std::vector<std::string> simarm_args, bool production_limit 
   StackOptions o;
   o.simarm_args = std::move(simarm_args);
   o.simarm_args.push_back("--faults-on-sigusr1");
-  if (production_limit) o.config_edits = {{"  missed_reply_limit: 20", FaultRow::kProductionMissedReplyLimit}};
+  const auto limit = [](int n) { return "  missed_reply_limit: " + std::to_string(n); };
+  if (production_limit)
+    o.config_edits = {{limit(FaultRow::kSimMissedReplies), limit(FaultRow::kProductionMissedReplies)}};
   return o;
 }
 

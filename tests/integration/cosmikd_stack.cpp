@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "lcmtypes/wire_check.hpp"
+#include "tests/support/held_off_log.hpp"
 
 namespace cosmik::test {
 namespace {
@@ -280,14 +281,11 @@ HostStall hostStallBehindTheFault(DaemonStack& stack, const DaemonObserver& obs,
     // 20 ms, so up to 50 ms after it): the longest, and their sum.
     double longest_ms = 0.0;
     double total_ms = 0.0;
-    std::ifstream log(stack.simarmHeldOffLog());
-    long long from_ns = 0;
-    long long length_us = 0;
-    while (log >> from_ns >> length_us) {
-      const double end_s = 1e-9 * static_cast<double>(from_ns) + 1e-6 * static_cast<double>(length_us);
+    for (const HeldOff& held : readHeldOffLog(stack.simarmHeldOffLog().string())) {
+      const double end_s = 1e-9 * static_cast<double>(held.from_ns) + 1e-6 * static_cast<double>(held.length_us);
       if (end_s < t_fault - 0.5 || end_s > t_fault + 0.05) continue;
-      longest_ms = std::max(longest_ms, 1e-3 * static_cast<double>(length_us));
-      total_ms += 1e-3 * static_cast<double>(length_us);
+      longest_ms = std::max(longest_ms, 1e-3 * static_cast<double>(held.length_us));
+      total_ms += 1e-3 * static_cast<double>(held.length_us);
     }
     out << (skipped >= HostStall::kStalledCycles ? "; " : "") << "in the 0.5 s before, cosmik-simarm was held off the CPU for " << total_ms
         << " ms, at most " << longest_ms << " ms at once";

@@ -30,9 +30,8 @@ struct RowMargins {
 
 class FaultRow : public ::testing::Test {
  public:
-  /// The production value of systemd/cosmikd.yaml, for the CAN rows whose reaction depends on it
+  /// missed_reply_limit of systemd/cosmikd.yaml, for the CAN rows whose reaction depends on it
   /// (5 % and 20 % loss; the simulated config allows 20 for the host stalls of a shared machine).
-  static constexpr const char* kProductionMissedReplyLimit = "  missed_reply_limit: 5";
   static constexpr int kProductionMissedReplies = 5;
   /// missed_reply_limit of daemon/cosmikd_sim.yaml, which the other rows run with.
   static constexpr int kSimMissedReplies = 20;

@@ -61,6 +61,7 @@
 #include "rt/periodic_loop.hpp"
 #include "rt/thread_setup.hpp"
 #include "rt/triple_buffer.hpp"
+#include "tests/support/held_off_log.hpp"
 
 namespace cosmik::daemon {
 namespace {
@@ -340,7 +341,7 @@ struct RowResult {
   std::string child_output;
   /// When cosmik-simarm was held off the CPU (its --held-off-log): start on CLOCK_MONOTONIC [ns]
   /// and length [us].
-  std::vector<std::pair<std::int64_t, std::int64_t>> sim_held_off;
+  std::vector<test::HeldOff> sim_held_off;
   bool child_clean_exit = false;
   std::int64_t last_beat_ns = 0;   ///< the planner's last heartbeat. [ns]
   std::int64_t last_plan_t_ns = 0; ///< t_start of the last plan published. [ns]
@@ -357,15 +358,6 @@ TorqueLoopConfig loopConfig(const arm::ArmDriverConfig& arm) {
   TorqueLoopConfig c;
   c.reply_budget = arm.reply_deadline;
   return c;
-}
-
-/// cosmik-simarm's --held-off-log file: "FROM_NS LENGTH_US" per line.
-std::vector<std::pair<std::int64_t, std::int64_t>> readHeldOff(const std::string& path) {
-  std::vector<std::pair<std::int64_t, std::int64_t>> out;
-  std::ifstream in(path);
-  std::int64_t from_ns = 0, length_us = 0;
-  while (in >> from_ns >> length_us) out.emplace_back(from_ns, length_us);
-  return out;
 }
 
 /// Runs one row: spawns cosmik-simarm on a fresh loopback bus, waits for it, enables from the
@@ -530,7 +522,7 @@ RowResult runRow(const RowConfig& cfg, const model::RobotDescription& desc) {
   r.last_plan_t_ns = last_plan_t_ns.load();
   r.plans_published = plans_published.load();
   r.child_output = child.stop();
-  r.sim_held_off = readHeldOff(held_off_path);
+  r.sim_held_off = test::readHeldOffLog(held_off_path);
   std::remove(held_off_path.c_str());
   r.child_clean_exit = child.exitedCleanly();
   return r;

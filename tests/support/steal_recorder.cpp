@@ -13,6 +13,12 @@ namespace {
 
 double nowS() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
+/// `steal_ms` as a share of all CPUs' time over `seconds`.
+double shareOfCpuTime(double steal_ms, double seconds) {
+  const double cpu_ms = 1e3 * seconds * static_cast<double>(std::thread::hardware_concurrency());
+  return cpu_ms > 0.0 ? steal_ms / cpu_ms : 0.0;
+}
+
 }  // namespace
 
 double stealMs() {
@@ -28,13 +34,12 @@ double stealMs() {
 }
 
 bool waitForAQuietHost(double max_share, std::chrono::seconds timeout) {
-  const double cpus = static_cast<double>(std::thread::hardware_concurrency());
   const double t0 = nowS();
   double share = 0.0;
   for (;;) {
     const double before = stealMs();
     std::this_thread::sleep_for(std::chrono::seconds(1));
-    share = (stealMs() - before) / (1e3 * cpus);
+    share = shareOfCpuTime(stealMs() - before, 1.0);
     if (share < max_share) break;
     if (nowS() - t0 >= static_cast<double>(timeout.count())) {
       std::printf("host: the hypervisor still took %.0f %% of the CPU time after %.0f s of waiting; going ahead\n",
@@ -84,8 +89,7 @@ double StealRecorder::stealMsBetween(double from_s, double to_s) const {
 }
 
 double StealRecorder::stealShareBetween(double from_s, double to_s) const {
-  const double cpu_ms = 1e3 * (to_s - from_s) * static_cast<double>(std::thread::hardware_concurrency());
-  return cpu_ms > 0.0 ? stealMsBetween(from_s, to_s) / cpu_ms : 0.0;
+  return shareOfCpuTime(stealMsBetween(from_s, to_s), to_s - from_s);
 }
 
 }  // namespace cosmik::test
