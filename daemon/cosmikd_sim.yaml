@@ -20,14 +20,14 @@ arm:
 
 torque_loop:
   priority: 80                # used when permitted (root, CAP_SYS_NICE); a warning otherwise
+  # cosmik-simarm runs on this CPU too, at SCHED_FIFO 90: it answers each command at once, and
+  # when the host takes this CPU away (a VM's steal time) both are held off together. A real
+  # motor's controller is never held off alone; a simulated arm on another CPU would be.
+  cpus: [0]
   # The simulated motors close the PD themselves at every plant step, as in the HIL VM: when the
   # host holds the simulated arm off the CPU its late answers are old feedback, which made a
   # host-side PD oscillate into velocity faults (the 2 ms reply-delay row's reaction).
   pd_location: motor
-  # The simulated arm is an ordinary process on a shared machine: it is held off the CPU for
-  # several milliseconds now and then, which a real motor never is. 20 ms of silence still
-  # faults well inside the motors' 50 ms communication timeout.
-  missed_reply_limit: 20
 
 planner:
   mppi:

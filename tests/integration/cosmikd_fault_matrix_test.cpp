@@ -50,18 +50,11 @@ double speedAtDisable(std::vector<StateRecord>::const_iterator disabled) {
   return std::min(std::prev(disabled)->maxJointSpeed(), disabled->maxJointSpeed());
 }
 
-/// A CAN row's stack: the simulated arm starts `simarm_args`' faults at armSimFaults(). The
-/// daemon faults at the simulated config's limit of 20 missed replies in a row, or at the
-/// production limit of 5 for the rows whose reaction depends on it (`production_limit`); the
-/// other rows' reactions are the same at either, and 20 rides through the simulated arm being
-/// held off the CPU by a busy host.
-StackOptions canRow(std::vector<std::string> simarm_args, bool production_limit = false) {
+/// A CAN row's stack: the simulated arm starts `simarm_args`' faults at armSimFaults().
+StackOptions canRow(std::vector<std::string> simarm_args) {
   StackOptions o;
   o.simarm_args = std::move(simarm_args);
   o.simarm_args.push_back("--faults-on-sigusr1");
-  const auto limit = [](int n) { return "  missed_reply_limit: " + std::to_string(n); };
-  if (production_limit)
-    o.config_edits = {{limit(FaultRow::kSimMissedReplies), limit(FaultRow::kProductionMissedReplies)}};
   return o;
 }
 
@@ -113,7 +106,8 @@ class CanFaults : public FaultRow {
       }
     }
     EXPECT_GT(t_rest, 0.0) << "the arm did not come to rest after the fault\n" << logs();
-    out << "at rest " << (t_rest - t_fault) << " s later, motors disabled";
+    if (t_rest > 0.0) out << "at rest " << (t_rest - t_fault) << " s later, motors disabled";
+    else out << "never at rest";
     return out.str();
   }
 
@@ -121,25 +115,24 @@ class CanFaults : public FaultRow {
   /// An attempt is repeated when a host stall spoilt it (repeatAfterAHostStall): a missed-replies
   /// fault that the injected fault cannot have caused, because it was there at injection or it
   /// names another joint or flag than `flags`/`joint` (-1: any joint), after the host held the
-  /// simulated arm off the CPU for about the row's `missed_reply_limit` or stole its CPU time.
+  /// simulated arm off the CPU for about kMissedReplyLimit cycles or stole its CPU time.
   double startAndInject(const std::string& name, const std::function<StackOptions(int)>& options, std::int32_t flags,
-                        int joint, std::chrono::milliseconds within, int missed_reply_limit = kSimMissedReplies) {
+                        int joint, std::chrono::milliseconds within) {
     for (int attempt = 1;; ++attempt) {
       startMoving(name, options(attempt));
       const double t_inject = armSimFaults();
-      if (!spoiltByAHostStall(flags, joint, within, attempt, missed_reply_limit)) return t_inject;
+      if (!spoiltByAHostStall(flags, joint, within, attempt)) return t_inject;
     }
   }
 
-  bool spoiltByAHostStall(std::int32_t flags, int joint, std::chrono::milliseconds within, int attempt,
-                          int missed_reply_limit) {
+  bool spoiltByAHostStall(std::int32_t flags, int joint, std::chrono::milliseconds within, int attempt) {
     const auto anyFault = [](const status_t& s) { return (s.fault_flags & ~+status_t::FAULT_PLANNER_HEARTBEAT) != 0; };
     const bool at_injection = anyFault(*obs().status());
     if (!at_injection && timeWhen(anyFault, within) < 0.0) return false;
     const status_t s = *obs().status();
     const bool as_injected = flagged(s, flags) && (joint < 0 || s.fault_joint == joint);
     if (as_injected && !at_injection) return false;
-    return repeatAfterAHostStall(missed_reply_limit, attempt);
+    return repeatAfterAHostStall(attempt);
   }
 
   /// Fraction of motor replies that went missing since `before`.
@@ -153,11 +146,8 @@ class CanFaults : public FaultRow {
 
 TEST_F(CanFaults, OnePercentFrameLossIsRiddenThrough) {
   COSMIK_RUN_IN_PRIVATE_NETNS();
-  // At the simulated config's limit of 20 missed replies in a row, which rides through the
-  // simulated arm being held off the CPU for milliseconds on a shared host: the daemon carries
-  // on over the lossy bus through the whole three-goal sequence. At the production limit of 5
-  // the same loss is ridden through in simulated time, where nothing else silences a motor
-  // (torque_loop_test: OnePercentFrameLossIsRiddenThroughAndTwentyPercentFaults...).
+  // At the production limit of 5 missed replies in a row the daemon carries on over the lossy
+  // bus through the whole three-goal sequence: five in a row come once in 3e8 cycles per motor.
   for (int attempt = 1;; ++attempt) {
     startMoving("loss1", canRow({"--drop-rate", "0.01", "--seed", std::to_string(attempt)}));
     const double t_inject = armSimFaults();
@@ -167,7 +157,7 @@ TEST_F(CanFaults, OnePercentFrameLossIsRiddenThrough) {
     // Replies a host stall delayed count as missed too: a starved attempt that missed more than
     // the loss explains is repeated like one that faulted.
     const double missed = missedFraction(before, after, robot().model.dof());
-    if (repeatAfterAHostStall(kSimMissedReplies, attempt, summary, missed >= 0.05)) continue;
+    if (repeatAfterAHostStall(attempt, summary, missed >= 0.05)) continue;
     EXPECT_EQ(after.fault_flags & ~+status_t::FAULT_PLANNER_HEARTBEAT, 0) << after.fault_text << "\n" << logs();
     const int goals = summary.value("goals_reached", 0);
     EXPECT_EQ(goals, 3) << logs();
@@ -188,8 +178,8 @@ TEST_F(CanFaults, FivePercentFrameLossEitherRidesThroughOrStopsOnMissedReplies) 
   // with 7 motors the threshold trips about every 16 s. Both outcomes are legitimate; each
   // must look right.
   const double t_inject =
-      startAndInject("loss5", [](int attempt) { return canRow({"--drop-rate", "0.05", "--seed", std::to_string(5 + attempt)}, true); },
-                     status_t::FAULT_MISSED_REPLIES, -1, 0ms, kProductionMissedReplies);
+      startAndInject("loss5", [](int attempt) { return canRow({"--drop-rate", "0.05", "--seed", std::to_string(5 + attempt)}); },
+                     status_t::FAULT_MISSED_REPLIES, -1, 0ms);
   const status_t before = *obs().status();
   const nlohmann::json summary = pickPlaceSummary(90s);
   const status_t after = *obs().status();
@@ -212,8 +202,8 @@ TEST_F(CanFaults, FivePercentFrameLossEitherRidesThroughOrStopsOnMissedReplies) 
 TEST_F(CanFaults, TwentyPercentFrameLossStopsOnMissedReplies) {
   COSMIK_RUN_IN_PRIVATE_NETNS();
   const double t_inject =
-      startAndInject("loss20", [](int attempt) { return canRow({"--drop-rate", "0.2", "--seed", std::to_string(20 + attempt)}, true); },
-                     status_t::FAULT_MISSED_REPLIES, -1, 0ms, kProductionMissedReplies);
+      startAndInject("loss20", [](int attempt) { return canRow({"--drop-rate", "0.2", "--seed", std::to_string(20 + attempt)}); },
+                     status_t::FAULT_MISSED_REPLIES, -1, 0ms);
   const std::string reaction = expectFaultStop(status_t::FAULT_MISSED_REPLIES, -1, t_inject, 1s);
   expectInvariants(pickPlaceSummary(10s), reaction);
 }
@@ -309,7 +299,7 @@ TEST_F(PlannerFaults, A200MillisecondStallStopsTheArmThenPlanningResumes) {
     startMoving("planner_stall", plannerRow("stall"));
     t_flag = timeWhen([](const status_t& s) { return flagged(s, status_t::FAULT_PLANNER_HEARTBEAT); }, 5s);
     summary = pickPlaceSummary(90s);
-    if (!repeatAfterAHostStall(kSimMissedReplies, attempt, summary)) break;
+    if (!repeatAfterAHostStall(attempt, summary)) break;
   }
   EXPECT_GT(t_flag, 0.0) << "the stall never showed as a lost heartbeat\n" << logs();
   const auto [gap_from, gap_to] = longestPlanGap(obs().planTimes());
@@ -361,9 +351,18 @@ TEST_F(PlannerFaults, NanPlansAreRefusedAndTheArmComesToRest) {
   // Every further plan is refused too; the last good one is followed until it is 250 ms old
   // (max_plan_age_ms), then the loop decelerates to rest and holds. Never a fault: nothing is
   // wrong with the arm.
+  // How many the planner made depends on how much CPU it got: count them on plan_t.
+  const status_t s0 = *obs().status();
+  const double t0 = DaemonObserver::now();
   std::this_thread::sleep_for(3s);
   const status_t s = *obs().status();
-  EXPECT_GT(s.rejected_plans, 50) << "not every NaN plan was refused";
+  const std::vector<double> all_plans = obs().planTimes();
+  const auto plans_after_t0 = std::count_if(all_plans.begin(), all_plans.end(), [t0](double t) { return t >= t0; });
+  const std::int64_t refused = s.rejected_plans - s0.rejected_plans;
+  EXPECT_GE(plans_after_t0, 10) << "the planner stopped planning";
+  // Status lags by up to one period at each end of the window: a few plans either way.
+  EXPECT_GE(static_cast<double>(refused), 0.8 * static_cast<double>(plans_after_t0))
+      << refused << " plans refused while " << plans_after_t0 << " were published: not every NaN plan was refused";
   EXPECT_NE(s.last_rejection.find("plan from the planner: non_finite"), std::string::npos) << s.last_rejection;
   EXPECT_EQ(s.mode, kHold);
   EXPECT_EQ(s.fault_flags & ~+status_t::FAULT_PLANNER_HEARTBEAT, 0) << s.fault_text;
@@ -404,7 +403,7 @@ class HumanInputFaults : public FaultRow {
       const status_t after = *obs().status();
       const nlohmann::json summary = pickPlaceSummary(90s);
       const status_t end = *obs().status();
-      if (repeatAfterAHostStall(kSimMissedReplies, attempt, summary)) continue;
+      if (repeatAfterAHostStall(attempt, summary)) continue;
       EXPECT_TRUE(counted) << "the bad frames were not counted";
       EXPECT_TRUE(std::regex_search(after.last_rejection, std::regex(reason))) << after.last_rejection;
       EXPECT_EQ(end.fault_flags & ~(+status_t::FAULT_PLANNER_HEARTBEAT | +status_t::FAULT_HUMAN_DATA_STALE), 0) << end.fault_text;
@@ -440,7 +439,7 @@ TEST_F(HumanInputFaults, EstimatorSilentBringsTheArmToRestThenFreshDataResumes) 
     // Fresh data again: the sequence goes on.
     stack().startHuman("bins", {});
     const nlohmann::json summary = pickPlaceSummary(90s);
-    if (repeatAfterAHostStall(kSimMissedReplies, attempt, summary)) continue;
+    if (repeatAfterAHostStall(attempt, summary)) continue;
     EXPECT_GT(t_stale, 0.0);
     const auto rest = std::find_if(after.begin(), after.end(), [&](const StateRecord& r) {
       return r.t_s > t_silence + 0.25 && r.mode == kHold && r.speed() < 0.02;
@@ -527,7 +526,7 @@ TEST_F(HumanInputFaults, ATenKilohertzFloodLeavesTheLoopsOnTime) {
     const status_t after = *obs().status();
     const nlohmann::json summary = pickPlaceSummary(90s);
     const status_t end = *obs().status();
-    if (repeatAfterAHostStall(kSimMissedReplies, attempt, summary, after.missed_cycles - at_flood.missed_cycles > 30)) continue;
+    if (repeatAfterAHostStall(attempt, summary, after.missed_cycles - at_flood.missed_cycles > 30)) continue;
     EXPECT_GT(sent / (t1 - t0), 5000.0) << "the flood itself was too slow to mean anything";
     // robot_state_t at >= 100 Hz, at most a few missed torque cycles (the host stalls of this
     // shared machine), no fault.

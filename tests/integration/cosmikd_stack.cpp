@@ -8,6 +8,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <gtest/gtest.h>
+
 #include "lcmtypes/wire_check.hpp"
 #include "tests/support/held_off_log.hpp"
 
@@ -227,7 +229,7 @@ DaemonStack::DaemonStack(const std::string& name, const StackOptions& options)
   if (!options.human_script.empty()) startHuman(options.human_script, options.human_args);
   // As in tools/demo: joint brakes hold the simulated arm until the daemon has enabled it.
   std::vector<std::string> simarm{binary("cosmik-simarm"), "--config", config_, "--bus", "loopback:cosmik-arm:1/2",
-                                  "--fifo-priority", "70", "--brakes", "--comm-timeout-ms",
+                                  "--fifo-priority", "90", "--cpus", "0", "--brakes", "--comm-timeout-ms",
                                   std::to_string(options.simarm_comm_timeout_ms),
                                   "--held-off-log", simarmHeldOffLog().string()};
   simarm.insert(simarm.end(), options.simarm_args.begin(), options.simarm_args.end());
@@ -246,6 +248,9 @@ DaemonStack::~DaemonStack() {
   if (daemon_) daemon_->stop(SIGTERM, std::chrono::milliseconds(5000));
   if (simarm_) simarm_->stop(SIGTERM, std::chrono::milliseconds(2000));
   if (human_) human_->stop(SIGTERM, std::chrono::milliseconds(2000));
+  // The logs are kept for a test that failed; a passing one leaves nothing behind in /tmp.
+  std::error_code ignored;
+  if (!::testing::Test::HasFailure()) fs::remove_all(dir_, ignored);
 }
 
 HostStall hostStallBehindTheFault(DaemonStack& stack, const DaemonObserver& obs, int missed_reply_limit, double since_s) {

@@ -109,6 +109,7 @@ class DaemonStack {
   test::ChildProcess* human() { return human_.get(); }
   test::ChildProcess& simarm() { return *simarm_; }
   void startHuman(const std::string& script, const std::vector<std::string>& args);
+  /// The processes' config and logs; removed with the stack unless the test has failed.
   [[nodiscard]] const std::filesystem::path& dir() const { return dir_; }
   [[nodiscard]] const std::string& config() const { return config_; }
   /// cosmik-simarm's --held-off-log: written when it exits ("FROM_NS LENGTH_US" per line,

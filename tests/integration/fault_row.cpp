@@ -32,7 +32,7 @@ void FaultRow::startMoving(const std::string& name, const StackOptions& options,
   ASSERT_TRUE(running(*obs_)) << "cosmikd never reported PHASE_RUNNING\n" << logs();
   pick_place_ = std::make_unique<ChildProcess>(
       std::vector<std::string>{binary("cosmik-pick-place"), "--json", (stack_->dir() / "summary.json").string(),
-                               "--goal-timeout-s", "40"},
+                               "--timeline", (stack_->dir() / "timeline.csv").string(), "--goal-timeout-s", "40"},
       (stack_->dir() / "pick_place.log").string());
   ASSERT_TRUE(waitForMotion(*obs_, speed_rad_s, 20s)) << "the arm never moved faster than " << speed_rad_s << " rad/s\n" << logs();
 }
@@ -59,8 +59,8 @@ nlohmann::json FaultRow::pickPlaceSummary(std::chrono::seconds timeout) {
   return nlohmann::json::parse(in);
 }
 
-bool FaultRow::repeatAfterAHostStall(int missed_reply_limit, int attempt, const nlohmann::json& summary, bool spoilt) {
-  const HostStall h = hostStallBehindTheFault(*stack_, *obs_, missed_reply_limit, t_start_);
+bool FaultRow::repeatAfterAHostStall(int attempt, const nlohmann::json& summary, bool spoilt) {
+  const HostStall h = hostStallBehindTheFault(*stack_, *obs_, kMissedReplyLimit, t_start_);
   if (!h.faulted) {
     spoilt = spoilt || (summary.is_object() && (summary.value("goals_reached", 0) != 3 ||
                                                 summary.value("collided_while_moving", false)));

@@ -30,11 +30,8 @@ struct RowMargins {
 
 class FaultRow : public ::testing::Test {
  public:
-  /// missed_reply_limit of systemd/cosmikd.yaml, for the CAN rows whose reaction depends on it
-  /// (5 % and 20 % loss; the simulated config allows 20 for the host stalls of a shared machine).
-  static constexpr int kProductionMissedReplies = 5;
-  /// missed_reply_limit of daemon/cosmikd_sim.yaml, which the other rows run with.
-  static constexpr int kSimMissedReplies = 20;
+  /// missed_reply_limit of systemd/cosmikd.yaml, which daemon/cosmikd_sim.yaml keeps.
+  static constexpr int kMissedReplyLimit = 5;
   /// Attempts of a row whose earlier attempts a host stall spoilt (repeatAfterAHostStall).
   static constexpr int kAttempts = 4;
   /// A config edit appending `yaml` (top-level keys) to the simulated config.
@@ -70,7 +67,7 @@ class FaultRow : public ::testing::Test {
   /// A starved attempt without a fault is repeated only when `summary` (cosmik-pick-place's, if
   /// given) shows it spoilt: fewer than three goals, or contact while moving, or `spoilt`.
   /// Otherwise prints why not (after a fault) and returns false: the attempt is judged as it is.
-  bool repeatAfterAHostStall(int missed_reply_limit, int attempt, const nlohmann::json& summary = {}, bool spoilt = false);
+  bool repeatAfterAHostStall(int attempt, const nlohmann::json& summary = {}, bool spoilt = false);
 
   /// Polls the newest status_t until `pred` holds; returns when it was seen (< 0: not within `timeout`).
   double timeWhen(const std::function<bool(const status_t&)>& pred, std::chrono::milliseconds timeout);

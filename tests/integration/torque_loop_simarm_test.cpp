@@ -72,7 +72,10 @@ using Clock = std::chrono::steady_clock;
 constexpr int kDof = 7;
 constexpr std::int64_t kPeriodNs = 1'000'000;
 constexpr int kTorqueFifoPriority = 80;
-constexpr int kSimArmFifoPriority = 70;   // the "motors": below the torque thread, above the planner
+// The "motors" share the torque thread's CPU at a higher priority, as in daemon/cosmikd_sim.yaml:
+// they answer each command at once, and a stall of that CPU holds off both together.
+constexpr int kSimArmFifoPriority = 90;
+constexpr int kTorqueCpu = 0;
 constexpr int kPlannerFifoPriority = 20;  // planner threads run below the torque thread (DESIGN §4)
 
 std::string sourcePath(const std::string& rel) { return std::string(COSMIK_SOURCE_DIR) + "/" + rel; }
@@ -115,6 +118,10 @@ class SimArmProcess {
         sp.sched_priority = fifo_priority;
         static_cast<void>(::sched_setscheduler(0, SCHED_FIFO, &sp));
       }
+      cpu_set_t cpus;
+      CPU_ZERO(&cpus);
+      CPU_SET(kTorqueCpu, &cpus);
+      static_cast<void>(::sched_setaffinity(0, sizeof cpus, &cpus));
       ::dup2(fds[1], STDOUT_FILENO);
       ::execv(argv[0], argv.data());
       ::_exit(127);
@@ -412,6 +419,7 @@ RowResult runRow(const RowConfig& cfg, const model::RobotDescription& desc) {
     rt::ThreadConfig tc;
     tc.name = "cosmik-torque";
     tc.fifo_priority = rt_permitted ? kTorqueFifoPriority : 0;
+    tc.cpu_affinity = {kTorqueCpu};
     tc.stack_prefault_bytes = 256 * 1024;
     for (std::string& w : rt::configureCurrentThread(tc, rt::RealtimePolicy::kIgnore)) r.rt_warnings.push_back(std::move(w));
     r.fifo = ::sched_getscheduler(0) == SCHED_FIFO;

@@ -68,6 +68,7 @@ int main(int argc, char** argv) {
   double bus_off_after = -1.0;
   unsigned long seed = 1;
   int fifo_priority = 0;
+  std::vector<int> cpus;
   bool brakes = false;
   bool faults_on_sigusr1 = false;
   std::string held_off_log;
@@ -92,6 +93,11 @@ int main(int argc, char** argv) {
                  "run the motors at this SCHED_FIFO priority (1..99) when permitted, so that the simulated "
                  "hardware is not held off the CPU more than real motors are; 0: SCHED_OTHER")
       ->check(CLI::Range(0, 99));
+  app.add_option("--cpus", cpus,
+                 "run the motors on these CPUs only; on the torque thread's CPU at a higher priority, the "
+                 "simulated motors answer at once and a stall of that CPU holds off both together, as it "
+                 "never holds off a real motor's controller alone")
+      ->check(CLI::NonNegativeNumber);
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -130,9 +136,10 @@ int main(int argc, char** argv) {
       if (bus_uris[b].rfind("inprocess:", 0) == 0) options.bus_off_media.push_back(arm::inProcessMedium(bus_uris[b].substr(10)));
     }
     simarm::SimMotorBus sim(config, std::move(buses), plant, options);
-    if (fifo_priority > 0) {
+    if (fifo_priority > 0 || !cpus.empty()) {
       rt::ThreadConfig tc;
       tc.fifo_priority = fifo_priority;
+      tc.cpu_affinity = cpus;
       for (const std::string& w : rt::configureCurrentThread(tc, rt::RealtimePolicy::kIgnore))
         std::fprintf(stderr, "cosmik-simarm: warning: %s\n", w.c_str());
     }

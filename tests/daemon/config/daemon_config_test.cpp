@@ -91,7 +91,7 @@ TEST(DaemonConfig, EveryMistakeNamesItsKey) {
       {"robot: panda", "robot: nosuchrobot", "robot: .*nosuchrobot"},
       {"  priority: 80 ", "  priority: high ", "torque_loop.priority: expected a whole number, got 'high'"},
       {"  priority: 80 ", "  priority: 120 ", "torque_loop.priority: must be 0 .* or 1..99"},
-      {"  missed_reply_limit: 20", "  missed_reply_limit: 0", "torque_loop.missed_reply_limit: must be >= 1"},
+      {"  pd_location: motor", "  pd_location: motor\n  missed_reply_limit: 0", "torque_loop.missed_reply_limit: must be >= 1"},
       {"  pd_location: motor", "  pd_location: elsewhere", "torque_loop.pd_location: expected one of host, motor"},
       {"  stale_policy: stop", "  stale_policy: ignore", "human.stale_policy: expected one of stop, inflate"},
       {"  stale_policy: stop", "  stale_polcy: stop", "human.stale_polcy: unknown key"},

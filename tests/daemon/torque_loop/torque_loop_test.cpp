@@ -323,9 +323,9 @@ int trackWithRandomReplyLoss(LoopRig& rig, double p_missing, double seconds, uns
   return cycles;
 }
 
-// The fault matrix's frame-loss rows run the simulated motors as a process on a shared host,
-// where being held off the CPU silences them for milliseconds; here the loss is the only cause.
-// At the production limit of 5 in a row: 1 % frame loss each way (a reply missing with
+// The fault matrix's frame-loss rows run on the wall clock of a shared host; here, in simulated
+// time, the loss is the only cause of a missing reply and the rates are exact. At the production
+// limit of 5 in a row: 1 % frame loss each way (a reply missing with
 // p = 1 - 0.99^2) is ridden through, 20 % (p = 0.36) faults within a fraction of a second.
 TEST(TorqueLoop, OnePercentFrameLossIsRiddenThroughAndTwentyPercentFaultsAtTheProductionLimit) {
   TorqueLoopConfig config;
