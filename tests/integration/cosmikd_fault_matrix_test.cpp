@@ -4,6 +4,7 @@
 // never touched the person and that status_t kept coming. Each row prints a "FAULT ROW" line
 // with what it saw. Rows that need a real SocketCAN error frame (bus-off) run in the VM
 // (tests/hil/vcan-vm); configuration rows are tests/daemon/config and cosmikd_startup_test.
+// One more row stalls the torque thread's CPU, as a VM's host does.
 #include <gtest/gtest.h>
 
 #include <signal.h>
@@ -21,6 +22,7 @@
 
 #include "cosmik/human_capsules_t.hpp"
 #include "tests/integration/fault_row.hpp"
+#include "tests/support/cpu_staller.hpp"
 #include "tests/support/private_netns.hpp"
 
 namespace cosmik::test {
@@ -70,9 +72,10 @@ class CanFaults : public FaultRow {
   std::string expectFaultStop(std::int32_t flags, int joint, double t_inject, std::chrono::milliseconds within,
                               Answering answering = Answering::kAll) {
     allowContactWithTheArmAtRest();
-    const double t_fault = timeWhen([&](const status_t& s) { return flagged(s, flags); }, within);
+    double t_fault = timeWhen([&](const status_t& s) { return flagged(s, flags); }, within);
     EXPECT_GT(t_fault, 0.0) << "no fault flag of " << flags << " within " << within.count() << " ms\n" << logs();
     if (t_fault < 0.0) return "no fault";
+    t_fault = obs().firstFlagged(flags);  // the first status_t that had it, when it was already up
     std::this_thread::sleep_for(2s);
     const status_t s = *obs().status();
     if (joint >= 0) {
@@ -210,11 +213,12 @@ TEST_F(CanFaults, TwentyPercentFrameLossStopsOnMissedReplies) {
 
 TEST_F(CanFaults, TwoMillisecondReplyDelayEndsInAFaultStop) {
   COSMIK_RUN_IN_PRIVATE_NETNS();
-  // A reply 2 ms late lands in the cycle two periods on, just after that cycle's command: MIT
-  // replies carry no sequence number, so it looks like a prompt answer and the feedback is
-  // silently 2 ms old. With host-side PD (production's; this row's) the loop oscillates until
-  // its velocity or torque margin trips; what must hold is the fault stop. The overshoot up to
-  // that trip is reported, not bounded (see the row's line).
+  // A reply 2 ms late lands about two periods on, near that cycle's command. Before it, it is
+  // drained as stale and counts missing, until missed_reply_limit trips; after it, MIT replies
+  // carry no sequence number, so it looks like a prompt answer and the feedback is silently 2 ms
+  // old. With host-side PD (production's; this row's) the loop then oscillates until its
+  // velocity or torque margin trips. Which comes first depends on the phase; what must hold is
+  // the fault stop. The overshoot up to that trip is reported, not bounded (see the row's line).
   const double t_inject =
       startAndInject("delay2ms",
                      [](int) {
@@ -548,6 +552,59 @@ TEST_F(HumanInputFaults, ATenKilohertzFloodLeavesTheLoopsOnTime) {
                   sent / (t1 - t0), states / (t1 - t0), plans / (t1 - t0), heartbeat_lost ? " (planner heartbeat lost: arm stopped)" : "",
                   static_cast<long long>(after.missed_cycles - at_flood.missed_cycles), after.loop_latency_p99_s * 1e6,
                   end.fault_text.empty() ? "no fault" : end.fault_text.c_str(), goals, attempt);
+    expectInvariants(summary, reaction);
+    return;
+  }
+}
+
+// ---- Host -------------------------------------------------------------------------------------
+
+using HostFaults = CanFaults;
+
+TEST_F(HostFaults, StallsOfTheTorqueCpuCostNoMotorReplies) {
+  COSMIK_RUN_IN_PRIVATE_NETNS();
+  // A VM's host takes a CPU away for milliseconds at a time (steal time), here emulated on CPU 0
+  // by a SCHED_FIFO 99 thread spinning 3-10 ms every 70-130 ms. The simulated motors share that
+  // CPU with the torque thread at a higher priority (daemon/cosmikd_sim.yaml), so every stall
+  // holds off both together: the torque loop skips cycles, but no command goes unanswered, as
+  // with real motors, whose controllers no host stall reaches. A simulated arm on a CPU of its
+  // own misses every reply due while that CPU is stalled: with 5-30 ms bursts on its CPU, the
+  // 1 % loss row faulted on missed replies within a second in each of 4 attempts.
+  // The loop either rides through the stalls or stops on a torque or velocity limit: the
+  // motors run on with the last command while the loop is held off, and the first command
+  // after a stall asks the PD for the distance the reference moved meanwhile at once.
+  for (int attempt = 1;; ++attempt) {
+    StackOptions o;
+    o.human_script = "bins";
+    startMoving("torque_cpu_stalls", o);
+    const status_t before = *obs().status();
+    const double t_stalls = DaemonObserver::now();
+    CpuStaller staller(0, StallPattern{});
+    ASSERT_TRUE(staller.realtime()) << staller.error();
+    const nlohmann::json summary = pickPlaceSummary(90s);
+    staller.stop();
+    const status_t after = *obs().status();
+    constexpr std::int32_t kLimitStop = +status_t::FAULT_TORQUE_LIMIT | +status_t::FAULT_VELOCITY_LIMIT;
+    const bool limit_stop = flagged(after, kLimitStop);
+    if (!limit_stop && repeatAfterAHostStall(attempt, summary)) continue;
+    const std::int64_t skipped = after.missed_cycles - before.missed_cycles;
+    const std::int64_t missed = after.can_missed_replies - before.can_missed_replies;
+    const std::int64_t asked = (after.loop_cycles - before.loop_cycles) * robot().model.dof();
+    EXPECT_GE(skipped, 10) << "the stalls did not reach the torque thread";
+    EXPECT_LE(missed * 1000, asked) << missed << " of " << asked << " replies missed: the motors were held off alone";
+    std::string outcome;
+    if (limit_stop) {
+      outcome = expectFaultStop(kLimitStop, -1, t_stalls, 1s);
+      allowVelocityOvershoot();
+    } else {
+      EXPECT_EQ(after.fault_flags & ~+status_t::FAULT_PLANNER_HEARTBEAT, 0) << after.fault_text << "\n" << logs();
+      EXPECT_EQ(summary.value("goals_reached", 0), 3) << logs();
+      outcome = "no fault, " + std::to_string(summary.value("goals_reached", 0)) + "/3 goals";
+    }
+    char reaction[320];
+    std::snprintf(reaction, sizeof reaction, "%d stalls of CPU 0, %.1f s in all: %lld torque cycles skipped, %lld of %lld replies missed; %s",
+                  staller.bursts(), 1e-3 * staller.busyMs(), static_cast<long long>(skipped),
+                  static_cast<long long>(missed), static_cast<long long>(asked), outcome.c_str());
     expectInvariants(summary, reaction);
     return;
   }

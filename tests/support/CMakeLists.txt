@@ -15,3 +15,8 @@ target_link_libraries(cosmik_test_private_netns PUBLIC GTest::gtest)
 add_library(cosmik_test_steal_recorder STATIC steal_recorder.cpp)
 target_include_directories(cosmik_test_steal_recorder PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(cosmik_test_steal_recorder PUBLIC Threads::Threads)
+
+# One CPU taken away in bursts, as a VM's host does: the stalls a host-stall test injects.
+add_library(cosmik_test_cpu_staller STATIC cpu_staller.cpp)
+target_include_directories(cosmik_test_cpu_staller PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(cosmik_test_cpu_staller PUBLIC Threads::Threads)
