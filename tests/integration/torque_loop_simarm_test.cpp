@@ -1149,8 +1149,9 @@ TEST(TorqueLoopSimArm, TrafficStopFaultsAsSilentMotorsNotBusOffOverLoopback) {
   ASSERT_TRUE(r.enabled) << r.enable_error;
   EXPECT_NE(r.child_output.find("traffic stopped"), std::string::npos) << r.child_output;
   // The UDP fallback has no error frames, so the bus never reports bus-off: every motor falls
-  // silent at once, all reach missed_reply_limit in the same cycle and the loop faults with
-  // kMissedReplies naming the lowest joint index. (kBusOff needs SocketCAN or the in-process
+  // silent within one cycle (the stop can come between two of a cycle's commands, which
+  // cosmik-simarm answers one by one as they arrive), and the loop faults with kMissedReplies
+  // naming the lowest joint of those silent longest. (kBusOff needs SocketCAN or the in-process
   // medium; the torque loop test covers that reaction.)
   std::size_t bus_off = 0, not_ok = 0;
   for (const ExchangeRecord& x : r.records) {
@@ -1175,8 +1176,12 @@ TEST(TorqueLoopSimArm, TrafficStopFaultsAsSilentMotorsNotBusOffOverLoopback) {
   for (std::size_t i = static_cast<std::size_t>(f); i < r.records.size(); ++i)
     for (int j = 0; j < kDof; ++j) fresh_after += r.records[i].fresh[static_cast<std::size_t>(j)] ? 1 : 0;
   EXPECT_EQ(fresh_after, 0u) << "replies after the traffic stopped";
-  EXPECT_EQ(lowestJointAtMiss(r, x, limit), 0);
-  expectDampingStopThenDisabled(r, f, FaultReason::kMissedReplies, 0);
+  for (int j = 0; j < kDof; ++j)
+    EXPECT_GE(r.records[static_cast<std::size_t>(x)].consecutive_missed[static_cast<std::size_t>(j)] + 1, limit)
+        << "joint " << j + 1 << " was still answering a cycle before the fault";
+  const int first_silent = lowestJointAtMiss(r, x, limit);
+  ASSERT_GE(first_silent, 0);
+  expectDampingStopThenDisabled(r, f, FaultReason::kMissedReplies, first_silent);
   for (const TelemetrySample& s : r.telemetry) EXPECT_NE(s.fault_reason, FaultReason::kBusOff);
 }
 
