@@ -528,9 +528,14 @@ TEST_F(HumanInputFaults, ATenKilohertzFloodLeavesTheLoopsOnTime) {
     std::size_t plans = 0;
     for (double t : obs().planTimes()) plans += t >= t0 && t <= t1 ? 1 : 0;
     const status_t after = *obs().status();
+    // A millisecond the hypervisor takes from the torque thread's CPU is a cycle lost whatever
+    // the daemon does: the flood may cost at most 30 more than the steal time of its 3 s.
+    const double flood_steal_ms = obs().steal().stealMsBetween(t0, t1);
+    const std::int64_t missed_cycles = after.missed_cycles - at_flood.missed_cycles;
+    const double missed_bound = 30.0 + flood_steal_ms;
     const nlohmann::json summary = pickPlaceSummary(90s);
     const status_t end = *obs().status();
-    if (repeatAfterAHostStall(attempt, summary, after.missed_cycles - at_flood.missed_cycles > 30)) continue;
+    if (repeatAfterAHostStall(attempt, summary, static_cast<double>(missed_cycles) > missed_bound)) continue;
     EXPECT_GT(sent / (t1 - t0), 5000.0) << "the flood itself was too slow to mean anything";
     // robot_state_t at >= 100 Hz, at most a few missed torque cycles (the host stalls of this
     // shared machine), no fault.
@@ -539,7 +544,7 @@ TEST_F(HumanInputFaults, ATenKilohertzFloodLeavesTheLoopsOnTime) {
     EXPECT_GT(states / (t1 - t0), 100.0);
     const bool heartbeat_lost = (obs().flagsBetween(t0, t1 + 0.1) & status_t::FAULT_PLANNER_HEARTBEAT) != 0;
     if (heartbeat_lost) allowContactWithTheArmAtRest();
-    EXPECT_LE(after.missed_cycles - at_flood.missed_cycles, 30);
+    EXPECT_LE(static_cast<double>(missed_cycles), missed_bound) << "steal in the flood's 3 s: " << flood_steal_ms << " ms";
     // Repeats are not newer than what the daemon has: refused, so they cannot replace a newer frame.
     EXPECT_GT(after.rejected_human_capsules - at_flood.rejected_human_capsules, sent * 9 / 10);
     EXPECT_EQ(end.fault_flags & ~(+status_t::FAULT_HUMAN_DATA_STALE | +status_t::FAULT_PLANNER_HEARTBEAT), 0) << end.fault_text;
@@ -547,10 +552,10 @@ TEST_F(HumanInputFaults, ATenKilohertzFloodLeavesTheLoopsOnTime) {
     EXPECT_EQ(goals, 3) << logs();
     char reaction[260];
     std::snprintf(reaction, sizeof reaction,
-                  "%.0f Hz for 3 s, repeats refused: robot_state %.0f Hz, plans %.0f Hz%s, %lld missed cycles, loop p99 %.0f us, "
-                  "%s, %d/3 goals (attempt %d)",
+                  "%.0f Hz for 3 s, repeats refused: robot_state %.0f Hz, plans %.0f Hz%s, %lld missed cycles (%.0f ms of steal), "
+                  "loop p99 %.0f us, %s, %d/3 goals (attempt %d)",
                   sent / (t1 - t0), states / (t1 - t0), plans / (t1 - t0), heartbeat_lost ? " (planner heartbeat lost: arm stopped)" : "",
-                  static_cast<long long>(after.missed_cycles - at_flood.missed_cycles), after.loop_latency_p99_s * 1e6,
+                  static_cast<long long>(missed_cycles), flood_steal_ms, after.loop_latency_p99_s * 1e6,
                   end.fault_text.empty() ? "no fault" : end.fault_text.c_str(), goals, attempt);
     expectInvariants(summary, reaction);
     return;

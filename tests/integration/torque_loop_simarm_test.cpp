@@ -62,6 +62,7 @@
 #include "rt/thread_setup.hpp"
 #include "rt/triple_buffer.hpp"
 #include "tests/support/held_off_log.hpp"
+#include "tests/support/steal_recorder.hpp"
 
 namespace cosmik::daemon {
 namespace {
@@ -844,12 +845,16 @@ long wholeBusSilenceThenBack(const RowResult& r, std::uint32_t cycles) {
   return -1;
 }
 
+/// The steady clock in seconds, the clock of StealRecorder's times.
+double steadySeconds() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+
 /// The UDP fallback shares the host with everything else: on this 2-core machine at load 3-7, both
 /// processes are held off the CPU for several ms every few seconds even under SCHED_FIFO
 /// (measured: cosmik-simarm 100-500 times per 12 s row for > 0.3 ms; all seven motors silent
 /// together for >= 3 cycles, then answering again; the torque thread 1-8 ms late, at times 100 ms). Such an attempt is reported and repeated, up to
 /// three in all (then the row is skipped with that message): one whose torque thread was held off
-/// for >= 10 ms (late wake-up or a stall inside a cycle; its limits are not judged either), one in
+/// for >= 10 ms or during which the hypervisor took 5 % of the CPU time or more (late wake-ups,
+/// stalls inside cycles; its limits are not judged either), one in
 /// which every motor was silent for kStallCycles or more and then answered again, whether that made
 /// the loop fault (as on a silent bus: the reaction is asserted here and in the traffic-stop row)
 /// or, shorter than missed_reply_limit, not, and a missed-replies fault whose misses all fell into
@@ -863,19 +868,25 @@ RowResult runRowRetryingStalls(const RowConfig& cfg) {
   const std::uint32_t limit = missLimit();
   RowResult r;
   for (int attempt = 1;; ++attempt) {
+    const test::StealRecorder steal;
+    const double t0_s = steadySeconds();
     r = runRow(cfg, panda());
+    const double steal_share = steal.stealShareBetween(t0_s, steadySeconds());
     printRow(cfg.name, r);
     // The tracking bound allows 3 ms of delay at peak speed; stalls of 6-9 ms were measured
     // inside it, one of 18 ms was not. A torque thread held off for >= 10 ms leaves the arm
     // without commands (beyond the motors' 50 ms timeout, they switch off and it falls): nothing
-    // about the loop can be judged from such an attempt.
-    const bool torque_stalled = longestCycleGapNs(r) >= 10 * kPeriodNs;
+    // about the loop can be judged from such an attempt. Nor from one in which the hypervisor
+    // took 5 % of the CPU time or more: in such phases (20-35 % measured) the loop skipped a
+    // quarter of its deadlines in stalls of a few ms each.
+    const bool torque_stalled = longestCycleGapNs(r) >= 10 * kPeriodNs || steal_share >= 0.05;
     if (strict || !torque_stalled) expectCommonInvariants(r);
     if (strict) return r;
     const long f = firstIn(r, LoopMode::kFault);
     if (torque_stalled && (f < 0 || cfg.simarm_flags.empty())) {
-      std::printf("[%s] attempt %d: host stall, the torque thread was held off for %.1f ms: repeating\n",
-                  cfg.name.c_str(), attempt, 1e-6 * static_cast<double>(longestCycleGapNs(r)));
+      std::printf("[%s] attempt %d: host stall, the torque thread was held off for %.1f ms at once, the hypervisor "
+                  "took %.1f %% of the CPU time (steal): repeating\n",
+                  cfg.name.c_str(), attempt, 1e-6 * static_cast<double>(longestCycleGapNs(r)), 100.0 * steal_share);
     } else if (f < 0) {
       const long silence = wholeBusSilenceThenBack(r, kStallCycles);
       if (silence >= 0) {
