@@ -95,9 +95,7 @@ double StateRecord::speed() const {
   return std::sqrt(s);
 }
 
-double DaemonObserver::now() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
+double DaemonObserver::now() { return StealRecorder::now(); }
 
 DaemonObserver::DaemonObserver() : lcm_(kTestLcmUrl) {
   if (!lcm_.good()) throw std::runtime_error("LCM not available");

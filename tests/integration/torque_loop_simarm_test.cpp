@@ -845,9 +845,6 @@ long wholeBusSilenceThenBack(const RowResult& r, std::uint32_t cycles) {
   return -1;
 }
 
-/// The steady clock in seconds, the clock of StealRecorder's times.
-double steadySeconds() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
-
 /// The UDP fallback shares the host with everything else: on this 2-core machine at load 3-7, both
 /// processes are held off the CPU for several ms every few seconds even under SCHED_FIFO
 /// (measured: cosmik-simarm 100-500 times per 12 s row for > 0.3 ms; all seven motors silent
@@ -869,9 +866,9 @@ RowResult runRowRetryingStalls(const RowConfig& cfg) {
   RowResult r;
   for (int attempt = 1;; ++attempt) {
     const test::StealRecorder steal;
-    const double t0_s = steadySeconds();
+    const double t0_s = test::StealRecorder::now();
     r = runRow(cfg, panda());
-    const double steal_share = steal.stealShareBetween(t0_s, steadySeconds());
+    const double steal_share = steal.stealShareBetween(t0_s, test::StealRecorder::now());
     printRow(cfg.name, r);
     // The tracking bound allows 3 ms of delay at peak speed; stalls of 6-9 ms were measured
     // inside it, one of 18 ms was not. A torque thread held off for >= 10 ms leaves the arm

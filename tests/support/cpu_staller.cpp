@@ -37,7 +37,6 @@ void CpuStaller::run(int cpu) {
   int res = pthread_setaffinity_np(pthread_self(), sizeof set, &set);
   if (res == 0) res = pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp);
   setup_errno_.store(res);
-  realtime_.store(res == 0);
   started_.store(true);
   if (res != 0) return;
   using Clock = std::chrono::steady_clock;

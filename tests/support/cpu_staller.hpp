@@ -29,7 +29,7 @@ class CpuStaller {
 
   /// Ends the current burst and joins the thread.
   void stop();
-  [[nodiscard]] bool realtime() const { return realtime_.load(); }
+  [[nodiscard]] bool realtime() const { return setup_errno_.load() == 0; }
   /// Why realtime() is false ("" when it is true).
   [[nodiscard]] std::string error() const;
   [[nodiscard]] int bursts() const { return bursts_.load(); }
@@ -42,7 +42,6 @@ class CpuStaller {
   StallPattern pattern_;
   std::atomic<bool> stop_{false};
   std::atomic<bool> started_{false};
-  std::atomic<bool> realtime_{false};
   std::atomic<int> setup_errno_{0};
   std::atomic<int> bursts_{0};
   std::atomic<long long> busy_ns_{0};

@@ -11,8 +11,6 @@
 namespace cosmik::test {
 namespace {
 
-double nowS() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
-
 /// `steal_ms` as a share of all CPUs' time over `seconds`.
 double shareOfCpuTime(double steal_ms, double seconds) {
   const double cpu_ms = 1e3 * seconds * static_cast<double>(std::thread::hardware_concurrency());
@@ -33,23 +31,27 @@ double stealMs() {
   return 1e3 * static_cast<double>(v[7]) / static_cast<double>(::sysconf(_SC_CLK_TCK));
 }
 
+double StealRecorder::now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
 bool waitForAQuietHost(double max_share, std::chrono::seconds timeout) {
-  const double t0 = nowS();
+  const double t0 = StealRecorder::now();
   double share = 0.0;
   for (;;) {
     const double before = stealMs();
     std::this_thread::sleep_for(std::chrono::seconds(1));
     share = shareOfCpuTime(stealMs() - before, 1.0);
     if (share < max_share) break;
-    if (nowS() - t0 >= static_cast<double>(timeout.count())) {
+    if (StealRecorder::now() - t0 >= static_cast<double>(timeout.count())) {
       std::printf("host: the hypervisor still took %.0f %% of the CPU time after %.0f s of waiting; going ahead\n",
-                  100.0 * share, nowS() - t0);
+                  100.0 * share, StealRecorder::now() - t0);
       std::fflush(stdout);
       return false;
     }
   }
-  if (nowS() - t0 > 1.5) {
-    std::printf("host: waited %.0f s for a second with under %.0f %% steal\n", nowS() - t0, 100.0 * max_share);
+  if (StealRecorder::now() - t0 > 1.5) {
+    std::printf("host: waited %.0f s for a second with under %.0f %% steal\n", StealRecorder::now() - t0, 100.0 * max_share);
     std::fflush(stdout);
   }
   return true;
@@ -59,7 +61,7 @@ StealRecorder::StealRecorder() {
   samples_.reserve(60'000);
   thread_ = std::thread([this] {
     while (!stop_.load(std::memory_order_relaxed)) {
-      const Sample s{nowS(), stealMs()};
+      const Sample s{StealRecorder::now(), stealMs()};
       {
         const std::lock_guard<std::mutex> lock(mutex_);
         samples_.push_back(s);

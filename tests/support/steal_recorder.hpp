@@ -26,6 +26,8 @@ class StealRecorder {
   StealRecorder(const StealRecorder&) = delete;
   StealRecorder& operator=(const StealRecorder&) = delete;
 
+  /// The clock of the times below: std::chrono::steady_clock (CLOCK_MONOTONIC). [s]
+  [[nodiscard]] static double now();
   /// Steal time between two steady-clock times, as far as the 10 ms samples tell. [ms]
   [[nodiscard]] double stealMsBetween(double from_s, double to_s) const;
   /// The share of this VM's CPU time (all CPUs) the hypervisor took between two times. [0, 1]
