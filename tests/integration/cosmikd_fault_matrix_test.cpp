@@ -267,11 +267,14 @@ TEST_F(CanFaults, MotorOverTemperatureStopsNamingIt) {
 TEST_F(CanFaults, AllTrafficStoppingStopsOnMissedReplies) {
   COSMIK_RUN_IN_PRIVATE_NETNS();
   // The loopback bus has no controller to go bus-off; a cable pulled looks like this. The
-  // bus-off error frame itself is seen through SocketCAN in tests/hil/vcan-vm.
+  // bus-off error frame itself is seen through SocketCAN in tests/hil/vcan-vm. The simulated
+  // motors answer each command as it arrives, so the stop can fall between two commands of a
+  // cycle: the joints after it are silent one cycle longer, and the fault names the first of
+  // them (any joint; TorqueLoopSimArm's traffic-stop row checks which one against the replies).
   const double t_inject =
       startAndInject("traffic_stop", [](int) { return canRow({"--bus-off-after", "0"}); },
-                     status_t::FAULT_MISSED_REPLIES, 0, 500ms);
-  const std::string reaction = expectFaultStop(status_t::FAULT_MISSED_REPLIES, 0, t_inject, 500ms, Answering::kNone);
+                     status_t::FAULT_MISSED_REPLIES, -1, 500ms);
+  const std::string reaction = expectFaultStop(status_t::FAULT_MISSED_REPLIES, -1, t_inject, 500ms, Answering::kNone);
   expectInvariants(pickPlaceSummary(10s), reaction);
 }
 

@@ -7,11 +7,11 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 #include <gtest/gtest.h>
 
 #include "lcmtypes/wire_check.hpp"
-#include "tests/support/held_off_log.hpp"
 
 namespace cosmik::test {
 namespace {
@@ -242,6 +242,17 @@ void DaemonStack::startHuman(const std::string& script, const std::vector<std::s
   human_ = std::make_unique<ChildProcess>(argv, (dir_ / "human.log").string());
 }
 
+std::vector<HeldOff> DaemonStack::simarmHeldOffs() {
+  const fs::path log = simarmHeldOffLog();
+  std::error_code ignored;
+  if (simarm_ && simarm_->running()) {
+    fs::remove(log, ignored);
+    ::kill(simarm_->pid(), SIGUSR2);
+    for (int i = 0; i < 200 && !fs::exists(log, ignored); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return readHeldOffLog(log.string());
+}
+
 DaemonStack::~DaemonStack() {
   if (daemon_) daemon_->stop(SIGTERM, std::chrono::milliseconds(5000));
   if (simarm_) simarm_->stop(SIGTERM, std::chrono::milliseconds(2000));
@@ -279,12 +290,11 @@ HostStall hostStallBehindTheFault(DaemonStack& stack, const DaemonObserver& obs,
   const bool missed = (s->fault_flags & status_t::FAULT_MISSED_REPLIES) != 0;
   const bool delayed = (s->fault_flags & (+status_t::FAULT_VELOCITY_LIMIT | +status_t::FAULT_TORQUE_LIMIT)) != 0;
   if (missed || delayed) {
-    stack.simarm().stop(SIGTERM, std::chrono::milliseconds(2000));
     // Hold-offs that ended in the half second before the fault was seen (status_t comes every
     // 20 ms, so up to 50 ms after it): the longest, and their sum.
     double longest_ms = 0.0;
     double total_ms = 0.0;
-    for (const HeldOff& held : readHeldOffLog(stack.simarmHeldOffLog().string())) {
+    for (const HeldOff& held : stack.simarmHeldOffs()) {
       const double end_s = 1e-9 * static_cast<double>(held.from_ns) + 1e-6 * static_cast<double>(held.length_us);
       if (end_s < t_fault - 0.5 || end_s > t_fault + 0.05) continue;
       longest_ms = std::max(longest_ms, 1e-3 * static_cast<double>(held.length_us));

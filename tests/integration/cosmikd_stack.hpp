@@ -23,6 +23,7 @@
 #include "cosmik/robot_state_t.hpp"
 #include "cosmik/status_t.hpp"
 #include "tests/support/child_process.hpp"
+#include "tests/support/held_off_log.hpp"
 #include "tests/support/private_netns.hpp"
 #include "tests/support/steal_recorder.hpp"
 
@@ -112,13 +113,16 @@ class DaemonStack {
   /// The processes' config and logs; removed with the stack unless the test has failed.
   [[nodiscard]] const std::filesystem::path& dir() const { return dir_; }
   [[nodiscard]] const std::string& config() const { return config_; }
-  /// cosmik-simarm's --held-off-log: written when it exits ("FROM_NS LENGTH_US" per line,
-  /// CLOCK_MONOTONIC, the clock of DaemonObserver::now()).
-  [[nodiscard]] std::filesystem::path simarmHeldOffLog() const { return dir_ / "simarm_held_off.log"; }
+  /// When cosmik-simarm was held off the CPU (its --held-off-log; CLOCK_MONOTONIC, the clock of
+  /// DaemonObserver::now()). A running simarm writes it on request (SIGUSR2) and goes on, so the
+  /// row can still watch the motors; an empty list when it did not answer within 1 s.
+  [[nodiscard]] std::vector<HeldOff> simarmHeldOffs();
   /// Logs of every process, for failure messages.
   [[nodiscard]] std::string logs() const;
 
  private:
+  [[nodiscard]] std::filesystem::path simarmHeldOffLog() const { return dir_ / "simarm_held_off.log"; }
+
   std::filesystem::path dir_;
   std::string config_;
   std::unique_ptr<ChildProcess> human_, daemon_, simarm_;

@@ -72,6 +72,7 @@ using Clock = std::chrono::steady_clock;
 
 constexpr int kDof = 7;
 constexpr std::int64_t kPeriodNs = 1'000'000;
+constexpr double kPeriodS = static_cast<double>(kPeriodNs) * 1e-9;
 constexpr int kTorqueFifoPriority = 80;
 // The "motors" share the torque thread's CPU at a higher priority, as in daemon/cosmikd_sim.yaml:
 // they answer each command at once, and a stall of that CPU holds off both together.
@@ -1230,8 +1231,10 @@ TEST(TorqueLoopSimArm, SilentPlannerStopsTheMovingArmWithinLimitsThenHolds) {
   EXPECT_EQ(wrong_mode, 0u) << "tracking, then stopping, then holding until the end";
 
   // Deceleration: the stop reference within stop_accel_fraction * a_max, the measured arm within
-  // a_max over 10 ms windows (single cycles carry the 12-bit velocity step / 1 ms of noise), and
-  // the stop no longer than the slowest joint needs at that deceleration (+ 2 cycles).
+  // a_max over windows of 10 cycles (single cycles carry the 12-bit velocity step / 1 ms of noise)
+  // divided by their measured length (a host stall inside the window lengthens it), and the stop
+  // no more cycles than the slowest joint needs at that deceleration (+ 2): the stop profile
+  // advances one period per cycle, so deadlines skipped after a stall lengthen its wall time only.
   double ref_ratio = 0.0, meas_ratio = 0.0, t_stop_bound = 0.0, v_at_stop = 0.0;
   for (int j = 0; j < kDof; ++j) {
     const double v0 = std::abs(r.telemetry[static_cast<std::size_t>(stopping)].v_ref_rad_s[j]);
@@ -1247,18 +1250,22 @@ TEST(TorqueLoopSimArm, SilentPlannerStopsTheMovingArmWithinLimitsThenHolds) {
   for (std::size_t i = static_cast<std::size_t>(stopping); i + 10 < std::min(r.telemetry.size(), static_cast<std::size_t>(hold) + 200); ++i)
     for (int j = 0; j < kDof; ++j) {
       const double dv = std::max(0.0, std::abs(r.telemetry[i + 10].v_rad_s[j] - r.telemetry[i].v_rad_s[j]) - quanta(j).v_rad_s);
-      if (dv / 0.01 / limits(j).a_max_rad_s2 > meas_ratio) {
-        meas_ratio = dv / 0.01 / limits(j).a_max_rad_s2;
+      const double window_s = seconds(r.telemetry[i + 10].t_ns - r.telemetry[i].t_ns);
+      if (dv / window_s / limits(j).a_max_rad_s2 > meas_ratio) {
+        meas_ratio = dv / window_s / limits(j).a_max_rad_s2;
         meas_joint = j;
       }
     }
   const double t_stop = seconds(r.telemetry[static_cast<std::size_t>(hold)].t_ns - s0.t_ns);
-  std::printf("[stale] stop from %.3f rad/s took %.3f s (bound %.3f s), max |a_ref|/a_max %.3f, measured %.3f (joint %d)\n",
-              v_at_stop, t_stop, t_stop_bound + 2e-3, ref_ratio, meas_ratio, meas_joint + 1);
+  const long stop_cycles = hold - stopping;
+  const long stop_cycles_bound = static_cast<long>(std::ceil(t_stop_bound / kPeriodS)) + 2;
+  std::printf("[stale] stop from %.3f rad/s took %ld cycles (bound %ld), %.3f s, max |a_ref|/a_max %.3f, measured %.3f "
+              "(joint %d)\n",
+              v_at_stop, stop_cycles, stop_cycles_bound, t_stop, ref_ratio, meas_ratio, meas_joint + 1);
   EXPECT_GT(v_at_stop, 0.15) << "the stop hit the arm near its peak velocity";
   EXPECT_LE(ref_ratio, defaults.stop_accel_fraction + 1e-12);
   EXPECT_LE(meas_ratio, 1.0);
-  EXPECT_LE(t_stop, t_stop_bound + 2e-3);
+  EXPECT_LE(stop_cycles, stop_cycles_bound);
 
   // At rest and holding where the stop ended: over the last second, mean |v| below one velocity
   // code step and |q_ref - q| within the hold bound.

@@ -28,6 +28,10 @@ extern "C" void onArmFaults(int) {
   if (g_sim != nullptr) g_sim->armFaults();
 }
 
+extern "C" void onHeldOffLogRequest(int) {
+  if (g_sim != nullptr) g_sim->requestHeldOffLog();
+}
+
 Eigen::VectorXd parseQ0(const std::string& s, int dof) {
   Eigen::VectorXd q = Eigen::VectorXd::Zero(dof);
   if (s == "zero") return q;
@@ -87,7 +91,8 @@ int main(int argc, char** argv) {
   app.add_flag("--faults-on-sigusr1", faults_on_sigusr1,
                "the injected faults (drop rate, delay, dead/fault motor, bus-off) begin at SIGUSR1, not at start");
   app.add_option("--seed", seed, "seed of the frame-drop generator");
-  app.add_option("--held-off-log", held_off_log, "write when this process was held off the CPU to FILE on exit");
+  app.add_option("--held-off-log", held_off_log,
+                 "write when this process was held off the CPU to FILE on exit and on SIGUSR2");
   app.add_flag("--brakes", brakes, "holding brakes on every joint while its motor gives no torque (else a disabled arm falls)");
   app.add_option("--fifo-priority", fifo_priority,
                  "run the motors at this SCHED_FIFO priority (1..99) when permitted, so that the simulated "
@@ -119,6 +124,7 @@ int main(int argc, char** argv) {
     options.bus_off_after_s = bus_off_after;
     options.seed = seed;
     options.faults_on_request = faults_on_sigusr1;
+    options.held_off_log_path = held_off_log;
     for (const std::string& f : fault_motors) {
       const auto colon = f.find(':');
       if (colon == std::string::npos) throw std::invalid_argument("--fault-motor " + f + ": expected J:CODE");
@@ -151,15 +157,12 @@ int main(int argc, char** argv) {
     sigaction(SIGINT, &sa, nullptr);
     sa.sa_handler = onArmFaults;
     sigaction(SIGUSR1, &sa, nullptr);
+    sa.sa_handler = onHeldOffLogRequest;
+    sigaction(SIGUSR2, &sa, nullptr);
     sim.run(std::chrono::nanoseconds(static_cast<long>(seconds * 1e9)));
     g_sim = nullptr;
     std::printf("%s\n", sim.summary().c_str());
-    if (!held_off_log.empty()) {
-      std::FILE* f = std::fopen(held_off_log.c_str(), "w");
-      if (f == nullptr) throw std::runtime_error("--held-off-log: cannot write " + held_off_log);
-      sim.writeHeldOffLog(f);
-      std::fclose(f);
-    }
+    if (!sim.writeHeldOffLog()) throw std::runtime_error("--held-off-log: cannot write " + held_off_log);
     std::fflush(stdout);
     return 0;
   } catch (const std::exception& e) {

@@ -50,6 +50,8 @@ void SimMotorBus::run(std::chrono::nanoseconds duration) {
     Clock::time_point now = Clock::now();
     if (duration.count() > 0 && now - start >= duration) break;
     if (!faults_active_ && arm_request_.load(std::memory_order_relaxed)) activateFaults(now);
+    if (held_off_log_request_.exchange(false, std::memory_order_relaxed) && !writeHeldOffLog())
+      std::fprintf(stderr, "cosmik-simarm: cannot write the held-off log %s\n", options_.held_off_log_path.c_str());
     if (faults_active_ && !traffic_stopped_.load(std::memory_order_relaxed) && options_.bus_off_after_s >= 0.0 &&
         now - faults_since_ >= std::chrono::duration<double>(options_.bus_off_after_s))
       stopTraffic();
@@ -282,10 +284,16 @@ std::string SimMotorBus::summary() const {
   return s;
 }
 
-void SimMotorBus::writeHeldOffLog(std::FILE* out) const {
+bool SimMotorBus::writeHeldOffLog() const {
+  if (options_.held_off_log_path.empty()) return true;
+  const std::string partial = options_.held_off_log_path + ".partial";
+  std::FILE* out = std::fopen(partial.c_str(), "w");
+  if (out == nullptr) return false;
   for (std::size_t k = 0; k < std::min<std::uint64_t>(heldOff(), kMaxHeldOffLog); ++k)
     std::fprintf(out, "%lld %lld\n", static_cast<long long>(held_off_log_[k].from_ns),
                  static_cast<long long>(held_off_log_[k].length_us));
+  const bool written = std::fclose(out) == 0;
+  return written && std::rename(partial.c_str(), options_.held_off_log_path.c_str()) == 0;
 }
 
 }  // namespace cosmik::simarm

@@ -49,6 +49,9 @@ struct SimArmOptions {
   /// at armFaults() (cosmik-simarm: on SIGUSR1), so a test can inject them mid-motion; the
   /// traffic stop then counts from that moment. Off: they hold from the start.
   bool faults_on_request = false;
+  /// Where writeHeldOffLog() puts the held-off times (empty: nowhere): at the end of run() and,
+  /// while it runs, after requestHeldOffLog().
+  std::string held_off_log_path;
   int max_catch_up = 20;                       ///< plant steps run back to back before a restart
   std::uint64_t seed = 1;
 };
@@ -75,6 +78,9 @@ class SimMotorBus {
   void requestStop() noexcept { stop_.store(true, std::memory_order_relaxed); }
   /// Begins the configured faults (SimArmOptions::faults_on_request). Any thread, also a signal handler.
   void armFaults() noexcept { arm_request_.store(true, std::memory_order_relaxed); }
+  /// Has run() write the held-off log (SimArmOptions::held_off_log_path) between two plant steps,
+  /// so a test can read it while the motors go on. Any thread, also a signal handler.
+  void requestHeldOffLog() noexcept { held_off_log_request_.store(true, std::memory_order_relaxed); }
 
   [[nodiscard]] const SimMotorStats& motor(int j) const { return motors_[static_cast<std::size_t>(j)].stats; }
   [[nodiscard]] std::uint64_t framesIn() const { return frames_in_.load(std::memory_order_relaxed); }
@@ -90,9 +96,11 @@ class SimMotorBus {
   /// One line: frames in/out/dropped, plant steps, per-motor enable state, how often (and at
   /// most how long) the process was held off the CPU. After run() only.
   [[nodiscard]] std::string summary() const;
-  /// The first kMaxHeldOffLog held-off times, one per line: "FROM_NS LENGTH_US" (start on
-  /// CLOCK_MONOTONIC [ns], length [us]), for tests that excuse late replies. After run() only.
-  void writeHeldOffLog(std::FILE* out) const;
+  /// Writes the first kMaxHeldOffLog held-off times to SimArmOptions::held_off_log_path, one per
+  /// line: "FROM_NS LENGTH_US" (start on CLOCK_MONOTONIC [ns], length [us]), for tests that
+  /// excuse late replies. The file appears whole (written beside it, then renamed). From the
+  /// thread of run(), or after it. Returns false when the file cannot be written.
+  bool writeHeldOffLog() const;
 
  private:
   using Clock = std::chrono::steady_clock;
@@ -150,6 +158,7 @@ class SimMotorBus {
   std::mt19937_64 rng_;
   std::uniform_real_distribution<double> uniform_{0.0, 1.0};
   std::atomic<bool> stop_{false};
+  std::atomic<bool> held_off_log_request_{false};
   std::atomic<bool> arm_request_{false};
   bool faults_active_ = false;
   Clock::time_point faults_since_{};
