@@ -2,7 +2,10 @@
 // thread on an in-process bus. Driver deadlines here are generous (20 ms; exchange() returns as
 // soon as every reply is in) so that a loaded machine does not turn scheduling delays into
 // missed replies; the two-process test measures the real 800 us deadline.
+#include <unistd.h>
+
 #include <cmath>
+#include <filesystem>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -10,6 +13,7 @@
 #include "drivers/arm/arm_driver.hpp"
 #include "drivers/arm/make_bus.hpp"
 #include "drivers/sim/mujoco_arm.hpp"
+#include "tests/support/held_off_log.hpp"
 #include "tests/tools/simarm/sim_arm_fixture.hpp"
 #include "tools/simarm/sim_motor_bus.hpp"
 
@@ -179,6 +183,31 @@ TEST_F(SimArmInProcess, BusOffStopsTrafficAndShowsInHealth) {
     EXPECT_GE(fb.consecutive_missed[static_cast<std::size_t>(j)], 3u) << j;
     EXPECT_FALSE(fb.fault[static_cast<std::size_t>(j)]) << j;
   }
+}
+
+TEST_F(SimArmInProcess, HeldOffLogIsWrittenOnRequestWhileTheMotorsGoOn) {
+  const std::filesystem::path log = std::filesystem::temp_directory_path() /
+                                    ("simarm_held_off_" + std::to_string(::getpid()) + ".log");
+  std::filesystem::remove(log);
+  SimArmOptions o;
+  o.held_off_log_path = log.string();
+  start(o);
+  std::this_thread::sleep_for(100ms);
+  EXPECT_FALSE(std::filesystem::exists(log)) << "written before it was asked for";
+  sim->requestHeldOffLog();
+  const auto until = Clock::now() + 2s;
+  while (Clock::now() < until && !std::filesystem::exists(log)) std::this_thread::sleep_for(5ms);
+  ASSERT_TRUE(std::filesystem::exists(log)) << "no log 2 s after the request";
+  EXPECT_FALSE(std::filesystem::exists(log.string() + ".partial"));
+  const std::vector<test::HeldOff> entries = test::readHeldOffLog(log.string());
+  EXPECT_LE(entries.size(), sim->heldOff());
+  for (const test::HeldOff& h : entries) EXPECT_GT(h.length_us, 0);
+  // The motors go on after writing it: the plant keeps stepping and the driver is answered.
+  const std::uint64_t steps = sim->plantSteps();
+  ASSERT_TRUE(driver->enableAll(2s)) << driver->lastError();
+  std::this_thread::sleep_for(50ms);
+  EXPECT_GT(sim->plantSteps(), steps + 10);
+  std::filesystem::remove(log);
 }
 
 TEST_F(SimArmInProcess, DroppedFramesAreCountedAsMissedReplies) {
