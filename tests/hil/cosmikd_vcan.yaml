@@ -32,9 +32,9 @@ torque_loop:
   reply_budget_us: 8000
   missed_reply_limit: 100     # 1 s of silence: the simulated arm is held off the CPU for up to ~0.9 s
   heartbeat_timeout_ms: 1000  # the planner, too, is held off the CPU for long stretches
-  # A planning step takes 0.1-0.6 s here (p50-p99): most plans would arrive older than the
-  # default 250 ms and the arm would only move in short bursts between holds. Stale only when
-  # its horizon (0.8 s) has run out.
+  # A planning step takes 0.1-0.8 s here (p50 to the slowest p99 seen): most plans would arrive
+  # older than the default 250 ms and the arm would only move in short bursts between holds.
+  # Stale only when its horizon (0.8 s) has run out.
   max_plan_age_ms: 0
   # A plant held off the CPU falls behind the reference and the motors' PD pushes up to their
   # own limit; fault only at twice the URDF effort limits (default 1.2 times).
