@@ -74,6 +74,9 @@ TEST(DaemonConfig, ShippedFilesLoadWithTheirDocumentedValues) {
   const DaemonConfig vm = loadDaemonConfig(source("tests/hil/cosmikd_vcan.yaml"));
   EXPECT_EQ(vm.planner.samples, 32);
   EXPECT_EQ(vm.sample_budget.min_samples, 32);
+  // Its planning steps take longer than the default 250 ms: plans go stale only with their horizon.
+  EXPECT_EQ(vm.torque_loop.max_plan_age.count(), 0);
+  EXPECT_EQ(prod.torque_loop.max_plan_age, std::chrono::milliseconds(250));
 
   const DaemonConfig sim = loadDaemonConfig(source("daemon/cosmikd_sim.yaml"));
   EXPECT_EQ(sim.arm.buses.at(0).uri, "loopback:cosmik-arm:0/2");
