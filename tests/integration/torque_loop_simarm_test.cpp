@@ -72,7 +72,6 @@ using Clock = std::chrono::steady_clock;
 
 constexpr int kDof = 7;
 constexpr std::int64_t kPeriodNs = 1'000'000;
-constexpr double kPeriodS = static_cast<double>(kPeriodNs) * 1e-9;
 constexpr int kTorqueFifoPriority = 80;
 // The "motors" share the torque thread's CPU at a higher priority, as in daemon/cosmikd_sim.yaml:
 // they answer each command at once, and a stall of that CPU holds off both together.
@@ -1258,7 +1257,7 @@ TEST(TorqueLoopSimArm, SilentPlannerStopsTheMovingArmWithinLimitsThenHolds) {
     }
   const double t_stop = seconds(r.telemetry[static_cast<std::size_t>(hold)].t_ns - s0.t_ns);
   const long stop_cycles = hold - stopping;
-  const long stop_cycles_bound = static_cast<long>(std::ceil(t_stop_bound / kPeriodS)) + 2;
+  const long stop_cycles_bound = static_cast<long>(std::ceil(t_stop_bound / seconds(kPeriodNs))) + 2;
   std::printf("[stale] stop from %.3f rad/s took %ld cycles (bound %ld), %.3f s, max |a_ref|/a_max %.3f, measured %.3f "
               "(joint %d)\n",
               v_at_stop, stop_cycles, stop_cycles_bound, t_stop, ref_ratio, meas_ratio, meas_joint + 1);

@@ -50,7 +50,9 @@ void SimMotorBus::run(std::chrono::nanoseconds duration) {
     Clock::time_point now = Clock::now();
     if (duration.count() > 0 && now - start >= duration) break;
     if (!faults_active_ && arm_request_.load(std::memory_order_relaxed)) activateFaults(now);
-    if (held_off_log_request_.exchange(false, std::memory_order_relaxed) && !writeHeldOffLog())
+    // A plain load first: the read-modify-write only when a request is there.
+    if (held_off_log_request_.load(std::memory_order_relaxed) &&
+        held_off_log_request_.exchange(false, std::memory_order_relaxed) && !writeHeldOffLog())
       std::fprintf(stderr, "cosmik-simarm: cannot write the held-off log %s\n", options_.held_off_log_path.c_str());
     if (faults_active_ && !traffic_stopped_.load(std::memory_order_relaxed) && options_.bus_off_after_s >= 0.0 &&
         now - faults_since_ >= std::chrono::duration<double>(options_.bus_off_after_s))
