@@ -28,6 +28,11 @@ torque_loop:
   # host holds the simulated arm off the CPU its late answers are old feedback, which made a
   # host-side PD oscillate into velocity faults (the 2 ms reply-delay row's reaction).
   pd_location: motor
+  # The gains travel in the MIT frame, whose kd field ends at 5 N m s/rad on the motor side:
+  # 20 at the joints of the 2:1 DM8009s, 5 at the DM4340s (the Panda defaults' kd do not fit).
+  gains:
+    kp_Nm_rad: [600, 600, 600, 600, 250, 150, 50]
+    kd_Nms_rad: [20, 20, 20, 20, 5, 5, 5]
 
 planner:
   mppi:

@@ -42,6 +42,8 @@ torque_loop:
   missed_reply_limit: 5       # consecutive missed replies of one motor that make a fault
   fault_damping_ms: 300       # damping stop before the motors are disabled on a fault
   # gains: {kp_Nm_rad: [7 values], kd_Nms_rad: [7 values]}   # default: tuned for the Panda
+  # (with pd_location motor each gain must fit its motor's MIT field: kp <= kp_max x gear_ratio^2,
+  # kd <= kd_max x gear_ratio^2, Damiao and CubeMars 500 and 5; the defaults' kd do not)
 
 planner:
   priority: 0                 # 0: SCHED_OTHER; else a FIFO priority below the torque thread's

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <stdexcept>
 
@@ -64,6 +65,32 @@ std::string resolveRobot(const std::string& value, const fs::path& config_dir) {
   return (robots / value / (value + ".yaml")).string();
 }
 
+// With the PD on the motors every gain travels in the MIT frame, whose field the motor clamps to
+// its range (joint side: the motor's range times gear_ratio^2). A clamped kd leaves the joint
+// underdamped without any sign of it, so a gain that does not fit is a configuration error.
+void checkMotorSideGains(const YamlMap& g, const DaemonConfig& c, int dof) {
+  const auto check = [&](const char* key, const std::array<double, control::kPlanMaxDof>& gains, bool kd) {
+    for (int j = 0; j < dof; ++j) {
+      const arm::MotorConfig& motor = c.arm.motors[static_cast<std::size_t>(j)];
+      const double g2 = motor.gear_ratio * motor.gear_ratio;
+      const double lo = (kd ? motor.ranges.kd_min : motor.ranges.kp_min) * g2;
+      const double hi = (kd ? motor.ranges.kd_max : motor.ranges.kp_max) * g2;
+      const double value = gains[static_cast<std::size_t>(j)];
+      if (value >= lo && value <= hi) continue;
+      const char* field = kd ? "kd" : "kp";
+      char why[512];
+      std::snprintf(why, sizeof why,
+                    "joint %d (%s): %g%s does not fit its motor's MIT field (pd_location motor): the motor takes "
+                    "%g..%g (%s_min..%s_max %g..%g x gear_ratio^2 %g) and would clamp it",
+                    j + 1, c.robot.model.joints[static_cast<std::size_t>(j)].name.c_str(), value,
+                    g.has(key) ? "" : " (the default)", lo, hi, field, field, lo / g2, hi / g2, g2);
+      g.fail(key, why);
+    }
+  };
+  check("kp_Nm_rad", c.gains.kp_Nm_rad, false);
+  check("kd_Nms_rad", c.gains.kd_Nms_rad, true);
+}
+
 void readTorqueLoop(const YamlMap& m, DaemonConfig& c, int dof) {
   m.rejectUnknown({"priority", "cpus", "pd_location", "reply_budget_us", "q_clamp_margin_rad", "q_fault_margin_rad",
                    "v_fault_fraction", "tau_fault_fraction", "stop_accel_fraction", "max_plan_age_ms",
@@ -110,6 +137,7 @@ void readTorqueLoop(const YamlMap& m, DaemonConfig& c, int dof) {
   };
   readGains("kp_Nm_rad", c.gains.kp_Nm_rad);
   readGains("kd_Nms_rad", c.gains.kd_Nms_rad);
+  if (t.pd_location == PdLocation::kMotor) checkMotorSideGains(g, c, dof);
 }
 
 void readPlanner(const YamlMap& m, DaemonConfig& c, int dof) {

@@ -39,6 +39,14 @@ torque_loop:
   # A plant held off the CPU falls behind the reference and the motors' PD pushes up to their
   # own limit; fault only at twice the URDF effort limits (default 1.2 times).
   tau_fault_fraction: 1.0
+  # The gains travel in the MIT frame, whose kd ends at 5 N m s/rad on the motor side (20 at the
+  # joints of the 2:1 DM8009s, 5 at the DM4340s). kp is set for a damping ratio of at least 0.7
+  # at each joint's largest inertia in the workspace (diagonal of M plus armature: 2.1, 2.7,
+  # 1.4, 1.1, 0.09, 0.10, 0.06 kg m^2): late plans here make steps in the reference, and an
+  # underdamped joint answers a 0.1 rad step with a velocity-limit fault.
+  gains:
+    kp_Nm_rad: [100, 75, 140, 180, 120, 120, 50]
+    kd_Nms_rad: [20, 20, 20, 20, 5, 5, 5]
 
 planner:
   mppi:

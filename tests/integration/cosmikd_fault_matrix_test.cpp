@@ -222,9 +222,11 @@ TEST_F(CanFaults, TwoMillisecondReplyDelayEndsInAFaultStop) {
   const double t_inject =
       startAndInject("delay2ms",
                      [](int) {
-                       // Host-side PD, which the late feedback reaches (the production default).
+                       // Host-side PD, which the late feedback reaches, with production's gains (the
+                       // Panda defaults; the sim config's kd fit the motors' MIT field).
                        StackOptions o = canRow({"--reply-delay-ms", "2"});
                        o.config_edits.emplace_back("  pd_location: motor", "  pd_location: host");
+                       o.config_edits.emplace_back("kd_Nms_rad: [20, 20, 20, 20, 5, 5, 5]", "kd_Nms_rad: [50, 50, 50, 50, 30, 25, 15]");
                        return o;
                      },
                      status_t::FAULT_MISSED_REPLIES, -1, 0ms);

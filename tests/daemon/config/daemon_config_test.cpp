@@ -83,6 +83,12 @@ TEST(DaemonConfig, ShippedFilesLoadWithTheirDocumentedValues) {
   EXPECT_FALSE(sim.require_rt);
   EXPECT_TRUE(sim.accept_remote_commands);
   EXPECT_EQ(sim.torque_loop.pd_location, PdLocation::kMotor);
+  // The motors' PD: every gain within its MIT field (the check's edge: kd_max 5 x 2^2 = 20).
+  EXPECT_DOUBLE_EQ(sim.gains.kd_Nms_rad[0], 20.0);
+  EXPECT_DOUBLE_EQ(sim.gains.kd_Nms_rad[4], 5.0);
+  // The host's PD sends no gains in the frames: the Panda defaults stay, beyond the motors' kd.
+  EXPECT_EQ(prod.torque_loop.pd_location, PdLocation::kHost);
+  EXPECT_DOUBLE_EQ(prod.gains.kd_Nms_rad[4], 30.0);
   EXPECT_EQ(sim.human.stale_policy, StaleHumanPolicy::kStop);
 }
 
@@ -96,6 +102,14 @@ TEST(DaemonConfig, EveryMistakeNamesItsKey) {
       {"  priority: 80 ", "  priority: 120 ", "torque_loop.priority: must be 0 .* or 1..99"},
       {"  pd_location: motor", "  pd_location: motor\n  missed_reply_limit: 0", "torque_loop.missed_reply_limit: must be >= 1"},
       {"  pd_location: motor", "  pd_location: elsewhere", "torque_loop.pd_location: expected one of host, motor"},
+      // With the PD on the motors a gain beyond the MIT field would be clamped by the motor.
+      {"kd_Nms_rad: [20, 20, 20, 20, 5, 5, 5]", "kd_Nms_rad: [20, 20, 20, 20, 30, 5, 5]",
+       "torque_loop.gains.kd_Nms_rad: joint 5 \\(panda_joint5\\): 30 does not fit its motor's MIT field "
+       "\\(pd_location motor\\): the motor takes 0..5 "},
+      {"kp_Nm_rad: [600, 600, 600, 600, 250, 150, 50]", "kp_Nm_rad: [600, 600, 600, 2001, 250, 150, 50]",
+       "torque_loop.gains.kp_Nm_rad: joint 4 \\(panda_joint4\\): 2001 .* 0..2000 \\(kp_min..kp_max 0..500 x gear_ratio\\^2 4\\)"},
+      {"  gains:\n    kp_Nm_rad: [600, 600, 600, 600, 250, 150, 50]\n    kd_Nms_rad: [20, 20, 20, 20, 5, 5, 5]\n", "",
+       "torque_loop.gains.kd_Nms_rad: joint 1 \\(panda_joint1\\): 50 \\(the default\\) does not fit"},
       {"  stale_policy: stop", "  stale_policy: ignore", "human.stale_policy: expected one of stop, inflate"},
       {"  stale_policy: stop", "  stale_polcy: stop", "human.stale_polcy: unknown key"},
       {"require_rt: false", "require_rt: maybe", "require_rt: expected true or false"},
