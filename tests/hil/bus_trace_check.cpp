@@ -23,8 +23,10 @@ struct Cycle {
   std::vector<bool> seen;
   int last_joint = -1;
   int count = 0;
-  bool out_of_order = false;
   bool mixed = false;
+  /// Every frame a disable to a motor that had not confirmed the one before: disableAll's retry,
+  /// which goes only to those motors and so may be a partial round.
+  bool disable_retry = true;
   CommandKind kind = CommandKind::kMit;
 };
 
@@ -52,6 +54,7 @@ class TraceChecker {
     waiting_.assign(static_cast<std::size_t>(dof_), {});
     enabled_.assign(static_cast<std::size_t>(dof_), false);
     disabled_.assign(static_cast<std::size_t>(dof_), false);
+    confirmed_off_.assign(static_cast<std::size_t>(dof_), false);
     startCycle();
   }
 
@@ -112,10 +115,12 @@ class TraceChecker {
 
   void closeCycle() {
     ++r_.cycles;
-    if (cycle_.count != dof_ || cycle_.out_of_order) {
+    if (cycle_.count != dof_ && cycle_.disable_retry) {
+      ++r_.disable_retry_cycles;
+    } else if (cycle_.count != dof_) {
       ++r_.incomplete_cycles;
       note("round " + std::to_string(r_.cycles) + " has " + std::to_string(cycle_.count) + " of " + std::to_string(dof_) +
-           " motors" + (cycle_.out_of_order ? ", out of joint order" : ""));
+           " motors");
     }
     if (cycle_.mixed) {
       ++r_.mixed_cycles;
@@ -167,11 +172,17 @@ class TraceChecker {
     if (kind == CommandKind::kEnable) disabled_[sj] = false;
     if (kind == CommandKind::kDisable) disabled_[sj] = true;
 
-    // One command per motor per round: a motor seen again starts the next round.
-    if (cycle_.seen[sj]) closeCycle();
+    // The driver sends each round in joint order, one command per motor: a motor seen again, or
+    // the order starting over, begins the next round. A frame missing or sent twice, or a round
+    // out of order, thus leaves a round short, and the round after it whole.
+    if (cycle_.seen[sj] || joint < cycle_.last_joint) closeCycle();
     if (cycle_.count == 0) cycle_.kind = kind;
     cycle_.mixed = cycle_.mixed || kind != cycle_.kind;
-    cycle_.out_of_order = cycle_.out_of_order || joint < cycle_.last_joint;
+    // disableAll retries a motor whose answer did not come within its round: one that still owes
+    // a reply now, or whose last answer was not "off".
+    const bool unconfirmed = !waiting_[sj].commands.empty() || !confirmed_off_[sj];
+    cycle_.disable_retry = cycle_.disable_retry && kind == CommandKind::kDisable && unconfirmed;
+    if (kind == CommandKind::kEnable) confirmed_off_[sj] = false;
     cycle_.seen[sj] = true;
     cycle_.last_joint = joint;
     ++cycle_.count;
@@ -212,6 +223,10 @@ class TraceChecker {
     }
     const CommandKind answered = w.commands.front().first;
     w.commands.erase(w.commands.begin());
+    // What disableAll takes for "off": a reply to a disable that says disabled or an error state.
+    if (answered == CommandKind::kDisable && reply->has_status &&
+        (reply->status == static_cast<std::uint8_t>(can::DamiaoStatus::kDisabled) || can::isDamiaoFault(reply->status)))
+      confirmed_off_[sj] = true;
     if (answered == CommandKind::kEnable && reply->has_status &&
         reply->status == static_cast<std::uint8_t>(can::DamiaoStatus::kEnabled) && !enabled_[sj]) {
       enabled_[sj] = true;
@@ -233,6 +248,7 @@ class TraceChecker {
   std::map<std::tuple<int, std::uint32_t, bool>, std::pair<int, bool>> role_;  // (bus, id, ext) -> (joint, command?)
   std::vector<Waiting> waiting_;
   std::vector<bool> enabled_, disabled_;
+  std::vector<bool> confirmed_off_;  ///< per motor: answered a disable with "disabled" or an error, not enabled since
   Cycle cycle_;
   std::int64_t bus_off_cycle_ = -1;
   std::int64_t index_ = 0;

@@ -18,7 +18,8 @@ struct BusTraceReport {
   std::int64_t commands = 0;           ///< frames to a motor's command id (MIT and special)
   std::int64_t replies = 0;            ///< frames on a motor's reply id
   std::int64_t cycles = 0;             ///< rounds of one command to every motor (MIT or special)
-  std::int64_t incomplete_cycles = 0;  ///< rounds that missed a motor, sent one twice or out of joint order
+  std::int64_t incomplete_cycles = 0;  ///< rounds short of a motor (missed, sent twice or out of joint order)
+  std::int64_t disable_retry_cycles = 0;  ///< partial rounds of disables to motors that had not confirmed off
   std::int64_t mixed_cycles = 0;       ///< rounds mixing MIT commands and special frames
   std::int64_t missed_replies = 0;     ///< commands never answered (replies match the oldest waiting command)
   std::int64_t late_replies = 0;       ///< commands sent while the motor still owed a reply (emulation stalls)

@@ -115,6 +115,41 @@ TEST(BusTraceCheck, OutOfOrderRoundFails) {
   EXPECT_EQ(t.check().incomplete_cycles, 1);
 }
 
+TEST(BusTraceCheck, OneFrameTooManyCostsOneRoundOnly) {
+  Trace t(twoMotors());
+  t.round(can::enableFrame()).mitRound(0.0, 1.0);
+  t.mit(1, 0.0, 1.0).reply(1);  // joint 2 commanded twice in a row
+  t.mitRound(0.0, 1.0).mitRound(0.0, 1.0).mitRound(0.0, 1.0);
+  const BusTraceReport r = t.check();
+  EXPECT_EQ(r.incomplete_cycles, 1) << "the rounds after the extra frame are whole again";
+  EXPECT_EQ(r.cycles, 6);
+}
+
+// disableAll sends a second disable only to the motors that did not confirm within its round.
+TEST(BusTraceCheck, DisableRetryToAnUnconfirmedMotorIsAPartialRoundThatConforms) {
+  Trace t(twoMotors());
+  t.round(can::enableFrame()).mitRound(0.0, 1.0);
+  t.command(0, can::disableFrame()).reply(0, can::DamiaoStatus::kDisabled);
+  t.command(1, can::disableFrame());  // its answer comes late: after the retry
+  t.command(1, can::disableFrame()).reply(1, can::DamiaoStatus::kDisabled).reply(1, can::DamiaoStatus::kDisabled);
+  t.round(can::disableFrame(), can::DamiaoStatus::kDisabled);
+  const BusTraceReport r = t.check();
+  EXPECT_EQ(r.disable_retry_cycles, 1);
+  EXPECT_EQ(r.incomplete_cycles, 0);
+  EXPECT_TRUE(r.protocolOk(2));
+}
+
+TEST(BusTraceCheck, ALoneDisableToAConfirmedMotorIsIncomplete) {
+  Trace t(twoMotors());
+  t.round(can::enableFrame()).round(can::disableFrame(), can::DamiaoStatus::kDisabled);
+  t.command(1, can::disableFrame()).reply(1, can::DamiaoStatus::kDisabled);  // joint 2 had said "disabled"
+  t.round(can::disableFrame(), can::DamiaoStatus::kDisabled);
+  const BusTraceReport r = t.check();
+  EXPECT_EQ(r.disable_retry_cycles, 0);
+  EXPECT_EQ(r.incomplete_cycles, 1);
+  EXPECT_FALSE(r.protocolOk(2));
+}
+
 TEST(BusTraceCheck, UnansweredCommandAndStrayReplyAreCounted) {
   Trace missed(twoMotors());
   missed.round(can::enableFrame()).mit(0, 0.0, 1.0).mit(1, 0.0, 1.0).reply(1);

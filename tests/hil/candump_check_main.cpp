@@ -66,7 +66,8 @@ int main(int argc, char** argv) {
               static_cast<long long>(r.zeroing_frames), r.motors_enabled, static_cast<long long>(r.error_frames),
               static_cast<long long>(r.bus_off_frames), static_cast<long long>(r.cycles_bus_off_to_disable),
               static_cast<long long>(r.active_commands_while_disabled));
-  std::printf("recording_drops=%lld\n", recording_drops);
+  std::printf("disable_retry_cycles=%lld\nrecording_drops=%lld\n", static_cast<long long>(r.disable_retry_cycles),
+              recording_drops);
   for (const std::string& n : r.notes) std::printf("note: %s\n", n.c_str());
   bool ok = true;
   const auto check = [&ok](const char* name, bool pass) {
