@@ -39,6 +39,11 @@ torque_loop:
                               # plans were refused, so stop rather than finish it blind
   heartbeat_timeout_ms: 100   # planner silent this long: stop the arm and hold
   max_plan_deviation_rad: 0.1 # plans starting further than this from the measured q are refused
+  max_retime_ms: 0            # a plan from rest where the arm holds, at most this old, is followed
+                              # from its start (no step in the reference); its stages then run up
+                              # to this much later than planned. 0: never. At 50 ms the simulated
+                              # person came 1-2 cm nearer (once into contact) in 2 of 6 flood-row
+                              # runs: keep it off with people near the arm
   missed_reply_limit: 5       # consecutive missed replies of one motor that make a fault
   fault_damping_ms: 300       # damping stop before the motors are disabled on a fault
   # gains: {kp_Nm_rad: [7 values], kd_Nms_rad: [7 values]}   # default: tuned for the Panda

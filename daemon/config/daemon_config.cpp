@@ -94,7 +94,8 @@ void checkMotorSideGains(const YamlMap& g, const DaemonConfig& c, int dof) {
 void readTorqueLoop(const YamlMap& m, DaemonConfig& c, int dof) {
   m.rejectUnknown({"priority", "cpus", "pd_location", "reply_budget_us", "q_clamp_margin_rad", "q_fault_margin_rad",
                    "v_fault_fraction", "tau_fault_fraction", "stop_accel_fraction", "max_plan_age_ms",
-                   "heartbeat_timeout_ms", "max_plan_deviation_rad", "missed_reply_limit", "fault_damping_ms", "gains"});
+                   "heartbeat_timeout_ms", "max_plan_deviation_rad", "max_retime_ms", "missed_reply_limit", "fault_damping_ms",
+                   "gains"});
   c.torque_thread = readPlacement(m, c.torque_thread);
   if (c.torque_thread.fifo_priority == 0 && c.require_rt)
     m.fail("priority", "require_rt is set, so the torque thread needs a SCHED_FIFO priority 1..99");
@@ -117,6 +118,7 @@ void readTorqueLoop(const YamlMap& m, DaemonConfig& c, int dof) {
   t.max_plan_age = readMs(m, "max_plan_age_ms", kDaemonMaxPlanAge, true);
   t.heartbeat_timeout = readMs(m, "heartbeat_timeout_ms", std::chrono::duration_cast<milliseconds>(t.heartbeat_timeout));
   t.max_plan_deviation_rad = m.positive("max_plan_deviation_rad", t.max_plan_deviation_rad);
+  t.max_retime = readMs(m, "max_retime_ms", std::chrono::duration_cast<milliseconds>(t.max_retime), true);
   const int limit = m.integer("missed_reply_limit", static_cast<int>(t.missed_reply_limit));
   if (limit < 1) m.fail("missed_reply_limit", "must be >= 1");
   t.missed_reply_limit = static_cast<std::uint32_t>(limit);

@@ -17,6 +17,7 @@ struct LoopCounters {
   std::uint64_t stale_plans = 0;        ///< plans that ran out (or exceeded max_plan_age) while followed
   std::uint64_t heartbeat_losses = 0;   ///< times the planner heartbeat went stale while tracking
   std::uint64_t rejected_plans = 0;     ///< plans refused by validation (see last_reject_reason)
+  std::uint64_t retimed_plans = 0;      ///< plans followed from their start (TorqueLoopConfig::max_retime)
   std::uint64_t clamps = 0;             ///< command entries clamped to a position/velocity/torque limit
   std::uint64_t missed_replies = 0;     ///< joint replies that did not arrive, summed over joints
   std::uint64_t failed_exchanges = 0;   ///< ArmIo::exchange returned false

@@ -147,11 +147,8 @@ void TorqueLoop::readNewestPlan() noexcept {
   // After a fault the loop takes no plan until it is put back into hold.
   if (mode_ == LoopMode::kFault || mode_ == LoopMode::kDisabled) return;
   PlanRejectReason reason = validatePlan(*p);
-  if (reason == PlanRejectReason::kNone) {
-    const control::PlanSample s = control::samplePlan(*p, t_s_);
-    for (int j = 0; j < n_; ++j)
-      if (!(std::abs(s.q_rad[j] - q_[j]) <= config_.max_plan_deviation_rad)) reason = PlanRejectReason::kFarFromState;
-  }
+  // A plan the loop will follow from its start (updateMode) is not judged by its sample now.
+  if (reason == PlanRejectReason::kNone && !retimable(*p) && !nearState(*p)) reason = PlanRejectReason::kFarFromState;
   if (reason != PlanRejectReason::kNone) {
     ++counters_.rejected_plans;
     last_reject_ = reason;
@@ -223,7 +220,11 @@ void TorqueLoop::updateMode() noexcept {
           setMode(LoopMode::kDisabled);
         }
       } else if (plan_accepted_ && plan_.sequence > stopped_on_sequence_ && !planStale(plan_) && heartbeatFresh()) {
-        setMode(LoopMode::kTracking);
+        if (retimable(plan_)) {
+          plan_.t_start_s = t_s_;
+          ++counters_.retimed_plans;
+        }
+        if (nearState(plan_)) setMode(LoopMode::kTracking);
       }
       break;
     case LoopMode::kTracking:
@@ -410,6 +411,28 @@ bool TorqueLoop::planStale(const control::Plan& plan) const noexcept {
   if (age_s > plan.duration_s()) return true;
   const double max_age_s = std::chrono::duration<double>(config_.max_plan_age).count();
   return max_age_s > 0 && age_s > max_age_s;
+}
+
+// From rest where the plan starts, a plan is followed from its start: the same path, delayed by
+// its age, and a reference without a step. Sampled at its age instead, a late plan would begin
+// up to max_plan_deviation away and at speed, a step the joints' PD answers with an overshoot.
+// The delay is bounded (max_retime): the capsules the plan was checked against age with it. A
+// stale plan is never re-timed, which would make it young again.
+bool TorqueLoop::retimable(const control::Plan& plan) const noexcept {
+  if (mode_ != LoopMode::kHold || !hold_latched_ || !armAtRest() || planStale(plan)) return false;
+  if (!(t_s_ - plan.t_start_s <= std::chrono::duration<double>(config_.max_retime).count())) return false;
+  for (int j = 0; j < n_; ++j)
+    if (!(std::abs(plan.q0_rad[j] - q_[j]) <= config_.max_plan_deviation_rad) ||
+        !(std::abs(plan.v0_rad_s[j]) <= config_.rest_speed_rad_s))
+      return false;
+  return true;
+}
+
+bool TorqueLoop::nearState(const control::Plan& plan) const noexcept {
+  const control::PlanSample s = control::samplePlan(plan, t_s_);
+  for (int j = 0; j < n_; ++j)
+    if (!(std::abs(s.q_rad[j] - q_[j]) <= config_.max_plan_deviation_rad)) return false;
+  return true;
 }
 
 bool TorqueLoop::armAtRest() const noexcept {

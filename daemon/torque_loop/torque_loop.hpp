@@ -104,6 +104,11 @@ class TorqueLoop {
   [[nodiscard]] bool heartbeatFresh() const noexcept;
   /// Every measured joint speed at most rest_speed_rad_s.
   [[nodiscard]] bool armAtRest() const noexcept;
+  /// Held at rest, the plan starts at rest (|v0| <= rest_speed_rad_s) within max_plan_deviation_rad
+  /// of the measured q, is at most max_retime old and not stale: it may be followed from its start.
+  [[nodiscard]] bool retimable(const control::Plan& plan) const noexcept;
+  /// The plan's reference now is within max_plan_deviation_rad of the measured q.
+  [[nodiscard]] bool nearState(const control::Plan& plan) const noexcept;
   void setMode(LoopMode mode) noexcept;
   void enterHold(const Eigen::VectorXd& q_hold_rad) noexcept;
   void enterStopping() noexcept;

@@ -37,6 +37,11 @@ struct TorqueLoopConfig {
   std::chrono::nanoseconds heartbeat_timeout{std::chrono::milliseconds(100)};
   /// A new plan whose reference at adoption is further than this from the measured q is refused. [rad]
   double max_plan_deviation_rad = 0.1;
+  /// A plan that starts from rest where the arm holds, at most this old, is followed from its start
+  /// rather than from its age: no step in the reference. Its stages then run up to this much later
+  /// than planned, and the person may have moved on by as much. 0: never. Off by default: with a
+  /// person by the arm, 50 ms cost clearance in the simulated flood row (see the config's notes).
+  std::chrono::nanoseconds max_retime{0};
 
   // ---- faults -----------------------------------------------------------------------------
   /// Consecutive missed replies of one motor (or failed exchanges) that make a fault. The only

@@ -36,6 +36,10 @@ torque_loop:
   # older than the default 250 ms and the arm would only move in short bursts between holds.
   # Stale only when its horizon (0.8 s) has run out.
   max_plan_age_ms: 0
+  # A plan from rest is followed from its start up to this old (default: never): a planning step
+  # here moves a plan from rest well beyond max_plan_deviation before it arrives, and it would be
+  # refused as far from the state. Nobody is in the VM whom the delay could bring nearer.
+  max_retime_ms: 800
   # A plant held off the CPU falls behind the reference and the motors' PD pushes up to their
   # own limit; fault only at twice the URDF effort limits (default 1.2 times).
   tau_fault_fraction: 1.0

@@ -77,6 +77,10 @@ TEST(DaemonConfig, ShippedFilesLoadWithTheirDocumentedValues) {
   // Its planning steps take longer than the default 250 ms: plans go stale only with their horizon.
   EXPECT_EQ(vm.torque_loop.max_plan_age.count(), 0);
   EXPECT_EQ(prod.torque_loop.max_plan_age, std::chrono::milliseconds(250));
+  // Plans from rest are sampled at their age; the VM's, whose planning steps take up to its
+  // horizon and which has nobody near the arm, are followed from their start up to 800 ms old.
+  EXPECT_EQ(prod.torque_loop.max_retime.count(), 0);
+  EXPECT_EQ(vm.torque_loop.max_retime, std::chrono::milliseconds(800));
 
   const DaemonConfig sim = loadDaemonConfig(source("daemon/cosmikd_sim.yaml"));
   EXPECT_EQ(sim.arm.buses.at(0).uri, "loopback:cosmik-arm:0/2");

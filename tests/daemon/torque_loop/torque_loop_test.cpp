@@ -231,6 +231,131 @@ TEST(TorqueLoop, HeartbeatLossStopsTheArmThenANewPlanResumesTracking) {
   EXPECT_EQ(rig.last.plan_sequence, rig.sequence);
 }
 
+/// Publishes a ramp plan from `q_start` at rest whose start lies `age_s` in the past (a planner
+/// step that long), with a heartbeat.
+void publishLateRamp(LoopRig& rig, const Eigen::VectorXd& q_start, double age_s) {
+  const std::int64_t now_ns = rig.t_ns;
+  rig.t_ns -= static_cast<std::int64_t>(age_s * 1e9);
+  rig.publishPlan(Ramp{q_start, rig.nowS(), 5.0, 1.0});
+  rig.t_ns = now_ns;
+  rig.beat();
+}
+
+Eigen::VectorXd measuredQ(const LoopRig& rig) {
+  Eigen::VectorXd q(kDof);
+  for (int j = 0; j < kDof; ++j) q[j] = rig.last.q_rad[j];
+  return q;
+}
+
+// Sampled at its age of 0.3 s, the ramp would be 0.2 rad along at 1 rad/s: beyond
+// max_plan_deviation, and a step the PD would answer with an overshoot.
+/// A loop that re-times plans up to 0.4 s old (a slow planner's steps).
+TorqueLoopConfig slowPlannerConfig() {
+  TorqueLoopConfig config;
+  config.max_retime = std::chrono::milliseconds(400);
+  return config;
+}
+
+TEST(TorqueLoop, ALatePlanFromRestWhereTheArmHoldsIsFollowedFromItsStart) {
+  LoopRig rig(slowPlannerConfig());
+  for (int k = 0; k < 300; ++k) rig.cycle();
+  ASSERT_EQ(rig.last.mode, LoopMode::kHold);
+  const Eigen::VectorXd q0 = measuredQ(rig);
+  publishLateRamp(rig, q0, 0.3);
+  rig.cycle();
+  EXPECT_EQ(rig.last.mode, LoopMode::kTracking);
+  EXPECT_EQ(rig.last.counters.retimed_plans, 1u);
+  EXPECT_EQ(rig.last.counters.rejected_plans, 0u);
+  for (int j = 0; j < kDof; ++j) {
+    EXPECT_NEAR(rig.last.q_ref_rad[j], q0[j], 1e-9) << "the reference starts where the plan does";
+    EXPECT_NEAR(rig.last.v_ref_rad_s[j], 0.0, 1e-9) << "and at rest";
+  }
+  // 0.1 s on, the reference is the ramp's at 0.1 s: 0.5 * 5 * 0.1^2 = 25 mrad along, at 0.5 rad/s.
+  double max_v = 0.0;
+  for (int k = 0; k < 100; ++k) {
+    rig.beat();
+    rig.cycle();
+    for (int j = 0; j < kDof; ++j) max_v = std::max(max_v, std::abs(rig.last.v_rad_s[j]));
+  }
+  for (int j = 0; j < kDof; ++j) {
+    EXPECT_NEAR(rig.last.q_ref_rad[j] - q0[j], 0.025, 1e-6) << "joint " << j;
+    EXPECT_NEAR(rig.last.v_ref_rad_s[j], 0.5, 1e-6) << "joint " << j;
+  }
+  std::printf("late plan from rest: max measured |v| %.3f rad/s over 0.1 s (reference 0.5)\n", max_v);
+  EXPECT_LT(max_v, 0.6) << "no overshoot from a step in the reference";
+}
+
+TEST(TorqueLoop, ALatePlanIsRefusedWhileMovingAndWhenItStartsElsewhere) {
+  LoopRig rig(slowPlannerConfig());
+  for (int k = 0; k < 300; ++k) rig.cycle();
+  // Held at rest, but the plan starts 0.15 rad away on joint 2.
+  Eigen::VectorXd elsewhere = measuredQ(rig);
+  elsewhere[1] += 0.15;
+  publishLateRamp(rig, elsewhere, 0.3);
+  rig.cycle();
+  EXPECT_EQ(rig.last.mode, LoopMode::kHold);
+  EXPECT_EQ(rig.last.last_reject_reason, PlanRejectReason::kFarFromState);
+  // Tracking at speed: a late plan from rest at the measured q would be a step, so it is refused.
+  const CosineShuttle shuttle{measuredQ(rig), 0.3, rig.nowS()};
+  static_cast<void>(trackShuttle(rig, shuttle, 0.8));
+  ASSERT_EQ(rig.last.mode, LoopMode::kTracking);
+  const std::uint64_t followed = rig.last.plan_sequence;
+  publishLateRamp(rig, measuredQ(rig), 0.3);
+  rig.cycle();
+  EXPECT_EQ(rig.last.last_reject_reason, PlanRejectReason::kFarFromState);
+  EXPECT_EQ(rig.last.plan_sequence, followed);
+  EXPECT_EQ(rig.last.counters.rejected_plans, 2u);
+  EXPECT_EQ(rig.last.counters.retimed_plans, 1u) << "only the shuttle's first plan, from rest";
+}
+
+TEST(TorqueLoop, APlanFromRestIsReTimedOnlyUpToMaxRetimeAndNeverOnceStale) {
+  {  // By default a plan is never re-timed: 40 ms old, it is followed from its age.
+    LoopRig rig;
+    for (int k = 0; k < 300; ++k) rig.cycle();
+    const Eigen::VectorXd q0 = measuredQ(rig);
+    publishLateRamp(rig, q0, 0.04);
+    rig.cycle();
+    EXPECT_EQ(rig.last.mode, LoopMode::kTracking);
+    EXPECT_EQ(rig.last.counters.retimed_plans, 0u);
+    for (int j = 0; j < kDof; ++j) EXPECT_NEAR(rig.last.q_ref_rad[j] - q0[j], 0.5 * 5.0 * 0.04 * 0.04, 2e-4);
+  }
+  {  // A bound of 50 ms: a plan 0.3 s old is sampled at its age and refused, one 40 ms old re-timed.
+    TorqueLoopConfig config;
+    config.max_retime = std::chrono::milliseconds(50);
+    LoopRig rig(config);
+    for (int k = 0; k < 300; ++k) rig.cycle();
+    publishLateRamp(rig, measuredQ(rig), 0.3);
+    rig.cycle();
+    EXPECT_EQ(rig.last.mode, LoopMode::kHold);
+    EXPECT_EQ(rig.last.last_reject_reason, PlanRejectReason::kFarFromState);
+    const Eigen::VectorXd q0 = measuredQ(rig);
+    publishLateRamp(rig, q0, 0.04);
+    rig.cycle();
+    EXPECT_EQ(rig.last.mode, LoopMode::kTracking);
+    EXPECT_EQ(rig.last.counters.retimed_plans, 1u);
+    for (int j = 0; j < kDof; ++j) EXPECT_NEAR(rig.last.q_ref_rad[j], q0[j], 1e-9);
+  }
+  {  // A plan past max_plan_age is stale: re-timing would make it young again.
+    TorqueLoopConfig config = slowPlannerConfig();
+    config.max_plan_age = std::chrono::milliseconds(250);
+    LoopRig rig(config);
+    for (int k = 0; k < 300; ++k) rig.cycle();
+    const Eigen::VectorXd q0 = measuredQ(rig);
+    publishLateRamp(rig, q0, 0.3);
+    for (int k = 0; k < 50; ++k) {
+      rig.beat();
+      rig.cycle();
+    }
+    EXPECT_EQ(rig.last.mode, LoopMode::kHold);
+    EXPECT_EQ(rig.last.counters.retimed_plans, 0u);
+    for (int j = 0; j < kDof; ++j) EXPECT_NEAR(rig.last.q_ref_rad[j], q0[j], 2e-3) << "still holding";
+    publishLateRamp(rig, measuredQ(rig), 0.2);
+    rig.cycle();
+    EXPECT_EQ(rig.last.mode, LoopMode::kTracking);
+    EXPECT_EQ(rig.last.counters.retimed_plans, 1u);
+  }
+}
+
 /// Tracks the shuttle for 0.5 s so that the arm is moving when a fault is injected.
 void moveForHalfASecond(LoopRig& rig) {
   const CosineShuttle shuttle{qReady(), 0.3, rig.nowS()};
