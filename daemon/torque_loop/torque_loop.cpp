@@ -220,11 +220,14 @@ void TorqueLoop::updateMode() noexcept {
           setMode(LoopMode::kDisabled);
         }
       } else if (plan_accepted_ && plan_.sequence > stopped_on_sequence_ && !planStale(plan_) && heartbeatFresh()) {
+        // A re-timed plan starts at the measured q (retimable checked it): no sample needed.
         if (retimable(plan_)) {
           plan_.t_start_s = t_s_;
           ++counters_.retimed_plans;
+          setMode(LoopMode::kTracking);
+        } else if (nearState(plan_)) {
+          setMode(LoopMode::kTracking);
         }
-        if (nearState(plan_)) setMode(LoopMode::kTracking);
       }
       break;
     case LoopMode::kTracking:

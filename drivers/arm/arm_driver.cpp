@@ -265,8 +265,7 @@ void ArmDriver::disableAll() {
       const auto sj = static_cast<std::size_t>(j);
       const MotorConfig& m = config_.motors[sj];
       if (latest_.fresh[sj])
-        off[sj] = m.family != can::MotorFamily::kDamiao || can::isDamiaoFault(latest_.status[sj]) ||
-                  latest_.status[sj] == static_cast<std::uint8_t>(can::DamiaoStatus::kDisabled);
+        off[sj] = m.family != can::MotorFamily::kDamiao || can::isDamiaoOff(latest_.status[sj]);
       all = all && off[sj];
     }
     if (all) {

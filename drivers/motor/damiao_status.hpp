@@ -29,6 +29,11 @@ enum class DamiaoStatus : std::uint8_t {
   return nibble != 0x0 && nibble != 0x1;
 }
 
+// Disabled or in a fault state: either way the motor gives no torque (what a disable waits for).
+[[nodiscard]] constexpr bool isDamiaoOff(std::uint8_t nibble) {
+  return nibble == static_cast<std::uint8_t>(DamiaoStatus::kDisabled) || isDamiaoFault(nibble);
+}
+
 [[nodiscard]] const char* damiaoStatusName(std::uint8_t nibble);
 
 }  // namespace cosmik::can

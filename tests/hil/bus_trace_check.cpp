@@ -223,10 +223,8 @@ class TraceChecker {
     }
     const CommandKind answered = w.commands.front().first;
     w.commands.erase(w.commands.begin());
-    // What disableAll takes for "off": a reply to a disable that says disabled or an error state.
-    if (answered == CommandKind::kDisable && reply->has_status &&
-        (reply->status == static_cast<std::uint8_t>(can::DamiaoStatus::kDisabled) || can::isDamiaoFault(reply->status)))
-      confirmed_off_[sj] = true;
+    // What disableAll takes for "off".
+    if (answered == CommandKind::kDisable && reply->has_status && can::isDamiaoOff(reply->status)) confirmed_off_[sj] = true;
     if (answered == CommandKind::kEnable && reply->has_status &&
         reply->status == static_cast<std::uint8_t>(can::DamiaoStatus::kEnabled) && !enabled_[sj]) {
       enabled_[sj] = true;

@@ -247,8 +247,13 @@ Eigen::VectorXd measuredQ(const LoopRig& rig) {
   return q;
 }
 
-// Sampled at its age of 0.3 s, the ramp would be 0.2 rad along at 1 rad/s: beyond
-// max_plan_deviation, and a step the PD would answer with an overshoot.
+/// Runs 0.3 s without a plan: the loop holds the arm at rest; returns the measured q.
+Eigen::VectorXd holdAtRest(LoopRig& rig) {
+  for (int k = 0; k < 300; ++k) rig.cycle();
+  EXPECT_EQ(rig.last.mode, LoopMode::kHold);
+  return measuredQ(rig);
+}
+
 /// A loop that re-times plans up to 0.4 s old (a slow planner's steps).
 TorqueLoopConfig slowPlannerConfig() {
   TorqueLoopConfig config;
@@ -256,11 +261,11 @@ TorqueLoopConfig slowPlannerConfig() {
   return config;
 }
 
+// Sampled at its age of 0.3 s, the ramp would be 0.2 rad along at 1 rad/s: beyond
+// max_plan_deviation, and a step the PD would answer with an overshoot.
 TEST(TorqueLoop, ALatePlanFromRestWhereTheArmHoldsIsFollowedFromItsStart) {
   LoopRig rig(slowPlannerConfig());
-  for (int k = 0; k < 300; ++k) rig.cycle();
-  ASSERT_EQ(rig.last.mode, LoopMode::kHold);
-  const Eigen::VectorXd q0 = measuredQ(rig);
+  const Eigen::VectorXd q0 = holdAtRest(rig);
   publishLateRamp(rig, q0, 0.3);
   rig.cycle();
   EXPECT_EQ(rig.last.mode, LoopMode::kTracking);
@@ -287,9 +292,8 @@ TEST(TorqueLoop, ALatePlanFromRestWhereTheArmHoldsIsFollowedFromItsStart) {
 
 TEST(TorqueLoop, ALatePlanIsRefusedWhileMovingAndWhenItStartsElsewhere) {
   LoopRig rig(slowPlannerConfig());
-  for (int k = 0; k < 300; ++k) rig.cycle();
   // Held at rest, but the plan starts 0.15 rad away on joint 2.
-  Eigen::VectorXd elsewhere = measuredQ(rig);
+  Eigen::VectorXd elsewhere = holdAtRest(rig);
   elsewhere[1] += 0.15;
   publishLateRamp(rig, elsewhere, 0.3);
   rig.cycle();
@@ -311,8 +315,7 @@ TEST(TorqueLoop, ALatePlanIsRefusedWhileMovingAndWhenItStartsElsewhere) {
 TEST(TorqueLoop, APlanFromRestIsReTimedOnlyUpToMaxRetimeAndNeverOnceStale) {
   {  // By default a plan is never re-timed: 40 ms old, it is followed from its age.
     LoopRig rig;
-    for (int k = 0; k < 300; ++k) rig.cycle();
-    const Eigen::VectorXd q0 = measuredQ(rig);
+    const Eigen::VectorXd q0 = holdAtRest(rig);
     publishLateRamp(rig, q0, 0.04);
     rig.cycle();
     EXPECT_EQ(rig.last.mode, LoopMode::kTracking);
@@ -323,8 +326,7 @@ TEST(TorqueLoop, APlanFromRestIsReTimedOnlyUpToMaxRetimeAndNeverOnceStale) {
     TorqueLoopConfig config;
     config.max_retime = std::chrono::milliseconds(50);
     LoopRig rig(config);
-    for (int k = 0; k < 300; ++k) rig.cycle();
-    publishLateRamp(rig, measuredQ(rig), 0.3);
+    publishLateRamp(rig, holdAtRest(rig), 0.3);
     rig.cycle();
     EXPECT_EQ(rig.last.mode, LoopMode::kHold);
     EXPECT_EQ(rig.last.last_reject_reason, PlanRejectReason::kFarFromState);
@@ -339,8 +341,7 @@ TEST(TorqueLoop, APlanFromRestIsReTimedOnlyUpToMaxRetimeAndNeverOnceStale) {
     TorqueLoopConfig config = slowPlannerConfig();
     config.max_plan_age = std::chrono::milliseconds(250);
     LoopRig rig(config);
-    for (int k = 0; k < 300; ++k) rig.cycle();
-    const Eigen::VectorXd q0 = measuredQ(rig);
+    const Eigen::VectorXd q0 = holdAtRest(rig);
     publishLateRamp(rig, q0, 0.3);
     for (int k = 0; k < 50; ++k) {
       rig.beat();
