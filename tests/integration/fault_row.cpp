@@ -104,12 +104,14 @@ RowMargins FaultRow::expectInvariants(const nlohmann::json& summary, const std::
   m.min_clearance_cm = m.min_clearance_moving_cm = std::numeric_limits<double>::infinity();
   std::string contact;
   if (summary.contains("collided_while_moving")) {
-    EXPECT_FALSE(summary["collided_while_moving"].get<bool>()) << "the moving arm touched the person\n" << logs();
+    EXPECT_FALSE(summary["collided_while_moving"].get<bool>()) << "the moving arm touched the person\n"
+                                                                << logs() << timelineAtLeastClearance();
     if (summary["min_clearance_cm"].is_number()) m.min_clearance_cm = summary["min_clearance_cm"].get<double>();
     if (summary["min_clearance_moving_cm"].is_number()) m.min_clearance_moving_cm = summary["min_clearance_moving_cm"].get<double>();
     EXPECT_GT(summary["human_frames"].get<int>(), 0) << "the observer never saw the person";
     if (summary["collided"].get<bool>()) {
-      EXPECT_TRUE(contact_at_rest_allowed_) << "the person touched the arm\n" << logs();
+      EXPECT_TRUE(contact_at_rest_allowed_) << "the person touched the arm\n"
+                                            << (summary["collided_while_moving"].get<bool>() ? "(logs above)\n" : logs() + timelineAtLeastClearance());
       contact = " (the person walked into the arm at rest)";
     }
   } else {
@@ -130,12 +132,47 @@ RowMargins FaultRow::expectInvariants(const nlohmann::json& summary, const std::
   m.max_status_gap_s = std::max(m.max_status_gap_s, end - previous);
   EXPECT_LT(m.max_status_gap_s, 0.5) << "the daemon stopped reporting status for " << m.max_status_gap_s << " s";
 
+  // How the host treated the row: planning step time and torque-loop deadlines missed.
+  char host[120] = "";
+  if (summary.is_object() && summary.contains("plan_ms_p99"))
+    std::snprintf(host, sizeof host, " | planning p50 %.1f ms p99 %.1f ms, %lld missed cycles", summary.value("plan_ms_p50", 0.0),
+                  summary.value("plan_ms_p99", 0.0), static_cast<long long>(summary.value("missed_cycles", 0)));
   std::printf("FAULT ROW %-28s | %s | min clearance %.2f cm, %.2f cm while moving%s | min limit margin %.3f rad (joint %d) | max speed %.0f %% of rated | "
-              "longest status gap %.0f ms\n",
+              "longest status gap %.0f ms%s\n",
               name_.c_str(), reaction.c_str(), m.min_clearance_cm, m.min_clearance_moving_cm, contact.c_str(), m.min_limit_margin_rad, m.limit_joint + 1,
-              100.0 * m.max_speed_fraction, 1e3 * m.max_status_gap_s);
+              100.0 * m.max_speed_fraction, 1e3 * m.max_status_gap_s, host);
   std::fflush(stdout);
   return m;
+}
+
+std::string FaultRow::timelineAtLeastClearance() const {
+  if (!stack_) return {};
+  std::ifstream in(stack_->dir() / "timeline.csv");
+  std::string header;
+  if (!in || !std::getline(in, header)) return "---- no timeline.csv\n";
+  struct Row {
+    double t_s;
+    double clearance_m;
+    std::string line;
+  };
+  std::vector<Row> rows;
+  for (std::string line; std::getline(in, line);) {
+    double t = 0.0, c = 0.0;
+    if (std::sscanf(line.c_str(), "%lf,%lf", &t, &c) == 2) rows.push_back({t, c, line});  // inf parses too
+  }
+  const auto least = std::min_element(rows.begin(), rows.end(), [](const Row& a, const Row& b) { return a.clearance_m < b.clearance_m; });
+  if (least == rows.end()) return "---- timeline.csv is empty\n";
+  std::string s = "---- timeline.csv around the least clearance (" + std::to_string(least->clearance_m) + " m at " +
+                  std::to_string(least->t_s) + " s)\n" + header + "\n";
+  double next_s = least->t_s - 1.5;
+  for (const Row& r : rows) {
+    if (r.t_s > least->t_s + 0.3) break;
+    if (r.t_s >= next_s || &r == &*least) {
+      s += r.line + (&r == &*least ? "   <- least\n" : "\n");
+      next_s = std::max(next_s, r.t_s) + 0.05;
+    }
+  }
+  return s;
 }
 
 std::string FaultRow::logs() const {

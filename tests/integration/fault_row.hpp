@@ -76,6 +76,9 @@ class FaultRow : public ::testing::Test {
   [[nodiscard]] DaemonObserver& obs() { return *obs_; }
   [[nodiscard]] const model::RobotDescription& robot() const { return robot_; }
   [[nodiscard]] std::string logs() const;
+  /// cosmik-pick-place's timeline.csv from 1.5 s before its least clearance to 0.3 s after,
+  /// every 50 ms: what the arm did (mode, TCP speed) as the person came closest.
+  [[nodiscard]] std::string timelineAtLeastClearance() const;
 
  private:
   model::RobotDescription robot_;

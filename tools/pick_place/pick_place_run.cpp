@@ -71,9 +71,12 @@ void PickPlaceRun::onState(const lcm::ReceiveBuffer* rbuf, const std::string&) {
   const double speed = last_tcp_us_ > 0 && dt > 0 ? (tcp - last_tcp_).norm() / dt : 0.0;
   last_tcp_ = tcp;
   last_tcp_us_ = m.utime;
+  // The status columns come from the newest status_t (20 ms apart): why the arm did what it did.
   if (csv_ != nullptr)
-    std::fprintf(csv_, "%.4f,%.5f,%.4f,%d,%s\n", static_cast<double>(m.utime - t0_us_) * 1e-6,
-                 clearance, speed, goal_index_, modeName(m.mode));  // inf: no human seen yet
+    std::fprintf(csv_, "%.4f,%.5f,%.4f,%.3f,%d,%s,%.3f,%lld,%.4f,%.3f\n", static_cast<double>(m.utime - t0_us_) * 1e-6, clearance, speed,
+                 std::sqrt(joint_speed2), goal_index_, modeName(m.mode), status_ ? status_->human_capsules_age_s : -1.0,
+                 status_ ? static_cast<long long>(status_->rejected_plans) : -1LL, plan_min_clearance_m_,
+                 plan_terminated_fraction_);  // clearance inf: no human seen yet
 }
 
 void PickPlaceRun::onStatus(const lcm::ReceiveBuffer* rbuf, const std::string&) {
@@ -83,7 +86,10 @@ void PickPlaceRun::onStatus(const lcm::ReceiveBuffer* rbuf, const std::string&) 
 
 void PickPlaceRun::onPlan(const lcm::ReceiveBuffer* rbuf, const std::string&) {
   plan_t m;
-  if (lcmtypes::decodeChecked(rbuf->data, static_cast<int>(rbuf->data_size), m).ok) plan_ms_.push_back(m.compute_time_s * 1e3);
+  if (!lcmtypes::decodeChecked(rbuf->data, static_cast<int>(rbuf->data_size), m).ok) return;
+  plan_ms_.push_back(m.compute_time_s * 1e3);
+  plan_min_clearance_m_ = m.min_clearance_m;
+  plan_terminated_fraction_ = m.terminated_fraction;
 }
 
 void PickPlaceRun::onTruth(const lcm::ReceiveBuffer* rbuf, const std::string&) {
@@ -129,7 +135,7 @@ RunSummary PickPlaceRun::run(const std::vector<PickPlaceGoal>& goals, const std:
   if (!options_.timeline_csv.empty()) {
     csv_ = std::fopen(options_.timeline_csv.c_str(), "w");
     if (csv_ == nullptr) throw std::runtime_error("cannot write " + options_.timeline_csv);
-    std::fprintf(csv_, "t_s,clearance_m,tcp_speed_m_s,goal_index,mode\n");
+    std::fprintf(csv_, "t_s,clearance_m,tcp_speed_m_s,joint_speed_rad_s,goal_index,mode,human_age_s,plans_refused,plan_min_clearance_m,plan_terminated\n");
   }
   const auto elapsed = [&] { return static_cast<double>(wallUs() - t0_us_) * 1e-6; };
   const auto give_up_ready = elapsed() + options_.ready_timeout_s;

@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -46,7 +47,7 @@ struct RunOptions {
   double goal_timeout_s = 40.0;   ///< per goal
   double ready_timeout_s = 20.0;  ///< for the daemon to report PHASE_RUNNING
   std::int64_t first_goal_id = 1;
-  std::string timeline_csv;       ///< t, clearance, TCP speed, goal index (empty: none)
+  std::string timeline_csv;       ///< t, clearance, TCP and joint speed, goal, mode, human age, refused plans, plan clearance (empty: none)
   bool progress = true;           ///< one line per event and a line per second on stdout
 };
 
@@ -92,6 +93,10 @@ class PickPlaceRun {
   bool have_human_ = false;
   std::optional<status_t> status_;
   std::vector<double> plan_ms_;
+  /// Of the newest plan_t: its least predicted clearance to the (inflated) obstacles and the
+  /// fraction of its rollouts that violated a constraint, for the timeline.
+  double plan_min_clearance_m_ = std::numeric_limits<double>::quiet_NaN();
+  double plan_terminated_fraction_ = std::numeric_limits<double>::quiet_NaN();
   double min_clearance_m_;
   double min_clearance_moving_m_;
   bool collided_ = false;
