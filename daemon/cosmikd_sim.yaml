@@ -30,8 +30,12 @@ torque_loop:
   pd_location: motor
   # The gains travel in the MIT frame, whose kd field ends at 5 N m s/rad on the motor side:
   # 20 at the joints of the 2:1 DM8009s, 5 at the DM4340s (the Panda defaults' kd do not fit).
+  # kp is set for a damping ratio of at least 0.7 at each joint's largest inertia (diagonal of
+  # M plus armature: 2.1, 2.7, 1.4, 1.1, 0.09, 0.10, 0.06 kg m^2); the reference's RNEA
+  # feed-forward does the tracking, the PD only corrects. The Panda's kp with these kd left
+  # j1-j4 at 0.25-0.54: a step in the reference (a late plan, a stalled cycle) rang.
   gains:
-    kp_Nm_rad: [600, 600, 600, 600, 250, 150, 50]
+    kp_Nm_rad: [100, 75, 140, 180, 120, 120, 50]
     kd_Nms_rad: [20, 20, 20, 20, 5, 5, 5]
 
 planner:

@@ -226,6 +226,7 @@ TEST_F(CanFaults, TwoMillisecondReplyDelayEndsInAFaultStop) {
                        // Panda defaults; the sim config's kd fit the motors' MIT field).
                        StackOptions o = canRow({"--reply-delay-ms", "2"});
                        o.config_edits.emplace_back("  pd_location: motor", "  pd_location: host");
+                       o.config_edits.emplace_back("kp_Nm_rad: [100, 75, 140, 180, 120, 120, 50]", "kp_Nm_rad: [600, 600, 600, 600, 250, 150, 50]");
                        o.config_edits.emplace_back("kd_Nms_rad: [20, 20, 20, 20, 5, 5, 5]", "kd_Nms_rad: [50, 50, 50, 50, 30, 25, 15]");
                        return o;
                      },

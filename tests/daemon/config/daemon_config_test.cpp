@@ -90,10 +90,16 @@ TEST(DaemonConfig, ShippedFilesLoadWithTheirDocumentedValues) {
   // The motors' PD: every gain within its MIT field (the check's edge: kd_max 5 x 2^2 = 20).
   EXPECT_DOUBLE_EQ(sim.gains.kd_Nms_rad[0], 20.0);
   EXPECT_DOUBLE_EQ(sim.gains.kd_Nms_rad[4], 5.0);
+  // kp for a damping ratio of at least 0.7 with those kd: j2 kd / (2 sqrt(kp I)) at I = 2.7.
+  EXPECT_GE(sim.gains.kd_Nms_rad[1] / (2.0 * std::sqrt(sim.gains.kp_Nm_rad[1] * 2.7)), 0.7);
   // The host's PD sends no gains in the frames: the Panda defaults stay, beyond the motors' kd.
   EXPECT_EQ(prod.torque_loop.pd_location, PdLocation::kHost);
   EXPECT_DOUBLE_EQ(prod.gains.kd_Nms_rad[4], 30.0);
   EXPECT_EQ(sim.human.stale_policy, StaleHumanPolicy::kStop);
+  // The contact guard is on everywhere, looking a stop plus a planning step ahead.
+  EXPECT_DOUBLE_EQ(prod.contact_guard.window_s, 0.2);
+  EXPECT_DOUBLE_EQ(prod.contact_guard.executed_s, 0.04);
+  EXPECT_DOUBLE_EQ(sim.contact_guard.window_s, 0.2);
 }
 
 TEST(DaemonConfig, EveryMistakeNamesItsKey) {
@@ -110,10 +116,14 @@ TEST(DaemonConfig, EveryMistakeNamesItsKey) {
       {"kd_Nms_rad: [20, 20, 20, 20, 5, 5, 5]", "kd_Nms_rad: [20, 20, 20, 20, 30, 5, 5]",
        "torque_loop.gains.kd_Nms_rad: joint 5 \\(panda_joint5\\): 30 does not fit its motor's MIT field "
        "\\(pd_location motor\\): the motor takes 0..5 "},
-      {"kp_Nm_rad: [600, 600, 600, 600, 250, 150, 50]", "kp_Nm_rad: [600, 600, 600, 2001, 250, 150, 50]",
+      {"kp_Nm_rad: [100, 75, 140, 180, 120, 120, 50]", "kp_Nm_rad: [100, 75, 140, 2001, 120, 120, 50]",
        "torque_loop.gains.kp_Nm_rad: joint 4 \\(panda_joint4\\): 2001 .* 0..2000 \\(kp_min..kp_max 0..500 x gear_ratio\\^2 4\\)"},
-      {"  gains:\n    kp_Nm_rad: [600, 600, 600, 600, 250, 150, 50]\n    kd_Nms_rad: [20, 20, 20, 20, 5, 5, 5]\n", "",
+      {"  gains:\n    kp_Nm_rad: [100, 75, 140, 180, 120, 120, 50]\n    kd_Nms_rad: [20, 20, 20, 20, 5, 5, 5]\n", "",
        "torque_loop.gains.kd_Nms_rad: joint 1 \\(panda_joint1\\): 50 \\(the default\\) does not fit"},
+      {"planner:\n  mppi:", "planner:\n  contact_guard: {window_s: 1.5}\n  mppi:",
+       "planner.contact_guard.window_s: must be within the plan's horizon \\(mppi.horizon x dt_s = 1.0"},
+      {"planner:\n  mppi:", "planner:\n  contact_guard: {window_ms: 100}\n  mppi:", "planner.contact_guard.window_ms: unknown key"},
+      {"planner:\n  mppi:", "planner:\n  contact_guard: {executed_s: -0.1}\n  mppi:", "planner.contact_guard.executed_s: "},
       {"  stale_policy: stop", "  stale_policy: ignore", "human.stale_policy: expected one of stop, inflate"},
       {"  stale_policy: stop", "  stale_polcy: stop", "human.stale_polcy: unknown key"},
       {"require_rt: false", "require_rt: maybe", "require_rt: expected true or false"},
