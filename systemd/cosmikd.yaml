@@ -69,6 +69,14 @@ planner:
     mode: reference           # reference: plan on from the tracked plan | measured
     max_position_error_rad: 0.05
     max_velocity_error_rad_s: 0.5
+  # Each plan is checked with exact geometry against the obstacles it was planned against
+  # (human capsules inflated): one that reaches contact within window_s, or from contact goes
+  # deeper (by min_deepening_m over the window, at all within executed_s), goes out as the
+  # fastest stop on the arm's path instead. window_s 0 turns the check off.
+  contact_guard:
+    window_s: 0.2
+    min_deepening_m: 0.005
+    executed_s: 0.04
 
 lcm:
   url: "udpm://239.255.76.67:7667?ttl=0"   # ttl=0: no datagram leaves this machine

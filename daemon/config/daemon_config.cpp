@@ -143,7 +143,7 @@ void readTorqueLoop(const YamlMap& m, DaemonConfig& c, int dof) {
 }
 
 void readPlanner(const YamlMap& m, DaemonConfig& c, int dof) {
-  m.rejectUnknown({"priority", "cpus", "mppi", "step_budget_fraction", "min_samples", "replan"});
+  m.rejectUnknown({"priority", "cpus", "mppi", "step_budget_fraction", "min_samples", "replan", "contact_guard"});
   c.planner_thread = readPlacement(m, c.planner_thread);
   if (c.planner_thread.fifo_priority >= c.torque_thread.fifo_priority && c.torque_thread.fifo_priority > 0)
     m.fail("priority", "must be below the torque thread's (" + std::to_string(c.torque_thread.fifo_priority) + ")");
@@ -166,6 +166,13 @@ void readPlanner(const YamlMap& m, DaemonConfig& c, int dof) {
                       : control::ReplanPolicy::Mode::kMeasured;
   c.replan.max_position_error_rad = r.positive("max_position_error_rad", c.replan.max_position_error_rad);
   c.replan.max_velocity_error_rad_s = r.positive("max_velocity_error_rad_s", c.replan.max_velocity_error_rad_s);
+  const YamlMap g = m.map("contact_guard");
+  g.rejectUnknown({"window_s", "min_deepening_m", "executed_s"});
+  c.contact_guard.window_s = g.positive("window_s", c.contact_guard.window_s, /*allow_zero=*/true);
+  if (c.contact_guard.window_s > c.planner.horizon * c.planner.dt_s)
+    g.fail("window_s", "must be within the plan's horizon (mppi.horizon x dt_s = " + std::to_string(c.planner.horizon * c.planner.dt_s) + " s)");
+  c.contact_guard.min_deepening_m = g.positive("min_deepening_m", c.contact_guard.min_deepening_m, /*allow_zero=*/true);
+  c.contact_guard.executed_s = g.positive("executed_s", c.contact_guard.executed_s, /*allow_zero=*/true);
 }
 
 void readLcm(const YamlMap& m, LcmConfig& l) {

@@ -17,6 +17,7 @@
 #include "drivers/arm/arm_driver_config.hpp"
 #include "planner/control/plan_follower.hpp"
 #include "planner/control/replan_start.hpp"
+#include "planner/mppi/contact_guard.hpp"
 #include "planner/model/robot_description.hpp"
 #include "planner/mppi/mppi_config.hpp"
 #include "planner/mppi/scene.hpp"
@@ -95,6 +96,7 @@ struct DaemonConfig {
   mppi::MppiConfig planner;
   SampleBudgetConfig sample_budget;  ///< rollouts per step adapt to the planning period
   control::ReplanPolicy replan;
+  mppi::ContactGuardConfig contact_guard;  ///< planner.contact_guard
   LcmConfig lcm;
   HumanInputConfig human;
   GoalPolicy goals;

@@ -93,6 +93,10 @@ void LcmBridge::run() {
       next_state_ns_ = std::max(next_state_ns_ + state_period_ns, now);
     }
     if (const PlanReport* r = ports_.reports_in.tryReadFromReader(); r != nullptr && r->iteration != 0) {
+      // The planner thread does not log its contact guard either: said here, like refusals.
+      if (r->contact_brakes > report_.contact_brakes)
+        logRateLimited(LogLevel::kWarning, "planner", "a plan came %.1f cm inside the obstacles %.2f s ahead: braking instead (%llu so far)",
+                       -100.0 * r->contact_brake_depth_m, r->contact_brake_at_s, static_cast<unsigned long long>(r->contact_brakes));
       report_ = *r;
       have_report_ = true;
       if (report_.plan.sequence != 0 && report_.plan.sequence != last_plan_sequence_) {

@@ -53,6 +53,10 @@ struct PlanReport {
   double human_age_s = -1.0;                ///< capture to now; -1: none yet. [s]
   double human_inflation_m = 0.0;           ///< added to every human radius (inflate policy). [m]
   std::uint64_t scene_refusals = 0;         ///< planner refused an obstacle set
+  // The contact guard (planner/mppi/contact_guard.hpp).
+  std::uint64_t contact_brakes = 0;         ///< plans replaced by the fastest stop since start
+  double contact_brake_depth_m = 0.0;       ///< the last one's least clearance, inside the obstacles. [m]
+  double contact_brake_at_s = 0.0;          ///< how far into that plan it came. [s]
 };
 
 static_assert(std::is_trivially_copyable_v<PlanReport>, "PlanReport crosses threads through a triple buffer");

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "planner/control/brake_plan.hpp"
 #include "planner/control/replan_start.hpp"
 #include "planner/model/kinematics.hpp"
 
@@ -45,7 +46,10 @@ PlannerLoop::PlannerLoop(const DaemonConfig& config, PlannerPorts ports)
       planner_(config.robot, config.planner),
       sample_budget_(config.sample_budget, config.planner.samples, config.planner.dt_s),
       probe_(config.robot),
+      guard_(config.robot, config.contact_guard),
       dof_(config.robot.model.dof()) {
+  for (const model::Joint& j : config.robot.model.joints)
+    brake_a_max_rad_s2_.push_back(j.limits.a_max_rad_s2 * config.planner.acceleration_limit_fraction);
   obstacles_.capsules.reserve(static_cast<std::size_t>(config.planner.max_scene_capsules));
   obstacles_.spheres.reserve(static_cast<std::size_t>(config.planner.max_scene_spheres));
   obstacles_.boxes.reserve(static_cast<std::size_t>(config.planner.max_scene_boxes));
@@ -195,6 +199,17 @@ void PlannerLoop::planStep() {
   const int step_samples = planner_.samples();
   planner_.setActiveSamples(sample_budget_.next(step_samples, last_compute_s_));
   last_plan_ = plan;
+  // A plan heading into contact within the guard's window goes out as the fastest stop on the
+  // arm's path instead, and the planner goes on from that stop.
+  if (const mppi::ContactVerdict v = guard_.check(last_plan_, obstacles_); v.into_contact) {
+    last_plan_ = control::brakePlan(x.t_s, {x.q_rad.data(), static_cast<std::size_t>(dof_)},
+                                    {x.v_rad_s.data(), static_cast<std::size_t>(dof_)}, brake_a_max_rad_s2_,
+                                    config_.planner.dt_s, config_.planner.horizon);
+    planner_.adoptControls(last_plan_);
+    ++report_.contact_brakes;
+    report_.contact_brake_depth_m = v.least_clearance_m;
+    report_.contact_brake_at_s = v.least_at_s;
+  }
   last_plan_.sequence = next_sequence_++;
   if (config_.fault_injection.planner == PlannerFault::kNone) {
     ports_.plans_out.writeFromWriter(last_plan_);

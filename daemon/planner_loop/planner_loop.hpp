@@ -21,6 +21,7 @@
 #include "daemon/torque_loop/torque_loop.hpp"
 #include "planner/control/plan.hpp"
 #include "planner/mppi/clearance_probe.hpp"
+#include "planner/mppi/contact_guard.hpp"
 #include "planner/mppi/mppi_planner.hpp"
 #include "rt/triple_buffer.hpp"
 
@@ -77,6 +78,8 @@ class PlannerLoop {
   mppi::MppiPlanner planner_;
   SampleBudget sample_budget_;
   mppi::ClearanceProbe probe_;
+  mppi::ContactGuard guard_;
+  std::vector<double> brake_a_max_rad_s2_;  ///< the rollouts' acceleration limits
   int dof_;
 
   // Inputs as of this iteration.

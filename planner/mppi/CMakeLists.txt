@@ -1,6 +1,7 @@
 add_library(cosmik_mppi STATIC
   clearance_probe.cpp
   collision_set.cpp
+  contact_guard.cpp
   lane_kinematics.cpp
   mppi_config.cpp
   mppi_planner.cpp

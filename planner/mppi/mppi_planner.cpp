@@ -116,6 +116,13 @@ const control::Plan& MppiPlanner::optimize(const JointState& x0) {
   return plan_;
 }
 
+void MppiPlanner::adoptControls(const control::Plan& plan) {
+  const int T = std::min(config_.horizon, plan.stages);
+  for (int t = 0; t < T; ++t)
+    for (int j = 0; j < dof_; ++j) mean_[static_cast<std::size_t>(t) * dof_ + j] = static_cast<float>(plan.a_rad_s2[t][j]);
+  std::fill(mean_.begin() + static_cast<std::ptrdiff_t>(T) * dof_, mean_.end(), 0.f);
+}
+
 void MppiPlanner::shiftMean(int stages) {
   if (stages <= 0) return;
   const int T = config_.horizon;

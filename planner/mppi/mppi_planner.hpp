@@ -66,6 +66,10 @@ class MppiPlanner {
 
   /// One planning step from the measured state. The returned plan starts at x0.
   const control::Plan& optimize(const JointState& x0);
+  /// Replaces the mean control sequence by `plan`'s accelerations (the plan of the last
+  /// optimize's start, e.g. control::brakePlan): when a different plan went out than the one
+  /// optimized, the next step warm-starts from what the arm is doing.
+  void adoptControls(const control::Plan& plan);
 
   [[nodiscard]] const StepStats& stats() const { return stats_; }
   [[nodiscard]] const MppiConfig& config() const { return config_; }

@@ -10,6 +10,7 @@
 #include "daemon/planner_loop/planner_loop.hpp"
 #include "drivers/sim/mujoco_arm.hpp"
 #include "tests/daemon/torque_loop/sim_arm_io.hpp"
+#include "tests/planner/mppi/sphere_ahead.hpp"
 
 namespace cosmik::daemon {
 namespace {
@@ -41,14 +42,18 @@ class PlannerLoopTest : public ::testing::Test {
   }
 
   /// The arm at rest at q in `mode`, measured at now.
-  void publishState(std::int64_t now_ns, const Eigen::VectorXd& q, LoopMode mode = LoopMode::kHold) {
+  void publishState(std::int64_t now_ns, const Eigen::VectorXd& q, LoopMode mode = LoopMode::kHold,
+                    const Eigen::VectorXd& v = Eigen::VectorXd::Zero(7)) {
     RobotStateSample s;
     s.t_ns = now_ns;
     s.t_s = static_cast<double>(now_ns) * 1e-9;
     s.dof = 7;
     s.valid = true;
     s.mode = mode;
-    for (int j = 0; j < 7; ++j) s.q_rad[static_cast<std::size_t>(j)] = q[j];
+    for (int j = 0; j < 7; ++j) {
+      s.q_rad[static_cast<std::size_t>(j)] = q[j];
+      s.v_rad_s[static_cast<std::size_t>(j)] = v[j];
+    }
     states_.writeFromWriter(s);
   }
 
@@ -135,6 +140,45 @@ TEST_F(PlannerLoopTest, PlansTowardsAGoalWithFreshHumanDataGrownByItsAge) {
   publishState(t, qReady());
   iterate(t);
   EXPECT_EQ(newestPlanSequence(), 2u);
+}
+
+// The arm turns about its base at 1.5 rad/s toward a hand 5 mm from its own: no plan can stop
+// it short (0.075 rad at the 15 rad/s^2 limit), so what goes out is the fastest stop.
+TEST_F(PlannerLoopTest, APlanIntoContactGoesOutAsTheFastestStop) {
+  const auto run = [&](double toward) {
+    build();
+    const std::int64_t t = 10'000 * kMs;
+    const mppi::Scene sphere = mppi::test::sphereAhead(config_.robot, qReady(), toward, 0.04, 0.005).scene;
+    const Eigen::Vector3d& p = sphere.spheres[0].center;
+    HumanFrame h;
+    h.sequence = ++human_seq_;
+    h.capture_ns = t;  // no inflation: the capsule is where it is
+    h.receive_ns = t;
+    h.n = 1;
+    h.capsules[0] = {{p.x(), p.y(), p.z()}, {p.x(), p.y(), p.z()}, 0.04, 6};
+    humans_.writeFromWriter(h);
+    Eigen::VectorXd v = Eigen::VectorXd::Zero(7);
+    v[0] = 1.5;
+    publishState(t, qReady(), LoopMode::kTracking, v);
+    publishGoal(t, 9, qAway());
+    return iterate(t);
+  };
+  const PlanReport& r = run(+1.0);
+  ASSERT_TRUE(r.planned) << toString(r.idle);
+  EXPECT_EQ(r.contact_brakes, 1u);
+  EXPECT_LT(r.contact_brake_depth_m, -0.005);
+  EXPECT_LE(r.contact_brake_at_s, config_.contact_guard.window_s + 1e-9);
+  const control::Plan& p = plans_.readFromReader();
+  EXPECT_EQ(p.sequence, 1u);
+  EXPECT_DOUBLE_EQ(p.v0_rad_s[0], 1.5);
+  const double a_max = config_.robot.model.joints[0].limits.a_max_rad_s2 * config_.planner.acceleration_limit_fraction;
+  EXPECT_DOUBLE_EQ(p.a_rad_s2[0][0], -a_max);
+  EXPECT_EQ(p.a_rad_s2[0][1], 0.0);
+  EXPECT_NEAR(control::samplePlan(p, p.t_start_s + 0.2).v_rad_s[0], 0.0, 1e-12);
+  // The same forearm behind the arm: the planner's own plan goes out.
+  const PlanReport& behind = run(-1.0);
+  ASSERT_TRUE(behind.planned);
+  EXPECT_EQ(behind.contact_brakes, 0u);
 }
 
 TEST_F(PlannerLoopTest, StopPolicyHoldsOffWhileTheHumanDataIsStaleAndResumesOnFreshData) {

@@ -1,3 +1,3 @@
 cosmik_add_test(control_test
-  SOURCES plan_test.cpp plan_follower_test.cpp
+  SOURCES brake_plan_test.cpp plan_test.cpp plan_follower_test.cpp
   LIBS cosmik_control cosmik_model cosmik_test_allocation_counter)

@@ -2,6 +2,7 @@ cosmik_add_test(mppi_test
   SOURCES
     cat_scorer_test.cpp
     collision_set_test.cpp
+    contact_guard_test.cpp
     gaussian_lanes_test.cpp
     goal_pose_cost_test.cpp
     lane_kinematics_test.cpp
@@ -9,4 +10,9 @@ cosmik_add_test(mppi_test
     mppi_planner_test.cpp
     quadratic_convergence_test.cpp
     sampling_noise_test.cpp
-  LIBS cosmik_mppi cosmik_model cosmik_geometry)
+  LIBS cosmik_mppi cosmik_model cosmik_geometry fcl)
+
+# Not a ctest: the contact guard's cost per planning step.
+find_package(benchmark REQUIRED)
+add_executable(bench_contact_guard bench_contact_guard.cpp)
+target_link_libraries(bench_contact_guard PRIVATE cosmik_mppi benchmark::benchmark)
