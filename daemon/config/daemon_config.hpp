@@ -17,8 +17,8 @@
 #include "drivers/arm/arm_driver_config.hpp"
 #include "planner/control/plan_follower.hpp"
 #include "planner/control/replan_start.hpp"
-#include "planner/mppi/contact_guard.hpp"
 #include "planner/model/robot_description.hpp"
+#include "planner/mppi/contact_guard.hpp"
 #include "planner/mppi/mppi_config.hpp"
 #include "planner/mppi/scene.hpp"
 

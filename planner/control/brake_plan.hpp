@@ -1,7 +1,7 @@
 #pragma once
 // The fastest stop along the path the arm is on: every joint decelerates at its acceleration
 // limit until it rests, then holds. What the planner loop publishes instead of a plan that
-// would carry the arm into contact (daemon/planner_loop/plan_guard.hpp).
+// would carry the arm into contact (planner/mppi/contact_guard.hpp).
 #include <span>
 
 #include "planner/control/plan.hpp"
