@@ -7,17 +7,18 @@ namespace cosmik::mppi {
 
 ContactVerdict ContactGuard::check(const control::Plan& plan, const Scene& scene) {
   ContactVerdict v;
-  if (!enabled() || plan.dof <= 0) return v;
-  Eigen::VectorXd q(plan.dof);
-  for (int j = 0; j < plan.dof; ++j) q[j] = plan.q0_rad[j];
-  v.start_clearance_m = probe_.evaluate(q, scene).scene_m;
+  if (!enabled() || plan.dof != q_rad_.size()) return v;
+  boundaries_.build(plan);
+  const auto clearanceAt = [&](int s) {
+    for (int j = 0; j < plan.dof; ++j) q_rad_[j] = boundaries_.q_rad[static_cast<std::size_t>(s)][static_cast<std::size_t>(j)];
+    return probe_.evaluate(q_rad_, scene).scene_m;
+  };
+  v.start_clearance_m = clearanceAt(0);
   const int stages = std::min(plan.stages, static_cast<int>(std::ceil(config_.window_s / plan.dt_s - 1e-9)));
   const int executed = std::min(stages, static_cast<int>(std::ceil(config_.executed_s / plan.dt_s - 1e-9)));
   const bool in_contact = v.start_clearance_m < 0.0;
   for (int s = 1; s <= stages; ++s) {
-    const control::PlanSample p = control::samplePlan(plan, plan.t_start_s + s * plan.dt_s);
-    for (int j = 0; j < plan.dof; ++j) q[j] = p.q_rad[j];
-    const double c = probe_.evaluate(q, scene).scene_m;
+    const double c = clearanceAt(s);
     if (c < v.least_clearance_m) {
       v.least_clearance_m = c;
       v.least_at_s = s * plan.dt_s;

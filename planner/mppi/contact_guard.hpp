@@ -37,7 +37,8 @@ struct ContactVerdict {
 
 class ContactGuard {
  public:
-  ContactGuard(const model::RobotDescription& robot, ContactGuardConfig config) : probe_(robot), config_(config) {}
+  ContactGuard(const model::RobotDescription& robot, ContactGuardConfig config)
+      : probe_(robot), config_(config), q_rad_(robot.model.dof()) {}
 
   [[nodiscard]] bool enabled() const { return config_.window_s > 0.0; }
   /// The robot's clearance to `scene` at the plan's start and at each stage end within window_s.
@@ -46,6 +47,8 @@ class ContactGuard {
  private:
   ClearanceProbe probe_;
   ContactGuardConfig config_;
+  control::PlanBoundaries boundaries_;  ///< the checked plan's states at its stage ends
+  Eigen::VectorXd q_rad_;               ///< one of them, for the probe
 };
 
 }  // namespace cosmik::mppi
