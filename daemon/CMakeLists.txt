@@ -14,6 +14,7 @@ add_library(cosmik_daemon STATIC
   lcm_io/lcm_bridge.cpp
   lcm_io/operator_command.cpp
   log/log.cpp
+  planner_loop/human_prediction.cpp
   planner_loop/planner_loop.cpp
   planner_loop/sample_budget.cpp
   supervisor/cosmikd.cpp

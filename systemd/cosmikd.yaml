@@ -69,10 +69,12 @@ planner:
     mode: reference           # reference: plan on from the tracked plan | measured
     max_position_error_rad: 0.05
     max_velocity_error_rad_s: 0.5
-  # Each plan is checked with exact geometry against the obstacles it was planned against
-  # (human capsules inflated): one that reaches contact within window_s, or from contact goes
+  # Each plan is checked with exact geometry against the obstacles as seen (human capsules
+  # inflated by age): one that reaches contact within window_s, or from contact goes
   # deeper (by min_deepening_m over the window, at all within executed_s), goes out as the
-  # fastest stop on the arm's path instead. window_s 0 turns the check off.
+  # fastest stop on the arm's path instead. Moving human capsules (human.prediction) are
+  # measured where they will be: when stopping would let the person come deeper than the plan
+  # does, the plan goes out. window_s 0 turns the check off.
   contact_guard:
     window_s: 0.2
     min_deepening_m: 0.005
@@ -103,6 +105,14 @@ human:
   max_radius_m: 0.5           # larger capsule radii are refused as absurd
   box: {min_m: [-2.5, -2.5, -1.5], max_m: [2.5, 2.5, 2.5]}   # every endpoint must be inside (z = 0: robot base)
   # body_model: {...}         # keypoints -> capsules, see daemon/human_input/body_model_yaml.hpp
+  # The planner holds obstacles still over its horizon: copies of each moving capsule where it
+  # will be at its velocity (a least-squares fit over window_frames frames, clamped to
+  # speed_bound_m_s) are planned against next to the capsules as seen.
+  prediction:
+    lookahead_s: 0.2          # the last copy is this far past now (0: off)
+    copies: 2                 # evenly spaced up to lookahead_s, so a fast sweep leaves no gap
+    window_frames: 8          # frames of the fit (3..30); more: less jitter, more lag
+    min_speed_m_s: 0.3        # slower endpoints get no copy (1 cm jitter at 25 Hz fits as ~0.04 m/s per axis)
 
 goals:
   box: {min_m: [-0.9, -0.9, 0.0], max_m: [0.9, 0.9, 1.2]}    # TCP targets must be inside

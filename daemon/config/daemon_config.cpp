@@ -196,7 +196,7 @@ void readLcm(const YamlMap& m, LcmConfig& l) {
 
 void readHuman(const YamlMap& m, HumanInputConfig& h) {
   m.rejectUnknown({"max_age_ms", "stale_policy", "speed_bound_m_s", "inflate_by_age", "max_inflation_m", "required", "max_future_ms",
-                   "max_radius_m", "box", "body_model"});
+                   "max_radius_m", "box", "body_model", "prediction"});
   h.max_age = readMs(m, "max_age_ms", h.max_age);
   h.stale_policy = m.choice("stale_policy", "stop", {"stop", "inflate"}) == "stop" ? StaleHumanPolicy::kStop
                                                                                    : StaleHumanPolicy::kInflate;
@@ -208,6 +208,16 @@ void readHuman(const YamlMap& m, HumanInputConfig& h) {
   h.max_radius_m = m.positive("max_radius_m", h.max_radius_m);
   h.box = readBox(m.map("box"), h.box);
   if (m.has("body_model")) h.body_model = human_input::parseBodyModel(m.node("body_model"), m.keyPath("body_model"));
+  const YamlMap p = m.map("prediction");
+  p.rejectUnknown({"lookahead_s", "copies", "window_frames", "min_speed_m_s"});
+  HumanPredictionConfig& hp = h.prediction;
+  hp.lookahead_s = p.positive("lookahead_s", hp.lookahead_s, /*allow_zero=*/true);
+  if (hp.lookahead_s > 1.0) p.fail("lookahead_s", "must be at most 1 s (constant velocity does not hold longer)");
+  hp.copies = p.integer("copies", hp.copies);
+  if (hp.copies < 1 || hp.copies > 8) p.fail("copies", "must be in [1, 8]");
+  hp.window_frames = p.integer("window_frames", hp.window_frames);
+  if (hp.window_frames < 3 || hp.window_frames > 30) p.fail("window_frames", "must be in [3, 30] (a fit needs 3 frames)");
+  hp.min_speed_m_s = p.positive("min_speed_m_s", hp.min_speed_m_s, /*allow_zero=*/true);
 }
 
 void readGoals(const YamlMap& m, GoalPolicy& g) {

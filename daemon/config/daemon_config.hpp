@@ -12,6 +12,7 @@
 
 #include "daemon/config/fault_injection.hpp"
 #include "daemon/human_input/body_model.hpp"
+#include "daemon/planner_loop/human_prediction.hpp"
 #include "daemon/planner_loop/sample_budget.hpp"
 #include "daemon/torque_loop/torque_loop_config.hpp"
 #include "drivers/arm/arm_driver_config.hpp"
@@ -58,6 +59,7 @@ struct HumanInputConfig {
   double max_radius_m = 0.5;          ///< larger capsule radii are rejected as absurd. [m]
   WorldBox box{Eigen::Vector3d(-2.5, -2.5, -1.5), Eigen::Vector3d(2.5, 2.5, 2.5)};  ///< every endpoint inside (feet stand below the table top)
   human_input::BodyModel body_model = human_input::defaultBodyModel();  ///< for human_keypoints_t
+  HumanPredictionConfig prediction;   ///< copies of moving capsules where they are about to be
 };
 
 struct GoalPolicy {

@@ -97,6 +97,9 @@ void LcmBridge::run() {
       if (r->contact_brakes > report_.contact_brakes)
         logRateLimited(LogLevel::kWarning, "planner", "a plan came %.1f cm inside the obstacles %.2f s ahead: braking instead (%llu so far)",
                        -100.0 * r->contact_brake_depth_m, r->contact_brake_at_s, static_cast<unsigned long long>(r->contact_brakes));
+      if (r->contact_brakes_worse > report_.contact_brakes_worse)
+        logRateLimited(LogLevel::kWarning, "planner", "a plan into contact kept: the person comes deeper where the arm would stop (%llu so far)",
+                       static_cast<unsigned long long>(r->contact_brakes_worse));
       report_ = *r;
       have_report_ = true;
       if (report_.plan.sequence != 0 && report_.plan.sequence != last_plan_sequence_) {

@@ -52,11 +52,13 @@ struct PlanReport {
   bool human_stale = false;                 ///< older than max_age (or none yet and required)
   double human_age_s = -1.0;                ///< capture to now; -1: none yet. [s]
   double human_inflation_m = 0.0;           ///< added to every human radius (inflate policy). [m]
+  int human_predicted = 0;                  ///< predicted copies of moving capsules planned against
   std::uint64_t scene_refusals = 0;         ///< planner refused an obstacle set
   // The contact guard (planner/mppi/contact_guard.hpp).
   std::uint64_t contact_brakes = 0;         ///< plans replaced by the fastest stop since start
   double contact_brake_depth_m = 0.0;       ///< the last one's least clearance, inside the obstacles. [m]
   double contact_brake_at_s = 0.0;          ///< how far into that plan it came. [s]
+  std::uint64_t contact_brakes_worse = 0;   ///< plans into contact kept: stopping would have come deeper
 };
 
 static_assert(std::is_trivially_copyable_v<PlanReport>, "PlanReport crosses threads through a triple buffer");

@@ -47,12 +47,18 @@ PlannerLoop::PlannerLoop(const DaemonConfig& config, PlannerPorts ports)
       sample_budget_(config.sample_budget, config.planner.samples, config.planner.dt_s),
       probe_(config.robot),
       guard_(config.robot, config.contact_guard),
-      dof_(config.robot.model.dof()) {
+      dof_(config.robot.model.dof()),
+      human_motion_(config.human.prediction, config.human.speed_bound_m_s,
+                    std::chrono::duration<double>(config.human.max_age).count()) {
   for (const model::Joint& j : config.robot.model.joints)
     brake_a_max_rad_s2_.push_back(j.limits.a_max_rad_s2 * config.planner.acceleration_limit_fraction);
   obstacles_.capsules.reserve(static_cast<std::size_t>(config.planner.max_scene_capsules));
   obstacles_.spheres.reserve(static_cast<std::size_t>(config.planner.max_scene_spheres));
   obstacles_.boxes.reserve(static_cast<std::size_t>(config.planner.max_scene_boxes));
+  guard_scene_.capsules.reserve(static_cast<std::size_t>(config.planner.max_scene_capsules));
+  guard_scene_.spheres.reserve(static_cast<std::size_t>(config.planner.max_scene_spheres));
+  guard_scene_.boxes.reserve(static_cast<std::size_t>(config.planner.max_scene_boxes));
+  guard_moving_.reserve(static_cast<std::size_t>(kMaxHumanCapsules));
 }
 
 void PlannerLoop::iterate(std::int64_t now_ns) {
@@ -80,6 +86,7 @@ void PlannerLoop::readInputs(std::int64_t) {
   if (const HumanFrame* h = ports_.human_in.tryReadFromReader(); h != nullptr && h->receive_ns != 0) {
     human_ = *h;
     have_human_ = true;
+    human_motion_.observe(*h);
   }
   if (const SceneFrame* s = ports_.scene_in.tryReadFromReader(); s != nullptr && s->receive_ns != 0) {
     scene_ = *s;
@@ -150,9 +157,22 @@ void PlannerLoop::assembleObstacles(std::int64_t now_ns) {
   if (stale && have_human_)
     usable = h.stale_policy == StaleHumanPolicy::kInflate && human_inflation_m_ <= h.max_inflation_m;
   human_stale_ = stale && !usable;
+  report_.human_predicted = 0;
+  guard_moving_.clear();
+  guard_lead_s_ = std::max(0.0, age_s);
+  const int first_human = static_cast<int>(obstacles_.capsules.size());
   if (usable)
     for (int i = 0; i < human_.n; ++i)
       obstacles_.capsules.push_back(capsule(human_.capsules[static_cast<std::size_t>(i)], human_inflation_m_));
+  guard_scene_.capsules.assign(obstacles_.capsules.begin(), obstacles_.capsules.end());
+  guard_scene_.spheres.assign(obstacles_.spheres.begin(), obstacles_.spheres.end());
+  guard_scene_.boxes.assign(obstacles_.boxes.begin(), obstacles_.boxes.end());
+  if (usable) {
+    // Where the moving parts are about to be, too, as far as the planner's capacity allows.
+    report_.human_predicted = human_motion_.appendPredicted(age_s, human_inflation_m_, obstacles_.capsules,
+                                                            static_cast<std::size_t>(config_.planner.max_scene_capsules));
+    static_cast<void>(human_motion_.appendMoving(first_human, guard_moving_));
+  }
   report_.human_stale = stale;
   report_.human_age_s = age_s;
   report_.human_inflation_m = usable ? human_inflation_m_ : 0.0;
@@ -200,15 +220,21 @@ void PlannerLoop::planStep() {
   planner_.setActiveSamples(sample_budget_.next(step_samples, last_compute_s_));
   last_plan_ = plan;
   // A plan heading into contact within the guard's window goes out as the fastest stop on the
-  // arm's path instead, and the planner goes on from that stop.
-  if (const mppi::ContactVerdict v = guard_.check(last_plan_, obstacles_); v.into_contact) {
-    last_plan_ = control::brakePlan(x.t_s, {x.q_rad.data(), static_cast<std::size_t>(dof_)},
-                                    {x.v_rad_s.data(), static_cast<std::size_t>(dof_)}, brake_a_max_rad_s2_,
-                                    config_.planner.dt_s, config_.planner.horizon);
-    planner_.adoptControls(last_plan_);
-    ++report_.contact_brakes;
-    report_.contact_brake_depth_m = v.least_clearance_m;
-    report_.contact_brake_at_s = v.least_at_s;
+  // arm's path instead, and the planner goes on from that stop; unless the person's own motion
+  // makes stopping the worse of the two (a forearm sweeping into the arm where it would stand).
+  if (const mppi::ContactVerdict v = guard_.check(last_plan_, guard_scene_, guard_moving_, guard_lead_s_); v.into_contact) {
+    const control::Plan brake = control::brakePlan(x.t_s, {x.q_rad.data(), static_cast<std::size_t>(dof_)},
+                                                   {x.v_rad_s.data(), static_cast<std::size_t>(dof_)}, brake_a_max_rad_s2_,
+                                                   config_.planner.dt_s, config_.planner.horizon);
+    if (guard_.check(brake, guard_scene_, guard_moving_, guard_lead_s_).least_clearance_m >= v.least_clearance_m) {
+      last_plan_ = brake;
+      planner_.adoptControls(last_plan_);
+      ++report_.contact_brakes;
+      report_.contact_brake_depth_m = v.least_clearance_m;
+      report_.contact_brake_at_s = v.least_at_s;
+    } else {
+      ++report_.contact_brakes_worse;
+    }
   }
   last_plan_.sequence = next_sequence_++;
   if (config_.fault_injection.planner == PlannerFault::kNone) {

@@ -14,6 +14,7 @@
 
 #include "daemon/config/daemon_config.hpp"
 #include "daemon/inputs/input_frames.hpp"
+#include "daemon/planner_loop/human_prediction.hpp"
 #include "daemon/planner_loop/plan_report.hpp"
 #include "daemon/planner_loop/sample_budget.hpp"
 #include "daemon/torque_loop/planner_heartbeat.hpp"
@@ -87,14 +88,20 @@ class PlannerLoop {
   bool have_state_ = false;
   HumanFrame human_{};
   bool have_human_ = false;
+  HumanMotionPredictor human_motion_;
   SceneFrame scene_{};
   bool have_scene_ = false;     ///< a scene_t replaced the configured static scene
   GoalFrame goal_{};
   std::int64_t last_goal_receive_ns_ = -1;
   mppi::Goal planner_goal_;
 
-  // Obstacles planned against.
+  // Obstacles planned against: as seen (human capsules inflated by age), then copies of the
+  // moving human capsules where they are about to be.
   mppi::Scene obstacles_;
+  // What the contact guard measures against: the obstacles as seen, the moving capsules moving.
+  mppi::Scene guard_scene_;
+  std::vector<mppi::MovingCapsule> guard_moving_;
+  double guard_lead_s_ = 0.0;   ///< the human data's age: how far the moving capsules have come
   bool human_stale_ = false;
   double human_inflation_m_ = 0.0;
   bool scene_refused_ = false;

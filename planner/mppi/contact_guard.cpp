@@ -5,13 +5,28 @@
 
 namespace cosmik::mppi {
 
-ContactVerdict ContactGuard::check(const control::Plan& plan, const Scene& scene) {
+const Scene& ContactGuard::sceneAt(const Scene& scene, std::span<const MovingCapsule> moving, double t_s) {
+  if (moving.empty()) return scene;
+  moved_.capsules.assign(scene.capsules.begin(), scene.capsules.end());
+  moved_.spheres.assign(scene.spheres.begin(), scene.spheres.end());
+  moved_.boxes.assign(scene.boxes.begin(), scene.boxes.end());
+  for (const MovingCapsule& m : moving) {
+    if (m.index < 0 || m.index >= static_cast<int>(moved_.capsules.size())) continue;
+    geometry::Capsule& c = moved_.capsules[static_cast<std::size_t>(m.index)];
+    c.p0 += m.v_p0_m_s * t_s;
+    c.p1 += m.v_p1_m_s * t_s;
+  }
+  return moved_;
+}
+
+ContactVerdict ContactGuard::check(const control::Plan& plan, const Scene& scene, std::span<const MovingCapsule> moving,
+                                   double lead_s) {
   ContactVerdict v;
   if (!enabled() || plan.dof != q_rad_.size()) return v;
   boundaries_.build(plan);
   const auto clearanceAt = [&](int s) {
     for (int j = 0; j < plan.dof; ++j) q_rad_[j] = boundaries_.q_rad[static_cast<std::size_t>(s)][static_cast<std::size_t>(j)];
-    return probe_.evaluate(q_rad_, scene).scene_m;
+    return probe_.evaluate(q_rad_, sceneAt(scene, moving, lead_s + s * plan.dt_s)).scene_m;
   };
   v.start_clearance_m = clearanceAt(0);
   const int stages = std::min(plan.stages, static_cast<int>(std::ceil(config_.window_s / plan.dt_s - 1e-9)));

@@ -1,11 +1,13 @@
 #pragma once
 // A check of each plan before it goes out: does it carry the arm into contact with the
-// obstacles it was planned against within the next moments? MPPI's constraints are soft (CaT
-// hazards on sampled rollouts): when every sample near a person violates them, the weighted
-// mean can still head into the person. The guard measures the mean's path with the exact
-// (double) geometry of ClearanceProbe, independent of the planner's float kernels; the planner
-// loop then publishes control::brakePlan instead.
+// obstacles within the next moments (moving ones where they will be by then)? MPPI's
+// constraints are soft (CaT hazards on sampled rollouts): when every sample near a person
+// violates them, the weighted mean can still head into the person. The guard measures the
+// mean's path with the exact (double) geometry of ClearanceProbe, independent of the planner's
+// float kernels; the planner loop then publishes control::brakePlan instead, unless the same
+// check finds the person coming deeper into the stopped arm.
 #include <limits>
+#include <span>
 
 #include "planner/control/plan.hpp"
 #include "planner/mppi/clearance_probe.hpp"
@@ -35,6 +37,14 @@ struct ContactVerdict {
   double least_at_s = 0.0;    ///< time into the plan of least_clearance_m. [s]
 };
 
+/// A scene capsule that moves at constant velocity: at time t into a plan its endpoints are
+/// p0 + v_p0 (lead_s + t), p1 + v_p1 (lead_s + t). World frame.
+struct MovingCapsule {
+  int index = 0;                                         ///< into Scene::capsules
+  Eigen::Vector3d v_p0_m_s = Eigen::Vector3d::Zero();   ///< [m/s]
+  Eigen::Vector3d v_p1_m_s = Eigen::Vector3d::Zero();   ///< [m/s]
+};
+
 class ContactGuard {
  public:
   ContactGuard(const model::RobotDescription& robot, ContactGuardConfig config)
@@ -42,11 +52,18 @@ class ContactGuard {
 
   [[nodiscard]] bool enabled() const { return config_.window_s > 0.0; }
   /// The robot's clearance to `scene` at the plan's start and at each stage end within window_s.
-  ContactVerdict check(const control::Plan& plan, const Scene& scene);
+  /// The capsules in `moving` are measured where they are at each of those times, `lead_s`
+  /// after where the scene shows them (the age of the data they came from).
+  ContactVerdict check(const control::Plan& plan, const Scene& scene, std::span<const MovingCapsule> moving = {},
+                       double lead_s = 0.0);
 
  private:
+  /// `scene` with its moving capsules placed at time t_s into the plan.
+  const Scene& sceneAt(const Scene& scene, std::span<const MovingCapsule> moving, double t_s);
+
   ClearanceProbe probe_;
   ContactGuardConfig config_;
+  Scene moved_;                         ///< sceneAt's copy; its vectors keep their capacity
   control::PlanBoundaries boundaries_;  ///< the checked plan's states at its stage ends
   Eigen::VectorXd q_rad_;               ///< one of them, for the probe
 };

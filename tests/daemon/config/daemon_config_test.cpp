@@ -100,6 +100,10 @@ TEST(DaemonConfig, ShippedFilesLoadWithTheirDocumentedValues) {
   EXPECT_DOUBLE_EQ(prod.contact_guard.window_s, 0.2);
   EXPECT_DOUBLE_EQ(prod.contact_guard.executed_s, 0.04);
   EXPECT_DOUBLE_EQ(sim.contact_guard.window_s, 0.2);
+  // Human motion prediction too: copies up to 0.2 s ahead, from a fit over 8 frames.
+  EXPECT_DOUBLE_EQ(prod.human.prediction.lookahead_s, 0.2);
+  EXPECT_EQ(prod.human.prediction.window_frames, 8);
+  EXPECT_DOUBLE_EQ(sim.human.prediction.lookahead_s, 0.2);
 }
 
 TEST(DaemonConfig, EveryMistakeNamesItsKey) {
@@ -126,6 +130,10 @@ TEST(DaemonConfig, EveryMistakeNamesItsKey) {
       {"planner:\n  mppi:", "planner:\n  contact_guard: {executed_s: -0.1}\n  mppi:", "planner.contact_guard.executed_s: "},
       {"  stale_policy: stop", "  stale_policy: ignore", "human.stale_policy: expected one of stop, inflate"},
       {"  stale_policy: stop", "  stale_polcy: stop", "human.stale_polcy: unknown key"},
+      {"  stale_policy: stop", "  stale_policy: stop\n  prediction: {copies: 0}", "human.prediction.copies: must be in \\[1, 8\\]"},
+      {"  stale_policy: stop", "  stale_policy: stop\n  prediction: {lookahead_s: 2.5}", "human.prediction.lookahead_s: must be at most 1 s"},
+      {"  stale_policy: stop", "  stale_policy: stop\n  prediction: {window_frames: 2}", "human.prediction.window_frames: must be in \\[3, 30\\]"},
+      {"  stale_policy: stop", "  stale_policy: stop\n  prediction: {horizon_s: 0.2}", "human.prediction.horizon_s: unknown key"},
       {"require_rt: false", "require_rt: maybe", "require_rt: expected true or false"},
       {"accept_remote_commands: true", "accept_remote_commands: [1]", "accept_remote_commands: expected true or false, got a list"},
       {"    - {joint: panda_joint7, bus: arm0, command_id: 0x07, reply_id: 0x17, model: DM4340}\n", "",

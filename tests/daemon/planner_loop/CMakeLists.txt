@@ -5,3 +5,7 @@ cosmik_add_test(planner_loop_test
 cosmik_add_test(sample_budget_test
   SOURCES sample_budget_test.cpp
   LIBS cosmik_daemon)
+
+cosmik_add_test(human_prediction_test
+  SOURCES human_prediction_test.cpp
+  LIBS cosmik_daemon)

@@ -109,6 +109,39 @@ Eigen::VectorXd qAway() {
   return q;
 }
 
+TEST_F(PlannerLoopTest, AMovingForearmIsAlsoPlannedAgainstWhereItIsAboutToBe) {
+  const Eigen::Vector3d v(-0.6, -0.5, 0.0);
+  std::int64_t t = 10'000 * kMs;
+  publishGoal(t, 5, qAway());
+  const auto approach = [&] {
+    PlanReport r;
+    for (int k = 0; k < 6; ++k, t += 40 * kMs) {
+      publishState(t, qReady());
+      HumanFrame h;
+      h.sequence = ++human_seq_;
+      h.capture_ns = t - 30 * kMs;
+      h.receive_ns = t;
+      h.n = 1;
+      const Eigen::Vector3d p_a = Eigen::Vector3d(0.9, 0.6, 0.4) + v * (0.04 * k), p_b = p_a + Eigen::Vector3d(0.2, 0.0, 0.0);
+      h.capsules[0] = {{p_a.x(), p_a.y(), p_a.z()}, {p_b.x(), p_b.y(), p_b.z()}, 0.05, 6};
+      humans_.writeFromWriter(h);
+      r = iterate(t);
+    }
+    return r;
+  };
+  const PlanReport seen_and_predicted = approach();
+  EXPECT_EQ(seen_and_predicted.human_predicted, 2);
+
+  edit_ = [](DaemonConfig& c) { c.human.prediction.lookahead_s = 0.0; };
+  build();
+  publishGoal(t, 6, qAway());
+  const PlanReport seen_only = approach();
+  EXPECT_EQ(seen_only.human_predicted, 0);
+  // The nearest copy is 0.03 s (age) + 0.2 s ahead at 0.78 m/s: about 18 cm nearer, less the angle.
+  EXPECT_LT(seen_and_predicted.measured_min_clearance_m, seen_only.measured_min_clearance_m - 0.08)
+      << seen_and_predicted.measured_min_clearance_m << " vs " << seen_only.measured_min_clearance_m;
+}
+
 TEST_F(PlannerLoopTest, WithoutAGoalItBeatsButDoesNotPlan) {
   const std::int64_t t = 10'000 * kMs;
   publishState(t, qReady());
@@ -179,6 +212,39 @@ TEST_F(PlannerLoopTest, APlanIntoContactGoesOutAsTheFastestStop) {
   const PlanReport& behind = run(-1.0);
   ASSERT_TRUE(behind.planned);
   EXPECT_EQ(behind.contact_brakes, 0u);
+}
+
+TEST_F(PlannerLoopTest, APlanIntoAChasingForearmStaysWhenStoppingWouldLetItComeDeeper) {
+  // The arm turns away at 1.5 rad/s (its hand at about 0.5 m/s); the forearm, 5 mm behind it
+  // at the last frame, follows at 1 m/s (sim speed_bound_m_s). Along the plan it catches up a
+  // few centimetres within the window; into the stopped arm it would come about 20 cm.
+  const mppi::Scene sphere = mppi::test::sphereAhead(config_.robot, qReady(), -1.0, 0.04, 0.005).scene;
+  const Eigen::Vector3d p_last = sphere.spheres[0].center;
+  const Eigen::Vector3d v_m_s = Eigen::Vector3d::UnitZ().cross(p_last).normalized() * config_.human.speed_bound_m_s;
+  Eigen::VectorXd v = Eigen::VectorXd::Zero(7);
+  v[0] = 1.5;
+  std::int64_t t = 10'000 * kMs;
+  publishGoal(t, 9, qAway());
+  PlanReport before, last;
+  for (int k = 0; k < 8; ++k, t += 40 * kMs) {
+    const Eigen::Vector3d p = p_last - v_m_s * (0.04 * (7 - k));
+    HumanFrame h;
+    h.sequence = ++human_seq_;
+    h.capture_ns = t;  // no age: the capsule is where the frame says
+    h.receive_ns = t;
+    h.n = 1;
+    h.capsules[0] = {{p.x(), p.y(), p.z()}, {p.x(), p.y(), p.z()}, 0.04, 6};
+    humans_.writeFromWriter(h);
+    publishState(t, qReady(), LoopMode::kTracking, v);
+    before = last;
+    last = iterate(t);
+    ASSERT_TRUE(last.planned) << toString(last.idle);
+  }
+  EXPECT_EQ(last.contact_brakes_worse, before.contact_brakes_worse + 1);
+  EXPECT_EQ(last.contact_brakes, before.contact_brakes);
+  const control::Plan& p = plans_.readFromReader();
+  const double a_max = config_.robot.model.joints[0].limits.a_max_rad_s2 * config_.planner.acceleration_limit_fraction;
+  EXPECT_GT(p.a_rad_s2[0][0], -a_max) << "the planner's plan, not the brake";
 }
 
 TEST_F(PlannerLoopTest, StopPolicyHoldsOffWhileTheHumanDataIsStaleAndResumesOnFreshData) {

@@ -1,8 +1,10 @@
 // Not a ctest: what the contact guard adds to each planning step, against a person of 14
-// capsules and the table, with the default window (0.2 s: ten stage ends and the start).
+// capsules and the table, with the default window (0.2 s: ten stage ends and the start), the
+// person still (0) or with a moving arm (1).
 #include <benchmark/benchmark.h>
 
 #include <array>
+#include <vector>
 
 #include "planner/control/brake_plan.hpp"
 #include "planner/mppi/contact_guard.hpp"
@@ -25,9 +27,13 @@ void BM_ContactGuardCheck(benchmark::State& state) {
   const std::array<double, 7> v{0.8, 0.3, 0.0, 0.2, 0.0, 0.0, 0.0};
   const std::array<double, 7> coast{};
   const control::Plan plan = control::brakePlan(0.0, q, v, coast, 0.02, 50);
-  for (auto _ : state) benchmark::DoNotOptimize(guard.check(plan, scene));
+  // Arg 1: three of the capsules (a swinging arm) move, measured where they will be.
+  std::vector<mppi::MovingCapsule> moving;
+  if (state.range(0) == 1)
+    for (int i = 0; i < 3; ++i) moving.push_back({i, Eigen::Vector3d(-0.6, 0.0, 0.0), Eigen::Vector3d(-0.6, 0.0, 0.2)});
+  for (auto _ : state) benchmark::DoNotOptimize(guard.check(plan, scene, moving, 0.05));
 }
-BENCHMARK(BM_ContactGuardCheck)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ContactGuardCheck)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -1,7 +1,7 @@
 // mppi::ContactGuard on plans of the Panda swinging about its base joint toward a sphere set
 // just beside its path: contact ahead is found within the window only, a plan that stays clear
-// or leaves contact passes, one that sinks deeper does not, and FCL confirms the clearances
-// the verdict reports.
+// or leaves contact passes, one that sinks deeper does not, a moving obstacle is measured where
+// it will be, and FCL confirms the clearances the verdict reports.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -114,6 +114,37 @@ TEST(ContactGuard, FromInsideContactOnlyGoingDeeperCounts) {
   EXPECT_TRUE(slowly.into_contact);
   ContactGuard window_only(panda(), {.window_s = 0.2, .min_deepening_m = 0.005, .executed_s = 0.0});
   EXPECT_FALSE(window_only.check(swing(-0.02), behind.scene).into_contact);
+}
+
+TEST(ContactGuard, AnApproachingCapsuleIsMeasuredWhereItWillBeAndStoppingCanBeTheWorse) {
+  // The sphere ahead as a point capsule that comes at the resting arm along the hand's circle.
+  const test::SphereAhead ahead = sphere(+1.0);
+  const geometry::Sphere& ball = ahead.scene.spheres[0];
+  Scene scene;
+  scene.capsules.push_back({ball.center, ball.center, ball.radius});
+  const Eigen::Vector3d toward_arm = -Eigen::Vector3d::UnitZ().cross(ball.center).normalized();
+  const std::array<MovingCapsule, 1> moving{MovingCapsule{0, 0.5 * toward_arm, 0.5 * toward_arm}};
+  ContactGuard guard(panda(), {.window_s = 0.2, .min_deepening_m = 0.005});
+
+  const ContactVerdict still = guard.check(swing(0.0), scene);
+  EXPECT_FALSE(still.into_contact) << "held still, nothing comes";
+  const ContactVerdict stopped = guard.check(swing(0.0), scene, moving);
+  EXPECT_TRUE(stopped.into_contact);
+  EXPECT_NEAR(stopped.start_clearance_m, 0.005, 1e-6);
+  EXPECT_NEAR(stopped.least_at_s, 0.2, 1e-9) << "it only comes deeper";
+  geometry::Sphere there = ball;
+  there.center += 0.5 * toward_arm * stopped.least_at_s;
+  EXPECT_NEAR(fclClearance(qReady(), there), stopped.least_clearance_m, 1e-4);
+  EXPECT_LT(stopped.least_clearance_m, -0.05);
+
+  // 0.1 s old data: the capsule is already 5 cm further on at the plan's start.
+  const ContactVerdict late = guard.check(swing(0.0), scene, moving, 0.1);
+  there.center = ball.center + 0.5 * toward_arm * 0.1;
+  EXPECT_NEAR(fclClearance(qReady(), there), late.start_clearance_m, 1e-4);
+
+  // Turning away with it keeps more clearance than stopping: the planner loop then keeps the plan.
+  const ContactVerdict away = guard.check(swing(-1.5), scene, moving);
+  EXPECT_GT(away.least_clearance_m, stopped.least_clearance_m + 0.03);
 }
 
 }  // namespace

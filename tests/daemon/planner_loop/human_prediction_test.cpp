@@ -1,0 +1,151 @@
+// The human motion predictor: velocities fitted over the last frames, copies of moving capsules
+// where they are about to be, and fits that start over when the frames stop belonging together.
+#include <gtest/gtest.h>
+
+#include <random>
+#include <vector>
+
+#include "daemon/planner_loop/human_prediction.hpp"
+
+namespace cosmik::daemon {
+namespace {
+
+constexpr std::int64_t kMs = 1'000'000;
+constexpr std::int64_t kFramePeriodNs = 40 * kMs;  // 25 Hz, as cosmik-human publishes
+
+/// Frame k of a forearm whose endpoints move at v_m_s from (0.8, 0, 0.3) / (0.8, 0.25, 0.3),
+/// each coordinate jittered by a Gaussian of jitter_m, plus a still head capsule.
+HumanFrame frameAt(int k, const Eigen::Vector3d& v_m_s, std::mt19937* rng = nullptr, double jitter_m = 0.0) {
+  std::normal_distribution<double> noise(0.0, jitter_m);
+  const auto point = [&](Eigen::Vector3d p) {
+    std::array<double, 3> a{};
+    for (int i = 0; i < 3; ++i) a[static_cast<std::size_t>(i)] = p[i] + (rng != nullptr ? noise(*rng) : 0.0);
+    return a;
+  };
+  HumanFrame f;
+  f.sequence = static_cast<std::uint64_t>(k + 1);
+  f.capture_ns = 5'000 * kMs + k * kFramePeriodNs;
+  f.receive_ns = f.capture_ns + 30 * kMs;
+  f.n = 2;
+  const double t_s = static_cast<double>(k * kFramePeriodNs) * 1e-9;
+  f.capsules[0] = {point(Eigen::Vector3d(0.8, 0.0, 0.3) + v_m_s * t_s), point(Eigen::Vector3d(0.8, 0.25, 0.3) + v_m_s * t_s),
+                   0.05, 6};
+  f.capsules[1] = {point({1.2, 0.0, 1.5}), point({1.2, 0.0, 1.5}), 0.12, 0};
+  return f;
+}
+
+HumanPredictionConfig defaults() { return HumanPredictionConfig{}; }
+
+TEST(HumanMotionPredictor, FitsAConstantVelocityExactlyAndPlacesTheCopiesAtTheirLookaheads) {
+  HumanMotionPredictor p(defaults(), 2.0, 0.25);
+  const Eigen::Vector3d v(-0.6, 0.1, 0.05);
+  Eigen::Vector3d v_a, v_b;
+  for (int k = 0; k < 2; ++k) p.observe(frameAt(k, v));
+  EXPECT_FALSE(p.velocity(0, v_a, v_b)) << "two frames are not a fit";
+  std::vector<geometry::Capsule> out;
+  EXPECT_EQ(p.appendPredicted(0.03, 0.0, out, 64), 0);
+  for (int k = 2; k < 8; ++k) p.observe(frameAt(k, v));
+  EXPECT_EQ(p.framesInFit(), 8);
+  ASSERT_TRUE(p.velocity(0, v_a, v_b));
+  EXPECT_LT((v_a - v).norm(), 1e-9);
+  EXPECT_LT((v_b - v).norm(), 1e-9);
+  ASSERT_TRUE(p.velocity(1, v_a, v_b));
+  EXPECT_LT(v_a.norm() + v_b.norm(), 1e-9);
+
+  // Only the forearm moves: two copies, 0.03 s (its age) + 0.1 s and + 0.2 s ahead, grown by 1 cm.
+  ASSERT_EQ(p.appendPredicted(0.03, 0.01, out, 64), 2);
+  ASSERT_EQ(out.size(), 2u);
+  const double t7_s = 7 * 0.040;
+  for (int c = 0; c < 2; ++c) {
+    const double ahead_s = 0.03 + 0.1 * (c + 1);
+    EXPECT_LT((out[static_cast<std::size_t>(c)].p0 - (Eigen::Vector3d(0.8, 0.0, 0.3) + v * (t7_s + ahead_s))).norm(), 1e-9);
+    EXPECT_LT((out[static_cast<std::size_t>(c)].p1 - (Eigen::Vector3d(0.8, 0.25, 0.3) + v * (t7_s + ahead_s))).norm(), 1e-9);
+    EXPECT_DOUBLE_EQ(out[static_cast<std::size_t>(c)].radius, 0.06);
+  }
+  // For the contact guard: the forearm, as capsule 3 of a scene with 3 before the person's.
+  std::vector<mppi::MovingCapsule> moving;
+  ASSERT_EQ(p.appendMoving(3, moving), 1);
+  EXPECT_EQ(moving[0].index, 3);
+  EXPECT_LT((moving[0].v_p0_m_s - v).norm(), 1e-9);
+  EXPECT_LT((moving[0].v_p1_m_s - v).norm(), 1e-9);
+}
+
+TEST(HumanMotionPredictor, JitterOfOneCentimetreNeitherHidesASwingNorMovesAStillPerson) {
+  std::mt19937 rng(7);
+  HumanMotionPredictor p(defaults(), 2.0, 0.25);
+  const Eigen::Vector3d swing(-0.5, 0.0, 0.0);
+  int swings_missed = 0, worst_k = -1;
+  double worst_error_m_s = 0.0;
+  int still_copies = 0;
+  for (int k = 0; k < 400; ++k) {
+    p.observe(frameAt(k, swing, &rng, 0.01));
+    if (p.framesInFit() < 8) continue;
+    Eigen::Vector3d v_a, v_b;
+    ASSERT_TRUE(p.velocity(0, v_a, v_b));
+    if ((v_a - swing).norm() > worst_error_m_s) worst_error_m_s = (v_a - swing).norm(), worst_k = k;
+    std::vector<geometry::Capsule> out;
+    static_cast<void>(p.appendPredicted(0.0, 0.0, out, 64));
+    // The forearm's segment is 25 cm long, the head's a point.
+    int forearm = 0;
+    for (const geometry::Capsule& c : out) ((c.p0 - c.p1).norm() > 0.12 ? forearm : still_copies) += 1;
+    if (forearm != 2) ++swings_missed;
+  }
+  EXPECT_EQ(swings_missed, 0);
+  // 1 cm per axis over 8 frames at 25 Hz fits as about 0.04 m/s per axis: 5 sigma is 0.2 m/s.
+  EXPECT_LT(worst_error_m_s, 0.2) << "at frame " << worst_k;
+  // A still head's fit would have to cross 0.3 m/s, 7.7 sigma.
+  EXPECT_EQ(still_copies, 0) << "head copies in 393 frames";
+}
+
+TEST(HumanMotionPredictor, ClampsToTheSpeedBoundAndRespectsTheCapacity) {
+  HumanMotionPredictor p(defaults(), 1.0, 0.25);
+  const Eigen::Vector3d v(3.0, 0.0, 0.0);
+  for (int k = 0; k < 6; ++k) p.observe(frameAt(k, v));
+  Eigen::Vector3d v_a, v_b;
+  ASSERT_TRUE(p.velocity(0, v_a, v_b));
+  EXPECT_NEAR(v_a.norm(), 1.0, 1e-12);
+  EXPECT_NEAR(v_a.x(), 1.0, 1e-12);
+  std::vector<geometry::Capsule> out(63);
+  EXPECT_EQ(p.appendPredicted(0.0, 0.0, out, 64), 1) << "one slot left";
+  EXPECT_EQ(out.size(), 64u);
+}
+
+TEST(HumanMotionPredictor, AFitStartsOverOnAnotherCapsuleListAGapOrTimeRunningBack) {
+  const Eigen::Vector3d v(-0.6, 0.0, 0.0);
+  Eigen::Vector3d v_a, v_b;
+  {
+    HumanMotionPredictor p(defaults(), 2.0, 0.25);
+    for (int k = 0; k < 6; ++k) p.observe(frameAt(k, v));
+    p.observe(frameAt(5, v));
+    EXPECT_EQ(p.framesInFit(), 6) << "a frame seen already is not a new one";
+    HumanFrame other = frameAt(6, v);
+    other.capsules[1].body_part = 3;
+    p.observe(other);
+    EXPECT_EQ(p.framesInFit(), 1);
+    EXPECT_FALSE(p.velocity(0, v_a, v_b));
+    HumanFrame fewer = frameAt(7, v);
+    fewer.n = 1;
+    p.observe(fewer);
+    EXPECT_EQ(p.framesInFit(), 1);
+  }
+  {
+    HumanMotionPredictor p(defaults(), 2.0, 0.25);
+    for (int k = 0; k < 6; ++k) p.observe(frameAt(k, v));
+    p.observe(frameAt(13, v));  // 320 ms after frame 5: longer than the stale age
+    EXPECT_EQ(p.framesInFit(), 1);
+    p.observe(frameAt(12, v));  // older than the newest
+    EXPECT_EQ(p.framesInFit(), 1);
+  }
+  {
+    HumanPredictionConfig off = defaults();
+    off.lookahead_s = 0.0;
+    HumanMotionPredictor p(off, 2.0, 0.25);
+    for (int k = 0; k < 6; ++k) p.observe(frameAt(k, v));
+    std::vector<geometry::Capsule> out;
+    EXPECT_EQ(p.appendPredicted(0.0, 0.0, out, 64), 0);
+    EXPECT_TRUE(out.empty());
+  }
+}
+
+}  // namespace
+}  // namespace cosmik::daemon
