@@ -155,7 +155,7 @@ TEST_F(CanFaults, OnePercentFrameLossIsRiddenThrough) {
     startMoving("loss1", canRow({"--drop-rate", "0.01", "--seed", std::to_string(attempt)}));
     const double t_inject = armSimFaults();
     const status_t before = *obs().status();
-    const nlohmann::json summary = pickPlaceSummary(90s);
+    const nlohmann::json summary = pickPlaceSummary(kThreeGoals);
     const status_t after = *obs().status();
     // Replies a host stall delayed count as missed too: a starved attempt that missed more than
     // the loss explains is repeated like one that faulted.
@@ -184,7 +184,7 @@ TEST_F(CanFaults, FivePercentFrameLossEitherRidesThroughOrStopsOnMissedReplies) 
       startAndInject("loss5", [](int attempt) { return canRow({"--drop-rate", "0.05", "--seed", std::to_string(5 + attempt)}); },
                      status_t::FAULT_MISSED_REPLIES, -1, 0ms);
   const status_t before = *obs().status();
-  const nlohmann::json summary = pickPlaceSummary(90s);
+  const nlohmann::json summary = pickPlaceSummary(kThreeGoals);
   const status_t after = *obs().status();
   const double missed = missedFraction(before, after, robot().model.dof());
   EXPECT_GT(missed, 0.06);
@@ -308,7 +308,7 @@ TEST_F(PlannerFaults, A200MillisecondStallStopsTheArmThenPlanningResumes) {
   for (int attempt = 1;; ++attempt) {
     startMoving("planner_stall", plannerRow("stall"));
     t_flag = timeWhen([](const status_t& s) { return flagged(s, status_t::FAULT_PLANNER_HEARTBEAT); }, 5s);
-    summary = pickPlaceSummary(90s);
+    summary = pickPlaceSummary(kThreeGoals);
     if (!repeatAfterAHostStall(attempt, summary)) break;
   }
   EXPECT_GT(t_flag, 0.0) << "the stall never showed as a lost heartbeat\n" << logs();
@@ -411,7 +411,7 @@ class HumanInputFaults : public FaultRow {
       const bool counted = obs().waitForStatus(
           [&](const status_t& s) { return s.rejected_human_capsules >= before.rejected_human_capsules + std::min(count, 1); }, 3s);
       const status_t after = *obs().status();
-      const nlohmann::json summary = pickPlaceSummary(90s);
+      const nlohmann::json summary = pickPlaceSummary(kThreeGoals);
       const status_t end = *obs().status();
       if (repeatAfterAHostStall(attempt, summary)) continue;
       EXPECT_TRUE(counted) << "the bad frames were not counted";
@@ -448,7 +448,7 @@ TEST_F(HumanInputFaults, EstimatorSilentBringsTheArmToRestThenFreshDataResumes) 
     const status_t held = *obs().status();
     // Fresh data again: the sequence goes on.
     stack().startHuman("bins", {});
-    const nlohmann::json summary = pickPlaceSummary(90s);
+    const nlohmann::json summary = pickPlaceSummary(kThreeGoals);
     if (repeatAfterAHostStall(attempt, summary)) continue;
     EXPECT_GT(t_stale, 0.0);
     const auto rest = std::find_if(after.begin(), after.end(), [&](const StateRecord& r) {
@@ -539,7 +539,7 @@ TEST_F(HumanInputFaults, ATenKilohertzFloodLeavesTheLoopsOnTime) {
     const double flood_steal_ms = obs().steal().stealMsBetween(t0, t1);
     const std::int64_t missed_cycles = after.missed_cycles - at_flood.missed_cycles;
     const double missed_bound = 30.0 + flood_steal_ms;
-    const nlohmann::json summary = pickPlaceSummary(90s);
+    const nlohmann::json summary = pickPlaceSummary(kThreeGoals);
     const status_t end = *obs().status();
     if (repeatAfterAHostStall(attempt, summary, static_cast<double>(missed_cycles) > missed_bound)) continue;
     EXPECT_GT(sent / (t1 - t0), 5000.0) << "the flood itself was too slow to mean anything";
@@ -592,7 +592,7 @@ TEST_F(HostFaults, StallsOfTheTorqueCpuCostNoMotorReplies) {
     const double t_stalls = DaemonObserver::now();
     CpuStaller staller(0, StallPattern{});
     ASSERT_TRUE(staller.realtime()) << staller.error();
-    const nlohmann::json summary = pickPlaceSummary(90s);
+    const nlohmann::json summary = pickPlaceSummary(kThreeGoals);
     staller.stop();
     const status_t after = *obs().status();
     constexpr std::int32_t kLimitStop = +status_t::FAULT_TORQUE_LIMIT | +status_t::FAULT_VELOCITY_LIMIT;

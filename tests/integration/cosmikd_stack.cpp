@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -257,9 +258,10 @@ DaemonStack::~DaemonStack() {
   if (daemon_) daemon_->stop(SIGTERM, std::chrono::milliseconds(5000));
   if (simarm_) simarm_->stop(SIGTERM, std::chrono::milliseconds(2000));
   if (human_) human_->stop(SIGTERM, std::chrono::milliseconds(2000));
-  // The logs are kept for a test that failed; a passing one leaves nothing behind in /tmp.
+  // The logs are kept for a test that failed (or with COSMIK_KEEP_STACKS set, to compare
+  // passing runs); otherwise a passing one leaves nothing behind in /tmp.
   std::error_code ignored;
-  if (!::testing::Test::HasFailure()) fs::remove_all(dir_, ignored);
+  if (!::testing::Test::HasFailure() && std::getenv("COSMIK_KEEP_STACKS") == nullptr) fs::remove_all(dir_, ignored);
 }
 
 HostStall hostStallBehindTheFault(DaemonStack& stack, const DaemonObserver& obs, int missed_reply_limit, double since_s) {

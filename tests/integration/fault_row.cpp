@@ -32,7 +32,7 @@ void FaultRow::startMoving(const std::string& name, const StackOptions& options,
   ASSERT_TRUE(running(*obs_)) << "cosmikd never reported PHASE_RUNNING\n" << logs();
   pick_place_ = std::make_unique<ChildProcess>(
       std::vector<std::string>{binary("cosmik-pick-place"), "--json", (stack_->dir() / "summary.json").string(),
-                               "--timeline", (stack_->dir() / "timeline.csv").string(), "--goal-timeout-s", "40"},
+                               "--timeline", (stack_->dir() / "timeline.csv").string(), "--goal-timeout-s", std::to_string(kGoalTimeout_s)},
       (stack_->dir() / "pick_place.log").string());
   ASSERT_TRUE(waitForMotion(*obs_, speed_rad_s, 20s)) << "the arm never moved faster than " << speed_rad_s << " rad/s\n" << logs();
 }

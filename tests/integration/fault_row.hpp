@@ -34,6 +34,11 @@ class FaultRow : public ::testing::Test {
   static constexpr int kMissedReplyLimit = 5;
   /// Attempts of a row whose earlier attempts a host stall spoilt (repeatAfterAHostStall).
   static constexpr int kAttempts = 4;
+  /// cosmik-pick-place's --goal-timeout-s for each of the three goals.
+  static constexpr int kGoalTimeout_s = 40;
+  /// How long a row waits for the three goals: each may take its whole timeout (the arm waits
+  /// out whole cycles of the person's motion when the forearm blocks its path).
+  static constexpr std::chrono::seconds kThreeGoals{3 * kGoalTimeout_s + 10};
   /// A config edit appending `yaml` (top-level keys) to the simulated config.
   static std::pair<std::string, std::string> appendConfig(const std::string& yaml);
 
