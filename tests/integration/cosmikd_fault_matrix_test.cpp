@@ -542,6 +542,18 @@ TEST_F(HumanInputFaults, ATenKilohertzFloodLeavesTheLoopsOnTime) {
     const nlohmann::json summary = pickPlaceSummary(kThreeGoals);
     const status_t end = *obs().status();
     if (repeatAfterAHostStall(attempt, summary, static_cast<double>(missed_cycles) > missed_bound)) continue;
+    // The estimator's own frames must stay fresh after the flood for the goals to mean anything:
+    // cosmik-human shares the two cores with everything here, and once seen to fall seconds
+    // behind its own capture times the daemon rightly held the arm on stale data.
+    const double late_s = obs().latestHumanArrival(t1 + 0.5, DaemonObserver::now(), frame->utime);
+    const double max_age_s = 0.25;  // human.max_age_ms: the default, which daemon/cosmikd_sim.yaml keeps
+    if (late_s > max_age_s && summary.value("goals_reached", 0) != 3 && attempt < kAttempts) {
+      std::printf("attempt %d: cosmik-human's frames came up to %.2f s after their capture (after the flood): the "
+                  "estimator fell behind, repeated\n", attempt, late_s);
+      std::fflush(stdout);
+      tearDownStack();
+      continue;
+    }
     EXPECT_GT(sent / (t1 - t0), 5000.0) << "the flood itself was too slow to mean anything";
     // robot_state_t at >= 100 Hz, at most a few missed torque cycles (the host stalls of this
     // shared machine), no fault.
@@ -556,13 +568,13 @@ TEST_F(HumanInputFaults, ATenKilohertzFloodLeavesTheLoopsOnTime) {
     EXPECT_EQ(end.fault_flags & ~(+status_t::FAULT_HUMAN_DATA_STALE | +status_t::FAULT_PLANNER_HEARTBEAT), 0) << end.fault_text;
     const int goals = summary.value("goals_reached", 0);
     EXPECT_EQ(goals, 3) << logs();
-    char reaction[260];
+    char reaction[320];
     std::snprintf(reaction, sizeof reaction,
                   "%.0f Hz for 3 s, repeats refused: robot_state %.0f Hz, plans %.0f Hz%s, %lld missed cycles (%.0f ms of steal), "
-                  "loop p99 %.0f us, %s, %d/3 goals (attempt %d)",
+                  "loop p99 %.0f us, %s, %d/3 goals, estimator frames at most %.0f ms late after it (attempt %d)",
                   sent / (t1 - t0), states / (t1 - t0), plans / (t1 - t0), heartbeat_lost ? " (planner heartbeat lost: arm stopped)" : "",
                   static_cast<long long>(missed_cycles), flood_steal_ms, after.loop_latency_p99_s * 1e6,
-                  end.fault_text.empty() ? "no fault" : end.fault_text.c_str(), goals, attempt);
+                  end.fault_text.empty() ? "no fault" : end.fault_text.c_str(), goals, late_s * 1e3, attempt);
     expectInvariants(summary, reaction);
     return;
   }

@@ -3,6 +3,7 @@
 #include <signal.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -146,8 +147,18 @@ void DaemonObserver::onHuman(const lcm::ReceiveBuffer* rbuf, const std::string&)
   last_human_s_ = t;
   human_capsules_t m;
   if (!lcmtypes::decodeChecked(rbuf->data, static_cast<int>(rbuf->data_size), m).ok) return;
+  const double wall_s = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
   const std::lock_guard<std::mutex> lock(mutex_);
+  human_arrivals_.push_back({t, m.utime, wall_s - static_cast<double>(m.utime) * 1e-6});
   human_ = std::move(m);
+}
+
+double DaemonObserver::latestHumanArrival(double from_s, double to_s, std::int64_t except_utime) const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  double latest = 0.0;
+  for (const HumanArrival& a : human_arrivals_)
+    if (a.t_s >= from_s && a.t_s <= to_s && a.utime != except_utime) latest = std::max(latest, a.late_s);
+  return latest;
 }
 
 std::optional<human_capsules_t> DaemonObserver::human() const {

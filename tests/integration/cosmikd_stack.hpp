@@ -58,6 +58,11 @@ class DaemonObserver {
   [[nodiscard]] std::int64_t statusCount() const;
   /// The newest human_capsules_t on COSMIK_HUMAN_CAPSULES (the estimator's, or a test's).
   [[nodiscard]] std::optional<human_capsules_t> human() const;
+  /// How late the human frames received in [from_s, to_s] came, the latest of them: wall clock
+  /// at arrival minus their utime, leaving out frames stamped `except_utime` (a test's repeats).
+  /// When the simulated estimator itself falls behind, the daemon is right to call its data
+  /// stale. [s]; 0 with no such frame.
+  [[nodiscard]] double latestHumanArrival(double from_s, double to_s, std::int64_t except_utime) const;
   /// Waits until `pred(status)` holds (polling the newest status) or the timeout passes.
   bool waitForStatus(const std::function<bool(const status_t&)>& pred, std::chrono::milliseconds timeout) const;
   lcm::LCM& lcm() { return lcm_; }
@@ -83,6 +88,12 @@ class DaemonObserver {
   std::vector<std::int64_t> status_missed_cycles_;
   std::optional<human_capsules_t> human_;
   double last_human_s_ = 0.0;  ///< observer thread only
+  struct HumanArrival {
+    double t_s;                ///< receive time (now())
+    std::int64_t utime;        ///< the frame's
+    double late_s;             ///< wall clock at arrival minus utime
+  };
+  std::vector<HumanArrival> human_arrivals_;
   std::atomic<bool> stop_{false};
   std::thread thread_;
   StealRecorder steal_;
