@@ -5,7 +5,7 @@
 namespace cosmik::daemon {
 namespace {
 
-Eigen::Vector3d vec(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
+Eigen::Vector3d vec(const std::array<double, 3>& a) { return Eigen::Vector3d::Map(a.data()); }
 
 }  // namespace
 
@@ -13,7 +13,7 @@ HumanMotionPredictor::HumanMotionPredictor(const HumanPredictionConfig& config, 
     : config_(config),
       speed_bound_m_s_(speed_bound_m_s),
       max_gap_s_(max_gap_s),
-      ring_(static_cast<std::size_t>(std::max(config.window_frames, 3))),
+      ring_(static_cast<std::size_t>(std::max(config.window_frames, kMinFrames))),
       v_a_m_s_(kMaxHumanCapsules, Eigen::Vector3d::Zero()),
       v_b_m_s_(kMaxHumanCapsules, Eigen::Vector3d::Zero()) {}
 
@@ -40,7 +40,7 @@ void HumanMotionPredictor::observe(const HumanFrame& f) {
   head_ = (head_ + 1) % static_cast<int>(ring_.size());
   ring_[static_cast<std::size_t>(head_)] = f;
   count_ = std::min(count_ + 1, static_cast<int>(ring_.size()));
-  if (count_ < 3) return;
+  if (count_ < kMinFrames) return;
 
   // Least-squares slope of each endpoint coordinate over the frames in the fit.
   double t_mean_s = 0.0;
@@ -76,7 +76,7 @@ void HumanMotionPredictor::observe(const HumanFrame& f) {
 }
 
 bool HumanMotionPredictor::velocity(int i, Eigen::Vector3d& v_a_m_s, Eigen::Vector3d& v_b_m_s) const {
-  if (count_ < 3 || i < 0 || i >= frame(0).n) return false;
+  if (count_ < kMinFrames || i < 0 || i >= frame(0).n) return false;
   v_a_m_s = v_a_m_s_[static_cast<std::size_t>(i)];
   v_b_m_s = v_b_m_s_[static_cast<std::size_t>(i)];
   return true;
@@ -87,7 +87,7 @@ bool HumanMotionPredictor::moving(std::size_t i) const {
 }
 
 int HumanMotionPredictor::appendMoving(int first_index, std::vector<mppi::MovingCapsule>& out) const {
-  if (config_.lookahead_s <= 0.0 || count_ < 3) return 0;
+  if (!predicting()) return 0;
   int appended = 0;
   for (int i = 0; i < frame(0).n; ++i) {
     const auto idx = static_cast<std::size_t>(i);
@@ -100,7 +100,7 @@ int HumanMotionPredictor::appendMoving(int first_index, std::vector<mppi::Moving
 
 int HumanMotionPredictor::appendPredicted(double since_capture_s, double inflation_m, std::vector<geometry::Capsule>& out,
                                           std::size_t capacity) const {
-  if (config_.lookahead_s <= 0.0 || count_ < 3) return 0;
+  if (!predicting()) return 0;
   const HumanFrame& f = frame(0);
   int appended = 0;
   for (int i = 0; i < f.n; ++i) {

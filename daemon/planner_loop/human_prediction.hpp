@@ -54,6 +54,10 @@ class HumanMotionPredictor {
   [[nodiscard]] const HumanFrame& frame(int age) const;  ///< 0: newest
   [[nodiscard]] bool sameCapsules(const HumanFrame& a, const HumanFrame& b) const;
   [[nodiscard]] bool moving(std::size_t i) const;
+  /// Prediction is on and the newest frame has a fit.
+  [[nodiscard]] bool predicting() const { return config_.lookahead_s > 0.0 && count_ >= kMinFrames; }
+
+  static constexpr int kMinFrames = 3;  ///< a slope through fewer says nothing about noise
 
   HumanPredictionConfig config_;
   double speed_bound_m_s_;

@@ -52,12 +52,11 @@ PlannerLoop::PlannerLoop(const DaemonConfig& config, PlannerPorts ports)
                     std::chrono::duration<double>(config.human.max_age).count()) {
   for (const model::Joint& j : config.robot.model.joints)
     brake_a_max_rad_s2_.push_back(j.limits.a_max_rad_s2 * config.planner.acceleration_limit_fraction);
-  obstacles_.capsules.reserve(static_cast<std::size_t>(config.planner.max_scene_capsules));
-  obstacles_.spheres.reserve(static_cast<std::size_t>(config.planner.max_scene_spheres));
-  obstacles_.boxes.reserve(static_cast<std::size_t>(config.planner.max_scene_boxes));
-  guard_scene_.capsules.reserve(static_cast<std::size_t>(config.planner.max_scene_capsules));
-  guard_scene_.spheres.reserve(static_cast<std::size_t>(config.planner.max_scene_spheres));
-  guard_scene_.boxes.reserve(static_cast<std::size_t>(config.planner.max_scene_boxes));
+  for (mppi::Scene* s : {&obstacles_, &guard_scene_}) {
+    s->capsules.reserve(static_cast<std::size_t>(config.planner.max_scene_capsules));
+    s->spheres.reserve(static_cast<std::size_t>(config.planner.max_scene_spheres));
+    s->boxes.reserve(static_cast<std::size_t>(config.planner.max_scene_boxes));
+  }
   guard_moving_.reserve(static_cast<std::size_t>(kMaxHumanCapsules));
 }
 
@@ -159,7 +158,6 @@ void PlannerLoop::assembleObstacles(std::int64_t now_ns) {
   human_stale_ = stale && !usable;
   report_.human_predicted = 0;
   guard_moving_.clear();
-  guard_lead_s_ = std::max(0.0, age_s);
   const int first_human = static_cast<int>(obstacles_.capsules.size());
   if (usable)
     for (int i = 0; i < human_.n; ++i)
@@ -222,11 +220,13 @@ void PlannerLoop::planStep() {
   // A plan heading into contact within the guard's window goes out as the fastest stop on the
   // arm's path instead, and the planner goes on from that stop; unless the person's own motion
   // makes stopping the worse of the two (a forearm sweeping into the arm where it would stand).
-  if (const mppi::ContactVerdict v = guard_.check(last_plan_, guard_scene_, guard_moving_, guard_lead_s_); v.into_contact) {
+  // The moving capsules have come on by the human data's age since the frame showed them.
+  const double lead_s = std::max(0.0, report_.human_age_s);
+  if (const mppi::ContactVerdict v = guard_.check(last_plan_, guard_scene_, guard_moving_, lead_s); v.into_contact) {
     const control::Plan brake = control::brakePlan(x.t_s, {x.q_rad.data(), static_cast<std::size_t>(dof_)},
                                                    {x.v_rad_s.data(), static_cast<std::size_t>(dof_)}, brake_a_max_rad_s2_,
                                                    config_.planner.dt_s, config_.planner.horizon);
-    if (guard_.check(brake, guard_scene_, guard_moving_, guard_lead_s_).least_clearance_m >= v.least_clearance_m) {
+    if (guard_.check(brake, guard_scene_, guard_moving_, lead_s).least_clearance_m >= v.least_clearance_m) {
       last_plan_ = brake;
       planner_.adoptControls(last_plan_);
       ++report_.contact_brakes;

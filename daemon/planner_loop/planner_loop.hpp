@@ -101,7 +101,6 @@ class PlannerLoop {
   // What the contact guard measures against: the obstacles as seen, the moving capsules moving.
   mppi::Scene guard_scene_;
   std::vector<mppi::MovingCapsule> guard_moving_;
-  double guard_lead_s_ = 0.0;   ///< the human data's age: how far the moving capsules have come
   bool human_stale_ = false;
   double human_inflation_m_ = 0.0;
   bool scene_refused_ = false;

@@ -58,7 +58,8 @@ class ContactGuard {
                        double lead_s = 0.0);
 
  private:
-  /// `scene` with its moving capsules placed at time t_s into the plan.
+  /// `scene` (copied into moved_ by check) with its moving capsules placed t_s after the
+  /// scene's time.
   const Scene& sceneAt(const Scene& scene, std::span<const MovingCapsule> moving, double t_s);
 
   ClearanceProbe probe_;
