@@ -20,8 +20,9 @@ if(NOT COSMIK_SANITIZE)
   # ThreadSanitizer variant of the lock-free exchange tests (the same sources, including their
   # two-thread stress tests). Sanitizer flags apply to this target only.
   add_executable(rt_stress_tsan triple_buffer_test.cpp spsc_ring_test.cpp)
+  cosmik_test_needs(rt_stress_tsan)
   target_link_libraries(rt_stress_tsan PRIVATE cosmik_rt GTest::gtest GTest::gtest_main Threads::Threads)
-  target_compile_options(rt_stress_tsan PRIVATE -fsanitize=thread -g -O1)
+  target_compile_options(rt_stress_tsan PRIVATE -fsanitize=thread -g1 -O1)
   target_link_options(rt_stress_tsan PRIVATE -fsanitize=thread)
   add_test(NAME rt_stress_tsan
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_tsan.sh $<TARGET_FILE:rt_stress_tsan>)
