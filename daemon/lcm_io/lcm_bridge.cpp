@@ -359,6 +359,9 @@ void LcmBridge::publishStatus() {
   m.goal_orientation_error_rad = report_.goal_orientation_error_rad;
   m.rejected_human_keypoints = static_cast<std::int64_t>(rejections_.human_keypoints);
   m.phase = static_cast<std::int8_t>(ports_.phase.load(std::memory_order_acquire));
+  m.contact_brakes = static_cast<std::int64_t>(report_.contact_brakes);
+  m.contact_brakes_worse = static_cast<std::int64_t>(report_.contact_brakes_worse);
+  m.human_capsules_predicted = report_.human_predicted;
   lcm_.publish(config_.lcm.channels.status, &m);
 }
 

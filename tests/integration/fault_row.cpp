@@ -132,15 +132,21 @@ RowMargins FaultRow::expectInvariants(const nlohmann::json& summary, const std::
   m.max_status_gap_s = std::max(m.max_status_gap_s, end - previous);
   EXPECT_LT(m.max_status_gap_s, 0.5) << "the daemon stopped reporting status for " << m.max_status_gap_s << " s";
 
+  // How often the contact guard acted (status_t counts since the daemon started).
+  char guard[80] = "";
+  if (const std::optional<status_t> last = obs_->status())
+    std::snprintf(guard, sizeof guard, " | contact brakes %lld, %lld plans into contact kept",
+                  static_cast<long long>(last->contact_brakes), static_cast<long long>(last->contact_brakes_worse));
+
   // How the host treated the row: planning step time and torque-loop deadlines missed.
   char host[120] = "";
   if (summary.is_object() && summary.contains("plan_ms_p99"))
     std::snprintf(host, sizeof host, " | planning p50 %.1f ms p99 %.1f ms, %lld missed cycles", summary.value("plan_ms_p50", 0.0),
                   summary.value("plan_ms_p99", 0.0), static_cast<long long>(summary.value("missed_cycles", 0)));
   std::printf("FAULT ROW %-28s | %s | min clearance %.2f cm, %.2f cm while moving%s | min limit margin %.3f rad (joint %d) | max speed %.0f %% of rated | "
-              "longest status gap %.0f ms%s\n",
+              "longest status gap %.0f ms%s%s\n",
               name_.c_str(), reaction.c_str(), m.min_clearance_cm, m.min_clearance_moving_cm, contact.c_str(), m.min_limit_margin_rad, m.limit_joint + 1,
-              100.0 * m.max_speed_fraction, 1e3 * m.max_status_gap_s, host);
+              100.0 * m.max_speed_fraction, 1e3 * m.max_status_gap_s, guard, host);
   std::fflush(stdout);
   return m;
 }

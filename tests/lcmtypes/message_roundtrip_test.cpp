@@ -283,6 +283,9 @@ TEST(LcmStatus, RoundTripKeepsEveryField) {
   EXPECT_EQ(out.goal_orientation_error_rad, in.goal_orientation_error_rad);
   EXPECT_EQ(out.rejected_human_keypoints, in.rejected_human_keypoints);
   EXPECT_EQ(out.phase, in.phase);
+  EXPECT_EQ(out.contact_brakes, in.contact_brakes);
+  EXPECT_EQ(out.contact_brakes_worse, in.contact_brakes_worse);
+  EXPECT_EQ(out.human_capsules_predicted, in.human_capsules_predicted);
 }
 
 TEST(LcmStatus, FaultFlagsAreDistinctBits) {

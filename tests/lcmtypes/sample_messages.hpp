@@ -186,6 +186,9 @@ inline cosmik::status_t makeStatus() {
   m.goal_orientation_error_rad = 0.05;
   m.rejected_human_keypoints = 37;
   m.phase = cosmik::status_t::PHASE_RUNNING;
+  m.contact_brakes = 43;
+  m.contact_brakes_worse = 47;
+  m.human_capsules_predicted = 6;
   return m;
 }
 

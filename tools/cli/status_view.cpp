@@ -116,6 +116,8 @@ std::string StatusView::block() const {
               " commands %" PRId64 " plans %" PRId64 "  last %s\n",
               s.rejected_human_capsules, s.rejected_human_keypoints, s.rejected_scenes, s.rejected_goals,
               s.rejected_commands, s.rejected_plans, quoted(s.last_rejection).c_str());
+  b += format("guard    brakes %" PRId64 "  kept into contact %" PRId64 "  predicted capsules %d\n", s.contact_brakes,
+              s.contact_brakes_worse, s.human_capsules_predicted);
   b += format("can      errors %" PRId64 "  missed replies %" PRId64 "\n", s.can_errors, s.can_missed_replies);
   b += format("fault    %s", faultFlagNames(s.fault_flags).c_str());
   if (s.fault_joint >= 0) b += format("  joint %d", s.fault_joint);

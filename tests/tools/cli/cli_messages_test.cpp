@@ -117,7 +117,7 @@ TEST(GoalWaiter, DecidesOnlyOnItsOwnGoal) {
   EXPECT_EQ(GoalWaiter(1).explanation(), "goal 1: no status_t received");
 }
 
-TEST(StatusView, ShowsPhaseModeGoalClearanceLatenciesRejectionsAndFault) {
+TEST(StatusView, ShowsPhaseModeGoalClearanceLatenciesRejectionsGuardAndFault) {
   StatusView v;
   EXPECT_FALSE(v.hasStatus());
   status_t s = statusFor(7, status_t::GOAL_ACTIVE);
@@ -130,6 +130,9 @@ TEST(StatusView, ShowsPhaseModeGoalClearanceLatenciesRejectionsAndFault) {
   s.fault_text = "can1 bus-off";
   s.human_capsules_age_s = 0.04;
   s.scene_age_s = -1;
+  s.contact_brakes = 4;
+  s.contact_brakes_worse = 1;
+  s.human_capsules_predicted = 2;
   v.onStatus(s);
   plan_t p{};
   p.min_clearance_m = 0.084;
@@ -138,7 +141,8 @@ TEST(StatusView, ShowsPhaseModeGoalClearanceLatenciesRejectionsAndFault) {
   const std::string b = v.block();
   for (const char* expected : {"phase RUNNING", "mode TRACKING", "goal     7 ACTIVE err 0.012m", "clearance 0.084m",
                                "p99 45us", "p99 22.0ms", "goals 2", "\"goal outside workspace\"", "BUS_OFF|HUMAN_DATA_STALE",
-                               "\"can1 bus-off\"", "human 0.04s scene -"})
+                               "\"can1 bus-off\"", "human 0.04s scene -",
+                               "guard    brakes 4  kept into contact 1  predicted capsules 2"})
     EXPECT_NE(b.find(expected), std::string::npos) << "missing '" << expected << "' in\n" << b;
   EXPECT_EQ(v.line(),
             "RUNNING TRACKING goal 7 ACTIVE err 0.012m | clear 0.084m | loop p99 45us plan p99 22.0ms | human 0.04s | "
