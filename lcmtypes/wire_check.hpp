@@ -176,7 +176,8 @@ inline WireCheck checkWire(const void* buf, int len, const status_t*) {
          r.skip(1 + 1 + 4 + 1 + 3, 8) &&  // period, cycles, 4 latencies, missed, 3 plan times
          r.skip(2 + 5, 8) &&              // CAN counters, rejection counters
          r.string(M::MAX_STRING_LENGTH) && r.skip(5, 8) &&  // ages
-         r.skip(1, 8) && r.skip(1, 1) && r.skip(1 + 2 + 1, 8) && r.skip(1, 1));  // goal, keypoints, phase
+         r.skip(1, 8) && r.skip(1, 1) && r.skip(1 + 2 + 1, 8) && r.skip(1, 1) &&  // goal, keypoints, phase
+         r.skip(2, 8) && r.skip(1, 4));  // contact guard counters, predicted capsules
   return r.finish();
 }
 

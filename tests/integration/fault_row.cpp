@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <fstream>
 #include <limits>
+#include <stdexcept>
 #include <thread>
 
 namespace cosmik::test {
@@ -29,12 +30,18 @@ void FaultRow::startMoving(const std::string& name, const StackOptions& options,
   stack_ = std::make_unique<DaemonStack>(name, options);
   obs_ = std::make_unique<DaemonObserver>();
   t_start_ = DaemonObserver::now();
-  ASSERT_TRUE(running(*obs_)) << "cosmikd never reported PHASE_RUNNING\n" << logs();
+  if (!running(*obs_)) abortRow("cosmikd never reported PHASE_RUNNING");
   pick_place_ = std::make_unique<ChildProcess>(
       std::vector<std::string>{binary("cosmik-pick-place"), "--json", (stack_->dir() / "summary.json").string(),
                                "--timeline", (stack_->dir() / "timeline.csv").string(), "--goal-timeout-s", std::to_string(kGoalTimeout_s)},
       (stack_->dir() / "pick_place.log").string());
-  ASSERT_TRUE(waitForMotion(*obs_, speed_rad_s, 20s)) << "the arm never moved faster than " << speed_rad_s << " rad/s\n" << logs();
+  if (!waitForMotion(*obs_, speed_rad_s, 20s))
+    abortRow("the arm never moved faster than " + std::to_string(speed_rad_s) + " rad/s");
+}
+
+void FaultRow::abortRow(const std::string& why) {
+  ADD_FAILURE() << why << "\n" << logs();
+  throw std::runtime_error("fault row " + name_ + " aborted: " + why);
 }
 
 void FaultRow::tearDownStack() {

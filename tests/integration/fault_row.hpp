@@ -47,7 +47,9 @@ class FaultRow : public ::testing::Test {
   ~FaultRow() override;
 
   /// Starts the stack and cosmik-pick-place, waits for the daemon to run and the arm to move
-  /// faster than `speed_rad_s`. Fails the test (fatally) when either does not happen.
+  /// faster than `speed_rad_s`. When either does not happen it fails the test and throws, so
+  /// that the row ends there (gtest reports the exception) and the fixture stops the stack: a
+  /// fatal assertion here would return to a caller that goes on with no stack.
   void startMoving(const std::string& name, const StackOptions& options, double speed_rad_s = 0.3);
   /// Stops pick-and-place and the stack (for a row that repeats an attempt).
   void tearDownStack();
@@ -86,6 +88,9 @@ class FaultRow : public ::testing::Test {
   [[nodiscard]] std::string timelineAtLeastClearance() const;
 
  private:
+  /// Fails the test with `why` and the logs, then throws (see startMoving).
+  [[noreturn]] void abortRow(const std::string& why);
+
   model::RobotDescription robot_;
   std::unique_ptr<DaemonStack> stack_;
   std::unique_ptr<DaemonObserver> obs_;

@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -42,9 +43,12 @@ ChildProcess::ChildProcess(std::vector<std::string> argv, std::string log_path, 
   args.push_back(nullptr);
   const int out_fd = openForWriting(log_path_);
   const int err_fd = stderr_path_ == log_path_ ? out_fd : openForWriting(stderr_path_);
+  const pid_t parent = ::getpid();
   pid_ = ::fork();
   if (pid_ < 0) throw std::system_error(errno, std::generic_category(), "fork");
   if (pid_ == 0) {
+    // Dies with the starting thread; the getppid() check covers a parent gone before prctl.
+    if (::prctl(PR_SET_PDEATHSIG, SIGKILL) != 0 || ::getppid() != parent) ::_exit(127);
     ::dup2(out_fd, STDOUT_FILENO);
     ::dup2(err_fd, STDERR_FILENO);
     ::execv(args[0], args.data());

@@ -1,7 +1,8 @@
 #pragma once
 // A program run by a test as a child process, its stdout and stderr in a log file (or stderr in
 // a file of its own): started in the constructor, asked to stop with a signal, and killed in the
-// destructor if still running.
+// destructor if still running, or by the kernel when the thread that started it ends first (a
+// test that crashes leaves no SCHED_FIFO simulated arm spinning on the next tests' CPU).
 #include <sys/types.h>
 
 #include <chrono>

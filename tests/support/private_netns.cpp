@@ -1,9 +1,11 @@
 #include "tests/support/private_netns.hpp"
 
+#include <sys/prctl.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <cstdlib>
 #include <string>
 #include <vector>
@@ -52,9 +54,13 @@ NetnsOutcome enterPrivateNetns() {
   std::string exe(self, static_cast<std::size_t>(len));
   std::string unshare = "unshare", net = "-n";
   const std::string inode = netnsInode();
+  const pid_t parent = getpid();
   const pid_t pid = fork();
   if (pid < 0) return NetnsOutcome::kChildFailed;
   if (pid == 0) {
+    // The test inside dies with this one (a ctest timeout kills only this one); unshare -n
+    // execs the test without forking, so the setting stays with it.
+    if (prctl(PR_SET_PDEATHSIG, SIGKILL) != 0 || getppid() != parent) _exit(127);
     setenv(kParentNetnsEnv, inode.c_str(), 1);
     std::vector<char*> args{unshare.data(), net.data(), exe.data(), filter.data(), nullptr};
     execvp(args[0], args.data());
