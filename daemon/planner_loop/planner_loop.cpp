@@ -51,7 +51,7 @@ PlannerLoop::PlannerLoop(const DaemonConfig& config, PlannerPorts ports)
       human_motion_(config.human.prediction, config.human.speed_bound_m_s,
                     std::chrono::duration<double>(config.human.max_age).count()) {
   for (const model::Joint& j : config.robot.model.joints)
-    brake_a_max_rad_s2_.push_back(j.limits.a_max_rad_s2 * config.planner.acceleration_limit_fraction);
+    brake_a_max_rad_s2_.push_back(config.planner.accelerationLimit(j.limits.a_max_rad_s2));
   for (mppi::Scene* s : {&obstacles_, &guard_scene_}) {
     s->capsules.reserve(static_cast<std::size_t>(config.planner.max_scene_capsules));
     s->spheres.reserve(static_cast<std::size_t>(config.planner.max_scene_spheres));

@@ -67,6 +67,9 @@ struct MppiConfig {
 
   /// Empty when valid, else "field: reason" for the first offending field.
   [[nodiscard]] std::string validate(int dof) const;
+  /// The acceleration limit of a joint whose robot limit is `a_max_rad_s2`, as the rollouts clip
+  /// to it (a brake integrated like them must use the same). [rad/s^2]
+  [[nodiscard]] double accelerationLimit(double a_max_rad_s2) const { return a_max_rad_s2 * acceleration_limit_fraction; }
 };
 
 [[nodiscard]] const char* toString(Scoring s);

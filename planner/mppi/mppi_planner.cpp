@@ -47,7 +47,7 @@ MppiPlanner::MppiPlanner(const model::RobotDescription& robot, const MppiConfig&
     p.limits.q_min_rad[j] = static_cast<float>(lim.q_min_rad + config_.joint_limit_margin_rad);
     p.limits.q_max_rad[j] = static_cast<float>(lim.q_max_rad - config_.joint_limit_margin_rad);
     p.limits.v_max_rad_s[j] = static_cast<float>(lim.v_max_rad_s * config_.velocity_limit_fraction);
-    p.a_max_rad_s2[j] = static_cast<float>(lim.a_max_rad_s2 * config_.acceleration_limit_fraction);
+    p.a_max_rad_s2[j] = static_cast<float>(config_.accelerationLimit(lim.a_max_rad_s2));
     p.noise_std_rad_s2[j] = static_cast<float>(config_.noise_std_rad_s2[j]);
   }
   p.limits.v_weight_s = static_cast<float>(config_.dt_s);
