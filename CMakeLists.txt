@@ -27,11 +27,13 @@ endif()
 if(COSMIK_ARCH)
   add_compile_options(-march=${COSMIK_ARCH})
 endif()
+# AddressSanitizer + UBSan: the whole tree with COSMIK_SANITIZE, else tests/ builds one target so.
+# -O1 after the build type's -O3: a sanitized build is for finding bugs, not for speed.
+# -g1: the line tables a report's stack trace needs; full -g makes the tree take ~35 % longer.
+set(COSMIK_ASAN_UBSAN_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined
+                            -fno-omit-frame-pointer -O1 -g1)
 if(COSMIK_SANITIZE)
-  # -O1 after the build type's -O3: a sanitized build is for finding bugs, not for speed.
-  # -g1: the line tables a report's stack trace needs; full -g makes the tree take ~35 % longer.
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
-                      -fno-omit-frame-pointer -O1 -g1)
+  add_compile_options(${COSMIK_ASAN_UBSAN_FLAGS})
   add_link_options(-fsanitize=address,undefined)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     # GCC 12's flow analysis under ASan reports uninitialised reads inside libstdc++ (std::regex,

@@ -2,7 +2,7 @@
 # a child process over the UDP loopback CAN fallback.
 cosmik_add_test(torque_loop_simarm_test SERIAL
   SOURCES torque_loop_simarm_test.cpp
-  LIBS cosmik_torque_loop cosmik_arm cosmik_model cosmik_rt cosmik_test_steal_recorder Threads::Threads)
+  LIBS cosmik_torque_loop cosmik_arm cosmik_model cosmik_rt cosmik_test_child_process cosmik_test_steal_recorder Threads::Threads)
 target_compile_definitions(torque_loop_simarm_test PRIVATE COSMIK_SIMARM_BIN="$<TARGET_FILE:cosmik-simarm>")
 add_dependencies(torque_loop_simarm_test cosmik-simarm)
 

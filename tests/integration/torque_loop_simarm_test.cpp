@@ -18,7 +18,6 @@
 #include <pthread.h>
 #include <sched.h>
 #include <signal.h>
-#include <sys/prctl.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -61,6 +60,7 @@
 #include "rt/periodic_loop.hpp"
 #include "rt/thread_setup.hpp"
 #include "rt/triple_buffer.hpp"
+#include "tests/support/child_process.hpp"
 #include "tests/support/held_off_log.hpp"
 #include "tests/support/steal_recorder.hpp"
 
@@ -112,8 +112,7 @@ class SimArmProcess {
     pid_ = ::fork();
     if (pid_ < 0) throw std::system_error(errno, std::generic_category(), "fork");
     if (pid_ == 0) {
-      ::prctl(PR_SET_PDEATHSIG, SIGKILL);
-      if (::getppid() != parent) ::_exit(126);
+      test::dieWithParent(parent);
       if (fifo_priority > 0) {  // best effort, inherited across exec; refused: stays SCHED_OTHER
         sched_param sp{};
         sp.sched_priority = fifo_priority;

@@ -9,7 +9,7 @@ target_include_directories(cosmik_test_child_process PUBLIC ${CMAKE_SOURCE_DIR})
 # Runs a test inside a private network namespace (LCM multicast stays on this machine).
 add_library(cosmik_test_private_netns STATIC private_netns.cpp)
 target_include_directories(cosmik_test_private_netns PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(cosmik_test_private_netns PUBLIC GTest::gtest)
+target_link_libraries(cosmik_test_private_netns PUBLIC GTest::gtest PRIVATE cosmik_test_child_process)
 
 # Steal time sampled while a test runs: evidence of the hypervisor's stalls.
 add_library(cosmik_test_steal_recorder STATIC steal_recorder.cpp)

@@ -32,6 +32,10 @@ std::string readAll(const std::string& path) {
 
 }  // namespace
 
+void dieWithParent(pid_t parent) {
+  if (::prctl(PR_SET_PDEATHSIG, SIGKILL) != 0 || ::getppid() != parent) ::_exit(127);
+}
+
 ChildProcess::ChildProcess(std::vector<std::string> argv, std::string log_path)
     : ChildProcess(std::move(argv), log_path, log_path) {}
 
@@ -47,8 +51,7 @@ ChildProcess::ChildProcess(std::vector<std::string> argv, std::string log_path, 
   pid_ = ::fork();
   if (pid_ < 0) throw std::system_error(errno, std::generic_category(), "fork");
   if (pid_ == 0) {
-    // Dies with the starting thread; the getppid() check covers a parent gone before prctl.
-    if (::prctl(PR_SET_PDEATHSIG, SIGKILL) != 0 || ::getppid() != parent) ::_exit(127);
+    dieWithParent(parent);
     ::dup2(out_fd, STDOUT_FILENO);
     ::dup2(err_fd, STDERR_FILENO);
     ::execv(args[0], args.data());

@@ -12,6 +12,11 @@
 
 namespace cosmik::test {
 
+/// In a child just forked from `parent`: asks the kernel to SIGKILL it when the forking thread
+/// ends (the setting survives exec), and exits at once when `parent` is already gone.
+/// Async-signal-safe, for use between fork and exec.
+void dieWithParent(pid_t parent);
+
 class ChildProcess {
  public:
   /// Starts argv[0] (a path) with its arguments; output goes to `log_path`. Throws on fork failure.

@@ -1,14 +1,14 @@
 #include "tests/support/private_netns.hpp"
 
-#include <sys/prctl.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <csignal>
 #include <cstdlib>
 #include <string>
 #include <vector>
+
+#include "tests/support/child_process.hpp"
 
 namespace cosmik::test {
 namespace {
@@ -60,7 +60,7 @@ NetnsOutcome enterPrivateNetns() {
   if (pid == 0) {
     // The test inside dies with this one (a ctest timeout kills only this one); unshare -n
     // execs the test without forking, so the setting stays with it.
-    if (prctl(PR_SET_PDEATHSIG, SIGKILL) != 0 || getppid() != parent) _exit(127);
+    dieWithParent(parent);
     setenv(kParentNetnsEnv, inode.c_str(), 1);
     std::vector<char*> args{unshare.data(), net.data(), exe.data(), filter.data(), nullptr};
     execvp(args[0], args.data());

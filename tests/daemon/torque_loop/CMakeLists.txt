@@ -23,7 +23,7 @@ if(NOT COSMIK_SANITIZE)
   target_link_libraries(torque_loop_test_asan PRIVATE cosmik_control cosmik_model cosmik_rt cosmik_sim
                         GTest::gtest GTest::gtest_main)
   target_compile_definitions(torque_loop_test_asan PRIVATE COSMIK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-  target_compile_options(torque_loop_test_asan PRIVATE -fsanitize=address,undefined -fno-sanitize-recover=undefined -g1 -O1)
+  target_compile_options(torque_loop_test_asan PRIVATE ${COSMIK_ASAN_UBSAN_FLAGS})
   target_link_options(torque_loop_test_asan PRIVATE -fsanitize=address,undefined)
   add_test(NAME torque_loop_test_asan COMMAND torque_loop_test_asan)
   set_tests_properties(torque_loop_test_asan PROPERTIES TIMEOUT 300)
