@@ -40,9 +40,7 @@ torque_loop:
 
 planner:
   mppi:
-    # Half the default rollouts: the simulated arm, the person and the tests share the planner's
-    # two cores here, where a robot PC gives it its own.
-    samples: 512
+    samples: 1000
     # Near a person the arm moves at half its rated joint speeds: more time to react to a limb
     # that moves in faster than the capsules say.
     velocity_limit_fraction: 0.5

@@ -39,6 +39,8 @@ install(FILES ${PROJECT_SOURCE_DIR}/drivers/arm/panda_sim_arm.yaml DESTINATION $
         COMPONENT tools)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/tools/scenarios DESTINATION ${COSMIK_DATA_INSTALL_DIR}/tools
         COMPONENT tools)
+# cosmik-bench --sweep-out runs it from the data directory.
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/tools/plot_sweep.py DESTINATION ${COSMIK_DATA_INSTALL_DIR}/tools COMPONENT tools)
 
 set(COSMIK_INSTALL_FULL_BINDIR ${CMAKE_INSTALL_FULL_BINDIR})
 set(COSMIK_INSTALL_FULL_DOCDIR ${CMAKE_INSTALL_FULL_DOCDIR})

@@ -105,14 +105,14 @@ human:
   max_radius_m: 0.5           # larger capsule radii are refused as absurd
   box: {min_m: [-2.5, -2.5, -1.5], max_m: [2.5, 2.5, 2.5]}   # every endpoint must be inside (z = 0: robot base)
   # body_model: {...}         # keypoints -> capsules, see daemon/human_input/body_model_yaml.hpp
-  # The planner holds obstacles still over its horizon: copies of each moving capsule where it
-  # will be at its velocity (a least-squares fit over window_frames frames, clamped to
-  # speed_bound_m_s) are planned against next to the capsules as seen.
+  # Moving capsules are planned where they will be: each rollout stage sees a capsule at its
+  # velocity (a least-squares fit over window_frames frames, clamped to speed_bound_m_s) moved
+  # on from the capture to that stage's time, up to lookahead_s past now; then it stays.
   prediction:
-    lookahead_s: 0.2          # the last copy is this far past now (0: off)
-    copies: 2                 # evenly spaced up to lookahead_s, so a fast sweep leaves no gap
+    lookahead_s: 0.3          # how far past now the motion is extrapolated (0: off, at most 1)
     window_frames: 8          # frames of the fit (3..30); more: less jitter, more lag
-    min_speed_m_s: 0.3        # slower endpoints get no copy (1 cm jitter at 25 Hz fits as ~0.04 m/s per axis)
+    min_speed_m_s: 0.3        # capsules whose endpoints are slower stay still (1 cm jitter at 25 Hz fits as ~0.04 m/s per axis)
+    radius_growth_m_s: 0.5    # a moving capsule grows by this along the extrapolation: the fit lags a turn or a stop
 
 goals:
   box: {min_m: [-0.9, -0.9, 0.0], max_m: [0.9, 0.9, 1.2]}    # TCP targets must be inside

@@ -209,15 +209,14 @@ void readHuman(const YamlMap& m, HumanInputConfig& h) {
   h.box = readBox(m.map("box"), h.box);
   if (m.has("body_model")) h.body_model = human_input::parseBodyModel(m.node("body_model"), m.keyPath("body_model"));
   const YamlMap p = m.map("prediction");
-  p.rejectUnknown({"lookahead_s", "copies", "window_frames", "min_speed_m_s"});
+  p.rejectUnknown({"lookahead_s", "window_frames", "min_speed_m_s", "radius_growth_m_s"});
   HumanPredictionConfig& hp = h.prediction;
   hp.lookahead_s = p.positive("lookahead_s", hp.lookahead_s, /*allow_zero=*/true);
   if (hp.lookahead_s > 1.0) p.fail("lookahead_s", "must be at most 1 s (constant velocity does not hold longer)");
-  hp.copies = p.integer("copies", hp.copies);
-  if (hp.copies < 1 || hp.copies > 8) p.fail("copies", "must be in [1, 8]");
   hp.window_frames = p.integer("window_frames", hp.window_frames);
   if (hp.window_frames < 3 || hp.window_frames > 30) p.fail("window_frames", "must be in [3, 30] (a fit needs 3 frames)");
   hp.min_speed_m_s = p.positive("min_speed_m_s", hp.min_speed_m_s, /*allow_zero=*/true);
+  hp.radius_growth_m_s = p.positive("radius_growth_m_s", hp.radius_growth_m_s, /*allow_zero=*/true);
 }
 
 void readGoals(const YamlMap& m, GoalPolicy& g) {

@@ -59,7 +59,7 @@ struct HumanInputConfig {
   double max_radius_m = 0.5;          ///< larger capsule radii are rejected as absurd. [m]
   WorldBox box{Eigen::Vector3d(-2.5, -2.5, -1.5), Eigen::Vector3d(2.5, 2.5, 2.5)};  ///< every endpoint inside (feet stand below the table top)
   human_input::BodyModel body_model = human_input::defaultBodyModel();  ///< for human_keypoints_t
-  HumanPredictionConfig prediction;   ///< copies of moving capsules where they are about to be
+  HumanPredictionConfig prediction;   ///< moving capsules planned where they will be
 };
 
 struct GoalPolicy {

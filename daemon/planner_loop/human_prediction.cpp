@@ -92,29 +92,8 @@ int HumanMotionPredictor::appendMoving(int first_index, std::vector<mppi::Moving
   for (int i = 0; i < frame(0).n; ++i) {
     const auto idx = static_cast<std::size_t>(i);
     if (!moving(idx)) continue;
-    out.push_back({first_index + i, v_a_m_s_[idx], v_b_m_s_[idx]});
+    out.push_back({first_index + i, v_a_m_s_[idx], v_b_m_s_[idx], config_.radius_growth_m_s});
     ++appended;
-  }
-  return appended;
-}
-
-int HumanMotionPredictor::appendPredicted(double since_capture_s, double inflation_m, std::vector<geometry::Capsule>& out,
-                                          std::size_t capacity) const {
-  if (!predicting()) return 0;
-  const HumanFrame& f = frame(0);
-  int appended = 0;
-  for (int i = 0; i < f.n; ++i) {
-    const auto idx = static_cast<std::size_t>(i);
-    const Eigen::Vector3d& v_a = v_a_m_s_[idx];
-    const Eigen::Vector3d& v_b = v_b_m_s_[idx];
-    if (!moving(idx)) continue;
-    const WorldCapsule& c = f.capsules[idx];
-    for (int k = 1; k <= config_.copies; ++k) {
-      if (out.size() >= capacity) return appended;
-      const double t_s = std::max(0.0, since_capture_s) + config_.lookahead_s * k / config_.copies;
-      out.push_back({vec(c.p_a_m) + v_a * t_s, vec(c.p_b_m) + v_b * t_s, c.radius_m + inflation_m});
-      ++appended;
-    }
   }
   return appended;
 }

@@ -1,10 +1,10 @@
 #pragma once
-// Where the person is about to be. The planner treats obstacles as static over its horizon, and
-// age inflation only covers the motion since the capture, so a forearm swinging across the
-// arm's path is planned against where it was. HumanMotionPredictor fits each capsule endpoint's
-// velocity over the last few frames (least squares: one frame pair's 1 cm jitter at 25 Hz would
-// read as 0.35 m/s) and places copies of the moving capsules where they will be at that
-// velocity, next to the capsules as seen. Planner thread only; allocates only when built.
+// Where the person is about to be. Age inflation only covers the motion since the capture, so a
+// forearm swinging across the arm's path would be planned against where it was.
+// HumanMotionPredictor fits each capsule endpoint's velocity over the last few frames (least
+// squares: one frame pair's 1 cm jitter at 25 Hz would read as 0.35 m/s); the moving capsules go
+// to the planner with those velocities, and each rollout stage sees them where they will be
+// then. Planner thread only; allocates only when built.
 #include <cstdint>
 #include <vector>
 
@@ -12,15 +12,17 @@
 
 #include "daemon/inputs/input_frames.hpp"
 #include "planner/geometry/primitives.hpp"
-#include "planner/mppi/contact_guard.hpp"
+#include "planner/mppi/scene.hpp"
 
 namespace cosmik::daemon {
 
 struct HumanPredictionConfig {
-  double lookahead_s = 0.2;     ///< how far past now the copies reach; 0 turns prediction off. [s]
-  int copies = 2;               ///< at lookahead_s x k / copies, k = 1..copies: no gap along a fast sweep
+  double lookahead_s = 0.3;     ///< how far past now moving capsules are extrapolated, then held; 0 turns prediction off. [s]
   int window_frames = 8;        ///< frames the velocity is fitted over (>= 3)
-  double min_speed_m_s = 0.3;   ///< endpoints slower than this get no copy (1 cm jitter fits as ~0.04 m/s per axis at 25 Hz). [m/s]
+  double min_speed_m_s = 0.3;   ///< capsules whose endpoints are all slower are held still (1 cm jitter fits as ~0.04 m/s per axis at 25 Hz). [m/s]
+  /// Radius growth along the extrapolation, for a person who turns or stops: a fit over
+  /// window_frames frames lags a change of direction by about half its window. [m/s]
+  double radius_growth_m_s = 0.5;
 };
 
 class HumanMotionPredictor {
@@ -37,15 +39,12 @@ class HumanMotionPredictor {
   /// 3 consistent frames are in. [m/s]
   [[nodiscard]] bool velocity(int i, Eigen::Vector3d& v_a_m_s, Eigen::Vector3d& v_b_m_s) const;
 
-  /// Appends the copies of each moving capsule of the newest frame, `since_capture_s` after its
-  /// capture plus each copy's lookahead, radii grown by `inflation_m`, until `out` holds
-  /// `capacity`. Returns how many were appended.
-  int appendPredicted(double since_capture_s, double inflation_m, std::vector<geometry::Capsule>& out,
-                      std::size_t capacity) const;
-
-  /// Appends the moving capsules of the newest frame (those that get copies) with their
-  /// velocities, as capsules first_index, first_index + 1, ... of a scene. Returns how many.
+  /// Appends the moving capsules of the newest frame (an endpoint at min_speed_m_s or faster)
+  /// with their velocities, as capsules first_index, first_index + 1, ... of a scene. None while
+  /// prediction is off or there is no fit. Returns how many.
   int appendMoving(int first_index, std::vector<mppi::MovingCapsule>& out) const;
+
+  [[nodiscard]] double lookaheadS() const { return config_.lookahead_s; }
 
   /// Frames in the current fit (at most window_frames).
   [[nodiscard]] int framesInFit() const { return count_; }

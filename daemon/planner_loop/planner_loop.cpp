@@ -52,12 +52,10 @@ PlannerLoop::PlannerLoop(const DaemonConfig& config, PlannerPorts ports)
                     std::chrono::duration<double>(config.human.max_age).count()) {
   for (const model::Joint& j : config.robot.model.joints)
     brake_a_max_rad_s2_.push_back(config.planner.accelerationLimit(j.limits.a_max_rad_s2));
-  for (mppi::Scene* s : {&obstacles_, &guard_scene_}) {
-    s->capsules.reserve(static_cast<std::size_t>(config.planner.max_scene_capsules));
-    s->spheres.reserve(static_cast<std::size_t>(config.planner.max_scene_spheres));
-    s->boxes.reserve(static_cast<std::size_t>(config.planner.max_scene_boxes));
-  }
-  guard_moving_.reserve(static_cast<std::size_t>(kMaxHumanCapsules));
+  obstacles_.capsules.reserve(static_cast<std::size_t>(config.planner.max_scene_capsules));
+  obstacles_.spheres.reserve(static_cast<std::size_t>(config.planner.max_scene_spheres));
+  obstacles_.boxes.reserve(static_cast<std::size_t>(config.planner.max_scene_boxes));
+  obstacles_.moving.reserve(static_cast<std::size_t>(kMaxHumanCapsules));
 }
 
 void PlannerLoop::iterate(std::int64_t now_ns) {
@@ -126,6 +124,7 @@ void PlannerLoop::assembleObstacles(std::int64_t now_ns) {
   obstacles_.capsules.clear();
   obstacles_.spheres.clear();
   obstacles_.boxes.clear();
+  obstacles_.moving.clear();
   if (have_scene_) {
     for (int i = 0; i < scene_.n_capsules; ++i) obstacles_.capsules.push_back(capsule(scene_.capsules[static_cast<std::size_t>(i)], 0.0));
     for (int i = 0; i < scene_.n_spheres; ++i) {
@@ -157,20 +156,15 @@ void PlannerLoop::assembleObstacles(std::int64_t now_ns) {
     usable = h.stale_policy == StaleHumanPolicy::kInflate && human_inflation_m_ <= h.max_inflation_m;
   human_stale_ = stale && !usable;
   report_.human_predicted = 0;
-  guard_moving_.clear();
   const int first_human = static_cast<int>(obstacles_.capsules.size());
-  if (usable)
+  if (usable) {
     for (int i = 0; i < human_.n; ++i)
       obstacles_.capsules.push_back(capsule(human_.capsules[static_cast<std::size_t>(i)], human_inflation_m_));
-  guard_scene_.capsules.assign(obstacles_.capsules.begin(), obstacles_.capsules.end());
-  guard_scene_.spheres.assign(obstacles_.spheres.begin(), obstacles_.spheres.end());
-  guard_scene_.boxes.assign(obstacles_.boxes.begin(), obstacles_.boxes.end());
-  if (usable) {
-    // Where the moving parts are about to be, too, as far as the planner's capacity allows.
-    report_.human_predicted = human_motion_.appendPredicted(age_s, human_inflation_m_, obstacles_.capsules,
-                                                            static_cast<std::size_t>(config_.planner.max_scene_capsules));
-    static_cast<void>(human_motion_.appendMoving(first_human, guard_moving_));
+    // The moving parts go on at their fitted velocity from the capture, for lookahead_s past now.
+    report_.human_predicted = human_motion_.appendMoving(first_human, obstacles_.moving);
   }
+  obstacles_.lead_s = std::max(0.0, age_s);
+  obstacles_.extrapolate_max_s = obstacles_.lead_s + human_motion_.lookaheadS();
   report_.human_stale = stale;
   report_.human_age_s = age_s;
   report_.human_inflation_m = usable ? human_inflation_m_ : 0.0;
@@ -220,13 +214,11 @@ void PlannerLoop::planStep() {
   // A plan heading into contact within the guard's window goes out as the fastest stop on the
   // arm's path instead, and the planner goes on from that stop; unless the person's own motion
   // makes stopping the worse of the two (a forearm sweeping into the arm where it would stand).
-  // The moving capsules have come on by the human data's age since the frame showed them.
-  const double lead_s = std::max(0.0, report_.human_age_s);
-  if (const mppi::ContactVerdict v = guard_.check(last_plan_, guard_scene_, guard_moving_, lead_s); v.into_contact) {
+  if (const mppi::ContactVerdict v = guard_.check(last_plan_, obstacles_); v.into_contact) {
     const control::Plan brake = control::brakePlan(x.t_s, {x.q_rad.data(), static_cast<std::size_t>(dof_)},
                                                    {x.v_rad_s.data(), static_cast<std::size_t>(dof_)}, brake_a_max_rad_s2_,
                                                    config_.planner.dt_s, config_.planner.horizon);
-    if (guard_.check(brake, guard_scene_, guard_moving_, lead_s).least_clearance_m >= v.least_clearance_m) {
+    if (guard_.check(brake, obstacles_).least_clearance_m >= v.least_clearance_m) {
       last_plan_ = brake;
       planner_.adoptControls(last_plan_);
       ++report_.contact_brakes;

@@ -95,12 +95,9 @@ class PlannerLoop {
   std::int64_t last_goal_receive_ns_ = -1;
   mppi::Goal planner_goal_;
 
-  // Obstacles planned against: as seen (human capsules inflated by age), then copies of the
-  // moving human capsules where they are about to be.
+  // Obstacles planned against and checked by the contact guard: as seen (human capsules
+  // inflated by age), the moving human capsules with their fitted velocities.
   mppi::Scene obstacles_;
-  // What the contact guard measures against: the obstacles as seen, the moving capsules moving.
-  mppi::Scene guard_scene_;
-  std::vector<mppi::MovingCapsule> guard_moving_;
   bool human_stale_ = false;
   double human_inflation_m_ = 0.0;
   bool scene_refused_ = false;

@@ -15,3 +15,10 @@ target_link_libraries(cosmik_mppi PUBLIC cosmik_model cosmik_geometry cosmik_con
   yaml-cpp)
 # The rollout kernels are float lane loops: let them vectorise without errno handling on sqrt.
 target_compile_options(cosmik_mppi PRIVATE -fno-math-errno)
+# An AVX-512 clone of the hot path beside the -march one (kernel_targets.hpp); only where the
+# build targets x86-64-v3 and the compiler is GCC, and not in the sanitizer tree.
+option(COSMIK_MULTIVERSION "Also build the rollout kernels for x86-64-v4, chosen at run time" ON)
+if(COSMIK_MULTIVERSION AND COSMIK_ARCH STREQUAL "x86-64-v3" AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU"
+   AND NOT COSMIK_SANITIZE)
+  target_compile_definitions(cosmik_mppi PRIVATE COSMIK_MULTIVERSION_KERNELS)
+endif()

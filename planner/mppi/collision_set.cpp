@@ -1,17 +1,24 @@
 #include "planner/mppi/collision_set.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
+#include "planner/mppi/kernel_targets.hpp"
+
 namespace cosmik::mppi {
 namespace {
+
+namespace gl = geometry::lanes;
 
 Vec3f toF(const Eigen::Vector3d& v) {
   return {static_cast<float>(v.x()), static_cast<float>(v.y()), static_cast<float>(v.z())};
 }
 
 inline void accumulate(const float* depth, float margin, float* violation, float* min_clear) {
+  #pragma GCC ivdep
   for (int l = 0; l < kLanes; ++l) {
     const float v = depth[l] + margin;
     violation[l] += v > 0.f ? v : 0.f;
@@ -20,13 +27,108 @@ inline void accumulate(const float* depth, float margin, float* violation, float
   }
 }
 
+inline void lowerBound(float bound, float* min_clear) {
+  #pragma GCC ivdep
+  for (int l = 0; l < kLanes; ++l) min_clear[l] = bound < min_clear[l] ? bound : min_clear[l];
+}
+
+/// Sum and max over the 16 lanes by halving: each step is one vector operation, where a running
+/// scalar sum cannot be vectorised (float addition does not reassociate).
+inline float laneSum(const float* x) {
+  float h[kLanes / 2];
+  for (int l = 0; l < kLanes / 2; ++l) h[l] = x[l] + x[l + kLanes / 2];
+  for (int w = kLanes / 4; w >= 1; w /= 2)
+    for (int l = 0; l < w; ++l) h[l] += h[l + w];
+  return h[0];
+}
+
+inline float laneMax(const float* x) {
+  float h[kLanes / 2];
+  for (int l = 0; l < kLanes / 2; ++l) h[l] = std::max(x[l], x[l + kLanes / 2]);
+  for (int w = kLanes / 4; w >= 1; w /= 2)
+    for (int l = 0; l < w; ++l) h[l] = std::max(h[l], h[l + w]);
+  return h[0];
+}
+
+/// The lane-mean segment of p0..p1 with the radius grown by the largest distance of a lane's
+/// endpoint from the mean's: every point of a lane's segment lies within that distance of the
+/// mean segment's point at the same parameter (the segment is affine in its endpoints).
+[[gnu::always_inline]] inline CollisionSet::CapsuleF enclose(const Vec3Lanes& p0, const Vec3Lanes& p1, float radius_m) {
+  constexpr float kInv = 1.f / kLanes;
+  const Vec3f m0{laneSum(p0.x) * kInv, laneSum(p0.y) * kInv, laneSum(p0.z) * kInv};
+  const Vec3f m1{laneSum(p1.x) * kInv, laneSum(p1.y) * kInv, laneSum(p1.z) * kInv};
+  alignas(64) float spread_sq[kLanes];
+  #pragma GCC ivdep
+  for (int l = 0; l < kLanes; ++l) {
+    const float ax = p0.x[l] - m0.x, ay = p0.y[l] - m0.y, az = p0.z[l] - m0.z;
+    const float bx = p1.x[l] - m1.x, by = p1.y[l] - m1.y, bz = p1.z[l] - m1.z;
+    spread_sq[l] = std::max(ax * ax + ay * ay + az * az, bx * bx + by * by + bz * bz);
+  }
+  return {m0, m1, radius_m + std::sqrt(laneMax(spread_sq))};
+}
+
+/// bound[k] = distance from capsule k of `a` to the capsule b0 b1 shared by all, both radii off.
+[[gnu::always_inline]] inline void capsuleBounds(const CollisionSet::CapsuleLanes& a, Vec3f b0, Vec3f b1, float rb,
+                                                 float* bound) {
+  const float d2x = b1.x - b0.x, d2y = b1.y - b0.y, d2z = b1.z - b0.z;
+#pragma GCC ivdep
+  for (int k = 0; k < kLanes; ++k) {
+    const float dsq = gl::detail::segmentSegmentDistanceSq(a.p0.x[k], a.p0.y[k], a.p0.z[k], a.p1.x[k] - a.p0.x[k],
+                                                           a.p1.y[k] - a.p0.y[k], a.p1.z[k] - a.p0.z[k], b0.x, b0.y,
+                                                           b0.z, d2x, d2y, d2z);
+    bound[k] = std::sqrt(dsq) - a.radius_m[k] - rb;
+  }
+}
+
+/// bound[k] = distance between capsules k of `a` and of `b`, radii off.
+[[gnu::always_inline]] inline void pairBounds(const CollisionSet::CapsuleLanes& a, const CollisionSet::CapsuleLanes& b,
+                                              float* bound) {
+#pragma GCC ivdep
+  for (int k = 0; k < kLanes; ++k) {
+    const float dsq = gl::detail::segmentSegmentDistanceSq(
+        a.p0.x[k], a.p0.y[k], a.p0.z[k], a.p1.x[k] - a.p0.x[k], a.p1.y[k] - a.p0.y[k], a.p1.z[k] - a.p0.z[k], b.p0.x[k],
+        b.p0.y[k], b.p0.z[k], b.p1.x[k] - b.p0.x[k], b.p1.y[k] - b.p0.y[k], b.p1.z[k] - b.p0.z[k]);
+    bound[k] = std::sqrt(dsq) - a.radius_m[k] - b.radius_m[k];
+  }
+}
+
+void setLane(CollisionSet::CapsuleLanes& block, int lane, Vec3f p0, Vec3f p1, float radius_m) {
+  block.p0.x[lane] = p0.x, block.p0.y[lane] = p0.y, block.p0.z[lane] = p0.z;
+  block.p1.x[lane] = p1.x, block.p1.y[lane] = p1.y, block.p1.z[lane] = p1.z;
+  block.radius_m[lane] = radius_m;
+}
+
+Vec3f laneP0(const CollisionSet::CapsuleLanes& b, int lane) { return {b.p0.x[lane], b.p0.y[lane], b.p0.z[lane]}; }
+Vec3f laneP1(const CollisionSet::CapsuleLanes& b, int lane) { return {b.p1.x[lane], b.p1.y[lane], b.p1.z[lane]}; }
+
+/// Distance from the segment's box-frame bounding box to the box, less the radius: the segment
+/// lies inside that bounding box, so no point of the capsule is nearer the box.
+float boxDistance(const CollisionSet::CapsuleF& a, const gl::BoxF& box) {
+  const float* R = box.R;
+  const float h[3] = {box.half_extents.x, box.half_extents.y, box.half_extents.z};
+  const float p[3] = {a.p0.x - box.center.x, a.p0.y - box.center.y, a.p0.z - box.center.z};
+  const float q[3] = {a.p1.x - box.center.x, a.p1.y - box.center.y, a.p1.z - box.center.z};
+  float gap_sq = 0.f;
+  for (int j = 0; j < 3; ++j) {
+    const float pj = R[j] * p[0] + R[3 + j] * p[1] + R[6 + j] * p[2];
+    const float qj = R[j] * q[0] + R[3 + j] * q[1] + R[6 + j] * q[2];
+    const float lo = std::min(pj, qj), hi = std::max(pj, qj);
+    const float gap = std::max(std::max(lo - h[j], -h[j] - hi), 0.f);
+    gap_sq += gap * gap;
+  }
+  return std::sqrt(gap_sq) - a.radius_m;
+}
+
+bool finite(const Eigen::Vector3d& v) { return v.allFinite(); }
+
 }  // namespace
 
 void CollisionSet::configure(const std::vector<model::LinkCapsule>& robot_capsules,
                              const std::vector<std::pair<int, int>>& self_pairs, int max_capsules,
-                             int max_spheres, int max_boxes) {
+                             int max_spheres, int max_boxes, int stages, double stage_dt_s) {
   if (static_cast<int>(robot_capsules.size()) > kMaxRobotCapsules)
     throw std::invalid_argument("CollisionSet: more robot capsules than kMaxRobotCapsules");
+  if (stages < 1) throw std::invalid_argument("CollisionSet: stages must be >= 1");
   robot_.clear();
   for (const auto& c : robot_capsules) {
     RobotCapsuleF f;
@@ -42,27 +144,53 @@ void CollisionSet::configure(const std::vector<model::LinkCapsule>& robot_capsul
     if (a < 0 || b < 0 || a >= robotCapsuleCount() || b >= robotCapsuleCount())
       throw std::invalid_argument("CollisionSet: self pair index out of range");
   self_pairs_ = self_pairs;
-  capsules_.assign(static_cast<std::size_t>(max_capsules), CapsuleF{});
+  stages_ = stages;
+  stage_dt_s_ = stage_dt_s;
+  capsules_per_stage_ = max_capsules;
+  capsule_blocks_ = (max_capsules + kLanes - 1) / kLanes;
+  stage_capsules_.assign(static_cast<std::size_t>(capsule_blocks_) * stages, CapsuleLanes{});
   spheres_.assign(static_cast<std::size_t>(max_spheres), SphereF{});
   boxes_.assign(static_cast<std::size_t>(max_boxes), geometry::lanes::BoxF{});
-  n_capsules_ = n_spheres_ = n_boxes_ = 0;
+  n_capsules_ = n_spheres_ = n_boxes_ = n_moving_ = 0;
 }
 
 std::string CollisionSet::setScene(const Scene& scene) {
   std::ostringstream err;
-  if (scene.capsules.size() > capsules_.size())
-    err << "scene: " << scene.capsules.size() << " capsules exceed the capacity of " << capsules_.size();
+  if (static_cast<int>(scene.capsules.size()) > capsules_per_stage_)
+    err << "scene: " << scene.capsules.size() << " capsules exceed the capacity of " << capsules_per_stage_;
   else if (scene.spheres.size() > spheres_.size())
     err << "scene: " << scene.spheres.size() << " spheres exceed the capacity of " << spheres_.size();
   else if (scene.boxes.size() > boxes_.size())
     err << "scene: " << scene.boxes.size() << " boxes exceed the capacity of " << boxes_.size();
+  else if (!std::isfinite(scene.lead_s) || scene.lead_s < 0.0)
+    err << "scene: lead_s must be finite and >= 0, got " << scene.lead_s;
+  else if (std::isnan(scene.extrapolate_max_s) || scene.extrapolate_max_s < 0.0)
+    err << "scene: extrapolate_max_s must be >= 0, got " << scene.extrapolate_max_s;
+  for (std::size_t i = 0; i < scene.moving.size() && err.str().empty(); ++i) {
+    const MovingCapsule& m = scene.moving[i];
+    if (m.index < 0 || m.index >= static_cast<int>(scene.capsules.size()))
+      err << "scene: moving[" << i << "].index: " << m.index << " is not one of the " << scene.capsules.size()
+          << " capsules";
+    else if (!finite(m.v_p0_m_s) || !finite(m.v_p1_m_s))
+      err << "scene: moving[" << i << "]: velocity not finite";
+    else if (!std::isfinite(m.radius_rate_m_s) || m.radius_rate_m_s < 0.0)
+      err << "scene: moving[" << i << "].radius_rate_m_s: must be finite and >= 0";
+  }
   if (!err.str().empty()) return err.str();
   n_capsules_ = static_cast<int>(scene.capsules.size());
   n_spheres_ = static_cast<int>(scene.spheres.size());
   n_boxes_ = static_cast<int>(scene.boxes.size());
-  for (int i = 0; i < n_capsules_; ++i) {
-    const auto& c = scene.capsules[i];
-    capsules_[i] = {toF(c.p0), toF(c.p1), static_cast<float>(c.radius)};
+  n_moving_ = static_cast<int>(scene.moving.size());
+  for (int t = 0; t < stages_; ++t) {
+    CapsuleLanes* at = stage_capsules_.data() + static_cast<std::size_t>(t) * capsule_blocks_;
+    for (int i = 0; i < n_capsules_; ++i) {
+      const auto& c = scene.capsules[static_cast<std::size_t>(i)];
+      setLane(at[i / kLanes], i % kLanes, toF(c.p0), toF(c.p1), static_cast<float>(c.radius));
+    }
+    for (const MovingCapsule& m : scene.moving) {
+      const geometry::Capsule c = scene.capsuleAt(m, (t + 1) * stage_dt_s_);
+      setLane(at[m.index / kLanes], m.index % kLanes, toF(c.p0), toF(c.p1), static_cast<float>(c.radius));
+    }
   }
   for (int i = 0; i < n_spheres_; ++i)
     spheres_[i] = {toF(scene.spheres[i].center), static_cast<float>(scene.spheres[i].radius)};
@@ -78,37 +206,97 @@ std::string CollisionSet::setScene(const Scene& scene) {
   return {};
 }
 
-void CollisionSet::evaluate(const PoseLanes* X_world_body, float margin, Workspace& ws, float* violation,
-                            float* min_clearance, float* min_self_clearance) const {
+COSMIK_KERNEL_TARGETS
+void CollisionSet::evaluate(int stage, const PoseLanes* X_world_body, float margin, Mode mode, Workspace& ws,
+                            float* violation, float* min_clearance, float* min_self_clearance) const {
   const int n_robot = robotCapsuleCount();
+  const int robot_blocks = (n_robot + kLanes - 1) / kLanes;
+  const bool cull = mode == Mode::kBroadPhase;
   for (int i = 0; i < n_robot; ++i) {
     const RobotCapsuleF& c = robot_[i];
     transformPoint(X_world_body[c.body], c.p0_body, ws.p0_world[i]);
     transformPoint(X_world_body[c.body], c.p1_body, ws.p1_world[i]);
-  }
-  namespace gl = geometry::lanes;
-  for (int i = 0; i < n_robot; ++i) {
-    const float r = robot_[i].radius_m;
-    for (int o = 0; o < n_capsules_; ++o) {
-      const CapsuleF& c = capsules_[o];
-      gl::capsuleCapsuleDepth(ws.p0_world[i], ws.p1_world[i], r, c.p0, c.p1, c.radius_m, ws.depth);
-      accumulate(ws.depth, margin, violation, min_clearance);
-    }
-    for (int o = 0; o < n_spheres_; ++o) {
-      const SphereF& s = spheres_[o];
-      gl::capsuleSphereDepth(ws.p0_world[i], ws.p1_world[i], r, s.center, s.radius_m, ws.depth);
-      accumulate(ws.depth, margin, violation, min_clearance);
-    }
-    for (int o = 0; o < n_boxes_; ++o) {
-      gl::capsuleBoxDepth(ws.p0_world[i], ws.p1_world[i], r, boxes_[o], ws.depth);
-      accumulate(ws.depth, margin, violation, min_clearance);
+    if (cull) {
+      const CapsuleF e = enclose(ws.p0_world[i], ws.p1_world[i], c.radius_m);
+      setLane(ws.enclosing[i / kLanes], i % kLanes, e.p0, e.p1, e.radius_m);
     }
   }
-  for (const auto& [a, b] : self_pairs_) {
-    gl::capsuleCapsuleDepth(ws.p0_world[a], ws.p1_world[a], robot_[a].radius_m, ws.p0_world[b], ws.p1_world[b],
-                            robot_[b].radius_m, ws.depth);
-    accumulate(ws.depth, margin, violation, min_self_clearance);
+  // A pair is culled when its bound, less the slack, still clears the margin; the least bound of
+  // the culled pairs goes into the clearances once at the end.
+  const float cull_above = margin + kCullSlackM;
+  constexpr float kInf = std::numeric_limits<float>::infinity();
+  float culled_scene = kInf, culled_self = kInf;
+  long exact = 0, culled = 0;
+  const auto culls = [&](float bound, float& least) {
+    if (!cull || !(bound > cull_above)) return false;
+    least = bound < least ? bound : least;
+    ++culled;
+    return true;
+  };
+  // One obstacle against every robot capsule: the bounds in one vector pass per 16 capsules.
+  const auto boundAll = [&](Vec3f b0, Vec3f b1, float rb) {
+    if (cull)
+      for (int k = 0; k < robot_blocks; ++k) capsuleBounds(ws.enclosing[k], b0, b1, rb, ws.bound + k * kLanes);
+  };
+  const CapsuleLanes* capsules = capsulesAt(stage < stages_ ? stage : stages_ - 1);
+  for (int o = 0; o < n_capsules_; ++o) {
+    const CapsuleLanes& block = capsules[o / kLanes];
+    const Vec3f b0 = laneP0(block, o % kLanes), b1 = laneP1(block, o % kLanes);
+    const float rb = block.radius_m[o % kLanes];
+    boundAll(b0, b1, rb);
+    for (int i = 0; i < n_robot; ++i) {
+      if (culls(ws.bound[i], culled_scene)) continue;
+      gl::capsuleCapsuleDepth(ws.p0_world[i], ws.p1_world[i], robot_[i].radius_m, b0, b1, rb, ws.depth);
+      accumulate(ws.depth, margin, violation, min_clearance);
+      ++exact;
+    }
   }
+  for (int o = 0; o < n_spheres_; ++o) {
+    const SphereF& s = spheres_[o];
+    boundAll(s.center, s.center, s.radius_m);
+    for (int i = 0; i < n_robot; ++i) {
+      if (culls(ws.bound[i], culled_scene)) continue;
+      gl::capsuleSphereDepth(ws.p0_world[i], ws.p1_world[i], robot_[i].radius_m, s.center, s.radius_m, ws.depth);
+      accumulate(ws.depth, margin, violation, min_clearance);
+      ++exact;
+    }
+  }
+  for (int o = 0; o < n_boxes_; ++o) {
+    for (int i = 0; i < n_robot; ++i) {
+      const CapsuleLanes& e = ws.enclosing[i / kLanes];
+      const int l = i % kLanes;
+      if (culls(cull ? boxDistance({laneP0(e, l), laneP1(e, l), e.radius_m[l]}, boxes_[o]) : 0.f, culled_scene)) continue;
+      gl::capsuleBoxDepth(ws.p0_world[i], ws.p1_world[i], robot_[i].radius_m, boxes_[o], ws.depth);
+      accumulate(ws.depth, margin, violation, min_clearance);
+      ++exact;
+    }
+  }
+  const int n_self = selfPairCount();
+  for (int first = 0; first < n_self; first += kLanes) {
+    const int n = n_self - first < kLanes ? n_self - first : kLanes;
+    if (cull) {
+      for (int k = 0; k < n; ++k) {
+        const auto& [a, b] = self_pairs_[static_cast<std::size_t>(first + k)];
+        const CapsuleLanes& ea = ws.enclosing[a / kLanes];
+        const CapsuleLanes& eb = ws.enclosing[b / kLanes];
+        setLane(ws.self_a, k, laneP0(ea, a % kLanes), laneP1(ea, a % kLanes), ea.radius_m[a % kLanes]);
+        setLane(ws.self_b, k, laneP0(eb, b % kLanes), laneP1(eb, b % kLanes), eb.radius_m[b % kLanes]);
+      }
+      pairBounds(ws.self_a, ws.self_b, ws.bound);
+    }
+    for (int k = 0; k < n; ++k) {
+      if (culls(ws.bound[k], culled_self)) continue;
+      const auto& [a, b] = self_pairs_[static_cast<std::size_t>(first + k)];
+      gl::capsuleCapsuleDepth(ws.p0_world[a], ws.p1_world[a], robot_[a].radius_m, ws.p0_world[b], ws.p1_world[b],
+                              robot_[b].radius_m, ws.depth);
+      accumulate(ws.depth, margin, violation, min_self_clearance);
+      ++exact;
+    }
+  }
+  if (culled_scene < kInf) lowerBound(culled_scene - kCullSlackM, min_clearance);
+  if (culled_self < kInf) lowerBound(culled_self - kCullSlackM, min_self_clearance);
+  ws.exact_pairs += exact;
+  ws.culled_pairs += culled;
 }
 
 }  // namespace cosmik::mppi

@@ -1,7 +1,16 @@
 #pragma once
 // The collision pairs one rollout stage is checked against: every robot capsule against every
-// scene obstacle, plus the configured self-collision pairs. Holds float copies of the shapes
-// with capacities fixed at configure time; evaluating a stage touches no heap.
+// scene obstacle, plus the configured self-collision pairs. Holds float copies of the shapes,
+// moving capsules placed per stage, with capacities fixed at configure time; evaluating a stage
+// touches no heap.
+//
+// Broad phase: per block and stage, each robot capsule's 16 lane copies are enclosed in one
+// capsule (the lane-mean segment, radius grown by the largest endpoint spread). A pair whose
+// enclosing shapes are provably farther apart than the safety margin cannot add to any lane's
+// violation, so the exact kernel runs only for the others. Violation sums are therefore the
+// exact kernels' own. The clearances reported for a culled pair are the enclosing shapes'
+// distance less kCullSlackM: a proven lower bound of every lane's clearance, and above the
+// margin; where any lane comes within the margin the pair is evaluated and reported exactly.
 #include <string>
 #include <utility>
 #include <vector>
@@ -13,9 +22,14 @@
 namespace cosmik::mppi {
 
 inline constexpr int kMaxRobotCapsules = 24;
+inline constexpr int kRobotBlocks = (kMaxRobotCapsules + kLanes - 1) / kLanes;
 
 class CollisionSet {
  public:
+  /// A culled pair's bound is its float distance less this: covers the rounding of the bound's
+  /// own arithmetic (a few 1e-7 m at workspace scale) many times over. [m]
+  static constexpr float kCullSlackM = 1e-4f;
+
   struct RobotCapsuleF {
     int body = 0;
     float p0_body[3] = {0, 0, 0};
@@ -31,25 +45,48 @@ class CollisionSet {
     float radius_m;
   };
 
-  /// Scratch space of one thread: robot capsule endpoints in world for one stage.
+  /// kLanes capsules side by side: the broad phase bounds one obstacle against 16 robot capsules
+  /// (or 16 self pairs) in one vector pass.
+  struct alignas(64) CapsuleLanes {
+    Vec3Lanes p0, p1;
+    float radius_m[kLanes];
+  };
+
+  /// Scratch space of one thread: robot capsule endpoints in world for one stage, their
+  /// enclosing capsules, and how many pairs the last evaluations ran exactly or culled.
   struct Workspace {
     Vec3Lanes p0_world[kMaxRobotCapsules];
     Vec3Lanes p1_world[kMaxRobotCapsules];
+    /// Robot capsule i's enclosure in lane i % 16 of block i / 16; unused lanes stay zero.
+    CapsuleLanes enclosing[kRobotBlocks] = {};
+    CapsuleLanes self_a = {}, self_b = {};  ///< enclosures of 16 self pairs' two sides
+    alignas(64) float bound[kRobotBlocks * kLanes] = {};  ///< the broad phase's bounds: one obstacle, every robot capsule
     alignas(64) float depth[kLanes];
+    long exact_pairs = 0;
+    long culled_pairs = 0;
   };
 
+  enum class Mode {
+    kBroadPhase,  ///< cull pairs provably beyond the margin (the rollouts)
+    kExact,       ///< every pair exactly: exact clearances everywhere (the predicted plan)
+  };
+
+  /// `stages` and `stage_dt_s` place moving capsules: stage t is (t + 1) stage_dt_s after the
+  /// plan's start.
   void configure(const std::vector<model::LinkCapsule>& robot_capsules,
                  const std::vector<std::pair<int, int>>& self_pairs, int max_capsules, int max_spheres,
-                 int max_boxes);
+                 int max_boxes, int stages, double stage_dt_s);
 
-  /// Copies the scene in. Returns an empty string, or why it was refused (over capacity).
+  /// Copies the scene in. Returns an empty string, or why it was refused (over capacity, a
+  /// moving capsule out of range or not finite); the old scene is kept then.
   [[nodiscard]] std::string setScene(const Scene& scene);
 
+  /// Stage `stage` of kLanes rollouts with bodies posed at X_world_body:
   /// violation[l] += sum over pairs of max(d_sgn + margin, 0); min_clearance[l] = min(
   /// min_clearance[l], smallest clearance -d_sgn over robot-scene pairs); self pairs count in the
   /// violation and in min_self_clearance.
-  void evaluate(const PoseLanes* X_world_body, float margin_m, Workspace& ws, float* violation,
-                float* min_clearance, float* min_self_clearance) const;
+  void evaluate(int stage, const PoseLanes* X_world_body, float margin_m, Mode mode, Workspace& ws,
+                float* violation, float* min_clearance, float* min_self_clearance) const;
 
   [[nodiscard]] int robotCapsuleCount() const { return static_cast<int>(robot_.size()); }
   [[nodiscard]] int scenePairCount() const {
@@ -57,14 +94,25 @@ class CollisionSet {
   }
   [[nodiscard]] int selfPairCount() const { return static_cast<int>(self_pairs_.size()); }
   [[nodiscard]] int pairCount() const { return scenePairCount() + selfPairCount(); }
+  [[nodiscard]] int movingCapsuleCount() const { return n_moving_; }
 
  private:
+  [[nodiscard]] const CapsuleLanes* capsulesAt(int stage) const {
+    return stage_capsules_.data() + static_cast<std::size_t>(stage) * capsule_blocks_;
+  }
+
   std::vector<RobotCapsuleF> robot_;
   std::vector<std::pair<int, int>> self_pairs_;
-  std::vector<CapsuleF> capsules_;
+  /// [stage][block]: every stage's copy of the scene capsules, 16 to a block, moving ones where
+  /// they are then; lanes past the last capsule are never read.
+  std::vector<CapsuleLanes> stage_capsules_;
+  int capsule_blocks_ = 0;
   std::vector<SphereF> spheres_;
   std::vector<geometry::lanes::BoxF> boxes_;
-  int n_capsules_ = 0, n_spheres_ = 0, n_boxes_ = 0;
+  int stages_ = 1;
+  double stage_dt_s_ = 0.0;
+  int capsules_per_stage_ = 0;
+  int n_capsules_ = 0, n_spheres_ = 0, n_boxes_ = 0, n_moving_ = 0;
 };
 
 }  // namespace cosmik::mppi

@@ -5,31 +5,27 @@
 
 namespace cosmik::mppi {
 
-const Scene& ContactGuard::sceneAt(const Scene& scene, std::span<const MovingCapsule> moving, double t_s) {
-  if (moving.empty()) return scene;
-  for (const MovingCapsule& m : moving) {
+const Scene& ContactGuard::sceneAt(const Scene& scene, double t_s) {
+  if (scene.moving.empty()) return scene;
+  for (const MovingCapsule& m : scene.moving) {
     if (m.index < 0 || m.index >= static_cast<int>(scene.capsules.size())) continue;
-    const geometry::Capsule& seen = scene.capsules[static_cast<std::size_t>(m.index)];
-    geometry::Capsule& c = moved_.capsules[static_cast<std::size_t>(m.index)];
-    c.p0 = seen.p0 + m.v_p0_m_s * t_s;
-    c.p1 = seen.p1 + m.v_p1_m_s * t_s;
+    moved_.capsules[static_cast<std::size_t>(m.index)] = scene.capsuleAt(m, t_s);
   }
   return moved_;
 }
 
-ContactVerdict ContactGuard::check(const control::Plan& plan, const Scene& scene, std::span<const MovingCapsule> moving,
-                                   double lead_s) {
+ContactVerdict ContactGuard::check(const control::Plan& plan, const Scene& scene) {
   ContactVerdict v;
   if (!enabled() || plan.dof != q_rad_.size()) return v;
   boundaries_.build(plan);
-  if (!moving.empty()) {  // what does not move is copied once; sceneAt moves the rest per stage
+  if (!scene.moving.empty()) {  // what does not move is copied once; sceneAt moves the rest per stage
     moved_.capsules.assign(scene.capsules.begin(), scene.capsules.end());
     moved_.spheres.assign(scene.spheres.begin(), scene.spheres.end());
     moved_.boxes.assign(scene.boxes.begin(), scene.boxes.end());
   }
   const auto clearanceAt = [&](int s) {
     for (int j = 0; j < plan.dof; ++j) q_rad_[j] = boundaries_.q_rad[static_cast<std::size_t>(s)][static_cast<std::size_t>(j)];
-    return probe_.evaluate(q_rad_, sceneAt(scene, moving, lead_s + s * plan.dt_s)).scene_m;
+    return probe_.evaluate(q_rad_, sceneAt(scene, s * plan.dt_s)).scene_m;
   };
   v.start_clearance_m = clearanceAt(0);
   const int stages = std::min(plan.stages, static_cast<int>(std::ceil(config_.window_s / plan.dt_s - 1e-9)));

@@ -7,7 +7,6 @@
 // float kernels; the planner loop then publishes control::brakePlan instead, unless the same
 // check finds the person coming deeper into the stopped arm.
 #include <limits>
-#include <span>
 
 #include "planner/control/plan.hpp"
 #include "planner/mppi/clearance_probe.hpp"
@@ -37,30 +36,20 @@ struct ContactVerdict {
   double least_at_s = 0.0;    ///< time into the plan of least_clearance_m. [s]
 };
 
-/// A scene capsule that moves at constant velocity: at time t into a plan its endpoints are
-/// p0 + v_p0 (lead_s + t), p1 + v_p1 (lead_s + t). World frame.
-struct MovingCapsule {
-  int index = 0;                                         ///< into Scene::capsules
-  Eigen::Vector3d v_p0_m_s = Eigen::Vector3d::Zero();   ///< [m/s]
-  Eigen::Vector3d v_p1_m_s = Eigen::Vector3d::Zero();   ///< [m/s]
-};
-
 class ContactGuard {
  public:
   ContactGuard(const model::RobotDescription& robot, ContactGuardConfig config)
       : probe_(robot), config_(config), q_rad_(robot.model.dof()) {}
 
   [[nodiscard]] bool enabled() const { return config_.window_s > 0.0; }
-  /// The robot's clearance to `scene` at the plan's start and at each stage end within window_s.
-  /// The capsules in `moving` are measured where they are at each of those times, `lead_s`
-  /// after where the scene shows them (the age of the data they came from).
-  ContactVerdict check(const control::Plan& plan, const Scene& scene, std::span<const MovingCapsule> moving = {},
-                       double lead_s = 0.0);
+  /// The robot's clearance to `scene` at the plan's start and at each stage end within window_s,
+  /// the scene's moving capsules measured where they are at each of those times.
+  ContactVerdict check(const control::Plan& plan, const Scene& scene);
 
  private:
   /// `scene` (copied into moved_ by check) with its moving capsules placed t_s after the
-  /// scene's time.
-  const Scene& sceneAt(const Scene& scene, std::span<const MovingCapsule> moving, double t_s);
+  /// plan's start.
+  const Scene& sceneAt(const Scene& scene, double t_s);
 
   ClearanceProbe probe_;
   ContactGuardConfig config_;

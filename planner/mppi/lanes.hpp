@@ -16,12 +16,15 @@ struct alignas(64) PoseLanes {
   float p[3][kLanes];
 };
 
-/// p_out = R * p_local + t for a point fixed in the posed frame.
+/// p_out = R * p_local + t for a point fixed in the posed frame. The point is read into locals
+/// first: p_out could alias it as far as the compiler knows, which keeps the loop scalar.
 inline void transformPoint(const PoseLanes& X, const float p_local[3], Vec3Lanes& p_out) {
+  const float px = p_local[0], py = p_local[1], pz = p_local[2];
+  #pragma GCC ivdep
   for (int l = 0; l < kLanes; ++l) {
-    p_out.x[l] = X.R[0][l] * p_local[0] + X.R[1][l] * p_local[1] + X.R[2][l] * p_local[2] + X.p[0][l];
-    p_out.y[l] = X.R[3][l] * p_local[0] + X.R[4][l] * p_local[1] + X.R[5][l] * p_local[2] + X.p[1][l];
-    p_out.z[l] = X.R[6][l] * p_local[0] + X.R[7][l] * p_local[1] + X.R[8][l] * p_local[2] + X.p[2][l];
+    p_out.x[l] = X.R[0][l] * px + X.R[1][l] * py + X.R[2][l] * pz + X.p[0][l];
+    p_out.y[l] = X.R[3][l] * px + X.R[4][l] * py + X.R[5][l] * pz + X.p[1][l];
+    p_out.z[l] = X.R[6][l] * px + X.R[7][l] * py + X.R[8][l] * pz + X.p[2][l];
   }
 }
 

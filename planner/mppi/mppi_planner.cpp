@@ -19,7 +19,7 @@ MppiPlanner::MppiPlanner(const model::RobotDescription& robot, const MppiConfig&
   setActiveSamples(config_.samples);
   kinematics_ = LaneKinematics(model_);
   collisions_.configure(robot.capsules, robot.self_pairs, config_.max_scene_capsules, config_.max_scene_spheres,
-                        config_.max_scene_boxes);
+                        config_.max_scene_boxes, config_.horizon, config_.dt_s);
   rollouts_.reset(blocks, config_.horizon, dof_);
   prediction_.reset(1, config_.horizon, dof_);
   workspaces_.resize(static_cast<std::size_t>(config_.threads));
@@ -142,7 +142,16 @@ void MppiPlanner::prepareProblem(const JointState& x0) {
   problem_.noise_key = config_.seed * 0x100000001B3ull + step_;
 }
 
-void MppiPlanner::sampleAndRollout() { pool_->run(active_blocks_, rollout_task_); }
+void MppiPlanner::sampleAndRollout() {
+  for (RolloutWorkspace& ws : workspaces_) ws.collision.exact_pairs = ws.collision.culled_pairs = 0;
+  pool_->run(active_blocks_, rollout_task_);
+  long exact = 0, culled = 0;
+  for (const RolloutWorkspace& ws : workspaces_) {
+    exact += ws.collision.exact_pairs;
+    culled += ws.collision.culled_pairs;
+  }
+  stats_.exact_pair_fraction = exact + culled > 0 ? static_cast<double>(exact) / static_cast<double>(exact + culled) : 1.0;
+}
 
 void MppiPlanner::scoreRollouts() {
   if (config_.scoring == Scoring::kCat) {

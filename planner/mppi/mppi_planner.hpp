@@ -49,6 +49,7 @@ struct StepStats {
   double collision_scale_m = 0.0;     ///< CaT c_max. [m]
   double stage_baseline = 0.0;        ///< CaT b. [cost]
   int shifted_stages = 0;             ///< warm-start shift applied before this step
+  double exact_pair_fraction = 1.0;   ///< collision pairs the rollouts ran exactly, the rest culled. [-]
 };
 
 class MppiPlanner {

@@ -4,21 +4,26 @@
 
 #include "planner/mppi/critics/control_cost.hpp"
 #include "planner/mppi/critics/joint_state_cost.hpp"
+#include "planner/mppi/kernel_targets.hpp"
 
 namespace cosmik::mppi {
 namespace {
 
-/// Shared body of both entry points: `sample` fills ws.a for stage t.
+/// Shared body of both entry points: `sample` fills ws.a for stage t. Inlined into each, so it
+/// is compiled for each of their instruction-set clones.
 template <class ControlSource>
-void simulate(const RolloutProblem& p, int block, RolloutWorkspace& ws, RolloutBuffers& out, ControlSource&& sample) {
+[[gnu::always_inline]] inline void simulate(const RolloutProblem& p, int block, CollisionSet::Mode collision_mode,
+                                            RolloutWorkspace& ws, RolloutBuffers& out, ControlSource&& sample) {
   const int n = p.dof;
   for (int j = 0; j < n; ++j)
+    #pragma GCC ivdep
     for (int l = 0; l < kLanes; ++l) {
       ws.q[j][l] = p.q0_rad[j];
       ws.v[j][l] = p.v0_rad_s[j];
     }
   float* min_clear = out.min_clearance.data() + static_cast<std::size_t>(block) * kLanes;
   float* min_self = out.min_self_clearance.data() + static_cast<std::size_t>(block) * kLanes;
+  #pragma GCC ivdep
   for (int l = 0; l < kLanes; ++l) {
     min_clear[l] = std::numeric_limits<float>::infinity();
     min_self[l] = std::numeric_limits<float>::infinity();
@@ -29,6 +34,7 @@ void simulate(const RolloutProblem& p, int block, RolloutWorkspace& ws, RolloutB
     sample(t);
     float (*a_out)[kLanes] = out.controlsAt(block, t);
     for (int j = 0; j < n; ++j)
+      #pragma GCC ivdep
       for (int l = 0; l < kLanes; ++l) {
         const float amax = p.a_max_rad_s2[j];
         float a = ws.a[j][l];
@@ -44,14 +50,17 @@ void simulate(const RolloutProblem& p, int block, RolloutWorkspace& ws, RolloutB
     float* task = out.task_cost.data() + idx;
     float* coll = out.collision_violation.data() + idx;
     float* lim = out.limit_violation.data() + idx;
+    #pragma GCC ivdep
     for (int l = 0; l < kLanes; ++l) task[l] = coll[l] = lim[l] = 0.f;
     critics::addGoalPoseCost(ws.X_world_tcp, p.goal, p.w_goal_pos, p.w_goal_rot, task);
     critics::addJointStateCost(n, ws.q, ws.v, p.q_ref_rad, p.w_q, p.w_v, task);
     critics::addControlCost(n, a_out, p.w_u, task);
-    p.collisions->evaluate(ws.X_world_body, p.safety_margin_m, ws.collision, coll, min_clear, min_self);
+    p.collisions->evaluate(t, ws.X_world_body, p.safety_margin_m, collision_mode, ws.collision, coll, min_clear,
+                           min_self);
     critics::addJointLimitViolation(n, ws.q, ws.v, p.limits, lim);
   }
   float* term = out.terminal_cost.data() + static_cast<std::size_t>(block) * kLanes;
+  #pragma GCC ivdep
   for (int l = 0; l < kLanes; ++l) term[l] = 0.f;
   critics::addGoalPoseCost(ws.X_world_tcp, p.goal, p.w_goal_pos_T, p.w_goal_rot_T, term);
   critics::addJointStateCost(n, ws.q, ws.v, p.q_ref_rad, p.w_q, p.w_v_T, term);
@@ -59,6 +68,7 @@ void simulate(const RolloutProblem& p, int block, RolloutWorkspace& ws, RolloutB
 
 }  // namespace
 
+COSMIK_KERNEL_TARGETS
 void rolloutBlock(const RolloutProblem& p, int block, RolloutWorkspace& ws, RolloutBuffers& out) {
   ws.rng.seed(p.noise_key * 65536u + static_cast<std::uint64_t>(block));
   const int n = p.dof;
@@ -71,17 +81,20 @@ void rolloutBlock(const RolloutProblem& p, int block, RolloutWorkspace& ws, Roll
   // acceleration steps (the torque jumps at the stage boundaries).
   const float rho = p.noise_correlation;
   const float fresh = lane_math::sqrt(1.f - rho * rho);
-  simulate(p, block, ws, out, [&](int t) {
+  simulate(p, block, CollisionSet::Mode::kBroadPhase, ws, out, [&](int t) {
     for (int j = 0; j < n; j += 2) ws.rng.next2(ws.noise[j], ws.noise[j + 1]);
     if (t == 0) {
       for (int j = 0; j < n; ++j)
+        #pragma GCC ivdep
         for (int l = 0; l < kLanes; ++l) ws.correlated[j][l] = ws.noise[j][l];
     } else {
       for (int j = 0; j < n; ++j)
+        #pragma GCC ivdep
         for (int l = 0; l < kLanes; ++l) ws.correlated[j][l] = rho * ws.correlated[j][l] + fresh * ws.noise[j][l];
     }
     const float* mu = p.mean_rad_s2 + static_cast<std::size_t>(t) * n;
     for (int j = 0; j < n; ++j)
+      #pragma GCC ivdep
       for (int l = 0; l < kLanes; ++l) ws.a[j][l] = mu[j] + std_dev[j] * ws.correlated[j][l];
     if (special) {
       for (int j = 0; j < n; ++j) {
@@ -96,8 +109,9 @@ void rolloutBlock(const RolloutProblem& p, int block, RolloutWorkspace& ws, Roll
 void rolloutSequence(const RolloutProblem& p, const float* a_rad_s2, int block, RolloutWorkspace& ws,
                      RolloutBuffers& out) {
   const int n = p.dof;
-  simulate(p, block, ws, out, [&](int t) {
+  simulate(p, block, CollisionSet::Mode::kExact, ws, out, [&](int t) {
     for (int j = 0; j < n; ++j)
+      #pragma GCC ivdep
       for (int l = 0; l < kLanes; ++l) ws.a[j][l] = a_rad_s2[static_cast<std::size_t>(t) * n + j];
   });
 }

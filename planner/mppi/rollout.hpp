@@ -61,11 +61,12 @@ struct RolloutWorkspace {
   GaussianLanes rng;
 };
 
-/// Fills block `block` of `out`. Deterministic in (problem, block).
+/// Fills block `block` of `out`. Deterministic in (problem, block). Collision pairs go through
+/// the broad phase: exact violations, clearances beyond the margin bounded from below.
 void rolloutBlock(const RolloutProblem& problem, int block, RolloutWorkspace& ws, RolloutBuffers& out);
 
 /// Rolls out an explicit acceleration sequence (no noise) in lane 0 of a block, e.g. the new mean,
-/// to predict its clearance. Uses `out` block `block` as storage.
+/// to predict its clearance (every pair exact). Uses `out` block `block` as storage.
 void rolloutSequence(const RolloutProblem& problem, const float* a_rad_s2, int block, RolloutWorkspace& ws,
                      RolloutBuffers& out);
 

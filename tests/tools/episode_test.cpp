@@ -101,6 +101,23 @@ TEST(Episode, CosmikNeverTouchesTheBoxThatMakesScenarioSixInfeasible) {
   EXPECT_GT(r.dist_to_target_cm, 2.5);
 }
 
+// A forearm comes down onto the goal as the arm slows there. Planned along its fitted motion, the
+// arm gets out of the way and finishes once it has gone; planned as frozen where last seen (the
+// estimator's frames arrive late), the forearm lands on the arm.
+TEST(Episode, PredictionMovesTheArmOutOfTheWayOfAForearmComingDown) {
+  const Scenario s = loadScenario("s9_forearm_comes_down", panda());
+  EpisodeOptions o = testOptions(s, mppi::Scoring::kCat, 1);
+  o.planner.samples = 1000;
+  const EpisodeResult predicted = runEpisode(s, panda(), o);
+  o.estimator.prediction.lookahead_s = 0.0;
+  const EpisodeResult frozen = runEpisode(s, panda(), o);
+  std::printf("s9 cosmik: prediction on min clearance %.2f cm (success %d), off %.2f cm\n", predicted.min_dist_cm,
+              predicted.success, frozen.min_dist_cm);
+  EXPECT_FALSE(predicted.collided);
+  EXPECT_TRUE(predicted.success);
+  EXPECT_TRUE(frozen.collided);
+}
+
 TEST(Episode, FixedLatencyMakesAnEpisodeReproducible) {
   const Scenario s = loadScenario("s1_free", panda());
   EpisodeOptions o = testOptions(s, mppi::Scoring::kVanilla, 7);

@@ -40,8 +40,8 @@ TEST(Scenario, EveryShippedScenarioLoads) {
   }
 }
 
-// Scenarios 2-6 and the moving one must put their obstacles across the path: the naive
-// straight-line motions from start to goal collide, so avoidance is needed.
+// Scenarios 2-6 and the moving ones must put their obstacles across the path (the moving ones at
+// some moment): the naive straight-line motions from start to goal collide, so avoidance is needed.
 TEST(Scenario, ObstaclesStandAcrossTheStraightPathsOfScenariosTwoToSix) {
   for (const auto& n : shippedScenarioNames()) {
     if (n == "s1_free") continue;
@@ -85,6 +85,14 @@ TEST(Scenario, BadInputIsRejectedNamingTheKey) {
   EXPECT_NE(errorOf(head + "goals: [{position_m: [0.4, 0, 0.3]}]\nobstacles:\n  - capsule:\n      radius_m: 0.1\n"
                            "      keyframes: [{t_s: 1, p0_m: [0,0,0], p1_m: [0,0,1]}, {t_s: 0.5, p0_m: [0,0,0], p1_m: [0,0,1]}]\n")
                 .find("keyframes[1].t_s: must increase"),
+            std::string::npos);
+  EXPECT_NE(errorOf(head + "goals: [{position_m: [0.4, 0, 0.3]}]\nobstacles:\n  - capsule:\n      radius_m: 0.1\n"
+                           "      predictable: maybe\n      keyframes: [{t_s: 1, p0_m: [0,0,0], p1_m: [0,0,1]}]\n")
+                .find("capsule.predictable: expected true or false"),
+            std::string::npos);
+  EXPECT_NE(errorOf(head + "goals: [{position_m: [0.4, 0, 0.3]}]\nobstacles:\n"
+                           "  - capsule: {p0_m: [0,0,0], p1_m: [0,0,1], radius_m: 0.1, predictable: false}\n")
+                .find("capsule.predictable: only a capsule with keyframes moves"),
             std::string::npos);
   EXPECT_NE(errorOf(head + "goals: [{position_m: [0.4, 0, 0.3], orientation_wxyz: [1e200, 0, 0, 0]}]\n")
                 .find("goals[0].orientation_wxyz: quaternion too large to normalise"),

@@ -1,11 +1,15 @@
 add_library(cosmik_bench_lib STATIC
   episode.cpp
+  estimator_view.cpp
   inverse_kinematics.cpp
+  planner_timing.cpp
   report.cpp
   scenario.cpp
-  straight_line.cpp)
+  straight_line.cpp
+  sweep.cpp)
 target_include_directories(cosmik_bench_lib PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(cosmik_bench_lib PUBLIC cosmik_mppi cosmik_control cosmik_model cosmik_geometry cosmik_sim
+# cosmik_daemon: the planner sees moving people through the daemon's own motion fit.
+target_link_libraries(cosmik_bench_lib PUBLIC cosmik_daemon cosmik_mppi cosmik_control cosmik_model cosmik_geometry cosmik_sim
   yaml-cpp nlohmann_json::nlohmann_json)
 
 add_executable(cosmik-bench main.cpp)

@@ -91,7 +91,8 @@ EpisodeResult runEpisode(const Scenario& scenario, const model::RobotDescription
   GoalError err;
   const long steps = std::lround(scenario.episode_s / kPlantDt);
   mppi::JointState x;
-  mppi::Scene scene = scenario.sceneAt(0.0);  // re-evaluated per step only when obstacles move
+  mppi::Scene scene = scenario.sceneAt(0.0);  // the truth; re-evaluated per step only when obstacles move
+  EstimatorView seen(scenario, options.estimator);
   long i = 0;
   for (; i < steps; ++i) {
     const double t = i * kPlantDt;
@@ -106,8 +107,7 @@ EpisodeResult runEpisode(const Scenario& scenario, const model::RobotDescription
       x.q_rad = start.q_rad;
       x.v_rad_s = start.v_rad_s;
       r.replans_from_measured += start.from_reference ? 0 : 1;
-      if (scenario.hasMovingObstacles()) scene = scenario.sceneAt(t);
-      if (const std::string e = planner.setScene(scene); !e.empty())
+      if (const std::string e = planner.setScene(seen.sceneAt(t)); !e.empty())
         throw std::runtime_error(scenario.name + ": " + e);
       const auto t0 = Clock::now();
       const control::Plan& plan = planner.optimize(x);

@@ -12,6 +12,7 @@
 #include "planner/control/replan_start.hpp"
 #include "planner/model/robot_description.hpp"
 #include "planner/mppi/mppi_config.hpp"
+#include "tools/bench/estimator_view.hpp"
 #include "tools/bench/scenario.hpp"
 
 namespace cosmik::bench {
@@ -28,6 +29,8 @@ struct EpisodeOptions {
   /// When set, every plan reaches the plant this long after its start instead of after its
   /// measured compute time: makes an episode reproducible on a loaded machine. [s]
   std::optional<double> fixed_latency_s;
+  /// How the planner sees the scenario's moving capsules (its static ones it sees exactly).
+  EstimatorModel estimator;
   /// Where to write the plant-rate CSV (empty: none).
   std::string trajectory_csv;
 };

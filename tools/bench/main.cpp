@@ -1,32 +1,41 @@
-// cosmik-bench: the Table-I simulation benchmark (closed loop against the MuJoCo plant) and a
-// planner-only timing mode. See README.md "Benchmark".
-#include <chrono>
+// cosmik-bench: the Table-I simulation benchmark (closed loop against the MuJoCo plant), a
+// planner-only timing mode and a planner-only scaling sweep. See README.md "Benchmark".
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <memory>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
+#include "planner/model/data_dir.hpp"
 #include "planner/model/robot_description.hpp"
 #include "planner/mppi/mppi_config_yaml.hpp"
 #include "planner/mppi/mppi_planner.hpp"
 #include "tools/bench/episode.hpp"
+#include "tools/bench/planner_timing.hpp"
 #include "tools/bench/report.hpp"
 #include "tools/bench/scenario.hpp"
 #include "tools/bench/straight_line.hpp"
+#include "tools/bench/sweep.hpp"
 
 namespace fs = std::filesystem;
 using namespace cosmik;
 
+extern char** environ;
+
 namespace {
 
+/// Ordered by collision pair count (17, 28, 28 with a box, 61, 149 on the Panda).
+const std::vector<std::string> kSweepScenarios{"s1_free", "s2_capsule", "s6_long_box", "s4_pocket", "s5_capsule_ring"};
 
 struct Options {
-  std::vector<std::string> scenarios{"s1_free"};
+  std::vector<std::string> scenarios;  ///< empty: s1_free, or kSweepScenarios for a sweep
   std::string method = "cosmik";
   int trials = 1;
   std::uint64_t seed = 1;
@@ -35,9 +44,16 @@ struct Options {
   std::string robot_yaml;
   bool planner_only = false;
   int samples = -1, horizon = -1, threads = -1;
-  int steps = 300;
+  int steps = -1;   ///< -1: 300 planner-only, grid.steps per configuration in a sweep
+  int warmup = -1;  ///< -1: 10 planner-only, grid.warmup in a sweep
+  bool sweep = false;
+  std::string sweep_out;
+  bench::SweepGrid grid;
   bool quiet = false;
   double latency_ms = -1.0;           ///< fixed plan latency instead of the measured one
+  bench::EstimatorModel estimator;    ///< how the planner sees moving capsules
+  std::string prediction = "on";      ///< on | off: moving capsules planned along their fitted motion
+  double estimator_latency_ms = 30.0;
   std::vector<std::string> settings;  ///< KEY=VALUE planner overrides applied last
 };
 
@@ -101,46 +117,27 @@ void writeSceneJson(const bench::Scenario& s, const model::RobotDescription& rob
   std::ofstream(out) << j.dump(1) << '\n';
 }
 
-/// Times planning steps on the scenario's scene at t = 0. With more than one thread it also times
-/// a single-thread planner, alternating steps between the two, so that both see the same machine
-/// load and their ratio is meaningful on a shared machine.
+/// Times planning steps on the scenario's scene at t = 0; with more than one thread also a
+/// single-thread planner in the same loop, for the speed-up.
 int runPlannerOnly(const Options& o, const model::RobotDescription& robot) {
   const bench::Scenario s = bench::loadScenario(o.scenarios.front(), robot);
+  const int steps = o.steps > 0 ? o.steps : 300;
+  const int warmup = o.warmup >= 0 ? o.warmup : 10;
   nlohmann::json all = nlohmann::json::array();
   for (const mppi::Scoring scoring : methods(o.method)) {
     const mppi::MppiConfig cfg = configFor(s, o, scoring, o.seed);
     std::vector<int> thread_counts{cfg.threads};
     if (cfg.threads > 1) thread_counts.push_back(1);
-    std::vector<std::unique_ptr<mppi::MppiPlanner>> planners;
-    for (const int n : thread_counts) {
-      mppi::MppiConfig c = cfg;
-      c.threads = n;
-      planners.push_back(std::make_unique<mppi::MppiPlanner>(robot, c));
-      if (const std::string e = planners.back()->setScene(s.sceneAt(0.0)); !e.empty()) throw std::runtime_error(e);
-      planners.back()->setGoal({s.goals.front().p_world_tcp, s.goals.front().R_world_tcp});
-    }
-    std::vector<std::vector<double>> ms(planners.size());
-    std::vector<mppi::JointState> x(planners.size(), {0.0, s.start_q_rad, Eigen::VectorXd::Zero(robot.model.dof())});
-    const int warmup = 10;
-    for (int i = 0; i < o.steps + warmup; ++i) {
-      for (std::size_t p = 0; p < planners.size(); ++p) {
-        const auto t0 = std::chrono::steady_clock::now();
-        planners[p]->optimize(x[p]);
-        const double dt = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-        if (i >= warmup) ms[p].push_back(dt);
-        x[p].t_s += cfg.dt_s;
-      }
-    }
-    const mppi::MppiPlanner& main_planner = *planners.front();
-    std::printf("planner-only %s: scenario %s, K=%d (%d blocks of %d), T=%d, pairs=%d (%d robot-scene + %d self), %d steps\n",
-                mppi::toString(scoring), s.name.c_str(), cfg.samples, main_planner.blocks(), mppi::kLanes, cfg.horizon,
-                main_planner.pairCount(), main_planner.pairCount() - static_cast<int>(robot.self_pairs.size()),
-                static_cast<int>(robot.self_pairs.size()), o.steps);
+    const bench::PlannerTiming timing = bench::timePlannerSteps(s, robot, cfg, thread_counts, steps, warmup);
+    const int self_pairs = static_cast<int>(robot.self_pairs.size());
+    std::printf("planner-only %s: scenario %s, K=%d (%d blocks of %d), T=%d, pairs=%d (%d robot-scene + %d self), %d steps, "
+                "%.1f %% of pair evaluations exact (the rest culled by the broad phase)\n",
+                mppi::toString(scoring), s.name.c_str(), cfg.samples, timing.blocks, mppi::kLanes, cfg.horizon,
+                timing.pairs, timing.pairs - self_pairs, self_pairs, steps, 100.0 * timing.exact_pair_fraction);
     nlohmann::json per_threads = nlohmann::json::array();
-    std::vector<bench::Percentiles> pct;
-    for (std::size_t p = 0; p < planners.size(); ++p) {
-      pct.push_back(bench::percentiles(ms[p]));
-      const bench::Percentiles& q = pct.back();
+    const std::vector<bench::Percentiles>& pct = timing.step_ms;
+    for (std::size_t p = 0; p < pct.size(); ++p) {
+      const bench::Percentiles& q = pct[p];
       std::printf("  threads %d: mean %.2f ms, p50 %.2f ms, p90 %.2f ms, p99 %.2f ms, max %.2f ms\n", thread_counts[p],
                   q.mean, q.p50, q.p90, q.p99, q.max);
       per_threads.push_back({{"threads", thread_counts[p]},
@@ -152,8 +149,9 @@ int runPlannerOnly(const Options& o, const model::RobotDescription& robot) {
     }
     nlohmann::json rec = {{"scenario", s.name},
                           {"method", mppi::toString(scoring)},
-                          {"pairs", main_planner.pairCount()},
-                          {"steps", o.steps},
+                          {"pairs", timing.pairs},
+                          {"exact_pair_fraction", timing.exact_pair_fraction},
+                          {"steps", steps},
                           {"plan_ms_mean", pct.front().mean},
                           {"plan_ms_p50", pct.front().p50},
                           {"plan_ms_p90", pct.front().p90},
@@ -169,6 +167,55 @@ int runPlannerOnly(const Options& o, const model::RobotDescription& robot) {
     all.push_back(rec);
   }
   if (!o.json_out.empty()) std::ofstream(o.json_out) << all.dump(2) << '\n';
+  return 0;
+}
+
+/// Runs tools/plot_sweep.py JSON PNG; returns its exit status (127: no interpreter).
+int plotSweep(const fs::path& json, const fs::path& png) {
+  // Debian's interpreter first: python3-matplotlib lives there, not in a user's virtualenv.
+  const std::string python = ::access("/usr/bin/python3", X_OK) == 0 ? "/usr/bin/python3" : "python3";
+  const std::string script = model::dataPath("tools/plot_sweep.py");
+  std::vector<std::string> args{python, script, json.string(), png.string()};
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  std::fflush(stdout);
+  pid_t pid = -1;
+  if (::posix_spawnp(&pid, argv[0], nullptr, nullptr, argv.data(), environ) != 0) return 127;
+  int status = 0;
+  if (::waitpid(pid, &status, 0) != pid) return 127;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+int runSweep(const Options& o, const model::RobotDescription& robot) {
+  const std::vector<mppi::Scoring> scorings = methods(o.method);
+  if (scorings.size() != 1) throw std::invalid_argument("--sweep: one --method at a time (cosmik or vanilla)");
+  bench::SweepGrid grid = o.grid;
+  grid.scenarios = o.scenarios.empty() ? kSweepScenarios : o.scenarios;
+  if (grid.scenarios.size() == 1 && grid.scenarios.front() == "all") grid.scenarios = bench::shippedScenarioNames();
+  grid.steps = o.steps > 0 ? o.steps : grid.steps;
+  grid.warmup = o.warmup >= 0 ? o.warmup : grid.warmup;
+  if (!o.sweep_out.empty()) fs::create_directories(o.sweep_out);
+  const bench::SweepResult r = bench::runSweep(
+      grid, robot, [&](const bench::Scenario& s) { return configFor(s, o, scorings.front(), o.seed); },
+      o.quiet ? nullptr : stderr);
+  const std::string table = bench::formatSweepTable(r);
+  std::printf("%s", table.c_str());
+  const std::string json = bench::toJson(r).dump(2) + '\n';
+  if (!o.json_out.empty()) std::ofstream(o.json_out) << json;
+  if (o.sweep_out.empty()) return 0;
+  const fs::path dir(o.sweep_out);
+  std::ofstream(dir / "sweep.json") << json;
+  std::ofstream(dir / "sweep.txt") << table;
+  if (const int rc = plotSweep(dir / "sweep.json", dir / "sweep.png"); rc != 0) {
+    std::fprintf(stderr,
+                 "cosmik-bench: plotting failed (exit %d; is python3-matplotlib installed?); the results are in %s, "
+                 "plot them with tools/plot_sweep.py %s %s\n",
+                 rc, (dir / "sweep.json").c_str(), (dir / "sweep.json").c_str(), (dir / "sweep.png").c_str());
+    return 3;
+  }
+  std::printf("sweep: %s, %s, %s\n", (dir / "sweep.json").c_str(), (dir / "sweep.txt").c_str(),
+              (dir / "sweep.png").c_str());
   return 0;
 }
 
@@ -196,6 +243,9 @@ int runClosedLoop(const Options& o, const model::RobotDescription& robot) {
         eo.planner = configFor(s, o, scoring, seed);
         run.config = eo.planner;
         if (o.latency_ms >= 0.0) eo.fixed_latency_s = o.latency_ms * 1e-3;
+        eo.estimator = o.estimator;
+        eo.estimator.latency_s = o.estimator_latency_ms * 1e-3;
+        if (o.prediction == "off") eo.estimator.prediction.lookahead_s = 0.0;
         if (!o.trajectory_dir.empty()) {
           const std::string stem = s.name + "_" + run.method + "_seed" + std::to_string(seed);
           eo.trajectory_csv = (fs::path(o.trajectory_dir) / (stem + ".csv")).string();
@@ -226,7 +276,11 @@ int runClosedLoop(const Options& o, const model::RobotDescription& robot) {
 int main(int argc, char** argv) {
   CLI::App app{"cosmik-bench: COSMIK-MPPI / vanilla MPPI simulation benchmark (paper Table I)"};
   Options o;
-  app.add_option("--scenario", o.scenarios, "Shipped scenario name, a scenario YAML path, or 'all' (repeatable)");
+  std::string sweep_scenarios;
+  for (const auto& n : kSweepScenarios) sweep_scenarios += " " + n;
+  app.add_option("--scenario", o.scenarios,
+                 "Shipped scenario name, a scenario YAML path, or 'all' (repeatable; default s1_free, with --sweep" +
+                     sweep_scenarios + ")");
   app.add_option("--method", o.method, "cosmik | vanilla | both")->capture_default_str();
   app.add_option("--trials", o.trials, "Trials per scenario and method (seeds seed..seed+N-1)")
       ->check(CLI::Range(1, 100000))->capture_default_str();
@@ -234,20 +288,52 @@ int main(int argc, char** argv) {
   app.add_option("--json", o.json_out, "Write the results as JSON to this file");
   app.add_option("--trajectory", o.trajectory_dir, "Write per-trial CSV (plant rate) and resolved scene JSON here");
   app.add_option("--robot", o.robot_yaml, "Robot description YAML (default: the shipped Panda)");
-  app.add_flag("--planner-only", o.planner_only, "Time planning steps on the scenario's fixed scene, no plant");
-  app.add_option("--samples", o.samples, "Override K (rollouts)")->check(CLI::Range(2, 100000));
-  app.add_option("--horizon", o.horizon, "Override T (stages)")->check(CLI::Range(1, 128));
-  app.add_option("--threads", o.threads, "Override rollout threads")->check(CLI::Range(1, 256));
-  app.add_option("--steps", o.steps, "Planner-only: timed steps")->check(CLI::Range(1, 1000000))->capture_default_str();
+  auto* planner_only =
+      app.add_flag("--planner-only", o.planner_only, "Time planning steps on the scenario's fixed scene, no plant");
+  auto* samples = app.add_option("--samples", o.samples, "Override K (rollouts)")->check(CLI::Range(2, 100000));
+  auto* horizon = app.add_option("--horizon", o.horizon, "Override T (stages)")->check(CLI::Range(1, 128));
+  auto* threads = app.add_option("--threads", o.threads, "Override rollout threads")->check(CLI::Range(1, 256));
+  app.add_option("--steps", o.steps, "Planner-only and sweep: timed steps (per configuration; default 300, " +
+                                         std::to_string(o.grid.steps) + " with --sweep)")
+      ->check(CLI::Range(1, 1000000));
+  app.add_option("--warmup", o.warmup, "Planner-only and sweep: discarded steps before the timed ones (default 10, " +
+                                           std::to_string(o.grid.warmup) + " with --sweep)")
+      ->check(CLI::Range(0, 1000000));
+  auto* sweep = app.add_flag("--sweep", o.sweep,
+                             "Planner-only scaling sweep over the scenarios x --sweep-samples x --sweep-horizons x "
+                             "--sweep-threads: progress, a table with the speed-up over 1 thread, --json/--sweep-out")
+                    ->excludes(planner_only, samples, horizon, threads);
+  app.add_option("--sweep-samples", o.grid.samples, "Sweep: K values, comma-separated")
+      ->delimiter(',')->check(CLI::Range(2, 100000))->needs(sweep)->capture_default_str();
+  app.add_option("--sweep-horizons", o.grid.horizons, "Sweep: T values, comma-separated")
+      ->delimiter(',')->check(CLI::Range(1, 128))->needs(sweep)->capture_default_str();
+  app.add_option("--sweep-threads", o.grid.threads, "Sweep: thread counts, comma-separated (1 is always timed)")
+      ->delimiter(',')->check(CLI::Range(1, 256))->needs(sweep)->capture_default_str();
+  app.add_option("--sweep-out", o.sweep_out, "Sweep: write sweep.json, sweep.txt (the table) and sweep.png "
+                                             "(tools/plot_sweep.py) into this directory")
+      ->needs(sweep);
   app.add_option("--latency-ms", o.latency_ms,
                  "Apply each plan this long after its start instead of after its measured compute time")
       ->check(CLI::Range(0.0, 1000.0));
+  app.add_option("--prediction", o.prediction,
+                 "on | off: moving capsules planned along the motion fitted to what the estimator showed, "
+                 "or frozen where last seen")
+      ->check(CLI::IsMember({"on", "off"}))
+      ->capture_default_str();
+  app.add_option("--estimator-hz", o.estimator.rate_hz, "Frames per second the simulated estimator captures")
+      ->check(CLI::Range(1.0, 1000.0))
+      ->capture_default_str();
+  app.add_option("--estimator-latency-ms", o.estimator_latency_ms, "Capture to arrival of each frame (ms)")
+      ->check(CLI::Range(0.0, 1000.0))
+      ->capture_default_str();
   app.add_option("--set", o.settings, "Planner setting KEY=VALUE, e.g. weights.goal_position=200 (repeatable)");
   app.add_flag("--quiet", o.quiet, "No per-trial progress on stderr");
   CLI11_PARSE(app, argc, argv);
   try {
     const std::string robot_yaml = o.robot_yaml.empty() ? model::defaultRobotYaml() : o.robot_yaml;
     const model::RobotDescription robot = model::loadRobotDescription(robot_yaml);
+    if (o.sweep) return runSweep(o, robot);
+    if (o.scenarios.empty()) o.scenarios = {"s1_free"};
     if (o.planner_only) return runPlannerOnly(o, robot);
     return runClosedLoop(o, robot);
   } catch (const std::exception& e) {

@@ -41,6 +41,14 @@ class Reader {
     return v;
   }
 
+  bool boolean(const YAML::Node& n, const std::string& key) const {
+    try {
+      return n.as<bool>();
+    } catch (const YAML::Exception&) {
+      fail(key, "expected true or false");
+    }
+  }
+
   double positive(const YAML::Node& n, const std::string& key) const {
     const double v = number(n, key);
     if (v <= 0.0) fail(key, "must be > 0, got " + std::to_string(v));
@@ -93,13 +101,14 @@ void readObstacle(const Reader& rd, const YAML::Node& n, const std::string& key,
   if (n.size() != 1) rd.fail(key, "expected exactly one of capsule, sphere, box");
   if (const YAML::Node c = n["capsule"]) {
     const std::string k = key + ".capsule";
-    rd.onlyKeys(c, k, {"name", "p0_m", "p1_m", "radius_m", "keyframes"});
+    rd.onlyKeys(c, k, {"name", "p0_m", "p1_m", "radius_m", "keyframes", "predictable"});
     const double r = rd.positive(rd.require(c, "radius_m", k + ".radius_m"), k + ".radius_m");
     if (const YAML::Node kfs = c["keyframes"]) {
       if (!kfs.IsSequence() || kfs.size() < 1) rd.fail(k + ".keyframes", "expected a non-empty list");
       MovingCapsule m;
       m.name = c["name"] ? c["name"].as<std::string>() : k;
       m.radius_m = r;
+      if (const YAML::Node pr = c["predictable"]) m.predictable = rd.boolean(pr, k + ".predictable");
       for (std::size_t i = 0; i < kfs.size(); ++i) {
         const std::string kk = k + ".keyframes[" + std::to_string(i) + "]";
         rd.onlyKeys(kfs[i], kk, {"t_s", "p0_m", "p1_m"});
@@ -112,6 +121,7 @@ void readObstacle(const Reader& rd, const YAML::Node& n, const std::string& key,
       }
       s.moving_capsules.push_back(std::move(m));
     } else {
+      if (c["predictable"]) rd.fail(k + ".predictable", "only a capsule with keyframes moves");
       geometry::Capsule cap;
       cap.p0 = rd.vec3(rd.require(c, "p0_m", k + ".p0_m"), k + ".p0_m");
       cap.p1 = rd.vec3(rd.require(c, "p1_m", k + ".p1_m"), k + ".p1_m");

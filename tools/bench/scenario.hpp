@@ -30,6 +30,8 @@ struct MovingCapsule {
   std::string name;
   double radius_m = 0.0;
   std::vector<Keyframe> keyframes;  ///< strictly increasing t_s
+  /// false: a surprise, planned as frozen where last seen even with prediction on.
+  bool predictable = true;
 
   [[nodiscard]] geometry::Capsule at(double t_s) const;
 };

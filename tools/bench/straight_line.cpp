@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <vector>
 
 #include "planner/model/kinematics.hpp"
 #include "planner/mppi/clearance_probe.hpp"
@@ -11,10 +12,18 @@ namespace cosmik::bench {
 
 StraightLineClearance straightLineClearance(const Scenario& scenario, const model::RobotDescription& robot) {
   constexpr int kSamples = 200;
+  // Moving obstacles are taken every 50 ms until they rest: the path is blocked if it is at some
+  // moment.
   double t_rest = 0.0;
   for (const auto& m : scenario.moving_capsules) t_rest = std::max(t_rest, m.keyframes.back().t_s);
-  const mppi::Scene scene = scenario.sceneAt(t_rest);
+  std::vector<mppi::Scene> scenes;
+  for (int k = 0; k * 0.05 <= t_rest + 1e-9; ++k) scenes.push_back(scenario.sceneAt(k * 0.05));
   mppi::ClearanceProbe probe(robot);
+  const auto clearance = [&](const Eigen::VectorXd& q) {
+    double c = std::numeric_limits<double>::infinity();
+    for (const mppi::Scene& scene : scenes) c = std::min(c, probe.evaluate(q, scene).scene_m);
+    return c;
+  };
   StraightLineClearance out;
   out.joint_space_m = out.cartesian_m = std::numeric_limits<double>::infinity();
 
@@ -28,7 +37,7 @@ StraightLineClearance straightLineClearance(const Scenario& scenario, const mode
     const Eigen::VectorXd q_to = q_goal.value_or(q_from);
     for (int s = 0; s <= kSamples; ++s) {
       const double u = static_cast<double>(s) / kSamples;
-      out.joint_space_m = std::min(out.joint_space_m, probe.evaluate((1 - u) * q_from + u * q_to, scene).scene_m);
+      out.joint_space_m = std::min(out.joint_space_m, clearance((1 - u) * q_from + u * q_to));
     }
     // Cartesian: TCP moves on the segment, orientation slerps (or stays when the goal has none).
     const Eigen::Quaterniond R_from(X_from.linear());
@@ -43,7 +52,7 @@ StraightLineClearance straightLineClearance(const Scenario& scenario, const mode
         continue;
       }
       q = *qs;
-      out.cartesian_m = std::min(out.cartesian_m, probe.evaluate(q, scene).scene_m);
+      out.cartesian_m = std::min(out.cartesian_m, clearance(q));
     }
     q_from = q_to;
   }

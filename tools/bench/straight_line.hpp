@@ -13,7 +13,7 @@ struct StraightLineClearance {
   bool cartesian_complete = true;  ///< false when IK failed somewhere along the Cartesian line
 };
 
-/// Obstacles are taken at their pose at the end of the scenario's keyframes (where they rest).
+/// Moving obstacles are taken every 50 ms until their last keyframe: the least clearance to any.
 StraightLineClearance straightLineClearance(const Scenario& scenario, const model::RobotDescription& robot);
 
 }  // namespace cosmik::bench

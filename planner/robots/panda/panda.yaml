@@ -30,7 +30,12 @@ capsules:
 # and hand. Left out: neighbours that always overlap around their joint (link1-link2, link2-link3,
 # ...), pairs the joint ranges keep apart, and the wrist fold link5-hand, which Franka's capsules
 # already close at q = 0 (q6 = 0 sits next to its lower limit): joint 6's range guards it.
-# None of these is in contact at q = 0 or q_ready (tests/planner/model).
+# None of these is in contact at q = 0 or q_ready (tests/planner/model). The sampled analysis in
+# tests/planner/model/self_pairs_test.cpp (10^6 configurations) prints every pair's least
+# clearance: each listed pair comes within the planner's margin somewhere; left out but within
+# it are link1-link3 (moved by q2 alone, overlapping for |q2| >= 1.29 rad), the wrist fold
+# (overlapping for q6 <= 0.20 rad, inside the planner's limits) and link5a/b-link7a/b (never in
+# contact).
 self_collision_pairs:
   - [link1, link5a]
   - [link1, link5b]

@@ -100,10 +100,10 @@ TEST(DaemonConfig, ShippedFilesLoadWithTheirDocumentedValues) {
   EXPECT_DOUBLE_EQ(prod.contact_guard.window_s, 0.2);
   EXPECT_DOUBLE_EQ(prod.contact_guard.executed_s, 0.04);
   EXPECT_DOUBLE_EQ(sim.contact_guard.window_s, 0.2);
-  // Human motion prediction too: copies up to 0.2 s ahead, from a fit over 8 frames.
-  EXPECT_DOUBLE_EQ(prod.human.prediction.lookahead_s, 0.2);
+  // Human motion prediction too: extrapolated up to 0.3 s past now, from a fit over 8 frames.
+  EXPECT_DOUBLE_EQ(prod.human.prediction.lookahead_s, 0.3);
   EXPECT_EQ(prod.human.prediction.window_frames, 8);
-  EXPECT_DOUBLE_EQ(sim.human.prediction.lookahead_s, 0.2);
+  EXPECT_DOUBLE_EQ(sim.human.prediction.lookahead_s, 0.3);
 }
 
 TEST(DaemonConfig, EveryMistakeNamesItsKey) {
@@ -130,7 +130,9 @@ TEST(DaemonConfig, EveryMistakeNamesItsKey) {
       {"planner:\n  mppi:", "planner:\n  contact_guard: {executed_s: -0.1}\n  mppi:", "planner.contact_guard.executed_s: "},
       {"  stale_policy: stop", "  stale_policy: ignore", "human.stale_policy: expected one of stop, inflate"},
       {"  stale_policy: stop", "  stale_polcy: stop", "human.stale_polcy: unknown key"},
-      {"  stale_policy: stop", "  stale_policy: stop\n  prediction: {copies: 0}", "human.prediction.copies: must be in \\[1, 8\\]"},
+      {"  stale_policy: stop", "  stale_policy: stop\n  prediction: {copies: 2}", "human.prediction.copies: unknown key"},
+      {"  stale_policy: stop", "  stale_policy: stop\n  prediction: {radius_growth_m_s: -0.5}",
+       "human.prediction.radius_growth_m_s: "},
       {"  stale_policy: stop", "  stale_policy: stop\n  prediction: {lookahead_s: 2.5}", "human.prediction.lookahead_s: must be at most 1 s"},
       {"  stale_policy: stop", "  stale_policy: stop\n  prediction: {window_frames: 2}", "human.prediction.window_frames: must be in \\[3, 30\\]"},
       {"  stale_policy: stop", "  stale_policy: stop\n  prediction: {horizon_s: 0.2}", "human.prediction.horizon_s: unknown key"},
@@ -146,11 +148,11 @@ TEST(DaemonConfig, EveryMistakeNamesItsKey) {
        "  buses: {name: arm0, uri: \"loopback:cosmik-arm:0/2\"}\n", "arm.buses: must be a list"},
       {"human:\n", "human:\n  box: {min_m: [0, 0, 0], max_m: [1, -1, 1]}\n", "human.box.max_m: must exceed min_m"},
       {"human:\n", "human:\n  max_age_ms: -5\n", "human.max_age_ms: must be > 0"},
-      {"    samples: 512", "    samples: 0", "planner.mppi.samples"},
+      {"    samples: 1000", "    samples: 0", "planner.mppi.samples"},
       {"planner:\n", "planner:\n  priority: 90\n", "planner.priority: must be below the torque thread's \\(80\\)"},
       {"planner:\n", "planner:\n  step_budget_fraction: 1.5\n", "planner.step_budget_fraction: must be in \\(0, 1\\]"},
-      {"planner:\n", "planner:\n  min_samples: 0\n", "planner.min_samples: must be in \\[1, mppi.samples = 512\\]"},
-      {"planner:\n", "planner:\n  min_samples: 600\n", "planner.min_samples: must be in \\[1, mppi.samples = 512\\]"},
+      {"planner:\n", "planner:\n  min_samples: 0\n", "planner.min_samples: must be in \\[1, mppi.samples = 1000\\]"},
+      {"planner:\n", "planner:\n  min_samples: 1200\n", "planner.min_samples: must be in \\[1, mppi.samples = 1000\\]"},
       {"human:\n", "planner:\n  priority: 0\nhuman:\n", "planner: given twice"},
       {"human:\n", "human:\n  body_model: {min_confidence: 2}\n", "human.body_model.min_confidence"},
       {"human:\n", "lcm:\n  robot_state_rate_hz: 50\nhuman:\n", "lcm.robot_state_rate_hz: must be in \\[100, 1000\\]"},

@@ -1,5 +1,5 @@
-// The human motion predictor: velocities fitted over the last frames, copies of moving capsules
-// where they are about to be, and fits that start over when the frames stop belonging together.
+// The human motion predictor: velocities fitted over the last frames, the moving capsules handed
+// to the planner with them, and fits that start over when the frames stop belonging together.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -36,14 +36,14 @@ HumanFrame frameAt(int k, const Eigen::Vector3d& v_m_s, std::mt19937* rng = null
 
 HumanPredictionConfig defaults() { return HumanPredictionConfig{}; }
 
-TEST(HumanMotionPredictor, FitsAConstantVelocityExactlyAndPlacesTheCopiesAtTheirLookaheads) {
+TEST(HumanMotionPredictor, FitsAConstantVelocityExactlyAndHandsOnlyTheMovingCapsulesOn) {
   HumanMotionPredictor p(defaults(), 2.0, 0.25);
   const Eigen::Vector3d v(-0.6, 0.1, 0.05);
   Eigen::Vector3d v_a, v_b;
   for (int k = 0; k < 2; ++k) p.observe(frameAt(k, v));
   EXPECT_FALSE(p.velocity(0, v_a, v_b)) << "two frames are not a fit";
-  std::vector<geometry::Capsule> out;
-  EXPECT_EQ(p.appendPredicted(0.03, 0.0, out, 64), 0);
+  std::vector<mppi::MovingCapsule> none;
+  EXPECT_EQ(p.appendMoving(0, none), 0);
   for (int k = 2; k < 8; ++k) p.observe(frameAt(k, v));
   EXPECT_EQ(p.framesInFit(), 8);
   ASSERT_TRUE(p.velocity(0, v_a, v_b));
@@ -52,22 +52,13 @@ TEST(HumanMotionPredictor, FitsAConstantVelocityExactlyAndPlacesTheCopiesAtTheir
   ASSERT_TRUE(p.velocity(1, v_a, v_b));
   EXPECT_LT(v_a.norm() + v_b.norm(), 1e-9);
 
-  // Only the forearm moves: two copies, 0.03 s (its age) + 0.1 s and + 0.2 s ahead, grown by 1 cm.
-  ASSERT_EQ(p.appendPredicted(0.03, 0.01, out, 64), 2);
-  ASSERT_EQ(out.size(), 2u);
-  const double t7_s = 7 * 0.040;
-  for (int c = 0; c < 2; ++c) {
-    const double ahead_s = 0.03 + 0.1 * (c + 1);
-    EXPECT_LT((out[static_cast<std::size_t>(c)].p0 - (Eigen::Vector3d(0.8, 0.0, 0.3) + v * (t7_s + ahead_s))).norm(), 1e-9);
-    EXPECT_LT((out[static_cast<std::size_t>(c)].p1 - (Eigen::Vector3d(0.8, 0.25, 0.3) + v * (t7_s + ahead_s))).norm(), 1e-9);
-    EXPECT_DOUBLE_EQ(out[static_cast<std::size_t>(c)].radius, 0.06);
-  }
-  // For the contact guard: the forearm, as capsule 3 of a scene with 3 before the person's.
+  // Only the forearm moves: capsule 3 of a scene with 3 before the person's.
   std::vector<mppi::MovingCapsule> moving;
   ASSERT_EQ(p.appendMoving(3, moving), 1);
   EXPECT_EQ(moving[0].index, 3);
   EXPECT_LT((moving[0].v_p0_m_s - v).norm(), 1e-9);
   EXPECT_LT((moving[0].v_p1_m_s - v).norm(), 1e-9);
+  EXPECT_DOUBLE_EQ(moving[0].radius_rate_m_s, defaults().radius_growth_m_s);
 }
 
 TEST(HumanMotionPredictor, JitterOfOneCentimetreNeitherHidesASwingNorMovesAStillPerson) {
@@ -76,28 +67,27 @@ TEST(HumanMotionPredictor, JitterOfOneCentimetreNeitherHidesASwingNorMovesAStill
   const Eigen::Vector3d swing(-0.5, 0.0, 0.0);
   int swings_missed = 0, worst_k = -1;
   double worst_error_m_s = 0.0;
-  int still_copies = 0;
+  int still_moving = 0;
   for (int k = 0; k < 400; ++k) {
     p.observe(frameAt(k, swing, &rng, 0.01));
     if (p.framesInFit() < 8) continue;
     Eigen::Vector3d v_a, v_b;
     ASSERT_TRUE(p.velocity(0, v_a, v_b));
     if ((v_a - swing).norm() > worst_error_m_s) worst_error_m_s = (v_a - swing).norm(), worst_k = k;
-    std::vector<geometry::Capsule> out;
-    static_cast<void>(p.appendPredicted(0.0, 0.0, out, 64));
-    // The forearm's segment is 25 cm long, the head's a point.
+    std::vector<mppi::MovingCapsule> out;
+    static_cast<void>(p.appendMoving(0, out));
     int forearm = 0;
-    for (const geometry::Capsule& c : out) ((c.p0 - c.p1).norm() > 0.12 ? forearm : still_copies) += 1;
-    if (forearm != 2) ++swings_missed;
+    for (const mppi::MovingCapsule& m : out) (m.index == 0 ? forearm : still_moving) += 1;
+    if (forearm != 1) ++swings_missed;
   }
   EXPECT_EQ(swings_missed, 0);
   // 1 cm per axis over 8 frames at 25 Hz fits as about 0.04 m/s per axis: 5 sigma is 0.2 m/s.
   EXPECT_LT(worst_error_m_s, 0.2) << "at frame " << worst_k;
   // A still head's fit would have to cross 0.3 m/s, 7.7 sigma.
-  EXPECT_EQ(still_copies, 0) << "head copies in 393 frames";
+  EXPECT_EQ(still_moving, 0) << "head moving in 393 frames";
 }
 
-TEST(HumanMotionPredictor, ClampsToTheSpeedBoundAndRespectsTheCapacity) {
+TEST(HumanMotionPredictor, ClampsToTheSpeedBound) {
   HumanMotionPredictor p(defaults(), 1.0, 0.25);
   const Eigen::Vector3d v(3.0, 0.0, 0.0);
   for (int k = 0; k < 6; ++k) p.observe(frameAt(k, v));
@@ -105,9 +95,9 @@ TEST(HumanMotionPredictor, ClampsToTheSpeedBoundAndRespectsTheCapacity) {
   ASSERT_TRUE(p.velocity(0, v_a, v_b));
   EXPECT_NEAR(v_a.norm(), 1.0, 1e-12);
   EXPECT_NEAR(v_a.x(), 1.0, 1e-12);
-  std::vector<geometry::Capsule> out(63);
-  EXPECT_EQ(p.appendPredicted(0.0, 0.0, out, 64), 1) << "one slot left";
-  EXPECT_EQ(out.size(), 64u);
+  std::vector<mppi::MovingCapsule> out;
+  ASSERT_EQ(p.appendMoving(0, out), 1);
+  EXPECT_NEAR(out[0].v_p0_m_s.norm(), 1.0, 1e-12);
 }
 
 TEST(HumanMotionPredictor, AFitStartsOverOnAnotherCapsuleListAGapOrTimeRunningBack) {
@@ -141,8 +131,8 @@ TEST(HumanMotionPredictor, AFitStartsOverOnAnotherCapsuleListAGapOrTimeRunningBa
     off.lookahead_s = 0.0;
     HumanMotionPredictor p(off, 2.0, 0.25);
     for (int k = 0; k < 6; ++k) p.observe(frameAt(k, v));
-    std::vector<geometry::Capsule> out;
-    EXPECT_EQ(p.appendPredicted(0.0, 0.0, out, 64), 0);
+    std::vector<mppi::MovingCapsule> out;
+    EXPECT_EQ(p.appendMoving(0, out), 0);
     EXPECT_TRUE(out.empty());
   }
 }

@@ -109,7 +109,7 @@ Eigen::VectorXd qAway() {
   return q;
 }
 
-TEST_F(PlannerLoopTest, AMovingForearmIsAlsoPlannedAgainstWhereItIsAboutToBe) {
+TEST_F(PlannerLoopTest, AMovingForearmIsPlannedAgainstWhereItWillBe) {
   const Eigen::Vector3d v(-0.6, -0.5, 0.0);
   std::int64_t t = 10'000 * kMs;
   publishGoal(t, 5, qAway());
@@ -130,16 +130,18 @@ TEST_F(PlannerLoopTest, AMovingForearmIsAlsoPlannedAgainstWhereItIsAboutToBe) {
     return r;
   };
   const PlanReport seen_and_predicted = approach();
-  EXPECT_EQ(seen_and_predicted.human_predicted, 2);
+  EXPECT_EQ(seen_and_predicted.human_predicted, 1);
 
   edit_ = [](DaemonConfig& c) { c.human.prediction.lookahead_s = 0.0; };
   build();
   publishGoal(t, 6, qAway());
   const PlanReport seen_only = approach();
   EXPECT_EQ(seen_only.human_predicted, 0);
-  // The nearest copy is 0.03 s (age) + 0.2 s ahead at 0.78 m/s: about 18 cm nearer, less the angle.
-  EXPECT_LT(seen_and_predicted.measured_min_clearance_m, seen_only.measured_min_clearance_m - 0.08)
-      << seen_and_predicted.measured_min_clearance_m << " vs " << seen_only.measured_min_clearance_m;
+  // The plan's own clearance is to the forearm where it will be: up to 0.03 s (age) + 0.3 s on
+  // at 0.78 m/s, about 25 cm nearer, less the angle. The measured one is to the forearm as seen.
+  EXPECT_LT(seen_and_predicted.predicted_min_clearance_m, seen_only.predicted_min_clearance_m - 0.08)
+      << seen_and_predicted.predicted_min_clearance_m << " vs " << seen_only.predicted_min_clearance_m;
+  EXPECT_NEAR(seen_and_predicted.measured_min_clearance_m, seen_only.measured_min_clearance_m, 1e-9);
 }
 
 TEST_F(PlannerLoopTest, WithoutAGoalItBeatsButDoesNotPlan) {

@@ -7,3 +7,8 @@ cosmik_add_test(model_test
     dynamics_test.cpp
     allocation_test.cpp
   LIBS cosmik_model mujoco::mujoco yaml-cpp cosmik_test_allocation_counter)
+
+# Which capsule pairs the self-collision check needs: samples the Panda's joint space (~1e6 FK).
+cosmik_add_test(self_pairs_test
+  SOURCES self_pairs_test.cpp
+  LIBS cosmik_model cosmik_geometry)

@@ -28,10 +28,10 @@ void BM_ContactGuardCheck(benchmark::State& state) {
   const std::array<double, 7> coast{};
   const control::Plan plan = control::brakePlan(0.0, q, v, coast, 0.02, 50);
   // Arg 1: three of the capsules (a swinging arm) move, measured where they will be.
-  std::vector<mppi::MovingCapsule> moving;
+  scene.lead_s = 0.05;
   if (state.range(0) == 1)
-    for (int i = 0; i < 3; ++i) moving.push_back({i, Eigen::Vector3d(-0.6, 0.0, 0.0), Eigen::Vector3d(-0.6, 0.0, 0.2)});
-  for (auto _ : state) benchmark::DoNotOptimize(guard.check(plan, scene, moving, 0.05));
+    for (int i = 0; i < 3; ++i) scene.moving.push_back({i, Eigen::Vector3d(-0.6, 0.0, 0.0), Eigen::Vector3d(-0.6, 0.0, 0.2)});
+  for (auto _ : state) benchmark::DoNotOptimize(guard.check(plan, scene));
 }
 BENCHMARK(BM_ContactGuardCheck)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 

@@ -9,6 +9,7 @@
 #include "planner/geometry/capsule_capsule.hpp"
 #include "planner/geometry/capsule_sphere.hpp"
 #include "planner/model/kinematics.hpp"
+#include "planner/mppi/clearance_probe.hpp"
 #include "planner/mppi/lane_kinematics.hpp"
 
 namespace cosmik::mppi {
@@ -29,7 +30,7 @@ TEST(CollisionSet, ViolationAndClearanceMatchExactDoubleGeometry) {
   scene.boxes.push_back(box);
 
   CollisionSet set;
-  set.configure(robot.capsules, robot.self_pairs, 4, 4, 4);
+  set.configure(robot.capsules, robot.self_pairs, 4, 4, 4, 1, 0.02);
   ASSERT_EQ(set.setScene(scene), "");
   EXPECT_EQ(set.pairCount(), static_cast<int>(robot.capsules.size() * 3 + robot.self_pairs.size()));
 
@@ -53,7 +54,7 @@ TEST(CollisionSet, ViolationAndClearanceMatchExactDoubleGeometry) {
     alignas(64) float violation[kLanes] = {};
     alignas(64) float min_clear[kLanes], min_self[kLanes];
     for (int l = 0; l < kLanes; ++l) min_clear[l] = min_self[l] = std::numeric_limits<float>::infinity();
-    set.evaluate(X.data(), margin, ws, violation, min_clear, min_self);
+    set.evaluate(0, X.data(), margin, CollisionSet::Mode::kExact, ws, violation, min_clear, min_self);
 
     std::vector<Eigen::Isometry3d> Xd;
     for (int l = 0; l < kLanes; ++l) {
@@ -83,6 +84,134 @@ TEST(CollisionSet, ViolationAndClearanceMatchExactDoubleGeometry) {
   EXPECT_GT(in_contact, 10);  // the scene is placed so that contact cases are exercised
   EXPECT_LT(worst_violation, 2e-4);
   EXPECT_LT(worst_clearance, 1e-4);
+}
+
+/// A scene of a few obstacles of every kind, placed where the arm reaches.
+Scene randomScene(std::mt19937& rng) {
+  std::uniform_real_distribution<double> xy(-0.8, 0.8), z(-0.1, 1.2), r(0.02, 0.15), half(0.01, 0.4);
+  const auto point = [&] { return Eigen::Vector3d(xy(rng), xy(rng), z(rng)); };
+  Scene s;
+  for (int i = 0; i < 4; ++i) {
+    const Eigen::Vector3d p0 = point();
+    s.capsules.push_back({p0, p0 + 0.4 * Eigen::Vector3d(xy(rng), xy(rng), xy(rng)), r(rng)});
+  }
+  for (int i = 0; i < 2; ++i) s.spheres.push_back({point(), r(rng)});
+  for (int i = 0; i < 2; ++i) {
+    geometry::Box b;
+    b.X_frame_box.translation() = point();
+    b.X_frame_box.linear() = Eigen::Quaterniond::UnitRandom().toRotationMatrix();
+    b.half_extents = Eigen::Vector3d(half(rng), half(rng), half(rng));
+    s.boxes.push_back(b);
+  }
+  // One capsule moves, so stages differ.
+  s.moving.push_back({0, Eigen::Vector3d(xy(rng), xy(rng), 0.0), Eigen::Vector3d(xy(rng), 0.0, xy(rng)), 0.05});
+  return s;
+}
+
+// The broad phase against every pair run exactly, on 10^6 configurations in blocks of 16 that lie
+// as close together as a rollout block's do (the lanes spread by 0.001 to 0.5 rad around a random
+// configuration): the violation sums agree to the bit; where a lane comes within the margin its
+// clearance is the exact one, elsewhere a lower bound that still clears the margin.
+TEST(CollisionSet, BroadPhaseKeepsEveryViolationAndBoundsClearanceFromBelow) {
+  const model::RobotDescription robot = model::loadRobotDescription(model::defaultRobotYaml());
+  const model::RobotModel& m = robot.model;
+  constexpr int kStages = 10;
+  CollisionSet set;
+  set.configure(robot.capsules, robot.self_pairs, 4, 2, 2, kStages, 0.1);
+  const LaneKinematics kin(m);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  alignas(64) float q[kMaxDof][kLanes];
+  std::vector<PoseLanes> X(static_cast<std::size_t>(m.dof()) + 1);
+  CollisionSet::Workspace ws_broad, ws_exact;
+  const float margin = 0.05f;
+  constexpr int kBlocks = 62'500;  // 10^6 configurations
+  long violation_mismatch = 0, clearance_mismatch = 0, bound_above_exact = 0, bound_inside_margin = 0;
+  long within_margin = 0;
+  for (int block = 0; block < kBlocks; ++block) {
+    if (block % 500 == 0) {
+      ASSERT_EQ(set.setScene(randomScene(rng)), "");
+    }
+    const double spread_rad = std::exp(std::log(1e-3) + unit(rng) * (std::log(0.5) - std::log(1e-3)));
+    std::normal_distribution<double> lane_noise(0.0, spread_rad);
+    for (int j = 0; j < m.dof(); ++j) {
+      const auto& lim = m.joints[j].limits;
+      const double base = lim.q_min_rad + unit(rng) * (lim.q_max_rad - lim.q_min_rad);
+      for (int l = 0; l < kLanes; ++l) q[j][l] = static_cast<float>(base + lane_noise(rng));
+    }
+    kin.forward(q, X.data());
+    const int stage = block % kStages;
+    alignas(64) float v_broad[kLanes] = {}, v_exact[kLanes] = {};
+    alignas(64) float c_broad[kLanes], c_exact[kLanes], s_broad[kLanes], s_exact[kLanes];
+    for (int l = 0; l < kLanes; ++l)
+      c_broad[l] = c_exact[l] = s_broad[l] = s_exact[l] = std::numeric_limits<float>::infinity();
+    set.evaluate(stage, X.data(), margin, CollisionSet::Mode::kBroadPhase, ws_broad, v_broad, c_broad, s_broad);
+    set.evaluate(stage, X.data(), margin, CollisionSet::Mode::kExact, ws_exact, v_exact, c_exact, s_exact);
+    for (int l = 0; l < kLanes; ++l) {
+      violation_mismatch += v_broad[l] != v_exact[l];
+      for (const auto& [broad, exact] : {std::pair{c_broad[l], c_exact[l]}, std::pair{s_broad[l], s_exact[l]}}) {
+        if (exact < margin) {
+          ++within_margin;
+          clearance_mismatch += broad != exact;
+        } else {
+          bound_above_exact += broad > exact;
+          bound_inside_margin += broad < margin;
+        }
+      }
+    }
+  }
+  const double culled = static_cast<double>(ws_broad.culled_pairs) /
+                        static_cast<double>(ws_broad.culled_pairs + ws_broad.exact_pairs);
+  std::printf("broad phase: %.1f %% of pairs culled; %ld lane clearances within the margin\n", 100.0 * culled,
+              within_margin);
+  EXPECT_EQ(ws_exact.culled_pairs, 0);
+  EXPECT_EQ(violation_mismatch, 0);
+  EXPECT_EQ(clearance_mismatch, 0);
+  EXPECT_EQ(bound_above_exact, 0);
+  EXPECT_EQ(bound_inside_margin, 0);
+  EXPECT_GT(within_margin, 100'000) << "the scenes must bring lanes within the margin";
+  EXPECT_GT(culled, 0.3) << "the broad phase must cull the far pairs";
+}
+
+TEST(CollisionSet, MovingCapsulesArePlacedAtEachStageAndBadMotionIsRefused) {
+  const model::RobotDescription robot = model::loadRobotDescription(model::defaultRobotYaml());
+  CollisionSet set;
+  set.configure(robot.capsules, {}, 2, 0, 0, 5, 0.1);
+  Scene s;
+  s.capsules.push_back({Eigen::Vector3d(2.0, 0.0, 0.5), Eigen::Vector3d(2.0, 0.0, 0.6), 0.05});
+  s.moving.push_back({0, Eigen::Vector3d(-1.0, 0.0, 0.0), Eigen::Vector3d(-1.0, 0.0, 0.0), 0.1});
+  s.lead_s = 0.05;
+  s.extrapolate_max_s = 0.3;
+  ASSERT_EQ(set.setScene(s), "");
+  EXPECT_EQ(set.movingCapsuleCount(), 1);
+  const LaneKinematics kin(robot.model);
+  alignas(64) float q[kMaxDof][kLanes] = {};
+  std::vector<PoseLanes> X(static_cast<std::size_t>(robot.model.dof()) + 1);
+  kin.forward(q, X.data());
+  ClearanceProbe probe(robot);
+  CollisionSet::Workspace ws;
+  for (int stage = 0; stage < 5; ++stage) {
+    alignas(64) float v[kLanes] = {};
+    alignas(64) float c[kLanes], self[kLanes];
+    for (int l = 0; l < kLanes; ++l) c[l] = self[l] = std::numeric_limits<float>::infinity();
+    set.evaluate(stage, X.data(), 0.05f, CollisionSet::Mode::kExact, ws, v, c, self);
+    // Stage t is (t + 1) 0.1 s into the plan, 0.05 s after the capture, and held from 0.3 s on.
+    const double since_s = std::min(0.05 + 0.1 * (stage + 1), 0.3);
+    Scene there;
+    there.capsules.push_back({s.capsules[0].p0 - Eigen::Vector3d(since_s, 0, 0),
+                              s.capsules[0].p1 - Eigen::Vector3d(since_s, 0, 0), 0.05 + 0.1 * since_s});
+    const double expected = probe.evaluate(Eigen::VectorXd::Zero(robot.model.dof()), there).scene_m;
+    EXPECT_NEAR(c[0], expected, 1e-5) << "stage " << stage;
+  }
+  Scene bad = s;
+  bad.moving[0].index = 1;
+  EXPECT_EQ(set.setScene(bad), "scene: moving[0].index: 1 is not one of the 1 capsules");
+  bad = s;
+  bad.moving[0].v_p1_m_s.x() = std::nan("");
+  EXPECT_EQ(set.setScene(bad), "scene: moving[0]: velocity not finite");
+  bad = s;
+  bad.moving[0].radius_rate_m_s = -1.0;
+  EXPECT_EQ(set.setScene(bad), "scene: moving[0].radius_rate_m_s: must be finite and >= 0");
 }
 
 }  // namespace

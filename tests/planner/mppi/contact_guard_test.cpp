@@ -123,12 +123,12 @@ TEST(ContactGuard, AnApproachingCapsuleIsMeasuredWhereItWillBeAndStoppingCanBeTh
   Scene scene;
   scene.capsules.push_back({ball.center, ball.center, ball.radius});
   const Eigen::Vector3d toward_arm = -Eigen::Vector3d::UnitZ().cross(ball.center).normalized();
-  const std::array<MovingCapsule, 1> moving{MovingCapsule{0, 0.5 * toward_arm, 0.5 * toward_arm}};
   ContactGuard guard(panda(), {.window_s = 0.2, .min_deepening_m = 0.005});
 
   const ContactVerdict still = guard.check(swing(0.0), scene);
   EXPECT_FALSE(still.into_contact) << "held still, nothing comes";
-  const ContactVerdict stopped = guard.check(swing(0.0), scene, moving);
+  scene.moving.push_back({0, 0.5 * toward_arm, 0.5 * toward_arm});
+  const ContactVerdict stopped = guard.check(swing(0.0), scene);
   EXPECT_TRUE(stopped.into_contact);
   EXPECT_NEAR(stopped.start_clearance_m, 0.005, 1e-6);
   EXPECT_NEAR(stopped.least_at_s, 0.2, 1e-9) << "it only comes deeper";
@@ -138,12 +138,19 @@ TEST(ContactGuard, AnApproachingCapsuleIsMeasuredWhereItWillBeAndStoppingCanBeTh
   EXPECT_LT(stopped.least_clearance_m, -0.05);
 
   // 0.1 s old data: the capsule is already 5 cm further on at the plan's start.
-  const ContactVerdict late = guard.check(swing(0.0), scene, moving, 0.1);
+  scene.lead_s = 0.1;
+  const ContactVerdict late = guard.check(swing(0.0), scene);
   there.center = ball.center + 0.5 * toward_arm * 0.1;
   EXPECT_NEAR(fclClearance(qReady(), there), late.start_clearance_m, 1e-4);
 
   // Turning away with it keeps more clearance than stopping: the planner loop then keeps the plan.
-  const ContactVerdict away = guard.check(swing(-1.5), scene, moving);
+  scene.lead_s = 0.0;
+  const ContactVerdict away = guard.check(swing(-1.5), scene);
+  // A motion extrapolated for 0.1 s only: from then on the capsule stays.
+  scene.extrapolate_max_s = 0.1;
+  const ContactVerdict held = guard.check(swing(0.0), scene);
+  there.center = ball.center + 0.5 * toward_arm * 0.1;
+  EXPECT_NEAR(fclClearance(qReady(), there), held.least_clearance_m, 1e-4);
   EXPECT_GT(away.least_clearance_m, stopped.least_clearance_m + 0.03);
 }
 
