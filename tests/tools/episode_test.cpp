@@ -107,6 +107,8 @@ TEST(Episode, CosmikNeverTouchesTheBoxThatMakesScenarioSixInfeasible) {
 TEST(Episode, PredictionMovesTheArmOutOfTheWayOfAForearmComingDown) {
   const Scenario s = loadScenario("s9_forearm_comes_down", panda());
   EpisodeOptions o = testOptions(s, mppi::Scoring::kCat, 1);
+  // K as cosmikd runs it: with 256 or 512 the arm stays clear too, but does not find its way back
+  // to the goal within the episode.
   o.planner.samples = 1000;
   const EpisodeResult predicted = runEpisode(s, panda(), o);
   o.estimator.prediction.lookahead_s = 0.0;
