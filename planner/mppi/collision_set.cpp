@@ -18,7 +18,7 @@ Vec3f toF(const Eigen::Vector3d& v) {
 }
 
 inline void accumulate(const float* depth, float margin, float* violation, float* min_clear) {
-  #pragma GCC ivdep
+#pragma GCC ivdep
   for (int l = 0; l < kLanes; ++l) {
     const float v = depth[l] + margin;
     violation[l] += v > 0.f ? v : 0.f;
@@ -28,7 +28,7 @@ inline void accumulate(const float* depth, float margin, float* violation, float
 }
 
 inline void lowerBound(float bound, float* min_clear) {
-  #pragma GCC ivdep
+#pragma GCC ivdep
   for (int l = 0; l < kLanes; ++l) min_clear[l] = bound < min_clear[l] ? bound : min_clear[l];
 }
 
@@ -53,12 +53,13 @@ inline float laneMax(const float* x) {
 /// The lane-mean segment of p0..p1 with the radius grown by the largest distance of a lane's
 /// endpoint from the mean's: every point of a lane's segment lies within that distance of the
 /// mean segment's point at the same parameter (the segment is affine in its endpoints).
-[[gnu::always_inline]] inline CollisionSet::CapsuleF enclose(const Vec3Lanes& p0, const Vec3Lanes& p1, float radius_m) {
+[[gnu::always_inline]] inline CollisionSet::CapsuleF enclose(const Vec3Lanes& p0, const Vec3Lanes& p1,
+                                                             float radius_m) {
   constexpr float kInv = 1.f / kLanes;
   const Vec3f m0{laneSum(p0.x) * kInv, laneSum(p0.y) * kInv, laneSum(p0.z) * kInv};
   const Vec3f m1{laneSum(p1.x) * kInv, laneSum(p1.y) * kInv, laneSum(p1.z) * kInv};
   alignas(64) float spread_sq[kLanes];
-  #pragma GCC ivdep
+#pragma GCC ivdep
   for (int l = 0; l < kLanes; ++l) {
     const float ax = p0.x[l] - m0.x, ay = p0.y[l] - m0.y, az = p0.z[l] - m0.z;
     const float bx = p1.x[l] - m1.x, by = p1.y[l] - m1.y, bz = p1.z[l] - m1.z;
@@ -119,8 +120,6 @@ float boxDistance(const CollisionSet::CapsuleF& a, const gl::BoxF& box) {
   return std::sqrt(gap_sq) - a.radius_m;
 }
 
-bool finite(const Eigen::Vector3d& v) { return v.allFinite(); }
-
 }  // namespace
 
 void CollisionSet::configure(const std::vector<model::LinkCapsule>& robot_capsules,
@@ -171,7 +170,7 @@ std::string CollisionSet::setScene(const Scene& scene) {
     if (m.index < 0 || m.index >= static_cast<int>(scene.capsules.size()))
       err << "scene: moving[" << i << "].index: " << m.index << " is not one of the " << scene.capsules.size()
           << " capsules";
-    else if (!finite(m.v_p0_m_s) || !finite(m.v_p1_m_s))
+    else if (!m.v_p0_m_s.allFinite() || !m.v_p1_m_s.allFinite())
       err << "scene: moving[" << i << "]: velocity not finite";
     else if (!std::isfinite(m.radius_rate_m_s) || m.radius_rate_m_s < 0.0)
       err << "scene: moving[" << i << "].radius_rate_m_s: must be finite and >= 0";
@@ -265,7 +264,8 @@ void CollisionSet::evaluate(int stage, const PoseLanes* X_world_body, float marg
     for (int i = 0; i < n_robot; ++i) {
       const CapsuleLanes& e = ws.enclosing[i / kLanes];
       const int l = i % kLanes;
-      if (culls(cull ? boxDistance({laneP0(e, l), laneP1(e, l), e.radius_m[l]}, boxes_[o]) : 0.f, culled_scene)) continue;
+      const float bound = cull ? boxDistance({laneP0(e, l), laneP1(e, l), e.radius_m[l]}, boxes_[o]) : 0.f;
+      if (culls(bound, culled_scene)) continue;
       gl::capsuleBoxDepth(ws.p0_world[i], ws.p1_world[i], robot_[i].radius_m, boxes_[o], ws.depth);
       accumulate(ws.depth, margin, violation, min_clearance);
       ++exact;

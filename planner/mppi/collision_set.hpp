@@ -60,7 +60,8 @@ class CollisionSet {
     /// Robot capsule i's enclosure in lane i % 16 of block i / 16; unused lanes stay zero.
     CapsuleLanes enclosing[kRobotBlocks] = {};
     CapsuleLanes self_a = {}, self_b = {};  ///< enclosures of 16 self pairs' two sides
-    alignas(64) float bound[kRobotBlocks * kLanes] = {};  ///< the broad phase's bounds: one obstacle, every robot capsule
+    /// The broad phase's bounds: one obstacle against every robot capsule, or 16 self pairs.
+    alignas(64) float bound[kRobotBlocks * kLanes] = {};
     alignas(64) float depth[kLanes];
     long exact_pairs = 0;
     long culled_pairs = 0;

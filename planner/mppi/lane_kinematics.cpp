@@ -38,17 +38,17 @@ COSMIK_KERNEL_TARGETS
 void LaneKinematics::forward(const float (*q_rad)[kLanes], PoseLanes* X) const {
   PoseLanes& base = X[0];
   for (int i = 0; i < 9; ++i)
-    #pragma GCC ivdep
+#pragma GCC ivdep
     for (int l = 0; l < kLanes; ++l) base.R[i][l] = (i % 4 == 0) ? 1.f : 0.f;
   for (int i = 0; i < 3; ++i)
-    #pragma GCC ivdep
+#pragma GCC ivdep
     for (int l = 0; l < kLanes; ++l) base.p[i][l] = 0.f;
 
   for (int j = 0; j < dof_; ++j) {
     const JointConstants& c = joints_[j];
     const PoseLanes& P = X[j];
     PoseLanes& C = X[j + 1];
-    #pragma GCC ivdep
+#pragma GCC ivdep
     for (int l = 0; l < kLanes; ++l) {
       float s, co;
       lane_math::sincos(q_rad[j][l], s, co);
@@ -76,7 +76,7 @@ LaneKinematics::FixedFrame LaneKinematics::makeFixedFrame(int body, const Eigen:
 
 COSMIK_KERNEL_TARGETS
 void LaneKinematics::framePose(const PoseLanes& B, const FixedFrame& f, PoseLanes& F) {
-  #pragma GCC ivdep
+#pragma GCC ivdep
   for (int l = 0; l < kLanes; ++l) {
     for (int r = 0; r < 3; ++r) {
       const float a0 = B.R[3 * r + 0][l], a1 = B.R[3 * r + 1][l], a2 = B.R[3 * r + 2][l];

@@ -20,7 +20,7 @@ struct alignas(64) PoseLanes {
 /// first: p_out could alias it as far as the compiler knows, which keeps the loop scalar.
 inline void transformPoint(const PoseLanes& X, const float p_local[3], Vec3Lanes& p_out) {
   const float px = p_local[0], py = p_local[1], pz = p_local[2];
-  #pragma GCC ivdep
+#pragma GCC ivdep
   for (int l = 0; l < kLanes; ++l) {
     p_out.x[l] = X.R[0][l] * px + X.R[1][l] * py + X.R[2][l] * pz + X.p[0][l];
     p_out.y[l] = X.R[3][l] * px + X.R[4][l] * py + X.R[5][l] * pz + X.p[1][l];

@@ -16,14 +16,14 @@ template <class ControlSource>
                                             RolloutWorkspace& ws, RolloutBuffers& out, ControlSource&& sample) {
   const int n = p.dof;
   for (int j = 0; j < n; ++j)
-    #pragma GCC ivdep
+#pragma GCC ivdep
     for (int l = 0; l < kLanes; ++l) {
       ws.q[j][l] = p.q0_rad[j];
       ws.v[j][l] = p.v0_rad_s[j];
     }
   float* min_clear = out.min_clearance.data() + static_cast<std::size_t>(block) * kLanes;
   float* min_self = out.min_self_clearance.data() + static_cast<std::size_t>(block) * kLanes;
-  #pragma GCC ivdep
+#pragma GCC ivdep
   for (int l = 0; l < kLanes; ++l) {
     min_clear[l] = std::numeric_limits<float>::infinity();
     min_self[l] = std::numeric_limits<float>::infinity();
@@ -34,7 +34,7 @@ template <class ControlSource>
     sample(t);
     float (*a_out)[kLanes] = out.controlsAt(block, t);
     for (int j = 0; j < n; ++j)
-      #pragma GCC ivdep
+#pragma GCC ivdep
       for (int l = 0; l < kLanes; ++l) {
         const float amax = p.a_max_rad_s2[j];
         float a = ws.a[j][l];
@@ -50,7 +50,7 @@ template <class ControlSource>
     float* task = out.task_cost.data() + idx;
     float* coll = out.collision_violation.data() + idx;
     float* lim = out.limit_violation.data() + idx;
-    #pragma GCC ivdep
+#pragma GCC ivdep
     for (int l = 0; l < kLanes; ++l) task[l] = coll[l] = lim[l] = 0.f;
     critics::addGoalPoseCost(ws.X_world_tcp, p.goal, p.w_goal_pos, p.w_goal_rot, task);
     critics::addJointStateCost(n, ws.q, ws.v, p.q_ref_rad, p.w_q, p.w_v, task);
@@ -60,7 +60,7 @@ template <class ControlSource>
     critics::addJointLimitViolation(n, ws.q, ws.v, p.limits, lim);
   }
   float* term = out.terminal_cost.data() + static_cast<std::size_t>(block) * kLanes;
-  #pragma GCC ivdep
+#pragma GCC ivdep
   for (int l = 0; l < kLanes; ++l) term[l] = 0.f;
   critics::addGoalPoseCost(ws.X_world_tcp, p.goal, p.w_goal_pos_T, p.w_goal_rot_T, term);
   critics::addJointStateCost(n, ws.q, ws.v, p.q_ref_rad, p.w_q, p.w_v_T, term);
@@ -85,16 +85,16 @@ void rolloutBlock(const RolloutProblem& p, int block, RolloutWorkspace& ws, Roll
     for (int j = 0; j < n; j += 2) ws.rng.next2(ws.noise[j], ws.noise[j + 1]);
     if (t == 0) {
       for (int j = 0; j < n; ++j)
-        #pragma GCC ivdep
+#pragma GCC ivdep
         for (int l = 0; l < kLanes; ++l) ws.correlated[j][l] = ws.noise[j][l];
     } else {
       for (int j = 0; j < n; ++j)
-        #pragma GCC ivdep
+#pragma GCC ivdep
         for (int l = 0; l < kLanes; ++l) ws.correlated[j][l] = rho * ws.correlated[j][l] + fresh * ws.noise[j][l];
     }
     const float* mu = p.mean_rad_s2 + static_cast<std::size_t>(t) * n;
     for (int j = 0; j < n; ++j)
-      #pragma GCC ivdep
+#pragma GCC ivdep
       for (int l = 0; l < kLanes; ++l) ws.a[j][l] = mu[j] + std_dev[j] * ws.correlated[j][l];
     if (special) {
       for (int j = 0; j < n; ++j) {
@@ -111,7 +111,7 @@ void rolloutSequence(const RolloutProblem& p, const float* a_rad_s2, int block, 
   const int n = p.dof;
   simulate(p, block, CollisionSet::Mode::kExact, ws, out, [&](int t) {
     for (int j = 0; j < n; ++j)
-      #pragma GCC ivdep
+#pragma GCC ivdep
       for (int l = 0; l < kLanes; ++l) ws.a[j][l] = a_rad_s2[static_cast<std::size_t>(t) * n + j];
   });
 }

@@ -6,7 +6,7 @@ namespace cosmik::mppi::critics {
 
 inline void addControlCost(int dof, const float (*a_rad_s2)[kLanes], float w_u, float* cost) {
   for (int j = 0; j < dof; ++j)
-    #pragma GCC ivdep
+#pragma GCC ivdep
     for (int l = 0; l < kLanes; ++l) cost[l] += w_u * a_rad_s2[j][l] * a_rad_s2[j][l];
 }
 

@@ -19,7 +19,7 @@ inline void addGoalPoseCost(const PoseLanes& X_world_tcp, const GoalPoseF& g, fl
                             float* cost) {
   const float* G = g.R_world_goal;
   if (!g.has_orientation) {
-    #pragma GCC ivdep
+#pragma GCC ivdep
     for (int l = 0; l < kLanes; ++l) {
       const float dx = X_world_tcp.p[0][l] - g.p_world_goal[0];
       const float dy = X_world_tcp.p[1][l] - g.p_world_goal[1];
@@ -28,7 +28,7 @@ inline void addGoalPoseCost(const PoseLanes& X_world_tcp, const GoalPoseF& g, fl
     }
     return;
   }
-  #pragma GCC ivdep
+#pragma GCC ivdep
   for (int l = 0; l < kLanes; ++l) {
     // p_err = R_goal^T (p_tcp - p_goal), E = R_goal^T R_tcp (both in the goal frame).
     const float d[3] = {X_world_tcp.p[0][l] - g.p_world_goal[0], X_world_tcp.p[1][l] - g.p_world_goal[1],

@@ -15,7 +15,7 @@ struct JointLimitsF {
 inline void addJointLimitViolation(int dof, const float (*q_rad)[kLanes], const float (*v_rad_s)[kLanes],
                                    const JointLimitsF& lim, float* violation) {
   for (int j = 0; j < dof; ++j)
-    #pragma GCC ivdep
+#pragma GCC ivdep
     for (int l = 0; l < kLanes; ++l) {
       const float q = q_rad[j][l];
       const float v = v_rad_s[j][l];
