@@ -44,7 +44,12 @@ class HumanMotionPredictor {
   /// prediction is off or there is no fit. Returns how many.
   int appendMoving(int first_index, std::vector<mppi::MovingCapsule>& out) const;
 
-  [[nodiscard]] double lookaheadS() const { return config_.lookahead_s; }
+  /// How far the scene's moving capsules go on: from the capture, `age_s` before the plan's start,
+  /// to lookahead_s past it.
+  void setExtrapolation(double age_s, mppi::Scene& scene) const {
+    scene.lead_s = age_s > 0.0 ? age_s : 0.0;
+    scene.extrapolate_max_s = scene.lead_s + config_.lookahead_s;
+  }
 
   /// Frames in the current fit (at most window_frames).
   [[nodiscard]] int framesInFit() const { return count_; }

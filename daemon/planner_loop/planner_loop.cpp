@@ -163,8 +163,7 @@ void PlannerLoop::assembleObstacles(std::int64_t now_ns) {
     // The moving parts go on at their fitted velocity from the capture, for lookahead_s past now.
     report_.human_predicted = human_motion_.appendMoving(first_human, obstacles_.moving);
   }
-  obstacles_.lead_s = std::max(0.0, age_s);
-  obstacles_.extrapolate_max_s = obstacles_.lead_s + human_motion_.lookaheadS();
+  human_motion_.setExtrapolation(age_s, obstacles_);
   report_.human_stale = stale;
   report_.human_age_s = age_s;
   report_.human_inflation_m = usable ? human_inflation_m_ : 0.0;

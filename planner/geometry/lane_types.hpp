@@ -100,16 +100,5 @@ inline float pointSegmentDistanceSq(float a0x, float a0y, float a0z, float dx, f
   return ex * ex + ey * ey + ez * ez;
 }
 
-/// Box SDF in the box frame (half extents hx, hy, hz), < 0 inside. Unit: [m].
-inline float boxSignedDistance(float px, float py, float pz, float hx, float hy, float hz) {
-  const float qx = std::abs(px) - hx;
-  const float qy = std::abs(py) - hy;
-  const float qz = std::abs(pz) - hz;
-  const float ox = std::max(qx, 0.0f);
-  const float oy = std::max(qy, 0.0f);
-  const float oz = std::max(qz, 0.0f);
-  return std::sqrt(ox * ox + oy * oy + oz * oz) + std::min(std::max(qx, std::max(qy, qz)), 0.0f);
-}
-
 }  // namespace detail
 }  // namespace cosmik::geometry::lanes

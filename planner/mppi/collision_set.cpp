@@ -145,9 +145,8 @@ void CollisionSet::configure(const std::vector<model::LinkCapsule>& robot_capsul
   self_pairs_ = self_pairs;
   stages_ = stages;
   stage_dt_s_ = stage_dt_s;
-  capsules_per_stage_ = max_capsules;
-  capsule_blocks_ = (max_capsules + kLanes - 1) / kLanes;
-  stage_capsules_.assign(static_cast<std::size_t>(capsule_blocks_) * stages, CapsuleLanes{});
+  capsule_capacity_ = max_capsules;
+  stage_capsules_.assign(static_cast<std::size_t>(capsuleBlocks()) * stages, CapsuleLanes{});
   spheres_.assign(static_cast<std::size_t>(max_spheres), SphereF{});
   boxes_.assign(static_cast<std::size_t>(max_boxes), geometry::lanes::BoxF{});
   n_capsules_ = n_spheres_ = n_boxes_ = n_moving_ = 0;
@@ -155,8 +154,8 @@ void CollisionSet::configure(const std::vector<model::LinkCapsule>& robot_capsul
 
 std::string CollisionSet::setScene(const Scene& scene) {
   std::ostringstream err;
-  if (static_cast<int>(scene.capsules.size()) > capsules_per_stage_)
-    err << "scene: " << scene.capsules.size() << " capsules exceed the capacity of " << capsules_per_stage_;
+  if (static_cast<int>(scene.capsules.size()) > capsule_capacity_)
+    err << "scene: " << scene.capsules.size() << " capsules exceed the capacity of " << capsule_capacity_;
   else if (scene.spheres.size() > spheres_.size())
     err << "scene: " << scene.spheres.size() << " spheres exceed the capacity of " << spheres_.size();
   else if (scene.boxes.size() > boxes_.size())
@@ -181,7 +180,7 @@ std::string CollisionSet::setScene(const Scene& scene) {
   n_boxes_ = static_cast<int>(scene.boxes.size());
   n_moving_ = static_cast<int>(scene.moving.size());
   for (int t = 0; t < stages_; ++t) {
-    CapsuleLanes* at = stage_capsules_.data() + static_cast<std::size_t>(t) * capsule_blocks_;
+    CapsuleLanes* at = stage_capsules_.data() + static_cast<std::size_t>(t) * capsuleBlocks();
     for (int i = 0; i < n_capsules_; ++i) {
       const auto& c = scene.capsules[static_cast<std::size_t>(i)];
       setLane(at[i / kLanes], i % kLanes, toF(c.p0), toF(c.p1), static_cast<float>(c.radius));

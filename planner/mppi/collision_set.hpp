@@ -98,8 +98,9 @@ class CollisionSet {
   [[nodiscard]] int movingCapsuleCount() const { return n_moving_; }
 
  private:
+  [[nodiscard]] int capsuleBlocks() const { return (capsule_capacity_ + kLanes - 1) / kLanes; }
   [[nodiscard]] const CapsuleLanes* capsulesAt(int stage) const {
-    return stage_capsules_.data() + static_cast<std::size_t>(stage) * capsule_blocks_;
+    return stage_capsules_.data() + static_cast<std::size_t>(stage) * capsuleBlocks();
   }
 
   std::vector<RobotCapsuleF> robot_;
@@ -107,12 +108,11 @@ class CollisionSet {
   /// [stage][block]: every stage's copy of the scene capsules, 16 to a block, moving ones where
   /// they are then; lanes past the last capsule are never read.
   std::vector<CapsuleLanes> stage_capsules_;
-  int capsule_blocks_ = 0;
   std::vector<SphereF> spheres_;
   std::vector<geometry::lanes::BoxF> boxes_;
   int stages_ = 1;
   double stage_dt_s_ = 0.0;
-  int capsules_per_stage_ = 0;
+  int capsule_capacity_ = 0;
   int n_capsules_ = 0, n_spheres_ = 0, n_boxes_ = 0, n_moving_ = 0;
 };
 

@@ -42,10 +42,11 @@ const mppi::Scene& EstimatorView::sceneAt(double t_s) {
   if (scenario_.moving_capsules.empty()) return scene_;
   // The newest frame that has arrived; before the first arrives, the first (the person was there).
   const long newest = std::max(0L, static_cast<long>(std::floor((t_s - model_.latency_s) * model_.rate_hz + 1e-9)));
-  for (long k = observed_ + 1; k <= newest; ++k) predictor_.observe(frame(k));
-  observed_ = std::max(observed_, newest);
-
-  const daemon::HumanFrame f = frame(newest);
+  for (; observed_ < newest; ++observed_) {
+    newest_ = frame(observed_ + 1);
+    predictor_.observe(newest_);
+  }
+  const daemon::HumanFrame& f = newest_;
   const double age_s = std::max(0.0, t_s - static_cast<double>(f.capture_ns) / kNsPerS);
   scene_.capsules.resize(scenario_.static_scene.capsules.size());
   const int first = static_cast<int>(scene_.capsules.size());
@@ -59,8 +60,7 @@ const mppi::Scene& EstimatorView::sceneAt(double t_s) {
   scene_.moving.clear();
   for (const mppi::MovingCapsule& m : fitted_)
     if (scenario_.moving_capsules[static_cast<std::size_t>(m.index - first)].predictable) scene_.moving.push_back(m);
-  scene_.lead_s = age_s;
-  scene_.extrapolate_max_s = age_s + model_.prediction.lookahead_s;
+  predictor_.setExtrapolation(age_s, scene_);
   return scene_;
 }
 

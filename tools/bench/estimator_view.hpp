@@ -38,7 +38,8 @@ class EstimatorView {
   const Scenario& scenario_;
   EstimatorModel model_;
   daemon::HumanMotionPredictor predictor_;
-  long observed_ = -1;  ///< newest frame handed to the predictor
+  long observed_ = -1;          ///< index of the newest frame handed to the predictor
+  daemon::HumanFrame newest_;   ///< that frame
   mppi::Scene scene_;
   std::vector<mppi::MovingCapsule> fitted_;
 };
