@@ -27,6 +27,12 @@ endif()
 if(COSMIK_ARCH)
   add_compile_options(-march=${COSMIK_ARCH})
 endif()
+# Hardening, as Debian builds its packages. BIND_NOW also suits real time: no symbol of the
+# torque loop is resolved lazily on its first call. (FORTIFY needs the optimised, uninstrumented build.)
+add_link_options(-Wl,-z,relro,-z,now)
+if(NOT COSMIK_SANITIZE)
+  add_compile_options(-U_FORTIFY_SOURCE -D_FORTIFY_SOURCE=2)
+endif()
 # AddressSanitizer + UBSan: the whole tree with COSMIK_SANITIZE, else tests/ builds one target so.
 # -O1 after the build type's -O3: a sanitized build is for finding bugs, not for speed.
 # -g1: the line tables a report's stack trace needs; full -g makes the tree take ~35 % longer.

@@ -8,10 +8,13 @@ pkg_check_modules(SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
 add_library(cosmik_daemon STATIC
   config/daemon_config.cpp
   config/yaml_map.cpp
+  inputs/human_sources.cpp
   inputs/input_validation.cpp
   inputs/keypoint_capsules.cpp
+  inputs/operator_gate.cpp
   lcm_io/latency_window.cpp
   lcm_io/lcm_bridge.cpp
+  lcm_io/lcm_input_filter.cpp
   lcm_io/operator_command.cpp
   log/log.cpp
   planner_loop/human_prediction.cpp
@@ -23,7 +26,7 @@ add_library(cosmik_daemon STATIC
   supervisor/torque_thread.cpp)
 target_include_directories(cosmik_daemon PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(cosmik_daemon PUBLIC cosmik_torque_loop cosmik_body_model cosmik_mppi cosmik_arm cosmik_lcmtypes
-  cosmik_rt yaml-cpp Threads::Threads PkgConfig::SYSTEMD)
+  cosmik_operator_mac cosmik_rt yaml-cpp Threads::Threads PkgConfig::SYSTEMD)
 
 add_executable(cosmikd main/main.cpp)
 target_link_libraries(cosmikd PRIVATE cosmik_daemon CLI11::CLI11)

@@ -7,6 +7,7 @@ robot: panda
 arm:
   period_us: 1000
   reply_deadline_us: 800
+  brakes: true                # cosmik-simarm --brakes, as tools/demo and the tests run it
   buses:
     - {name: arm0, uri: "loopback:cosmik-arm:0/2", bitrate: 1000000, data_bitrate: 5000000}
   motors:
@@ -46,8 +47,11 @@ planner:
     velocity_limit_fraction: 0.5
 
 human:
+  sources: [cosmik-human]     # the scripted estimator
   stale_policy: stop
   speed_bound_m_s: 1.0        # cosmik-human's scripted person moves a hand at up to 0.6 m/s
 
-accept_remote_commands: true  # the demo and the tests drive the daemon with cosmik-cli
+operator:
+  key_file: operator.key      # beside the config: tools/demo and the tests write one per run
+  accept_enable_resume: true  # the demo and the tests drive the daemon with cosmik-cli
 require_rt: false             # laptops and CI: run with a warning

@@ -27,6 +27,7 @@ endif()
 find_program(LCM_GEN_EXECUTABLE lcm-gen REQUIRED)
 
 set(COSMIK_LCM_MESSAGES
+  operator_auth_t
   human_keypoints_t
   human_capsules_t
   scene_t
@@ -62,6 +63,11 @@ target_include_directories(cosmik_lcmtypes SYSTEM INTERFACE ${cpp_dir})
 target_include_directories(cosmik_lcmtypes INTERFACE ${PROJECT_SOURCE_DIR})
 target_link_libraries(cosmik_lcmtypes INTERFACE ${COSMIK_LCM_TARGET})
 add_dependencies(cosmik_lcmtypes cosmik_lcmtypes_cpp)
+
+# #include "lcmtypes/operator_mac.hpp": sign and verify goal_t, command_t and scene_t (OpenSSL).
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+add_library(cosmik_operator_mac STATIC operator_mac.cpp)
+target_link_libraries(cosmik_operator_mac PUBLIC cosmik_lcmtypes PRIVATE OpenSSL::Crypto)
 
 # Java jar for lcm-spy: <build>/share/cosmik/cosmik_lcmtypes.jar
 set(COSMIK_LCM_JAVA_JAR /usr/share/java/lcm.jar CACHE FILEPATH "lcm.jar the Java types compile against")

@@ -12,6 +12,7 @@
 #include "cosmik/goal_t.hpp"
 #include "cosmik/human_capsules_t.hpp"
 #include "cosmik/human_keypoints_t.hpp"
+#include "cosmik/operator_auth_t.hpp"
 #include "cosmik/plan_t.hpp"
 #include "cosmik/robot_state_t.hpp"
 #include "cosmik/scene_t.hpp"
@@ -72,6 +73,8 @@ class WireReader {
     }
     return ok_;
   }
+  /// An embedded operator_auth_t (no fingerprint of its own): client, counter, mac.
+  bool auth() { return string(operator_auth_t::MAX_STRING_LENGTH) && skip(1, 8) && skip(32, 1); }
   [[nodiscard]] WireCheck finish() {
     if (ok_ && pos_ != len_) fail("trailing bytes");
     return {ok_, ok_ ? "" : reason_};
@@ -129,7 +132,7 @@ inline WireCheck checkWire(const void* buf, int len, const scene_t*) {
   int nc = 0, ns = 0, nb = 0;
   (void)(r.fingerprint(M::getHash()) && r.skip(2, 8) && r.string(M::MAX_STRING_LENGTH) &&
          r.count(M::MAX_CAPSULES, &nc) && r.skip(nc, 3 * 8 + 3 * 8 + 8) && r.count(M::MAX_SPHERES, &ns) &&
-         r.skip(ns, 3 * 8 + 8) && r.count(M::MAX_BOXES, &nb) && r.skip(nb, 3 * 8 + 4 * 8 + 3 * 8));
+         r.skip(ns, 3 * 8 + 8) && r.count(M::MAX_BOXES, &nb) && r.skip(nb, 3 * 8 + 4 * 8 + 3 * 8) && r.auth());
   return r.finish();
 }
 
@@ -138,14 +141,14 @@ inline WireCheck checkWire(const void* buf, int len, const goal_t*) {
   WireReader r(buf, len);
   int n = 0;
   (void)(r.fingerprint(M::getHash()) && r.skip(2, 8) && r.skip(1, 1) && r.string(M::MAX_STRING_LENGTH) &&
-         r.skip(3 + 4 + 2, 8) && r.count(M::MAX_JOINTS, &n) && r.skip(n, 8) && r.skip(1, 8));
+         r.skip(3 + 4 + 2, 8) && r.count(M::MAX_JOINTS, &n) && r.skip(n, 8) && r.skip(1, 8) && r.auth());
   return r.finish();
 }
 
 inline WireCheck checkWire(const void* buf, int len, const command_t*) {
   using M = command_t;
   WireReader r(buf, len);
-  (void)(r.fingerprint(M::getHash()) && r.skip(2, 8) && r.string(M::MAX_STRING_LENGTH) && r.skip(1, 1));
+  (void)(r.fingerprint(M::getHash()) && r.skip(1, 8) && r.skip(1, 1) && r.auth());
   return r.finish();
 }
 
@@ -177,7 +180,9 @@ inline WireCheck checkWire(const void* buf, int len, const status_t*) {
          r.skip(2 + 5, 8) &&              // CAN counters, rejection counters
          r.string(M::MAX_STRING_LENGTH) && r.skip(5, 8) &&  // ages
          r.skip(1, 8) && r.skip(1, 1) && r.skip(1 + 2 + 1, 8) && r.skip(1, 1) &&  // goal, keypoints, phase
-         r.skip(2, 8) && r.skip(1, 4));  // contact guard counters, predicted capsules
+         r.skip(2, 8) && r.skip(1, 4) &&  // contact guard counters, predicted capsules
+         r.skip(1, 8) && r.string(M::MAX_STRING_LENGTH) && r.skip(1, 8) &&  // trust boundary
+         r.skip(2, 8));  // unexpected CAN frames
   return r.finish();
 }
 

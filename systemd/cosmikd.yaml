@@ -12,6 +12,8 @@ arm:
   reply_deadline_us: 800
   bus_load: reject            # reject | warn: a configuration whose frames do not fit the period
   bus_load_limit: 1.0
+  brakes: false               # holding brakes keep the arm up with the motors off; without them
+                              # DISABLE over LCM stops and holds instead (a disabled arm would fall)
   buses:
     - {name: can0, uri: "socketcan:can0", bitrate: 1000000, data_bitrate: 5000000}
   motors:
@@ -83,6 +85,12 @@ planner:
 lcm:
   url: "udpm://239.255.76.67:7667?ttl=0"   # ttl=0: no datagram leaves this machine
   robot_state_rate_hz: 200
+  # Who may send to cosmikd. Datagrams from this host's own processes are always taken; any
+  # other is refused (counted in status_t.rejected_foreign, reason in last_rejection) unless it
+  # arrives on a listed interface or from a listed peer. README.md, "Security model".
+  accept_from:
+    interfaces: []            # e.g. [enp4s0]: a network the robot PC shares with the estimator alone
+    peers: []                 # e.g. [192.0.2.2, 10.0.7.0/24]: IPv4 addresses or networks
   channels:
     human_capsules: COSMIK_HUMAN_CAPSULES
     human_keypoints: COSMIK_HUMAN_KEYPOINTS
@@ -94,6 +102,11 @@ lcm:
     status: COSMIK_STATUS
 
 human:
+  # The estimators whose frames are taken (human_*_t.source), in order of preference: the
+  # planner follows the first whose data is fresh. Each is checked on its own (capture times
+  # must increase; sequence gaps counted). An estimator on another machine gives its clock's
+  # offset to this one as measured (`chronyc tracking`, ptp4l), e.g. {name: cam0, clock_offset_ms: 0.4}.
+  sources: [cosmik-human]
   max_age_ms: 250             # capture-to-now age beyond which human data is stale
   stale_policy: stop          # stop: rest and hold until fresh data | inflate: plan against the
                               # last capsules grown by age x speed_bound_m_s (up to max_inflation_m)
@@ -101,7 +114,7 @@ human:
   inflate_by_age: true        # grow fresh capsules by age x speed_bound_m_s too (latency compensation)
   max_inflation_m: 0.3
   required: true              # before the first human message the human counts as stale
-  max_future_ms: 100          # capture times further ahead of this machine's clock are refused
+  max_future_ms: 5            # capture times further ahead of this machine's clock (after clock_offset_ms) are refused
   max_radius_m: 0.5           # larger capsule radii are refused as absurd
   box: {min_m: [-2.5, -2.5, -1.5], max_m: [2.5, 2.5, 2.5]}   # every endpoint must be inside (z = 0: robot base)
   # body_model: {...}         # keypoints -> capsules, see daemon/human_input/body_model_yaml.hpp
@@ -126,7 +139,14 @@ scene:                        # obstacles known at start; a scene_t message repl
   boxes: []                   # {center_m: [x, y, z], half_extents_m: [hx, hy, hz], quat_wxyz: [1, 0, 0, 0]}
                               # (the surface the robot stands on is not an obstacle: link1's capsule reaches below z = 0)
 
-accept_remote_commands: false # ENABLE and RESUME over LCM (STOP, HOLD, DISABLE are always accepted)
+# Goals, scenes and commands are taken only when signed with the operator key (HMAC-SHA256,
+# lcmtypes/operator_mac.hpp), with a counter above the client's last (no replays) and published
+# within max_age_ms. cosmik-cli signs with the key it can read: put operators in group cosmik.
+operator:
+  key_file: /etc/cosmik/operator.key  # 64 hex digits; mode 0640 root:cosmik (the package makes it); relative: beside this file
+  max_age_ms: 1000            # older publication times are refused (a replay after a restart)
+  max_future_ms: 100          # publication times further ahead of this machine's clock are refused
+  accept_enable_resume: false # ENABLE and RESUME (they make the arm move); STOP, HOLD, DISABLE always are
 require_rt: true              # missing SCHED_FIFO / mlockall permission is fatal
 enable_on_start: true         # enable the motors at start (false: wait for ENABLE)
 enable_timeout_ms: 1000

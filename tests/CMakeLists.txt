@@ -35,6 +35,7 @@ if(NOT COSMIK_SANITIZE)
 endif()
 add_subdirectory(lcmtypes)
 add_subdirectory(systemd)
+add_subdirectory(package)
 add_subdirectory(hil)
 
 get_property(test_targets GLOBAL PROPERTY COSMIK_TEST_TARGETS)

@@ -1,5 +1,8 @@
 #include "daemon/config/daemon_config.hpp"
 
+#include <arpa/inet.h>
+#include <net/if.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -175,8 +178,56 @@ void readPlanner(const YamlMap& m, DaemonConfig& c, int dof) {
   c.contact_guard.executed_s = g.positive("executed_s", c.contact_guard.executed_s, /*allow_zero=*/true);
 }
 
+Ipv4Network parseIpv4Network(const YamlMap& m, const char* key, const std::string& text) {
+  const std::size_t slash = text.find('/');
+  const std::string address = text.substr(0, slash);
+  int bits = 32;
+  if (slash != std::string::npos) {
+    const std::string b = text.substr(slash + 1);
+    if (b.empty() || b.size() > 2 || b.find_first_not_of("0123456789") != std::string::npos || std::stoi(b) > 32)
+      m.fail(key, "'" + text + "': the prefix length after / must be 0..32");
+    bits = std::stoi(b);
+  }
+  in_addr a{};
+  if (inet_pton(AF_INET, address.c_str(), &a) != 1) m.fail(key, "'" + text + "' is not an IPv4 address or network (a.b.c.d[/n])");
+  Ipv4Network n;
+  n.mask = bits == 0 ? 0u : ~std::uint32_t{0} << (32 - bits);
+  n.address = ntohl(a.s_addr) & n.mask;
+  n.text = text;
+  return n;
+}
+
+void readAcceptFrom(const YamlMap& m, LcmConfig& l) {
+  m.rejectUnknown({"interfaces", "peers"});
+  const auto names = [&](const char* key) {
+    std::vector<std::string> out;
+    const YAML::Node n = m.node(key);
+    if (!n.IsDefined() || n.IsNull()) return out;
+    if (!n.IsSequence()) m.fail(key, "expected a list");
+    for (const YAML::Node& e : n) {
+      if (!e.IsScalar() || e.Scalar().empty()) m.fail(key, "expected a list of names");
+      out.push_back(e.Scalar());
+    }
+    return out;
+  };
+  l.accept_interfaces = names("interfaces");
+  for (const std::string& i : l.accept_interfaces)
+    if (i == "lo" || i.size() >= IF_NAMESIZE) m.fail("interfaces", "'" + i + "': " + (i == "lo" ? "this host is always accepted" : "not an interface name"));
+  for (const std::string& p : names("peers")) l.accept_peers.push_back(parseIpv4Network(m, "peers", p));
+}
+
+void readOperator(const YamlMap& m, const fs::path& config_dir, OperatorConfig& o) {
+  m.rejectUnknown({"key_file", "max_age_ms", "max_future_ms", "accept_enable_resume"});
+  const std::string key = m.text("key_file", o.key_file);
+  if (key.empty()) m.fail("key_file", "must not be empty");
+  o.key_file = fs::path(key).is_absolute() ? key : (config_dir / key).lexically_normal().string();
+  o.max_age = readMs(m, "max_age_ms", o.max_age);
+  o.max_future = readMs(m, "max_future_ms", o.max_future, true);
+  o.accept_enable_resume = m.boolean("accept_enable_resume", o.accept_enable_resume);
+}
+
 void readLcm(const YamlMap& m, LcmConfig& l) {
-  m.rejectUnknown({"url", "robot_state_rate_hz", "channels"});
+  m.rejectUnknown({"url", "robot_state_rate_hz", "channels", "accept_from"});
   l.url = m.text("url", l.url);
   if (l.url.empty()) m.fail("url", "must not be empty");
   l.robot_state_rate_hz = m.positive("robot_state_rate_hz", l.robot_state_rate_hz);
@@ -191,12 +242,36 @@ void readLcm(const YamlMap& m, LcmConfig& l) {
                             std::pair{"status", &c.status}}) {
     *value = ch.text(key, *value);
     if (value->empty()) ch.fail(key, "channel name must not be empty");
-  }
+  }  readAcceptFrom(m.map("accept_from"), l);
 }
 
 void readHuman(const YamlMap& m, HumanInputConfig& h) {
-  m.rejectUnknown({"max_age_ms", "stale_policy", "speed_bound_m_s", "inflate_by_age", "max_inflation_m", "required", "max_future_ms",
-                   "max_radius_m", "box", "body_model", "prediction"});
+  m.rejectUnknown({"sources", "max_age_ms", "stale_policy", "speed_bound_m_s", "inflate_by_age", "max_inflation_m", "required",
+                   "max_future_ms", "max_radius_m", "box", "body_model", "prediction"});
+  if (m.has("sources")) {
+    const YAML::Node list = m.node("sources");
+    if (!list.IsSequence() || list.size() == 0) m.fail("sources", "expected a list of at least one estimator (human_*_t.source)");
+    h.sources.clear();
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::string where = m.keyPath("sources") + "[" + std::to_string(i) + "]";
+      HumanSource src;
+      if (list[i].IsScalar()) {
+        src.name = list[i].Scalar();
+      } else {
+        const YamlMap e(list[i], where);
+        e.rejectUnknown({"name", "clock_offset_ms"});
+        static_cast<void>(e.require("name"));
+        src.name = e.text("name", "");
+        const double offset_ms = e.number("clock_offset_ms", 0.0);
+        if (std::abs(offset_ms) > 10'000.0) e.fail("clock_offset_ms", "beyond 10 s: synchronise the clocks (chrony, PTP) first");
+        src.clock_offset = std::chrono::microseconds(std::llround(offset_ms * 1000.0));
+      }
+      if (src.name.empty() || src.name.size() > 64) throw std::invalid_argument(where + ": a source name of 1..64 characters");
+      for (const HumanSource& other : h.sources)
+        if (other.name == src.name) throw std::invalid_argument(where + ": '" + src.name + "' is listed twice");
+      h.sources.push_back(src);
+    }
+  }
   h.max_age = readMs(m, "max_age_ms", h.max_age);
   h.stale_policy = m.choice("stale_policy", "stop", {"stop", "inflate"}) == "stop" ? StaleHumanPolicy::kStop
                                                                                    : StaleHumanPolicy::kInflate;
@@ -290,7 +365,7 @@ DaemonConfig readDaemonConfig(const YAML::Node& root, const std::string& path) {
   const YamlMap top(root, path + ":");
   if (!root.IsMap()) throw std::invalid_argument(path + ": expected a map of settings");
   top.rejectUnknown({"robot", "arm", "torque_loop", "planner", "lcm", "human", "goals", "scene",
-                     "accept_remote_commands", "require_rt", "enable_on_start", "enable_timeout_ms", "status_period_ms",
+                     "operator", "require_rt", "enable_on_start", "enable_timeout_ms", "status_period_ms",
                      "fault_injection"});
 
   DaemonConfig c;
@@ -324,10 +399,10 @@ DaemonConfig readDaemonConfig(const YAML::Node& root, const std::string& path) {
   readTorqueLoop(top.map("torque_loop"), c, dof);
   readPlanner(top.map("planner"), c, dof);
   readLcm(top.map("lcm"), c.lcm);
+  readOperator(top.map("operator"), dir, c.operator_channel);
   readHuman(top.map("human"), c.human);
   readGoals(top.map("goals"), c.goals);
   readScene(top.map("scene"), c.static_scene);
-  c.accept_remote_commands = top.boolean("accept_remote_commands", c.accept_remote_commands);
   c.enable_on_start = top.boolean("enable_on_start", c.enable_on_start);
   c.enable_timeout = readMs(top, "enable_timeout_ms", c.enable_timeout);
   c.status_period = readMs(top, "status_period_ms", c.status_period);

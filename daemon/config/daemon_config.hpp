@@ -46,7 +46,18 @@ enum class StaleHumanPolicy : std::uint8_t {
   kInflate,  ///< keep planning against the last capsules grown by age x speed bound
 };
 
+/// An estimator whose frames are accepted (human_*_t.source).
+struct HumanSource {
+  std::string name;
+  /// Its clock minus this host's, as measured (chronyc tracking, ptp4l) for an estimator on
+  /// another machine: its capture times are moved onto this host's clock by it. [us]
+  std::chrono::microseconds clock_offset{0};
+};
+
 struct HumanInputConfig {
+  /// The estimators whose frames are accepted, in order of preference: the planner follows the
+  /// first one whose data is fresh. Ordering, staleness and sequence gaps are kept per source.
+  std::vector<HumanSource> sources{{"cosmik-human", {}}};
   std::chrono::milliseconds max_age{250};  ///< older data is stale (capture to now)
   StaleHumanPolicy stale_policy = StaleHumanPolicy::kStop;
   double speed_bound_m_s = 2.0;       ///< human approach speed for inflation (ISO 13855 uses 2 m/s for hands). [m/s]
@@ -55,7 +66,7 @@ struct HumanInputConfig {
   bool inflate_by_age = true;
   double max_inflation_m = 0.3;       ///< beyond this the inflate policy stops too. [m]
   bool required = true;               ///< before the first message the human counts as stale
-  std::chrono::milliseconds max_future{100};  ///< capture times further ahead of our clock are rejected
+  std::chrono::milliseconds max_future{5};  ///< capture times further ahead of our clock (after the source's offset) are rejected
   double max_radius_m = 0.5;          ///< larger capsule radii are rejected as absurd. [m]
   WorldBox box{Eigen::Vector3d(-2.5, -2.5, -1.5), Eigen::Vector3d(2.5, 2.5, 2.5)};  ///< every endpoint inside (feet stand below the table top)
   human_input::BodyModel body_model = human_input::defaultBodyModel();  ///< for human_keypoints_t
@@ -80,10 +91,28 @@ struct LcmChannels {
   std::string status = "COSMIK_STATUS";
 };
 
+/// An IPv4 address or network.
+struct Ipv4Network {
+  std::uint32_t address = 0;  ///< host byte order, the bits outside the mask zero
+  std::uint32_t mask = 0;     ///< host byte order
+  std::string text;           ///< as configured, for messages
+};
+
 struct LcmConfig {
   std::string url = "udpm://239.255.76.67:7667?ttl=0";
   LcmChannels channels;
   double robot_state_rate_hz = 200.0;  ///< robot_state_t publication rate (>= 100). [Hz]
+  /// Besides processes on this host, who may send to cosmikd (daemon/lcm_io/lcm_input_filter.hpp).
+  std::vector<std::string> accept_interfaces;  ///< every datagram that arrives on these interfaces
+  std::vector<Ipv4Network> accept_peers;       ///< datagrams from these addresses or networks
+};
+
+/// The signed channel of goals, scenes and commands (lcmtypes/operator_mac.hpp).
+struct OperatorConfig {
+  std::string key_file = "/etc/cosmik/operator.key";  ///< resolved against the config file's directory
+  std::chrono::milliseconds max_age{1000};    ///< older publication times (utime) are refused
+  std::chrono::milliseconds max_future{100};  ///< publication times further ahead are refused
+  bool accept_enable_resume = false;          ///< ENABLE and RESUME (they make the arm move); STOP, HOLD, DISABLE always
 };
 
 struct DaemonConfig {
@@ -103,7 +132,7 @@ struct DaemonConfig {
   HumanInputConfig human;
   GoalPolicy goals;
   mppi::Scene static_scene;            ///< obstacles known at start (a scene_t replaces them)
-  bool accept_remote_commands = false; ///< ENABLE/RESUME and goals over LCM; STOP/HOLD/DISABLE always
+  OperatorConfig operator_channel;     ///< `operator:`
   bool require_rt = false;             ///< missing real-time permission is fatal
   bool enable_on_start = true;         ///< enable the motors at start (else wait for ENABLE)
   std::chrono::milliseconds enable_timeout{1000};

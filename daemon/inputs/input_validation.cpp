@@ -46,14 +46,13 @@ std::string checkCapsule(const V3& a, const V3& b, double radius, const HumanInp
   return "";
 }
 
-/// a - b, saturated at the int64 range: an estimator's utime is any int64 on the wire.
+}  // namespace
+
 std::int64_t saturatingSub(std::int64_t a, std::int64_t b) {
   std::int64_t d = 0;
   if (!__builtin_sub_overflow(a, b, &d)) return d;
   return b < 0 ? std::numeric_limits<std::int64_t>::max() : std::numeric_limits<std::int64_t>::min();
 }
-
-}  // namespace
 
 std::int64_t captureMonotonicNs(std::int64_t utime_us, ReceiveTime now) {
   // Clamped before scaling to ns (utime is any int64 on the wire): from arrival back to boot at most.
@@ -189,7 +188,7 @@ std::string checkGoal(const goal_t& msg, const model::RobotDescription& robot, c
   return "";
 }
 
-std::string checkCommand(const command_t& msg, bool accept_remote_commands) {
+std::string checkCommand(const command_t& msg, bool accept_enable_resume) {
   switch (msg.command) {
     case command_t::COMMAND_DISABLE:
     case command_t::COMMAND_HOLD:
@@ -197,7 +196,7 @@ std::string checkCommand(const command_t& msg, bool accept_remote_commands) {
       return "";
     case command_t::COMMAND_ENABLE:
     case command_t::COMMAND_RESUME:
-      return accept_remote_commands ? "" : "command: ENABLE/RESUME over LCM refused (accept_remote_commands is false)";
+      return accept_enable_resume ? "" : "command: ENABLE/RESUME over LCM refused (operator.accept_enable_resume is false)";
     default:
       return "command: " + std::to_string(msg.command) + " is not a COMMAND_*";
   }

@@ -44,8 +44,11 @@ inline constexpr double kStdDevInflation = 3.0;
                                     ReceiveTime now, GoalFrame& out);
 
 /// command_t: a known command; ENABLE and RESUME (they make the arm move) only when the config
-/// accepts remote commands.
-[[nodiscard]] std::string checkCommand(const command_t& msg, bool accept_remote_commands);
+/// accepts them (operator.accept_enable_resume).
+[[nodiscard]] std::string checkCommand(const command_t& msg, bool accept_enable_resume);
+
+/// a - b, saturated at the int64 range: a timestamp is any int64 on the wire.
+[[nodiscard]] std::int64_t saturatingSub(std::int64_t a, std::int64_t b);
 
 /// The capture instant of a frame stamped `utime_us` on the estimator's wall clock, as a
 /// CLOCK_MONOTONIC time: arrival minus the implied transport latency, never after arrival nor

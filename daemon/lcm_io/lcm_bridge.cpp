@@ -3,8 +3,10 @@
 #include <time.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <stdexcept>
+#include <thread>
 
 #include "cosmik/command_t.hpp"
 #include "cosmik/goal_t.hpp"
@@ -45,6 +47,7 @@ std::int32_t faultFlag(FaultReason r) {
     case FaultReason::kVelocityLimit: return status_t::FAULT_VELOCITY_LIMIT;
     case FaultReason::kTorqueLimit: return status_t::FAULT_TORQUE_LIMIT;
     case FaultReason::kNonFiniteCommand: return status_t::FAULT_NONFINITE_COMMAND;
+    case FaultReason::kSecondMaster: return status_t::FAULT_SECOND_MASTER;
   }
   return 0;
 }
@@ -60,10 +63,12 @@ double percentileOf(std::vector<double> v, double fraction) {
 
 }  // namespace
 
-LcmBridge::LcmBridge(const DaemonConfig& config, LcmBridgePorts ports)
+LcmBridge::LcmBridge(const DaemonConfig& config, LcmBridgePorts ports, const lcmtypes::OperatorKey& operator_key)
     : config_(config),
       ports_(ports),
       lcm_(config.lcm.url),
+      operator_gate_(config.operator_channel, operator_key),
+      human_sources_(config.human),
       body_builder_(config.human.body_model),
       human_scratch_(std::make_unique<HumanFrame>()),
       scene_scratch_(std::make_unique<SceneFrame>()),
@@ -77,6 +82,21 @@ LcmBridge::LcmBridge(const DaemonConfig& config, LcmBridgePorts ports)
   lcm_.subscribe(ch.goal, &LcmBridge::onGoal, this)->setQueueCapacity(8);
   lcm_.subscribe(ch.command, &LcmBridge::onCommand, this)->setQueueCapacity(16);
   plan_times_s_.reserve(kPlanTimeWindow);
+
+  const LcmEndpoint endpoint = parseLcmUrl(config.lcm.url);
+  const LcmOrigins origins = resolveOrigins(config.lcm);
+  confineLcmReceiveSocket(endpoint, origins);
+  foreign_ = std::make_unique<ForeignDatagrams>(endpoint, origins);
+  // LCM's receive thread may have taken datagrams before the filter: they are handled (and
+  // dropped, unarmed) here; a bounded number, so a flood cannot hold the start.
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  for (int i = 0; i < 4096 && lcm_.handleTimeout(0) > 0; ++i) {
+  }
+  armed_ = true;
+  std::string from = "this host";
+  for (const std::string& i : config.lcm.accept_interfaces) from += ", interface " + i;
+  for (const Ipv4Network& p : config.lcm.accept_peers) from += ", " + p.text;
+  logInfo("input", "LCM input from %s only", from.c_str());
 }
 
 LcmBridge::~LcmBridge() = default;
@@ -86,6 +106,7 @@ void LcmBridge::run() {
   const std::int64_t status_period_ns = std::chrono::nanoseconds(config_.status_period).count();
   while (!stop_.load(std::memory_order_acquire)) {
     lcm_.handleTimeout(1);
+    drainForeign();
     const std::int64_t now = clockNs(CLOCK_MONOTONIC);
     drainTelemetry();
     if (now >= next_state_ns_ && have_telemetry_ && latest_.pose_known) {
@@ -127,96 +148,144 @@ void LcmBridge::reject(std::uint64_t& counter, const std::string& channel, const
                  static_cast<unsigned long long>(counter));
 }
 
+void LcmBridge::drainForeign() {
+  const LcmChannels& ch = config_.lcm.channels;
+  for (int i = 0; i < 64; ++i) {  // a flood must not hold the LCM thread
+    const std::optional<ForeignDatagram> d = foreign_->next();
+    if (!d) return;
+    ++rejections_.foreign;
+    std::uint64_t* counter = d->channel == ch.goal              ? &rejections_.goals
+                             : d->channel == ch.command         ? &rejections_.commands
+                             : d->channel == ch.scene           ? &rejections_.scenes
+                             : d->channel == ch.human_capsules  ? &rejections_.human_capsules
+                             : d->channel == ch.human_keypoints ? &rejections_.human_keypoints
+                                                                : nullptr;
+    const std::string reason = "from " + d->from + ": " + d->why;
+    if (counter != nullptr) {
+      reject(*counter, d->channel, reason);
+    } else {
+      last_rejection_ = (d->channel.empty() ? std::string("a datagram") : d->channel) + ": " + reason;
+      logRateLimited(LogLevel::kWarning, "input", "refused %s (%llu foreign so far)", last_rejection_.c_str(),
+                     static_cast<unsigned long long>(rejections_.foreign));
+    }
+  }
+}
+
+namespace {
+
+std::string unknownSource(const std::string& source) {
+  return "source: '" + source + "' is not in human.sources";
+}
+
+}  // namespace
+
+std::string LcmBridge::admitHuman(human_capsules_t& caps, ReceiveTime now, bool& follow) {
+  const int source = human_sources_.find(caps.source);
+  if (source < 0) return unknownSource(caps.source);
+  caps.utime = saturatingSub(caps.utime, human_sources_.source(source).clock_offset.count());  // onto this host's clock
+  if (std::string e = checkHumanCapsules(caps, config_.human, now, *human_scratch_); !e.empty()) return e;
+  if (std::string e = human_sources_.accept(source, caps.utime, caps.sequence, human_scratch_->capture_ns); !e.empty()) return e;
+  follow = human_sources_.follow(source, now.monotonic_ns);
+  return "";
+}
+
 void LcmBridge::onHumanCapsules(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
+  if (!armed_) return;
   const ReceiveTime now = receiveTime();
   human_capsules_t msg;
   if (const auto w = lcmtypes::decodeChecked(rbuf->data, static_cast<int>(rbuf->data_size), msg); !w.ok) {
     ++rejections_.undecodable;
     return reject(rejections_.human_capsules, channel, w.reason);
   }
-  if (std::string e = checkHumanCapsules(msg, config_.human, now, *human_scratch_); !e.empty())
-    return reject(rejections_.human_capsules, channel, e);
-  if (std::string e = checkHumanOrder(msg.utime); !e.empty()) return reject(rejections_.human_capsules, channel, e);
+  bool follow = false;
+  if (std::string e = admitHuman(msg, now, follow); !e.empty()) return reject(rejections_.human_capsules, channel, e);
+  if (!follow) return;  // a backup estimator while an earlier one is fresh
   last_human_capture_ns_ = human_scratch_->capture_ns;
   ports_.human_out.writeFromWriter(*human_scratch_);
 }
 
-std::string LcmBridge::checkHumanOrder(std::int64_t utime_us) {
-  // The planner takes the newest frame written: an older one arriving late (a repeat, a
-  // reordering relay) would replace where the person is now with where they were.
-  if (last_human_utime_us_ >= 0 && utime_us <= last_human_utime_us_)
-    return "utime: not newer than the last accepted frame (" + std::to_string(last_human_utime_us_ - utime_us) +
-           " us older: repeated or out of order)";
-  last_human_utime_us_ = utime_us;
-  return "";
-}
-
 void LcmBridge::onHumanKeypoints(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
+  if (!armed_) return;
   const ReceiveTime now = receiveTime();
   human_keypoints_t msg;
   if (const auto w = lcmtypes::decodeChecked(rbuf->data, static_cast<int>(rbuf->data_size), msg); !w.ok) {
     ++rejections_.undecodable;
     return reject(rejections_.human_keypoints, channel, w.reason);
   }
+  // Before the body model: its memory of limbs must hold named estimators' frames only.
+  if (human_sources_.find(msg.source) < 0) return reject(rejections_.human_keypoints, channel, unknownSource(msg.source));
   // Capsules from the body model are checked like an estimator's own capsules.
   human_capsules_t caps;
   if (std::string e = capsulesFromKeypoints(msg, body_builder_, keypoint_scratch_, caps); !e.empty())
     return reject(rejections_.human_keypoints, channel, e);
-  if (std::string e = checkHumanCapsules(caps, config_.human, now, *human_scratch_); !e.empty())
-    return reject(rejections_.human_keypoints, channel, e);
-  if (std::string e = checkHumanOrder(caps.utime); !e.empty()) return reject(rejections_.human_keypoints, channel, e);
+  bool follow = false;
+  if (std::string e = admitHuman(caps, now, follow); !e.empty()) return reject(rejections_.human_keypoints, channel, e);
+  if (!follow) return;
   last_human_capture_ns_ = human_scratch_->capture_ns;
   ports_.human_out.writeFromWriter(*human_scratch_);
 }
 
 void LcmBridge::onScene(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
+  if (!armed_) return;
   const ReceiveTime now = receiveTime();
   scene_t msg;
   if (const auto w = lcmtypes::decodeChecked(rbuf->data, static_cast<int>(rbuf->data_size), msg); !w.ok) {
     ++rejections_.undecodable;
     return reject(rejections_.scenes, channel, w.reason);
   }
+  if (std::string e = admitOperator(rbuf, channel, msg.auth, msg.utime, now); !e.empty()) return reject(rejections_.scenes, channel, e);
   if (std::string e = checkScene(msg, config_.human, now, *scene_scratch_); !e.empty())
     return reject(rejections_.scenes, channel, e);
   last_scene_ns_ = now.monotonic_ns;
   ports_.scene_out.writeFromWriter(*scene_scratch_);
-  logInfo("input", "scene %lld accepted: %d capsules, %d spheres, %d boxes", static_cast<long long>(msg.sequence),
-          msg.n_capsules, msg.n_spheres, msg.n_boxes);
+  logInfo("input", "scene %lld from '%s' accepted: %d capsules, %d spheres, %d boxes", static_cast<long long>(msg.sequence),
+          msg.auth.client.c_str(), msg.n_capsules, msg.n_spheres, msg.n_boxes);
 }
 
 void LcmBridge::onGoal(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
+  if (!armed_) return;
   const ReceiveTime now = receiveTime();
   goal_t msg;
   if (const auto w = lcmtypes::decodeChecked(rbuf->data, static_cast<int>(rbuf->data_size), msg); !w.ok) {
     ++rejections_.undecodable;
     return reject(rejections_.goals, channel, w.reason);
   }
+  if (std::string e = admitOperator(rbuf, channel, msg.auth, msg.utime, now); !e.empty()) return reject(rejections_.goals, channel, e);
   GoalFrame goal;
   if (std::string e = checkGoal(msg, config_.robot, config_.goals, now, goal); !e.empty())
     return reject(rejections_.goals, channel, e);
   last_goal_ns_ = now.monotonic_ns;
   ports_.goal_out.writeFromWriter(goal);
   if (goal.joint_goal)
-    logInfo("goal", "goal %lld accepted: joint target", static_cast<long long>(goal.goal_id));
+    logInfo("goal", "goal %lld from '%s' accepted: joint target", static_cast<long long>(goal.goal_id), msg.auth.client.c_str());
   else
-    logInfo("goal", "goal %lld accepted: TCP to (%.3f, %.3f, %.3f) m, tolerance %.3f m", static_cast<long long>(goal.goal_id),
-            goal.p_world_tcp_m[0], goal.p_world_tcp_m[1], goal.p_world_tcp_m[2], goal.position_tolerance_m);
+    logInfo("goal", "goal %lld from '%s' accepted: TCP to (%.3f, %.3f, %.3f) m, tolerance %.3f m", static_cast<long long>(goal.goal_id),
+            msg.auth.client.c_str(), goal.p_world_tcp_m[0], goal.p_world_tcp_m[1], goal.p_world_tcp_m[2], goal.position_tolerance_m);
 }
 
 void LcmBridge::onCommand(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
+  if (!armed_) return;
+  const ReceiveTime now = receiveTime();
   command_t msg;
   if (const auto w = lcmtypes::decodeChecked(rbuf->data, static_cast<int>(rbuf->data_size), msg); !w.ok) {
     ++rejections_.undecodable;
     return reject(rejections_.commands, channel, w.reason);
   }
-  if (std::string e = checkCommand(msg, config_.accept_remote_commands); !e.empty())
-    return reject(rejections_.commands, channel, e + " (from '" + msg.source + "')");
+  if (std::string e = admitOperator(rbuf, channel, msg.auth, msg.utime, now); !e.empty())
+    return reject(rejections_.commands, channel, e);
+  if (std::string e = checkCommand(msg, config_.operator_channel.accept_enable_resume); !e.empty())
+    return reject(rejections_.commands, channel, e + " (from '" + msg.auth.client + "')");
   OperatorRequest r;
   r.command = static_cast<OperatorCommand>(msg.command);
-  r.sequence = msg.sequence;
-  const std::size_t n = std::min(msg.source.size(), r.source.size() - 1);
-  std::copy_n(msg.source.begin(), n, r.source.begin());
+  r.counter = msg.auth.counter;
+  const std::size_t n = std::min(msg.auth.client.size(), r.client.size() - 1);
+  std::copy_n(msg.auth.client.begin(), n, r.client.begin());
   if (!ports_.commands_out.tryPush(r)) reject(rejections_.commands, channel, "command queue full");
+}
+
+std::string LcmBridge::admitOperator(const lcm::ReceiveBuffer* rbuf, const std::string& channel, const operator_auth_t& auth,
+                                     std::int64_t utime_us, ReceiveTime now) {
+  return operator_gate_.admit(channel, static_cast<const std::uint8_t*>(rbuf->data), rbuf->data_size, auth, utime_us, now);
 }
 
 // ---- outputs ------------------------------------------------------------------------------------
@@ -362,6 +431,20 @@ void LcmBridge::publishStatus() {
   m.contact_brakes = static_cast<std::int64_t>(report_.contact_brakes);
   m.contact_brakes_worse = static_cast<std::int64_t>(report_.contact_brakes_worse);
   m.human_capsules_predicted = report_.human_predicted;
+  m.rejected_foreign = static_cast<std::int64_t>(rejections_.foreign);
+  m.human_source = fit(human_sources_.followedName(), status_t::MAX_STRING_LENGTH);
+  m.human_sequence_gaps = static_cast<std::int64_t>(human_sources_.sequenceGaps());
+  m.can_unexpected_frames = static_cast<std::int64_t>(health.unexpected_frames);
+  m.can_last_unexpected_id = health.last_unexpected_id;
+  // The second master's bus and id, which the loop's fault reason and joint do not carry.
+  if (latest_.fault_reason == FaultReason::kSecondMaster && health.second_master_bus >= 0 &&
+      health.second_master_bus < static_cast<int>(config_.arm.buses.size())) {
+    char id[16];
+    std::snprintf(id, sizeof id, "0x%03X", static_cast<unsigned>(health.second_master_id));
+    m.fault_text = fit(fault_text + ": another master sends command id " + id + " on bus " +
+                           config_.arm.buses[static_cast<std::size_t>(health.second_master_bus)].name,
+                       status_t::MAX_STRING_LENGTH);
+  }
   lcm_.publish(config_.lcm.channels.status, &m);
 }
 

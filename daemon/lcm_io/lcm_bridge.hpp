@@ -17,17 +17,23 @@
 #include "daemon/config/daemon_config.hpp"
 #include "daemon/human_input/capsule_builder.hpp"
 #include "daemon/inputs/keypoint_capsules.hpp"
+#include "daemon/inputs/human_sources.hpp"
 #include "daemon/inputs/input_frames.hpp"
+#include "daemon/inputs/operator_gate.hpp"
 #include "daemon/lcm_io/latency_window.hpp"
+#include "daemon/lcm_io/lcm_input_filter.hpp"
 #include "daemon/lcm_io/operator_command.hpp"
 #include "daemon/planner_loop/plan_report.hpp"
 #include "daemon/torque_loop/telemetry_sample.hpp"
 #include "drivers/arm/arm_io.hpp"
+#include "lcmtypes/operator_mac.hpp"
 #include "rt/periodic_loop.hpp"
 #include "rt/triple_buffer.hpp"
 
 namespace cosmik {
 struct status_t;
+struct human_capsules_t;
+struct operator_auth_t;
 }
 
 namespace cosmik::daemon {
@@ -51,13 +57,16 @@ struct LcmBridgePorts {
 struct RejectionCounters {
   std::uint64_t human_capsules = 0, human_keypoints = 0, scenes = 0, goals = 0, commands = 0;
   std::uint64_t undecodable = 0;  ///< wire check failed (also counted in the type's counter)
+  std::uint64_t foreign = 0;      ///< refused for their origin or as fragments (also counted in the channel's type)
 };
 
 class LcmBridge {
  public:
-  /// Opens LCM at config.lcm.url and subscribes. Throws std::runtime_error when LCM cannot be
-  /// initialised (bad URL, no multicast route).
-  LcmBridge(const DaemonConfig& config, LcmBridgePorts ports);
+  /// Opens LCM at config.lcm.url, subscribes and confines what LCM receives to this host and the
+  /// configured interfaces and peers (lcm_input_filter.hpp); goals, scenes and commands must be
+  /// signed with `operator_key`. Throws std::runtime_error when LCM cannot be initialised (bad
+  /// URL, no multicast route) or confined.
+  LcmBridge(const DaemonConfig& config, LcmBridgePorts ports, const lcmtypes::OperatorKey& operator_key);
   ~LcmBridge();
 
   /// Runs until requestStop(). LCM thread only.
@@ -81,12 +90,17 @@ class LcmBridge {
   void onGoal(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
   void onCommand(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
   void reject(std::uint64_t& counter, const std::string& channel, const std::string& reason);
+  /// Counts and reports the datagrams the input filter refused (a bounded number per call).
+  void drainForeign();
+  /// Checks a human frame's source, moves its capture time onto this host's clock and checks it;
+  /// "" when it may go on (then `follow` says whether the planner uses it).
+  std::string admitHuman(human_capsules_t& caps, ReceiveTime now, bool& follow);
+  /// The operator gate for a goal, scene or command received in `rbuf`.
+  std::string admitOperator(const lcm::ReceiveBuffer* rbuf, const std::string& channel, const operator_auth_t& auth,
+                            std::int64_t utime_us, ReceiveTime now);
 
   void drainTelemetry();
   void publishRobotState();
-  /// "" when a human frame captured at `utime_us` is newer than the last accepted one (then it
-  /// becomes the last), else why not.
-  std::string checkHumanOrder(std::int64_t utime_us);
   void publishPlan(const PlanReport& report);
   [[nodiscard]] std::int64_t wallUs(std::int64_t monotonic_ns) const;
 
@@ -94,6 +108,10 @@ class LcmBridge {
   LcmBridgePorts ports_;
   lcm::LCM lcm_;
   std::atomic<bool> stop_{false};
+  std::unique_ptr<ForeignDatagrams> foreign_;
+  bool armed_ = false;  ///< false until the input filter is attached: messages before are dropped
+  OperatorGate operator_gate_;
+  HumanSources human_sources_;
 
   human_input::CapsuleBuilder body_builder_;
   KeypointScratch keypoint_scratch_;
@@ -103,7 +121,6 @@ class LcmBridge {
   RejectionCounters rejections_;
   std::string last_rejection_;
   std::int64_t last_human_capture_ns_ = -1, last_scene_ns_ = -1, last_goal_ns_ = -1;
-  std::int64_t last_human_utime_us_ = -1;  ///< estimator's capture time of the last accepted frame. [us]
 
   TelemetrySample latest_{};
   bool have_telemetry_ = false;

@@ -20,8 +20,8 @@ enum class OperatorCommand : std::int8_t {  // command_t.COMMAND_* values
 
 struct OperatorRequest {
   OperatorCommand command = OperatorCommand::kHold;
-  std::int64_t sequence = 0;
-  std::array<char, 65> source{};  ///< NUL-terminated command_t.source (at most 64 characters)
+  std::int64_t counter = 0;        ///< command_t.auth.counter
+  std::array<char, 65> client{};  ///< NUL-terminated command_t.auth.client (at most 64 characters)
 };
 
 using OperatorQueue = rt::SpscRing<OperatorRequest, 64>;

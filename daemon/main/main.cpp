@@ -6,7 +6,9 @@
 #include <CLI/CLI.hpp>
 
 #include "daemon/config/daemon_config.hpp"
+#include "daemon/lcm_io/lcm_input_filter.hpp"
 #include "daemon/supervisor/cosmikd.hpp"
+#include "lcmtypes/operator_mac.hpp"
 
 int main(int argc, char** argv) {
   using namespace cosmik::daemon;
@@ -29,9 +31,20 @@ int main(int argc, char** argv) {
   }
   if (require_rt) config.require_rt = true;
   if (check_only) {
-    std::printf("%s: ok (robot %s, %zu motors on %zu bus(es), K=%d T=%d dt=%.3f s, LCM %s)\n", config_path.c_str(),
-                config.robot_yaml.c_str(), config.arm.motors.size(), config.arm.buses.size(), config.planner.samples,
-                config.planner.horizon, config.planner.dt_s, config.lcm.url.c_str());
+    // What start-up would refuse besides the file itself: the key, the LCM url, the named interfaces.
+    try {
+      static_cast<void>(cosmik::lcmtypes::loadOperatorKey(config.operator_channel.key_file, /*require_private=*/true));
+      static_cast<void>(parseLcmUrl(config.lcm.url));
+      static_cast<void>(resolveOrigins(config.lcm));
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "cosmikd: configuration refused: %s: %s\n", config_path.c_str(), e.what());
+      return kExitBadConfig;
+    }
+    std::printf("%s: ok (robot %s, %zu motors on %zu bus(es), K=%d T=%d dt=%.3f s, LCM %s, input from this host%s%s, operator key %s)\n",
+                config_path.c_str(), config.robot_yaml.c_str(), config.arm.motors.size(), config.arm.buses.size(),
+                config.planner.samples, config.planner.horizon, config.planner.dt_s, config.lcm.url.c_str(),
+                config.lcm.accept_interfaces.empty() ? "" : " and named interfaces",
+                config.lcm.accept_peers.empty() ? "" : " and named peers", config.operator_channel.key_file.c_str());
     return kExitOk;
   }
   Cosmikd daemon(std::move(config));

@@ -83,6 +83,8 @@ int Cosmikd::startUp() {
       if (config_.require_rt) throw std::runtime_error("SCHED_FIFO not permitted (needs CAP_SYS_NICE or RLIMIT_RTPRIO) and require_rt is set");
       logWarning("rt", "SCHED_FIFO not permitted: the torque loop runs without real-time priority (set require_rt to make this fatal)");
     }
+    // Before the motors: a daemon that could not be commanded must not take the arm.
+    const lcmtypes::OperatorKey operator_key = lcmtypes::loadOperatorKey(config_.operator_channel.key_file, /*require_private=*/true);
     driver_ = arm::makeArmDriver(config_.arm);
     for (const std::string& w : driver_->warnings()) logWarning("arm", "%s", w.c_str());
 
@@ -101,8 +103,10 @@ int Cosmikd::startUp() {
     torque_periodic_ = std::make_unique<rt::PeriodicLoop>(pc);
     loop_ = std::make_unique<TorqueLoop>(config_.robot.model, config_.gains, config_.torque_loop,
                                          TorqueLoopPorts{*driver_, *plans_, heartbeat_, *states_, *telemetry_});
-    lcm_ = std::make_unique<LcmBridge>(config_, LcmBridgePorts{*humans_, *scenes_, *goals_, *commands_, *telemetry_,
-                                                               *reports_, *torque_periodic_, *driver_, phase_});
+    lcm_ = std::make_unique<LcmBridge>(config_,
+                                       LcmBridgePorts{*humans_, *scenes_, *goals_, *commands_, *telemetry_, *reports_,
+                                                      *torque_periodic_, *driver_, phase_},
+                                       operator_key);
     lcm_thread_ = std::thread([this] {
       rt::ThreadConfig tc;
       tc.name = "cosmik-lcm";
@@ -206,11 +210,16 @@ bool Cosmikd::supervise(Clock::time_point now) {
 }
 
 void Cosmikd::handle(const OperatorRequest& r) {
-  logInfo("command", "%s #%lld from '%s'", toString(r.command), static_cast<long long>(r.sequence), r.source.data());
+  logInfo("command", "%s #%lld from '%s'", toString(r.command), static_cast<long long>(r.counter), r.client.data());
   switch (r.command) {
     case OperatorCommand::kEnable: enableMotors(); break;
     case OperatorCommand::kDisable:
       planner_thread_->requestAbandon();
+      if (!config_.arm.brakes) {  // motors off would drop the arm
+        logWarning("command", "DISABLE: the arm has no brakes (arm.brakes: false): stopping and holding instead");
+        planner_thread_->requestPause();
+        break;
+      }
       loop_->requestDisableFromNonRT();
       break;
     case OperatorCommand::kHold:

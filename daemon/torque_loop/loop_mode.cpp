@@ -25,6 +25,7 @@ const char* toString(FaultReason reason) noexcept {
     case FaultReason::kVelocityLimit: return "velocity_limit";
     case FaultReason::kTorqueLimit: return "torque_limit";
     case FaultReason::kNonFiniteCommand: return "non_finite_command";
+    case FaultReason::kSecondMaster: return "second_master";
   }
   return "unknown";
 }

@@ -23,6 +23,7 @@ enum class FaultReason : std::uint8_t {
   kVelocityLimit,       ///< measured |velocity| above its limit by more than the fault margin
   kTorqueLimit,         ///< measured |torque| above its limit by more than the fault margin
   kNonFiniteCommand,    ///< the computed command was not finite (last-line guard, never expected)
+  kSecondMaster,        ///< another master sends this arm's command ids on a bus (fault_joint: whose)
 };
 
 enum class PlanRejectReason : std::uint8_t {

@@ -164,6 +164,8 @@ void TorqueLoop::checkFaults() noexcept {
   if (mode_ == LoopMode::kFault || mode_ == LoopMode::kDisabled) return;
   if (failed_exchanges_in_row_ >= config_.missed_reply_limit) return enterFault(FaultReason::kExchangeFailed, -1);
   if (health_.bus_off) return enterFault(FaultReason::kBusOff, -1);
+  // Two masters command the motors in turn: neither controls the arm. Stop while we still can.
+  if (health_.second_master_joint >= 0) return enterFault(FaultReason::kSecondMaster, health_.second_master_joint);
   for (int j = 0; j < n_; ++j)
     if (feedback_.fault[j]) return enterFault(FaultReason::kMotorFault, j);
   for (int j = 0; j < n_; ++j)

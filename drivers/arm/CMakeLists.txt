@@ -3,6 +3,7 @@ add_library(cosmik_arm STATIC
   arm_driver_config.cpp
   bus_load.cpp
   make_bus.cpp
+  master_filter.cpp
   arm_driver.cpp)
 target_include_directories(cosmik_arm PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(cosmik_arm PUBLIC cosmik_can cosmik_motor cosmik_rt yaml-cpp PRIVATE cosmik_model)

@@ -8,6 +8,7 @@
 
 #include "drivers/arm/bus_load.hpp"
 #include "drivers/arm/make_bus.hpp"
+#include "drivers/arm/master_filter.hpp"
 #include "drivers/motor/damiao_status.hpp"
 #include "drivers/motor/mit_codec.hpp"
 #include "rt/monotonic_clock.hpp"
@@ -24,10 +25,21 @@ bool finiteCommand(const JointCommand& c, std::size_t j) {
 
 char hexDigit(unsigned x) { return "0123456789ABCDEF"[x & 0xF]; }
 
+/// "0x001", or eight digits for an id beyond 12 bits.
+std::string describeId(std::uint32_t id) {
+  std::string s = "0x";
+  for (int shift = id > 0xFFF ? 28 : 8; shift >= 0; shift -= 4) s += hexDigit(id >> shift);
+  return s;
+}
+
 }  // namespace
 
 ArmDriver::ArmDriver(ArmDriverConfig config, std::vector<std::unique_ptr<can::CanBus>> buses)
-    : config_(std::move(config)), buses_(std::move(buses)) {
+    : ArmDriver(config, std::move(buses), lockBuses(config)) {}
+
+ArmDriver::ArmDriver(ArmDriverConfig config, std::vector<std::unique_ptr<can::CanBus>> buses,
+                     std::vector<can::BusMasterLock> master_locks)
+    : config_(std::move(config)), master_locks_(std::move(master_locks)), buses_(std::move(buses)) {
   validate(config_, "arm");
   if (buses_.size() != config_.buses.size())
     throw std::invalid_argument("arm: " + std::to_string(config_.buses.size()) + " buses configured, " +
@@ -55,15 +67,27 @@ bool ArmDriver::sendFrame(int joint, const std::array<std::uint8_t, 8>& payload)
   return false;
 }
 
+void ArmDriver::noteUnexpected(const can::CanFrame& f) {
+  // One writer (the exchanging thread): a plain add, no read-modify-write on the bus.
+  unexpected_frames_.store(unexpected_frames_.load(std::memory_order_relaxed) + 1, std::memory_order_relaxed);
+  last_unexpected_id_.store(can::kernelId(f), std::memory_order_relaxed);
+}
+
 void ArmDriver::handleFrame(int bus, const can::CanFrame& f, bool fresh) {
   for (int j : joints_on_bus_[static_cast<std::size_t>(bus)]) {
     const auto sj = static_cast<std::size_t>(j);
     const MotorConfig& m = config_.motors[sj];
+    // No transport hands a node its own frames back (receive_own is off): this command came
+    // from another master, and the motor obeys whichever spoke last.
+    if (f.id == m.command_id && f.extended == (m.command_id > can::kMaxStandardId)) {
+      if (second_master_joint_.load(std::memory_order_relaxed) < 0) second_master_joint_.store(j, std::memory_order_relaxed);
+      return;
+    }
     if (f.id != m.reply_id || f.extended != (m.reply_id > can::kMaxStandardId)) continue;
     const auto reply = can::decodeReply(std::span<const std::uint8_t>(f.data.data(), f.len), m.family, m.ranges);
     // Damiao puts the low nibble of the motor's id in byte 0; a mismatch is a wiring/config error.
     if (!reply || (m.family == can::MotorFamily::kDamiao && reply->motor_id != (m.command_id & 0x0F))) {
-      ++unexpected_frames_;
+      noteUnexpected(f);
       return;
     }
     latest_.q_rad[sj] = m.direction * reply->p_rad / m.gear_ratio + m.offset_rad;
@@ -89,19 +113,24 @@ void ArmDriver::handleFrame(int bus, const can::CanFrame& f, bool fresh) {
     }
     return;
   }
-  ++unexpected_frames_;
+  noteUnexpected(f);
 }
 
-void ArmDriver::collect(Clock::time_point deadline, bool fresh, bool stop_when_all) {
+void ArmDriver::collect(Clock::time_point wait_until, Clock::time_point deadline, bool fresh, bool stop_when_all) {
   for (std::size_t b = 0; b < buses_.size(); ++b) {
     for (;;) {
       int pending = 0;
       for (int j : joints_on_bus_[b]) pending += waiting_[static_cast<std::size_t>(j)] ? 1 : 0;
       if (stop_when_all && pending == 0) break;
       const int max = stop_when_all ? std::min(pending, kRxBatch) : kRxBatch;
-      const int n = buses_[b]->receive(rx_.data(), max, deadline);
+      const int n = buses_[b]->receive(rx_.data(), max, wait_until);
       for (int i = 0; i < n; ++i) handleFrame(static_cast<int>(b), rx_[static_cast<std::size_t>(i)], fresh);
-      if (n == 0 || (n < max && Clock::now() >= deadline)) break;
+      // A full batch says more may be queued, a short one that nothing more came by wait_until
+      // (or a receive error: retried while there is time). Checked after every batch, full or
+      // not: frames that keep coming (a flood of foreign ones) cannot hold the caller past the
+      // deadline.
+      const Clock::time_point now = Clock::now();
+      if (n == 0 || now >= deadline || (n < max && now >= wait_until)) break;
     }
   }
 }
@@ -121,8 +150,9 @@ bool ArmDriver::exchange(const JointCommand& command, JointFeedback& feedback) {
 bool ArmDriver::exchange(const JointCommand& command, JointFeedback& feedback, Clock::time_point deadline) {
   latest_.t_ns = rt::MonotonicClock::now().time_since_epoch().count();
   // Replies that came in after the previous deadline: keep their values, but they are not fresh.
+  // Only what is queued, and not past this exchange's deadline whatever keeps coming.
   waiting_.fill(false);
-  collect(Clock::time_point{}, false, false);
+  collect(Clock::time_point{}, deadline, false, false);
   latest_.fresh.fill(false);
 
   int sent = 0;
@@ -153,7 +183,7 @@ bool ArmDriver::exchange(const JointCommand& command, JointFeedback& feedback, C
     }
   }
 
-  collect(deadline, true, true);
+  collect(deadline, deadline, true, true);
 
   for (int j = 0; j < dof(); ++j) {
     const auto sj = static_cast<std::size_t>(j);
@@ -173,9 +203,7 @@ bool ArmDriver::exchange(const JointCommand& command, JointFeedback& feedback, C
 
 std::string ArmDriver::describe(int joint) const {
   const MotorConfig& m = config_.motors[static_cast<std::size_t>(joint)];
-  std::string id = "0x";
-  for (int shift = m.command_id > 0xFFF ? 28 : 8; shift >= 0; shift -= 4) id += hexDigit(m.command_id >> shift);
-  return (m.joint.empty() ? "joint " + std::to_string(joint) : m.joint) + " (motor " + id + " on " +
+  return (m.joint.empty() ? "joint " + std::to_string(joint) : m.joint) + " (motor " + describeId(m.command_id) + " on " +
          config_.buses[static_cast<std::size_t>(m.bus)].name + ")";
 }
 
@@ -184,6 +212,7 @@ bool ArmDriver::enableAll(std::chrono::milliseconds timeout) {
   after_exchange_ = false;
   repeat_disable_ = false;
   latched_fault_.fill(false);
+  second_master_joint_.store(-1, std::memory_order_relaxed);
   latest_.consecutive_missed.fill(0);
   latest_.fresh.fill(false);
   expect_enabled_ = false;
@@ -197,7 +226,15 @@ bool ArmDriver::enableAll(std::chrono::milliseconds timeout) {
     latest_.fresh.fill(false);
     for (int j = 0; j < dof(); ++j)
       if (sendFrame(j, can::enableFrame())) waiting_[static_cast<std::size_t>(j)] = true;
-    collect(std::min(give_up, round_start + kEnableRound), true, true);
+    const Clock::time_point round_end = std::min(give_up, round_start + kEnableRound);
+    collect(round_end, round_end, true, true);
+    if (const int j = second_master_joint_.load(std::memory_order_relaxed); j >= 0) {
+      const MotorConfig& m = config_.motors[static_cast<std::size_t>(j)];
+      last_error_ = "enable refused: another master sends command id " + describeId(m.command_id) + " on bus " +
+                    config_.buses[static_cast<std::size_t>(m.bus)].name + " (to " +
+                    (m.joint.empty() ? "joint " + std::to_string(j) : m.joint) + "); two masters would fight over the motors";
+      return false;
+    }
     bool all = true;
     for (int j = 0; j < dof(); ++j) {
       const auto sj = static_cast<std::size_t>(j);
@@ -259,7 +296,8 @@ void ArmDriver::disableAll() {
     latest_.fresh.fill(false);
     for (int j = 0; j < dof(); ++j)
       if (!off[static_cast<std::size_t>(j)] && sendFrame(j, can::disableFrame())) waiting_[static_cast<std::size_t>(j)] = true;
-    collect(std::min(give_up, round_start + kDisableRound), true, true);
+    const Clock::time_point round_end = std::min(give_up, round_start + kDisableRound);
+    collect(round_end, round_end, true, true);
     bool all = true;
     for (int j = 0; j < dof(); ++j) {
       const auto sj = static_cast<std::size_t>(j);
@@ -288,13 +326,25 @@ BusHealth ArmDriver::health() const {
     h.error_frames += s.error_frames;
     h.tx_dropped += s.tx_dropped;
   }
+  h.unexpected_frames = unexpected_frames_.load(std::memory_order_relaxed);
+  h.last_unexpected_id = last_unexpected_id_.load(std::memory_order_relaxed);
+  if (const int j = second_master_joint_.load(std::memory_order_relaxed); j >= 0) {
+    const MotorConfig& m = config_.motors[static_cast<std::size_t>(j)];
+    h.second_master_joint = j;
+    h.second_master_bus = m.bus;
+    h.second_master_id = m.command_id;
+  }
   return h;
 }
 
 std::unique_ptr<ArmDriver> makeArmDriver(const ArmDriverConfig& config) {
+  // The locks first: a second master is refused naming the first before it opens anything (on
+  // the loopback bus it would otherwise fail on its node's port, which names nobody).
+  std::vector<can::BusMasterLock> locks = lockBuses(config);
   std::vector<std::unique_ptr<can::CanBus>> buses;
-  for (const BusConfig& b : config.buses) buses.push_back(makeBus(b.uri, b.fd()));
-  return std::make_unique<ArmDriver>(config, std::move(buses));
+  for (std::size_t b = 0; b < config.buses.size(); ++b)
+    buses.push_back(makeBus(config.buses[b].uri, config.buses[b].fd(), masterFilter(config, static_cast<int>(b))));
+  return std::make_unique<ArmDriver>(config, std::move(buses), std::move(locks));
 }
 
 }  // namespace cosmik::arm

@@ -125,8 +125,9 @@ void validate(const ArmDriverConfig& c, const std::string& where) {
 
 ArmDriverConfig loadArmDriverConfig(const YAML::Node& arm, const std::string& where) {
   if (!arm || !arm.IsMap()) fail(where, "must be a map");
-  checkKeys(arm, where, {"period_us", "reply_deadline_us", "bus_load", "bus_load_limit", "buses", "motors"});
+  checkKeys(arm, where, {"period_us", "reply_deadline_us", "bus_load", "bus_load_limit", "brakes", "buses", "motors"});
   ArmDriverConfig c;
+  if (arm["brakes"]) c.brakes = read<bool>(arm["brakes"], where + ".brakes", "true or false");
   c.period = readMicroseconds(arm, "period_us", where, 1000);
   c.reply_deadline = readMicroseconds(arm, "reply_deadline_us", where, 800);
   if (arm["bus_load"]) {

@@ -45,10 +45,13 @@ struct ArmDriverConfig {
   std::chrono::microseconds reply_deadline{800};   ///< replies expected within this after sending
   BusLoadPolicy bus_load_policy = BusLoadPolicy::kReject;
   double bus_load_limit = 1.0;        ///< worst-case busy time / period above which the policy acts
+  /// Holding brakes keep the arm where it is when the motors are off. Without them a disabled
+  /// arm falls, so DISABLE over LCM stops and holds instead.
+  bool brakes = false;
 };
 
 /// Reads the `arm` map of a YAML document (format: drivers/arm/panda_sim_arm.yaml). Keys:
-/// period_us, reply_deadline_us, bus_load (reject|warn), bus_load_limit, buses[] {name, uri,
+/// period_us, reply_deadline_us, bus_load (reject|warn), bus_load_limit, brakes, buses[] {name, uri,
 /// bitrate, data_bitrate (0/absent: classic)}, motors[] {joint, bus (name), command_id,
 /// reply_id, model (AK80-9, AK70-10, DM4310, DM4340, DM8009) and/or ranges {p_max_rad,
 /// v_max_rad_s, t_max_nm, kp_max, kd_max} (symmetric, override the model's), family

@@ -39,6 +39,18 @@ struct BusHealth {
   bool bus_off = false;
   std::uint64_t error_frames = 0;
   std::uint64_t tx_dropped = 0;
+  /// Data frames that reached the driver but belong to no motor (an id no motor uses, a reply of
+  /// the wrong length or with another motor's id inside), since start.
+  std::uint64_t unexpected_frames = 0;
+  /// Identifier of the newest of them, kernel form (bit 31, CAN_EFF_FLAG, set for a 29-bit id);
+  /// -1: none yet.
+  std::int64_t last_unexpected_id = -1;
+  /// Another master drives the motors: a frame with the command id of this joint's motor came
+  /// in, which this driver did not send (its own never come back). -1: none since the last
+  /// enableAll.
+  int second_master_joint = -1;
+  int second_master_bus = -1;          ///< the bus it came on (index into the arm's buses)
+  std::uint32_t second_master_id = 0;  ///< the command id it carried
 };
 
 class ArmIo {

@@ -31,7 +31,7 @@ std::shared_ptr<can::InProcessMedium> inProcessMedium(const std::string& name) {
   return m;
 }
 
-std::unique_ptr<can::CanBus> makeBus(const std::string& uri, bool fd) {
+std::unique_ptr<can::CanBus> makeBus(const std::string& uri, bool fd, const can::ReceiveFilter& filter) {
   const auto colon = uri.find(':');
   if (colon == std::string::npos) badUri(uri, "no transport");
   const std::string kind = uri.substr(0, colon);
@@ -41,9 +41,10 @@ std::unique_ptr<can::CanBus> makeBus(const std::string& uri, bool fd) {
     can::SocketCanOptions o;
     o.interface = rest;
     o.fd = fd;
+    o.filter = filter;
     return std::make_unique<can::SocketCanBus>(o);
   }
-  if (kind == "inprocess") return std::make_unique<can::InProcessBus>(inProcessMedium(rest), uri);
+  if (kind == "inprocess") return std::make_unique<can::InProcessBus>(inProcessMedium(rest), uri, false, filter);
   if (kind == "loopback") {
     const auto c2 = rest.rfind(':');
     const auto slash = rest.rfind('/');
@@ -56,9 +57,30 @@ std::unique_ptr<can::CanBus> makeBus(const std::string& uri, bool fd) {
     if (o.bus_name.empty()) badUri(uri, "empty name");
     if (o.node_count < 2 || o.node_count > can::kLoopbackMaxNodes || o.node_index >= o.node_count)
       badUri(uri, "need 0 <= INDEX < COUNT, 2 <= COUNT <= " + std::to_string(can::kLoopbackMaxNodes));
+    o.filter = filter;
     return std::make_unique<can::LoopbackBus>(o);
   }
   badUri(uri, "unknown transport '" + kind + "'");
+}
+
+std::string busMedium(const std::string& uri) {
+  if (uri.rfind("socketcan:", 0) == 0) return uri.substr(10);
+  if (uri.rfind("loopback:", 0) == 0) return uri.substr(0, uri.rfind(':'));  // every node of the bus
+  return "";
+}
+
+std::vector<can::BusMasterLock> lockBuses(const ArmDriverConfig& config) {
+  std::vector<can::BusMasterLock> locks;
+  for (const BusConfig& b : config.buses) {
+    const std::string medium = busMedium(b.uri);
+    if (medium.empty()) continue;
+    try {
+      locks.emplace_back(medium);
+    } catch (const can::BusLockedError& e) {
+      throw can::BusLockedError("bus " + b.name + ": " + e.what(), e.holderPid());
+    }
+  }
+  return locks;
 }
 
 }  // namespace cosmik::arm

@@ -45,10 +45,12 @@ class CanBus {
   // full or the frame is invalid for this bus. No allocation, no exception.
   [[nodiscard]] virtual bool send(const CanFrame& frame) = 0;
 
-  // Collects data frames into out[0..max) until `max` have arrived or `deadline` passes, and
-  // returns how many. A deadline in the past drains what is already queued without waiting.
-  // Error frames met on the way are decoded into stats() and the error-event queue, not
-  // returned. No allocation, no exception.
+  // Collects data frames that pass the bus's receive filter (receive_filter.hpp) into
+  // out[0..max) until `max` have arrived or `deadline` passes, and returns how many. A deadline
+  // in the past drains what is already queued without waiting. Error frames met on the way are
+  // decoded into stats() and the error-event queue, not returned. Frames it reads and does not
+  // return end a call only by the clock: past the deadline it reads at most `max` more of them
+  // (skipped_frames.hpp), so a flood cannot hold the caller. No allocation, no exception.
   [[nodiscard]] virtual int receive(CanFrame* out, int max,
                                     std::chrono::steady_clock::time_point deadline) = 0;
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "drivers/can/skipped_frames.hpp"
 #include "drivers/can/socket_util.hpp"
 
 namespace cosmik::can {
@@ -18,6 +19,8 @@ void InProcessMedium::detach(InProcessBus* ep) {
 }
 
 void InProcessMedium::deliverLocked(InProcessBus& to, const Entry& e) {
+  // Filtered on delivery, as the kernel does: a refused frame takes no room in the queue.
+  if (e.error ? !to.filter_.passesError(e.frame.id & CAN_ERR_MASK) : !to.filter_.passes(e.frame)) return;
   if (to.size_ == to.queue_.size()) {
     to.counters_.addRxDropped();  // receiver overrun, as a full socket queue would drop
     return;
@@ -44,10 +47,11 @@ void InProcessMedium::setTransmitBufferFull(bool full) {
 }
 
 InProcessBus::InProcessBus(std::shared_ptr<InProcessMedium> medium, std::string name,
-                           bool receive_own)
+                           bool receive_own, ReceiveFilter filter)
     : medium_(std::move(medium)),
       name_(std::move(name)),
       receive_own_(receive_own),
+      filter_(std::move(filter)),
       queue_(std::max<std::size_t>(1, medium_->queueCapacity())) {
   medium_->attach(this);
 }
@@ -78,6 +82,7 @@ bool InProcessBus::send(const CanFrame& frame) {
 
 int InProcessBus::receive(CanFrame* out, int max, std::chrono::steady_clock::time_point deadline) {
   int count = 0;
+  detail::SkippedFrames skipped(max, deadline);
   std::unique_lock lock(medium_->mutex_);
   while (count < max) {
     if (size_ == 0) {
@@ -95,6 +100,7 @@ int InProcessBus::receive(CanFrame* out, int max, std::chrono::steady_clock::tim
       CanErrorEvent ev = decodeErrorFrame(ef);
       ev.timestamp = e.frame.rx_timestamp;
       counters_.onErrorEvent(ev);
+      if (skipped.endCall()) break;
       continue;
     }
     out[count++] = e.frame;

@@ -1,7 +1,8 @@
 #pragma once
 // In-memory CAN medium for unit tests: several InProcessBus endpoints attached to one
 // InProcessMedium see each other's frames with the same semantics as the other buses (every
-// frame reaches every other endpoint, not the sender unless receive_own, per-sender order kept).
+// frame reaches every other endpoint, not the sender unless receive_own, per-sender order kept,
+// the receive filter applied with SocketCAN's rules).
 // The medium can inject error frames and a full transmit buffer, so the layers above can be
 // tested against bus-off, ACK errors and ENOBUFS. Uses a mutex and condition variables; it is
 // a test fixture, not a real-time transport.
@@ -18,6 +19,7 @@
 
 #include "drivers/can/bus_counters.hpp"
 #include "drivers/can/can_bus.hpp"
+#include "drivers/can/receive_filter.hpp"
 
 namespace cosmik::can {
 
@@ -57,7 +59,9 @@ class InProcessMedium {
 
 class InProcessBus final : public CanBus {
  public:
-  InProcessBus(std::shared_ptr<InProcessMedium> medium, std::string name, bool receive_own = false);
+  // `filter`: what reaches receive(), applied as SocketCAN's kernel filter would.
+  InProcessBus(std::shared_ptr<InProcessMedium> medium, std::string name, bool receive_own = false,
+               ReceiveFilter filter = {});
   ~InProcessBus() override;
 
   [[nodiscard]] bool send(const CanFrame& frame) override;
@@ -72,6 +76,7 @@ class InProcessBus final : public CanBus {
   std::shared_ptr<InProcessMedium> medium_;
   std::string name_;
   bool receive_own_;
+  ReceiveFilter filter_;
   // Ring of pending entries, guarded by medium_->mutex_; sized once at construction.
   std::vector<InProcessMedium::Entry> queue_;
   std::size_t head_ = 0;

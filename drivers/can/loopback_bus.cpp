@@ -1,14 +1,17 @@
 #include "drivers/can/loopback_bus.hpp"
 
 #include <arpa/inet.h>
+#include <linux/filter.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <system_error>
+#include <vector>
 
 #include "drivers/can/loopback_datagram.hpp"
+#include "drivers/can/skipped_frames.hpp"
 #include "drivers/can/socket_util.hpp"
 
 namespace cosmik::can {
@@ -24,6 +27,36 @@ sockaddr_in loopbackAddr(std::uint16_t port) {
 
 [[noreturn]] void fail(int err, const std::string& who, const std::string& what) {
   throw std::system_error(err, std::generic_category(), "loopback bus " + who + ": " + what);
+}
+
+std::uint32_t byteSwapped(std::uint32_t v) { return __builtin_bswap32(v); }
+
+/// The kernel's half of `filter` on a loopback socket: a well-formed datagram passes when an
+/// entry matches its id and format. Anything else the kernel cannot judge (short, another magic)
+/// goes up, so receive() counts it as invalid. A UDP socket's filter sees the UDP header first.
+std::vector<sock_filter> kernelProgram(const ReceiveFilter& filter) {
+  constexpr std::uint32_t kUdp = 8, kKeep = 0xffffffff, kDrop = 0;
+  constexpr std::uint32_t kFlags = kUdp + 3, kId = kUdp + 6;  // loopback_datagram.hpp's layout
+  std::vector<sock_filter> p;
+  p.push_back(BPF_STMT(BPF_LD | BPF_W | BPF_LEN, 0));
+  p.push_back(BPF_JUMP(BPF_JMP | BPF_JGE | BPF_K, kUdp + kLoopbackHeaderBytes, 1, 0));
+  p.push_back(BPF_STMT(BPF_RET | BPF_K, kKeep));
+  p.push_back(BPF_STMT(BPF_LD | BPF_H | BPF_ABS, kUdp));
+  p.push_back(BPF_JUMP(BPF_JMP | BPF_JEQ | BPF_K, ('C' << 8) | 'K', 1, 0));
+  p.push_back(BPF_STMT(BPF_RET | BPF_K, kKeep));
+  for (const CanIdFilter& f : filter.ids) {
+    const std::uint32_t significant = f.mask & (f.extended ? kMaxExtendedId : kMaxStandardId);
+    // Each entry's jumps stay inside it: any number of entries fits the 8-bit offsets.
+    p.push_back(BPF_STMT(BPF_LD | BPF_B | BPF_ABS, kFlags));
+    p.push_back(BPF_STMT(BPF_ALU | BPF_AND | BPF_K, 1));  // bit 0: extended
+    p.push_back(BPF_JUMP(BPF_JMP | BPF_JEQ | BPF_K, f.extended ? 1u : 0u, 0, 4));
+    p.push_back(BPF_STMT(BPF_LD | BPF_W | BPF_ABS, kId));  // little-endian on the wire: loads byte-swapped
+    p.push_back(BPF_STMT(BPF_ALU | BPF_AND | BPF_K, byteSwapped(significant)));
+    p.push_back(BPF_JUMP(BPF_JMP | BPF_JEQ | BPF_K, byteSwapped(f.id & significant), 0, 1));
+    p.push_back(BPF_STMT(BPF_RET | BPF_K, kKeep));
+  }
+  p.push_back(BPF_STMT(BPF_RET | BPF_K, kDrop));
+  return p;
 }
 
 }  // namespace
@@ -57,6 +90,12 @@ LoopbackBus::LoopbackBus(LoopbackOptions options) : options_(std::move(options))
     }
     if (const int err = detail::enableRxMetadata(fd_); err != 0) {
       fail(err, name_, "setsockopt(SO_TIMESTAMPNS/SO_RXQ_OVFL) failed");
+    }
+    if (!options_.filter.ids.empty()) {  // before bind: nothing unfiltered can queue
+      const std::vector<sock_filter> program = kernelProgram(options_.filter);
+      const sock_fprog prog{static_cast<unsigned short>(program.size()), const_cast<sock_filter*>(program.data())};
+      if (::setsockopt(fd_, SOL_SOCKET, SO_ATTACH_FILTER, &prog, sizeof(prog)) != 0)
+        fail(errno, name_, "setsockopt(SO_ATTACH_FILTER) failed");
     }
     const sockaddr_in self = loopbackAddr(port());
     if (::bind(fd_, reinterpret_cast<const sockaddr*>(&self), sizeof(self)) != 0) {
@@ -111,6 +150,7 @@ bool LoopbackBus::send(const CanFrame& frame) {
 
 int LoopbackBus::receive(CanFrame* out, int max, std::chrono::steady_clock::time_point deadline) {
   int count = 0;
+  detail::SkippedFrames skipped(max, deadline);
   while (count < max) {
     std::uint8_t buf[kLoopbackMaxDatagramBytes + 1];  // one spare byte to detect oversize datagrams
     sockaddr_in from{};
@@ -144,9 +184,13 @@ int LoopbackBus::receive(CanFrame* out, int max, std::chrono::steady_clock::time
         !parseLoopbackDatagram({buf, static_cast<std::size_t>(n)}, f, sender_index) ||
         sender_index != sender) {
       counters_.addRxInvalid();
+      if (skipped.endCall()) break;
       continue;
     }
-    if (sender == options_.node_index && !options_.receive_own) continue;
+    if ((sender == options_.node_index && !options_.receive_own) || !options_.filter.passes(f)) {
+      if (skipped.endCall()) break;
+      continue;
+    }
     f.rx_timestamp = meta.timestamp;
     out[count++] = f;
   }

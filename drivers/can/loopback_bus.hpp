@@ -12,7 +12,10 @@
 //  - a node does not see its own frames unless `receive_own` (like CAN_RAW_RECV_OWN_MSGS), in
 //    which case it also sends the datagram to its own port;
 //  - per-sender order is kept: loopback UDP between two sockets is delivered in order;
-//  - classic and FD frames travel alike (10-byte header + up to 64 data bytes).
+//  - classic and FD frames travel alike (10-byte header + up to 64 data bytes);
+//  - the receive filter is applied on arrival, with SocketCAN's rules (receive_filter.hpp): by
+//    the kernel, as a socket filter (classic BPF) on the datagram's id, so frames it refuses
+//    never queue and a flood of them cannot delay a reply, as on SocketCAN; and in receive().
 // Only 127.0.0.1 is ever bound or addressed, and datagrams from any other address or from a
 // port outside this bus are discarded, so nothing leaves the machine and strays are ignored.
 // Multicast is deliberately not used (it can leave the host if the routes allow it).
@@ -26,6 +29,7 @@
 
 #include "drivers/can/bus_counters.hpp"
 #include "drivers/can/can_bus.hpp"
+#include "drivers/can/receive_filter.hpp"
 
 namespace cosmik::can {
 
@@ -38,6 +42,9 @@ struct LoopbackOptions {
   int node_index = 0;             // this node, 0..node_count-1
   bool receive_own = false;       // also receive the frames this node sends
   int receive_buffer_bytes = 0;   // SO_RCVBUF (0: kernel default)
+  // What reaches receive(): applied on arrival as SocketCAN's kernel filter would (this bus
+  // carries no error frames). Default: every frame.
+  ReceiveFilter filter;
 };
 
 // Deterministic base port for a bus name: FNV-1a hash onto 20000 + 16·k, k in [0, 512), i.e.

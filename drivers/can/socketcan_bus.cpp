@@ -10,7 +10,9 @@
 #include <cerrno>
 #include <cstring>
 #include <system_error>
+#include <vector>
 
+#include "drivers/can/skipped_frames.hpp"
 #include "drivers/can/socket_util.hpp"
 
 namespace cosmik::can {
@@ -51,10 +53,10 @@ SocketCanBus::SocketCanBus(SocketCanOptions options) : options_(std::move(option
       }
     }
 
-    if (!options_.filters.empty()) {
+    if (!options_.filter.ids.empty()) {
       std::vector<can_filter> kf;
-      kf.reserve(options_.filters.size());
-      for (const CanIdFilter& f : options_.filters) {
+      kf.reserve(options_.filter.ids.size());
+      for (const CanIdFilter& f : options_.filter.ids) {
         const canid_t fmt = f.extended ? CAN_EFF_FLAG : 0;
         const canid_t idmask = f.extended ? CAN_EFF_MASK : CAN_SFF_MASK;
         // Format and RTR bits are part of the mask so only data frames of that format pass.
@@ -66,7 +68,7 @@ SocketCanBus::SocketCanBus(SocketCanOptions options) : options_(std::move(option
       }
     }
 
-    const can_err_mask_t err_mask = options_.error_mask & CAN_ERR_MASK;
+    const can_err_mask_t err_mask = options_.filter.error_classes & CAN_ERR_MASK;
     if (::setsockopt(fd_, SOL_CAN_RAW, CAN_RAW_ERR_FILTER, &err_mask, sizeof(err_mask)) != 0) {
       fail(errno, ifn, "setsockopt(CAN_RAW_ERR_FILTER) failed");
     }
@@ -137,6 +139,7 @@ bool SocketCanBus::send(const CanFrame& frame) {
 
 int SocketCanBus::receive(CanFrame* out, int max, std::chrono::steady_clock::time_point deadline) {
   int count = 0;
+  detail::SkippedFrames skipped(max, deadline);
   while (count < max) {
     canfd_frame kf;
     detail::RxMeta meta;
@@ -155,6 +158,7 @@ int SocketCanBus::receive(CanFrame* out, int max, std::chrono::steady_clock::tim
     if ((flags & MSG_TRUNC) != 0 || (n != static_cast<ssize_t>(CAN_MTU) &&
                                      n != static_cast<ssize_t>(CANFD_MTU))) {
       counters_.addRxInvalid();
+      if (skipped.endCall()) break;
       continue;
     }
     if ((kf.can_id & CAN_ERR_FLAG) != 0) {
@@ -163,11 +167,13 @@ int SocketCanBus::receive(CanFrame* out, int max, std::chrono::steady_clock::tim
       CanErrorEvent ev = decodeErrorFrame(ef);
       ev.timestamp = meta.timestamp;
       counters_.onErrorEvent(ev);
+      if (skipped.endCall()) break;
       continue;
     }
     CanFrame& f = out[count];
     if (!fromKernel(kf, n == static_cast<ssize_t>(CANFD_MTU), f)) {
       counters_.addRxInvalid();
+      if (skipped.endCall()) break;
       continue;
     }
     f.rx_timestamp = meta.timestamp;

@@ -5,31 +5,22 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
-#include <vector>
 
 #include "drivers/can/bus_counters.hpp"
 #include "drivers/can/can_bus.hpp"
+#include "drivers/can/receive_filter.hpp"
 
 namespace cosmik::can {
-
-// Kernel acceptance filter: a frame passes if (frame_id & mask) == (id & mask) and its
-// format (standard/extended) matches. RTR frames never pass.
-struct CanIdFilter {
-  std::uint32_t id = 0;
-  std::uint32_t mask = kMaxExtendedId;  // all bits significant: exactly `id`
-  bool extended = false;
-};
 
 struct SocketCanOptions {
   std::string interface = "can0";
   // Enable CAN_RAW_FD_FRAMES. The constructor throws if the interface's MTU is not CANFD_MTU.
   bool fd = false;
-  // Expected reply IDs; empty receives every data frame. Error frames bypass these filters.
-  std::vector<CanIdFilter> filters;
+  // What reaches receive(), applied by the kernel (CAN_RAW_FILTER and CAN_RAW_ERR_FILTER): foreign
+  // frames then cost this process nothing. Default: every data frame, every error class.
+  ReceiveFilter filter;
   // CAN_RAW_RECV_OWN_MSGS: also receive the frames this socket sent.
   bool receive_own = false;
-  // CAN_RAW_ERR_FILTER mask; default: every error class.
-  std::uint32_t error_mask = CAN_ERR_MASK;
   // SO_SNDBUF in bytes (0: kernel default). A small buffer makes a dead bus show up as
   // tx_dropped quickly instead of queueing stale commands.
   int send_buffer_bytes = 0;

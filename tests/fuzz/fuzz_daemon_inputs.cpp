@@ -147,10 +147,10 @@ void goal(const std::uint8_t* data, int size) {
 void command(const std::uint8_t* data, int size) {
   command_t msg;
   if (!lcmtypes::decodeChecked(data, size, msg).ok) return;
-  if (!daemon::checkCommand(msg, g_config->accept_remote_commands).empty()) return;
+  if (!daemon::checkCommand(msg, g_config->operator_channel.accept_enable_resume).empty()) return;
   FUZZ_CHECK(msg.command >= command_t::COMMAND_ENABLE && msg.command <= command_t::COMMAND_RESUME);
   const bool moves = msg.command == command_t::COMMAND_ENABLE || msg.command == command_t::COMMAND_RESUME;
-  FUZZ_CHECK(!moves || g_config->accept_remote_commands);
+  FUZZ_CHECK(!moves || g_config->operator_channel.accept_enable_resume);
 }
 
 }  // namespace

@@ -52,13 +52,13 @@ void checkCounts(const scene_t& m) {
   FUZZ_CHECK(sized(m.sphere_center_m, m.n_spheres, 3) && sized(m.sphere_radius_m, m.n_spheres));
   FUZZ_CHECK(sized(m.box_center_m, m.n_boxes, 3) && sized(m.box_quat_wxyz, m.n_boxes, 4) &&
              sized(m.box_half_extents_m, m.n_boxes, 3));
-  FUZZ_CHECK(shortString(m.frame_id, m.MAX_STRING_LENGTH));
+  FUZZ_CHECK(shortString(m.frame_id, m.MAX_STRING_LENGTH) && shortString(m.auth.client, m.auth.MAX_STRING_LENGTH));
 }
 void checkCounts(const goal_t& m) {
   FUZZ_CHECK(m.n_joints >= 0 && m.n_joints <= m.MAX_JOINTS && sized(m.q_rad, m.n_joints));
-  FUZZ_CHECK(shortString(m.frame_id, m.MAX_STRING_LENGTH));
+  FUZZ_CHECK(shortString(m.frame_id, m.MAX_STRING_LENGTH) && shortString(m.auth.client, m.auth.MAX_STRING_LENGTH));
 }
-void checkCounts(const command_t& m) { FUZZ_CHECK(shortString(m.source, m.MAX_STRING_LENGTH)); }
+void checkCounts(const command_t& m) { FUZZ_CHECK(shortString(m.auth.client, m.auth.MAX_STRING_LENGTH)); }
 void checkCounts(const robot_state_t& m) {
   FUZZ_CHECK(m.n_joints >= 0 && m.n_joints <= m.MAX_JOINTS);
   FUZZ_CHECK(sized(m.q_rad, m.n_joints) && sized(m.v_rad_s, m.n_joints) &&

@@ -72,5 +72,7 @@ lcm:
 human:
   required: false             # nobody in the VM: no capsules, and none are waited for
 
-accept_remote_commands: true  # the VM's script drives the daemon with cosmik-cli
+operator:
+  key_file: operator.key      # written by guest-init at boot
+  accept_enable_resume: true  # the VM's script drives the daemon with cosmik-cli
 require_rt: false

@@ -9,20 +9,27 @@ add_dependencies(torque_loop_simarm_test cosmik-simarm)
 # cosmikd + cosmik-simarm + cosmik-human as processes, LCM inside a private network namespace.
 cosmik_add_test(cosmikd_netns_test SERIAL
   SOURCES cosmikd_netns_test.cpp cosmikd_stack.cpp
-  LIBS cosmik_lcmtypes cosmik_test_child_process cosmik_test_private_netns cosmik_test_steal_recorder nlohmann_json::nlohmann_json Threads::Threads)
+  LIBS cosmik_lcmtypes cosmik_test_child_process cosmik_test_operator_key cosmik_test_private_netns cosmik_test_steal_recorder nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(cosmikd_netns_test PRIVATE COSMIK_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
 add_dependencies(cosmikd_netns_test cosmikd cosmik-simarm cosmik-human cosmik-pick-place)
 
 # cosmikd refusing to start: bad configuration, missing bus, silent motors.
 cosmik_add_test(cosmikd_startup_test
   SOURCES cosmikd_startup_test.cpp
-  LIBS cosmik_test_child_process cosmik_test_private_netns)
+  LIBS cosmik_test_child_process cosmik_test_operator_key cosmik_test_private_netns)
 target_compile_definitions(cosmikd_startup_test PRIVATE COSMIK_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
 add_dependencies(cosmikd_startup_test cosmikd)
 
 # The fault-injection matrix: one test per fault, each against the whole stack.
 cosmik_add_test(cosmikd_fault_matrix_test SERIAL
   SOURCES cosmikd_fault_matrix_test.cpp fault_row.cpp cosmikd_stack.cpp
-  LIBS cosmik_lcmtypes cosmik_model cosmik_test_child_process cosmik_test_cpu_staller cosmik_test_private_netns cosmik_test_steal_recorder nlohmann_json::nlohmann_json Threads::Threads)
+  LIBS cosmik_lcmtypes cosmik_model cosmik_test_child_process cosmik_test_cpu_staller cosmik_test_operator_key cosmik_test_private_netns cosmik_test_steal_recorder nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(cosmikd_fault_matrix_test PRIVATE COSMIK_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
 add_dependencies(cosmikd_fault_matrix_test cosmikd cosmik-simarm cosmik-human cosmik-pick-place)
+
+# The trust boundary: a robot PC and a LAN host in two network namespaces on a veth pair.
+cosmik_add_test(cosmikd_trust_boundary_test SERIAL
+  SOURCES cosmikd_trust_boundary_test.cpp cosmikd_stack.cpp
+  LIBS cosmik_lcmtypes cosmik_test_child_process cosmik_test_operator_key cosmik_test_private_netns cosmik_test_steal_recorder nlohmann_json::nlohmann_json Threads::Threads)
+target_compile_definitions(cosmikd_trust_boundary_test PRIVATE COSMIK_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+add_dependencies(cosmikd_trust_boundary_test cosmikd cosmik-simarm cosmik-human cosmik-cli)

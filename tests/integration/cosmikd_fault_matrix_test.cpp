@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <functional>
 #include <iterator>
 #include <limits>
@@ -23,6 +24,7 @@
 #include "cosmik/human_capsules_t.hpp"
 #include "tests/integration/fault_row.hpp"
 #include "tests/support/cpu_staller.hpp"
+#include "tests/support/lcm_datagrams.hpp"
 #include "tests/support/private_netns.hpp"
 
 namespace cosmik::test {
@@ -281,6 +283,86 @@ TEST_F(CanFaults, AllTrafficStoppingStopsOnMissedReplies) {
   expectInvariants(pickPlaceSummary(10s), reaction);
 }
 
+TEST_F(CanFaults, ASecondMasterOnTheBusStopsTheArmNamingTheBusAndTheId) {
+  COSMIK_RUN_IN_PRIVATE_NETNS();
+  // Another node starts sending cosmikd's own command ids (a passive MIT command to every motor
+  // every 10 ms, which the simulated motors obey as real ones would): two masters, and neither
+  // controls the arm. cosmikd's own frames never come back to it, so the first of them, to
+  // joint 1 (id 0x001), is the other master's.
+  const double t_inject =
+      startAndInject("second_master", [](int) { return canRow({"--second-master-at-s", "0"}); },
+                     status_t::FAULT_SECOND_MASTER, 0, 500ms);
+  const std::string reaction = expectFaultStop(status_t::FAULT_SECOND_MASTER, 0, t_inject, 500ms);
+  const status_t s = *obs().status();
+  EXPECT_NE(s.fault_text.find("second_master on joint 1"), std::string::npos) << s.fault_text;
+  EXPECT_NE(s.fault_text.find("another master sends command id 0x001 on bus arm0"), std::string::npos) << s.fault_text;
+  EXPECT_EQ(s.can_unexpected_frames, 0) << "the other master's frames are its own case, not unexpected ones";
+  expectInvariants(pickPlaceSummary(10s), reaction);
+}
+
+/// The frames cosmik-simarm's flood put on the bus, from its summary line ("flood frames N").
+long long simarmFloodFrames(const std::string& log) {
+  const auto at = log.rfind("flood frames ");
+  return at == std::string::npos ? -1 : std::atoll(log.c_str() + at + 13);
+}
+
+TEST_F(CanFaults, AForeignFloodOnTheBusCostsNoFaultAndNoCycles) {
+  COSMIK_RUN_IN_PRIVATE_NETNS();
+  // 10,000 frames/s from another node for the rest of the run (a classic 1 Mbit/s bus carries
+  // about 8,000 in all): ids unrelated to the arm and replies of motors that do not exist, which
+  // the bus's kernel filter keeps out (a socket filter on the loopback bus, CAN_RAW_FILTER on
+  // SocketCAN), and every tenth a real reply id with a wrong length, which passes the filter and
+  // must be counted and otherwise ignored. The loopback bus loads the host more than a real bus
+  // would: every frame is a datagram through the kernel's loopback path.
+  constexpr double kFloodHz = 10000.0;
+  constexpr double kWindow_s = 5.0;
+  for (int attempt = 1;; ++attempt) {
+    startMoving("can_flood", canRow({"--flood-hz", std::to_string(static_cast<int>(kFloodHz))}));
+    const status_t at_flood = *obs().status();
+    const double t0 = armSimFaults();
+    std::this_thread::sleep_for(std::chrono::duration<double>(kWindow_s));
+    const double t1 = DaemonObserver::now();
+    const status_t after = *obs().status();
+    // A millisecond the hypervisor takes from the torque thread's CPU is a cycle lost whatever
+    // the daemon does: as in the LCM flood row, the flood may cost at most 30 more.
+    const double flood_steal_ms = obs().steal().stealMsBetween(t0, t1);
+    const std::int64_t missed_cycles = after.missed_cycles - at_flood.missed_cycles;
+    const double missed_bound = 30.0 + flood_steal_ms;
+    const std::int64_t missed_replies = after.can_missed_replies - at_flood.can_missed_replies;
+    const nlohmann::json summary = pickPlaceSummary(kThreeGoals);
+    const status_t end = *obs().status();
+    const double t_end = DaemonObserver::now();
+    if (repeatAfterAHostStall(attempt, summary, static_cast<double>(missed_cycles) > missed_bound)) continue;
+    EXPECT_LE(static_cast<double>(missed_cycles), missed_bound) << "steal in the flood's first 5 s: " << flood_steal_ms << " ms";
+    EXPECT_EQ(end.fault_flags & ~(+status_t::FAULT_HUMAN_DATA_STALE | +status_t::FAULT_PLANNER_HEARTBEAT), 0) << end.fault_text
+                                                                                                             << "\n" << logs();
+    const int goals = summary.value("goals_reached", 0);
+    EXPECT_EQ(goals, 3) << logs();
+    // One in ten flood frames reaches the count, none of the rest.
+    const std::int64_t unexpected = after.can_unexpected_frames - at_flood.can_unexpected_frames;
+    const double expected = kFloodHz / 10.0 * (t1 - t0);
+    EXPECT_GT(static_cast<double>(unexpected), 0.5 * expected) << "the flood's wrong-length replies were not counted";
+    EXPECT_LT(static_cast<double>(unexpected), 1.1 * expected) << "frames the filter refuses were counted";
+    EXPECT_GE(end.can_last_unexpected_id, 0x11);
+    EXPECT_LE(end.can_last_unexpected_id, 0x17);
+    stack().simarm().stop(SIGTERM, 2s);
+    const long long flooded = simarmFloodFrames(stack().simarm().log());
+    const double flood_hz = static_cast<double>(flooded) / (t_end - t0);
+    // The flooding node is a normal-priority thread beside the planner: it keeps most of its rate.
+    EXPECT_GT(flood_hz, 0.5 * kFloodHz) << "the flood itself was too slow to mean anything\n" << stack().simarm().log();
+    char reaction[400];
+    std::snprintf(reaction, sizeof reaction,
+                  "%.0f frames/s for %.0f s: in its first %.0f s %lld missed cycles (%.0f ms of steal), %lld missed replies, "
+                  "loop latency p99 %.0f us max %.0f us, %lld unexpected frames counted; %s, %d/3 goals (attempt %d)",
+                  flood_hz, t_end - t0, kWindow_s, static_cast<long long>(missed_cycles), flood_steal_ms,
+                  static_cast<long long>(missed_replies), after.loop_latency_p99_s * 1e6, after.loop_latency_max_s * 1e6,
+                  static_cast<long long>(unexpected), end.fault_text.empty() ? "no fault" : end.fault_text.c_str(), goals,
+                  attempt);
+    expectInvariants(summary, reaction, t_end);
+    return;
+  }
+}
+
 // ---- Planner ---------------------------------------------------------------------------------
 
 StackOptions plannerRow(const std::string& fault) {
@@ -496,7 +578,44 @@ TEST_F(HumanInputFaults, TenThousandCapsulesInOneMessageAreRejected) {
     h.body_part.assign(10'000, h.body_part.front());
     h.n_position_std = 0;
     h.position_std_m.clear();
-  }, 20, 100ms, "array count negative or above its MAX|n_capsules: outside");
+  }, 20, 100ms, "a fragment of a large LCM message");  // 570 kB: refused before LCM reassembles it (lcm_input_filter.hpp)
+}
+
+TEST_F(HumanInputFaults, MalformedLcmFragmentsAreRefusedAndTheArmGoesOn) {
+  COSMIK_RUN_IN_PRIVATE_NETNS();
+  // On these LCM 1.3.1 writes 4 KiB at 4 GiB past a heap buffer (lcm_input_filter_test.cpp shows
+  // an unfiltered receiver die of them, and a filtered one clean under ASan): cosmikd's socket
+  // filter lets no fragment in.
+  for (int attempt = 1;; ++attempt) {
+    startMoving("lcm_wrapping_fragment", {});
+    const status_t before = *obs().status();
+    const int fd = udpSender(0);
+    constexpr int kPairs = 20;
+    for (int i = 0; i < kPairs; ++i) {
+      // On a channel this test's own (unfiltered) LCM does not subscribe to: it would die of them.
+      for (const auto& d : wrappingFragments("COSMIK_GOAL")) ASSERT_TRUE(sendTo(fd, kLcmGroup, kLcmPort, d));
+      std::this_thread::sleep_for(50ms);
+    }
+    close(fd);
+    const bool counted =
+        obs().waitForStatus([&](const status_t& s) { return s.rejected_foreign >= before.rejected_foreign + 2 * kPairs; }, 3s);
+    const status_t after = *obs().status();
+    const nlohmann::json summary = pickPlaceSummary(kThreeGoals);
+    const status_t end = *obs().status();
+    if (repeatAfterAHostStall(attempt, summary)) continue;
+    EXPECT_TRUE(counted) << "refused: " << after.rejected_foreign - before.rejected_foreign << " of " << 2 * kPairs;
+    EXPECT_TRUE(stack().daemon().running()) << logs();
+    EXPECT_NE(after.last_rejection.find("a fragment of a large LCM message"), std::string::npos) << after.last_rejection;
+    EXPECT_EQ(end.fault_flags & ~(+status_t::FAULT_PLANNER_HEARTBEAT | +status_t::FAULT_HUMAN_DATA_STALE), 0) << end.fault_text;
+    const int goals = summary.value("goals_reached", 0);
+    EXPECT_EQ(goals, 3) << logs();
+    char reaction[200];
+    std::snprintf(reaction, sizeof reaction, "%lld of %d fragments refused by the socket filter, daemon running, %d/3 goals%s",
+                  static_cast<long long>(end.rejected_foreign - before.rejected_foreign), 2 * kPairs, goals,
+                  attempt > 1 ? (" (attempt " + std::to_string(attempt) + ")").c_str() : "");
+    expectInvariants(summary, reaction);
+    return;
+  }
 }
 
 TEST_F(HumanInputFaults, TimestampsFromTheFutureAreRejected) {
@@ -712,6 +831,44 @@ TEST_F(ProcessFaults, SigkillMidMotionLeavesTheMotorsToTheirTimeout) {
                 "every motor disabled by its 50 ms timeout, brakes held; joints moved at most %.3f rad after the last state",
                 moved);
   expectInvariants(pickPlaceSummary(5s), reaction, t_kill);
+}
+
+TEST_F(ProcessFaults, ASecondCosmikdOnTheSameBusIsRefusedAndTheFirstGoesOn) {
+  COSMIK_RUN_IN_PRIVATE_NETNS();
+  // The same config started again mid-motion (an operator's slip, a second unit): it must not
+  // touch the bus. It is refused at its start with the bus and the first daemon named, and the
+  // first one does not notice.
+  for (int attempt = 1;; ++attempt) {
+    startMoving("second_cosmikd", {});
+    const status_t before = *obs().status();
+    const std::string second_log = (stack().dir() / "cosmikd_second.log").string();
+    ChildProcess second({binary("cosmikd"), "--config", stack().config()}, second_log);
+    const std::optional<int> rc = second.waitFor(20s);
+    const int code = rc ? *rc : second.stop(SIGKILL, 2s);
+    const std::string log = second.log();
+    const nlohmann::json summary = pickPlaceSummary(kThreeGoals);
+    const status_t end = *obs().status();
+    if (repeatAfterAHostStall(attempt, summary)) continue;
+    EXPECT_TRUE(rc.has_value()) << "the second cosmikd kept running\n" << log;
+    EXPECT_EQ(code, 1) << log;
+    const std::string holder = "bus arm0: CAN bus loopback:cosmik-arm already has a master: pid " +
+                               std::to_string(stack().daemon().pid()) + " (" + binary("cosmikd");
+    EXPECT_NE(log.find("start-up failed: " + holder), std::string::npos) << log;
+    EXPECT_EQ(log.find("] ready:"), std::string::npos) << "must never report ready\n" << log;
+    EXPECT_TRUE(stack().daemon().running()) << logs();
+    EXPECT_EQ(end.fault_flags & ~(+status_t::FAULT_HUMAN_DATA_STALE | +status_t::FAULT_PLANNER_HEARTBEAT), 0) << end.fault_text;
+    EXPECT_EQ(end.can_unexpected_frames, before.can_unexpected_frames) << "the second daemon put frames on the bus";
+    const int goals = summary.value("goals_reached", 0);
+    EXPECT_EQ(goals, 3) << logs();
+    const auto failed_at = log.find("start-up failed");
+    const std::string first_line =
+        failed_at == std::string::npos ? log.substr(0, 200) : log.substr(failed_at, log.find('\n', failed_at) - failed_at);
+    char reaction[400];
+    std::snprintf(reaction, sizeof reaction, "the second exits %d: '%.200s'; the first: %s, %d/3 goals (attempt %d)", code,
+                  first_line.c_str(), end.fault_text.empty() ? "no fault" : end.fault_text.c_str(), goals, attempt);
+    expectInvariants(summary, reaction);
+    return;
+  }
 }
 
 }  // namespace

@@ -43,7 +43,8 @@ TEST(CosmikdNetns, ReachesThreeGoalsWithoutTouchingTheMovingPerson) {
     DaemonStack stack("goals", {});
     DaemonObserver obs;
     const std::string json = (stack.dir() / "summary.json").string();
-    ChildProcess run({binary("cosmik-pick-place"), "--json", json, "--timeline", (stack.dir() / "timeline.csv").string()},
+    ChildProcess run({binary("cosmik-pick-place"), "--key-file", stack.keyFile(), "--json", json, "--timeline",
+                      (stack.dir() / "timeline.csv").string()},
                      (stack.dir() / "pick_place.log").string());
     const std::optional<int> rc = run.waitFor(180s);
     ASSERT_TRUE(rc.has_value()) << "pick-and-place did not finish in 180 s\n" << run.log() << stack.logs();
@@ -84,7 +85,7 @@ TEST(CosmikdNetns, MalformedInputOnEveryChannelIsCountedAndAGoalIsStillReached) 
     obs.lcm().publish(ch, junk.data(), static_cast<unsigned>(junk.size()));
   human_capsules_t h;
   h.utime = wallUs();
-  h.source = "test";
+  h.source = "cosmik-human";  // a named source: refused for its values
   h.sequence = 1;
   h.frame_id = "world";
   h.n_capsules = 1;
@@ -106,14 +107,11 @@ TEST(CosmikdNetns, MalformedInputOnEveryChannelIsCountedAndAGoalIsStillReached) 
   many.radius_m.assign(10'000, 0.05);
   many.body_part.assign(10'000, 0);
   obs.lcm().publish("COSMIK_HUMAN_CAPSULES", &many);
-  goal_t far = poseGoal(99, 3.0, 0.0, 0.3);
-  obs.lcm().publish("COSMIK_GOAL", &far);
+  static_cast<void>(obs.publishSigned("COSMIK_GOAL", poseGoal(99, 3.0, 0.0, 0.3)));
   command_t bad;
   bad.utime = wallUs();
-  bad.sequence = 1;
-  bad.source = "test";
   bad.command = 42;
-  obs.lcm().publish("COSMIK_COMMAND", &bad);
+  static_cast<void>(obs.publishSigned("COSMIK_COMMAND", bad));
   ASSERT_TRUE(obs.waitForStatus(
       [&](const status_t& s) {
         // Four of the five bad capsule messages for sure: the 10,000-capsule one (570 kB in LCM

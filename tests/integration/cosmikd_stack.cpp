@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include "lcmtypes/wire_check.hpp"
+#include "tests/support/test_operator_key.hpp"
 
 namespace cosmik::test {
 namespace {
@@ -57,7 +58,7 @@ goal_t poseGoal(std::int64_t id, double x, double y, double z) {
 
 bool sendGoal(DaemonObserver& obs, const goal_t& goal) {
   for (int i = 0; i < 20; ++i) {
-    obs.lcm().publish("COSMIK_GOAL", &goal);
+    static_cast<void>(obs.publishSigned("COSMIK_GOAL", goal));
     if (obs.waitForStatus([&](const status_t& s) { return s.goal_id == goal.goal_id; }, std::chrono::milliseconds(250)))
       return true;
   }
@@ -99,7 +100,7 @@ double StateRecord::speed() const {
 
 double DaemonObserver::now() { return StealRecorder::now(); }
 
-DaemonObserver::DaemonObserver() : lcm_(kTestLcmUrl) {
+DaemonObserver::DaemonObserver() : lcm_(kTestLcmUrl), signer_(testOperatorKey(), "test") {
   if (!lcm_.good()) throw std::runtime_error("LCM not available");
   lcm_.subscribe("COSMIK_ROBOT_STATE", &DaemonObserver::onState, this);
   lcm_.subscribe("COSMIK_STATUS", &DaemonObserver::onStatus, this);
@@ -235,6 +236,7 @@ DaemonStack::DaemonStack(const std::string& name, const StackOptions& options)
   }
   config_ = (dir_ / "cosmikd.yaml").string();
   std::ofstream(config_) << text;
+  static_cast<void>(writeTestOperatorKey(dir_));
   // The daemon's robot entry is a name, so the copied file resolves it like the original.
   if (!options.human_script.empty()) startHuman(options.human_script, options.human_args);
   // As in tools/demo: joint brakes hold the simulated arm until the daemon has enabled it.

@@ -18,6 +18,7 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include "cosmik/goal_t.hpp"
+#include "lcmtypes/operator_mac.hpp"
 #include "cosmik/human_capsules_t.hpp"
 #include "cosmik/plan_t.hpp"
 #include "cosmik/robot_state_t.hpp"
@@ -66,6 +67,14 @@ class DaemonObserver {
   /// Waits until `pred(status)` holds (polling the newest status) or the timeout passes.
   bool waitForStatus(const std::function<bool(const status_t&)>& pred, std::chrono::milliseconds timeout) const;
   lcm::LCM& lcm() { return lcm_; }
+  /// Signs `msg` with the test operator key (client "test") and publishes it on `channel`;
+  /// returns the bytes sent (a test may send them again: a replay).
+  template <class Msg>
+  std::vector<std::uint8_t> publishSigned(const std::string& channel, Msg msg) {
+    const std::vector<std::uint8_t> bytes = signer_.sign(msg, channel);
+    lcm_.publish(channel, bytes.data(), static_cast<unsigned>(bytes.size()));
+    return bytes;
+  }
   /// The hypervisor's steal time while this observer lived.
   [[nodiscard]] const StealRecorder& steal() const { return steal_; }
 
@@ -78,6 +87,7 @@ class DaemonObserver {
   void onHuman(const lcm::ReceiveBuffer*, const std::string&);
 
   lcm::LCM lcm_;
+  lcmtypes::OperatorSigner signer_;
   mutable std::mutex mutex_;
   std::optional<status_t> status_;
   std::int64_t statuses_ = 0;
@@ -102,7 +112,8 @@ class DaemonObserver {
 struct StackOptions {
   std::string human_script = "block-rest";   ///< empty: no cosmik-human
   std::vector<std::string> human_args;
-  /// Text replacements applied to daemon/cosmikd_sim.yaml (each `from` must occur).
+  /// Text replacements applied to daemon/cosmikd_sim.yaml (each `from` must occur). The copy
+  /// sits beside the test operator key (tests/support/test_operator_key.hpp).
   std::vector<std::pair<std::string, std::string>> config_edits;
   std::vector<std::string> simarm_args;     ///< added to cosmik-simarm's command line
   /// The simulated motors' communication timeout. Longer than a real motor's (20-50 ms): this
@@ -124,6 +135,8 @@ class DaemonStack {
   /// The processes' config and logs; removed with the stack unless the test has failed.
   [[nodiscard]] const std::filesystem::path& dir() const { return dir_; }
   [[nodiscard]] const std::string& config() const { return config_; }
+  /// The test operator key beside the config (operator.key_file).
+  [[nodiscard]] std::string keyFile() const { return (dir_ / "operator.key").string(); }
   /// When cosmik-simarm was held off the CPU (its --held-off-log; CLOCK_MONOTONIC, the clock of
   /// DaemonObserver::now()). A running simarm writes it on request (SIGUSR2) and goes on, so the
   /// row can still watch the motors; an empty list when it did not answer within 1 s.
@@ -174,7 +187,7 @@ std::string binary(const char* name);
 std::int64_t wallUs();
 /// A TCP pose goal pointing down at (x, y, z) in the world frame, 2.5 cm / 0.15 rad tolerances.
 goal_t poseGoal(std::int64_t id, double x, double y, double z);
-/// Publishes `goal` until the daemon's status acknowledges it.
+/// Publishes `goal`, signed anew each time, until the daemon's status acknowledges it.
 bool sendGoal(DaemonObserver& obs, const goal_t& goal);
 /// Waits (20 s) for the daemon to report PHASE_RUNNING.
 bool running(const DaemonObserver& obs);

@@ -12,6 +12,7 @@
 
 #include "tests/support/child_process.hpp"
 #include "tests/support/private_netns.hpp"
+#include "tests/support/test_operator_key.hpp"
 
 namespace cosmik::test {
 namespace {
@@ -20,7 +21,7 @@ using namespace std::chrono_literals;
 namespace fs = std::filesystem;
 
 /// The simulated-arm config with `from` (or, given `until`, the text from `from` up to `until`)
-/// replaced by `to`, written to a temp file.
+/// replaced by `to`, written to a temp folder beside the test operator key.
 std::string simConfigWith(const std::string& from, const std::string& to, const std::string& name,
                           const std::string& until = "") {
   std::ifstream in(std::string(COSMIK_SOURCE_DIR) + "/daemon/cosmikd_sim.yaml");
@@ -31,7 +32,10 @@ std::string simConfigWith(const std::string& from, const std::string& to, const 
   const auto end = pos == std::string::npos || until.empty() ? pos + from.size() : s.find(until, pos);
   EXPECT_TRUE(pos != std::string::npos && end != std::string::npos) << from << " ... " << until;
   if (pos != std::string::npos && end != std::string::npos) s.replace(pos, end - pos, to);
-  const fs::path p = fs::temp_directory_path() / ("cosmikd_startup_" + name + "_" + std::to_string(::getpid()) + ".yaml");
+  const fs::path dir = fs::temp_directory_path() / ("cosmikd_startup_" + name + "_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  static_cast<void>(writeTestOperatorKey(dir));
+  const fs::path p = dir / "cosmikd.yaml";
   std::ofstream(p) << s;
   return p.string();
 }
@@ -49,7 +53,7 @@ TEST(CosmikdStartup, ABadConfigurationExitsTwoNamingTheKey) {
   const auto [rc, log] = runDaemon(config);
   EXPECT_EQ(rc, 2) << log;
   EXPECT_NE(log.find("torque_loop.priority: expected a whole number, got 'urgent'"), std::string::npos) << log;
-  fs::remove(config);
+  fs::remove_all(fs::path(config).parent_path());
 }
 
 TEST(CosmikdStartup, AMissingRequiredKeyExitsTwoNamingIt) {
@@ -59,7 +63,7 @@ TEST(CosmikdStartup, AMissingRequiredKeyExitsTwoNamingIt) {
   EXPECT_EQ(rc, 2) << log;
   EXPECT_NE(log.find(config + ": arm.motors: required"), std::string::npos) << log;
   EXPECT_EQ(log.find("ready"), std::string::npos) << "must never report ready\n" << log;
-  fs::remove(config);
+  fs::remove_all(fs::path(config).parent_path());
 }
 
 TEST(CosmikdStartup, InvertedJointLimitsInTheRobotExitTwoNamingTheJoint) {
@@ -85,7 +89,7 @@ TEST(CosmikdStartup, InvertedJointLimitsInTheRobotExitTwoNamingTheJoint) {
   EXPECT_NE(log.find("configuration refused: " + config + ": robot: "), std::string::npos) << log;
   EXPECT_NE(log.find("joint 'panda_joint4' limit: lower must be < upper"), std::string::npos) << log;
   EXPECT_EQ(log.find("ready"), std::string::npos) << "must never report ready\n" << log;
-  fs::remove(config);
+  fs::remove_all(fs::path(config).parent_path());
   fs::remove_all(dir);
 }
 
@@ -95,7 +99,22 @@ TEST(CosmikdStartup, ABusThatDoesNotExistExitsOneNamingIt) {
   EXPECT_EQ(rc, 1) << log;
   EXPECT_NE(log.find("nosuchcan0"), std::string::npos) << log;
   EXPECT_NE(log.find("start-up failed"), std::string::npos) << log;
-  fs::remove(config);
+  fs::remove_all(fs::path(config).parent_path());
+}
+
+TEST(CosmikdStartup, AnOperatorKeyOthersCanReadExitsOneBeforeTheMotorsNamingIt) {
+  const std::string config = simConfigWith("loopback:cosmik-arm:0/2", "socketcan:nosuchcan0", "openkey");
+  const std::string key = (fs::path(config).parent_path() / "operator.key").string();
+  fs::permissions(key, fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read | fs::perms::others_read);
+  const auto [rc, log] = runDaemon(config);
+  EXPECT_EQ(rc, 1) << log;
+  EXPECT_NE(log.find("operator key " + key + ": mode 0644 lets other users read or change it"), std::string::npos) << log;
+  EXPECT_EQ(log.find("nosuchcan0"), std::string::npos) << "the key is checked before any bus is opened\n" << log;
+  fs::remove(key);
+  const auto [rc_missing, log_missing] = runDaemon(config);
+  EXPECT_EQ(rc_missing, 1) << log_missing;
+  EXPECT_NE(log_missing.find("operator key " + key + ": No such file or directory"), std::string::npos) << log_missing;
+  fs::remove_all(fs::path(config).parent_path());
 }
 
 TEST(CosmikdStartup, SilentMotorsFailTheEnableNamingThemAndExitOne) {
@@ -107,7 +126,7 @@ TEST(CosmikdStartup, SilentMotorsFailTheEnableNamingThemAndExitOne) {
   EXPECT_NE(log.find("no reply from panda_joint1"), std::string::npos) << log;
   EXPECT_NE(log.find("panda_joint7"), std::string::npos) << log;
   EXPECT_EQ(log.find("ready"), std::string::npos) << "must never report ready\n" << log;
-  fs::remove(config);
+  fs::remove_all(fs::path(config).parent_path());
 }
 
 }  // namespace

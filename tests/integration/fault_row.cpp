@@ -32,7 +32,7 @@ void FaultRow::startMoving(const std::string& name, const StackOptions& options,
   t_start_ = DaemonObserver::now();
   if (!running(*obs_)) abortRow("cosmikd never reported PHASE_RUNNING");
   pick_place_ = std::make_unique<ChildProcess>(
-      std::vector<std::string>{binary("cosmik-pick-place"), "--json", (stack_->dir() / "summary.json").string(),
+      std::vector<std::string>{binary("cosmik-pick-place"), "--key-file", stack_->keyFile(), "--json", (stack_->dir() / "summary.json").string(),
                                "--timeline", (stack_->dir() / "timeline.csv").string(), "--goal-timeout-s", std::to_string(kGoalTimeout_s)},
       (stack_->dir() / "pick_place.log").string());
   if (!waitForMotion(*obs_, speed_rad_s, 20s))

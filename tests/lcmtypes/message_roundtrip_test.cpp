@@ -172,9 +172,10 @@ TEST(LcmCommand, RoundTripKeepsEveryField) {
   const auto in = makeCommand();
   const auto out = roundTrip(in);
   EXPECT_EQ(out.utime, in.utime);
-  EXPECT_EQ(out.sequence, in.sequence);
-  EXPECT_EQ(out.source, in.source);
   EXPECT_EQ(out.command, in.command);
+  EXPECT_EQ(out.auth.client, in.auth.client);
+  EXPECT_EQ(out.auth.counter, in.auth.counter);
+  for (int i = 0; i < 32; ++i) EXPECT_EQ(out.auth.mac[i], in.auth.mac[i]);
 }
 
 TEST(LcmCommand, CodesAreDistinctAndNonZero) {
@@ -295,7 +296,7 @@ TEST(LcmStatus, FaultFlagsAreDistinctBits) {
       +cosmik::status_t::FAULT_EXCHANGE_FAILED,   +cosmik::status_t::FAULT_POSITION_LIMIT,
       +cosmik::status_t::FAULT_VELOCITY_LIMIT,    +cosmik::status_t::FAULT_TORQUE_LIMIT,
       +cosmik::status_t::FAULT_NONFINITE_COMMAND, +cosmik::status_t::FAULT_PLANNER_HEARTBEAT,
-      +cosmik::status_t::FAULT_HUMAN_DATA_STALE};
+      +cosmik::status_t::FAULT_HUMAN_DATA_STALE, +cosmik::status_t::FAULT_SECOND_MASTER};
   std::int32_t all = 0;
   for (const std::int32_t b : bits) {
     EXPECT_EQ(b & (b - 1), 0) << b << " is not a single bit";

@@ -58,6 +58,15 @@ inline cosmik::human_capsules_t makeCapsules(int n, bool with_std) {
   return m;
 }
 
+/// A signature with every field set (not a valid MAC: the decoders do not check it).
+inline cosmik::operator_auth_t makeAuth() {
+  cosmik::operator_auth_t a;
+  a.client = "cosmik-cli@bench";
+  a.counter = 1'700'000'000'000'003;
+  for (int i = 0; i < 32; ++i) a.mac[i] = static_cast<std::int8_t>(i * 7 - 100);
+  return a;
+}
+
 inline cosmik::scene_t makeScene() {
   cosmik::scene_t m;
   m.utime = 42;
@@ -74,6 +83,7 @@ inline cosmik::scene_t makeScene() {
   m.box_center_m = rows(3, 3, 1.5);
   m.box_quat_wxyz = {{1.0, 0.0, 0.0, 0.0}, {0.5, 0.5, 0.5, 0.5}, {0.0, 0.0, 0.0, 1.0}};
   m.box_half_extents_m = rows(3, 3, 2.0);
+  m.auth = makeAuth();
   return m;
 }
 
@@ -95,15 +105,15 @@ inline cosmik::goal_t makeGoal() {
   m.n_joints = 7;
   m.q_rad = seq(7, -1.5, 0.5);
   m.joint_tolerance_rad = 0.02;
+  m.auth = makeAuth();
   return m;
 }
 
 inline cosmik::command_t makeCommand() {
   cosmik::command_t m;
   m.utime = 99;
-  m.sequence = 3;
-  m.source = "cosmik-cli@bench";
   m.command = cosmik::command_t::COMMAND_STOP;
+  m.auth = makeAuth();
   return m;
 }
 

@@ -106,26 +106,27 @@ TEST(LcmWireCheck, RefusesHostileCountsWithoutTheBytesBehindThem) {
 }
 
 TEST(LcmWireCheck, RefusesBadStrings) {
-  const auto command = makeCommand();  // hash, utime, sequence, then the source string
+  const auto command = makeCommand();  // hash, utime, command, then auth.client
+  constexpr std::size_t kClientAt = 8 + 8 + 1;
   std::vector<std::uint8_t> zero_length = encode(command);
-  putInt32(zero_length, 24, 0);
+  putInt32(zero_length, kClientAt, 0);
   EXPECT_FALSE(check<cosmik::command_t>(zero_length).ok);
 
   std::vector<std::uint8_t> no_nul = encode(command);
-  no_nul[24 + 4 + command.source.size()] = 'x';
+  no_nul[kClientAt + 4 + command.auth.client.size()] = 'x';
   EXPECT_FALSE(check<cosmik::command_t>(no_nul).ok);
 
   std::vector<std::uint8_t> inner_nul = encode(command);  // would decode to a string that re-encodes short
-  inner_nul[24 + 4 + 3] = 0;
+  inner_nul[kClientAt + 4 + 3] = 0;
   const WireCheck refused = check<cosmik::command_t>(inner_nul);
   EXPECT_FALSE(refused.ok);
   EXPECT_NE(std::string(refused.reason).find("NUL"), std::string::npos) << refused.reason;
 
-  auto long_source = command;
-  long_source.source = std::string(cosmik::command_t::MAX_STRING_LENGTH, 'a');
-  EXPECT_TRUE(check<cosmik::command_t>(encode(long_source)).ok);
-  long_source.source.push_back('a');
-  EXPECT_FALSE(check<cosmik::command_t>(encode(long_source)).ok);
+  auto long_client = command;
+  long_client.auth.client = std::string(cosmik::operator_auth_t::MAX_STRING_LENGTH, 'a');
+  EXPECT_TRUE(check<cosmik::command_t>(encode(long_client)).ok);
+  long_client.auth.client.push_back('a');
+  EXPECT_FALSE(check<cosmik::command_t>(encode(long_client)).ok);
 }
 
 TEST(LcmWireCheck, RefusesAnotherTypesFingerprint) {

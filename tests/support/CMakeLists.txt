@@ -20,3 +20,8 @@ target_link_libraries(cosmik_test_steal_recorder PUBLIC Threads::Threads)
 add_library(cosmik_test_cpu_staller STATIC cpu_staller.cpp)
 target_include_directories(cosmik_test_cpu_staller PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(cosmik_test_cpu_staller PUBLIC Threads::Threads)
+
+# The operator key of the daemons tests start (signing goals, scenes and commands).
+add_library(cosmik_test_operator_key STATIC test_operator_key.cpp)
+target_include_directories(cosmik_test_operator_key PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(cosmik_test_operator_key PUBLIC cosmik_operator_mac)

@@ -1,11 +1,10 @@
 # cosmik-cli: goals, mode commands and the status view over LCM.
 add_library(cosmik_cli_lib STATIC
   cli_messages.cpp
-  command_sequence.cpp
   status_view.cpp
   goal_waiter.cpp)
 target_include_directories(cosmik_cli_lib PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(cosmik_cli_lib PUBLIC cosmik_lcmtypes)
+target_link_libraries(cosmik_cli_lib PUBLIC cosmik_lcmtypes cosmik_operator_mac)
 
 add_executable(cosmik-cli main.cpp)
 target_link_libraries(cosmik-cli PRIVATE cosmik_cli_lib CLI11::CLI11)

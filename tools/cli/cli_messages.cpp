@@ -5,6 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "cosmik/operator_auth_t.hpp"
+
 namespace cosmik::cli {
 namespace {
 
@@ -74,20 +76,18 @@ std::optional<std::int8_t> commandFromName(std::string_view name) {
   return std::nullopt;
 }
 
-command_t makeCommand(std::int8_t command, std::int64_t sequence, const std::string& source, std::int64_t utime_us) {
+command_t makeCommand(std::int8_t command, std::int64_t utime_us) {
   command_t c;
   c.utime = utime_us;
-  c.sequence = sequence;
-  c.source = source.substr(0, static_cast<std::size_t>(command_t::MAX_STRING_LENGTH));
   c.command = command;
   return c;
 }
 
-std::string commandSource() {
+std::string clientName() {
   char host[256] = {};
   if (gethostname(host, sizeof(host) - 1) != 0) host[0] = '\0';
-  const std::string source = std::string("cosmik-cli@") + (host[0] != '\0' ? host : "unknown");
-  return source.substr(0, static_cast<std::size_t>(command_t::MAX_STRING_LENGTH));
+  const std::string name = std::string("cosmik-cli@") + (host[0] != '\0' ? host : "unknown");
+  return name.substr(0, static_cast<std::size_t>(operator_auth_t::MAX_STRING_LENGTH));
 }
 
 }  // namespace cosmik::cli

@@ -1,5 +1,6 @@
 #pragma once
-// The goal_t and command_t messages cosmik-cli sends, checked before they go out.
+// The goal_t and command_t messages cosmik-cli sends, checked before they go out (and signed:
+// lcmtypes/operator_mac.hpp).
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -32,10 +33,9 @@ struct JointGoalArgs {
 
 /// COMMAND_* for enable, disable, hold, stop, resume.
 [[nodiscard]] std::optional<std::int8_t> commandFromName(std::string_view name);
-[[nodiscard]] command_t makeCommand(std::int8_t command, std::int64_t sequence, const std::string& source,
-                                    std::int64_t utime_us);
+[[nodiscard]] command_t makeCommand(std::int8_t command, std::int64_t utime_us);
 
-/// "cosmik-cli@<hostname>", cut to command_t::MAX_STRING_LENGTH.
-[[nodiscard]] std::string commandSource();
+/// "cosmik-cli@<hostname>" (operator_auth_t.client), cut to its MAX_STRING_LENGTH.
+[[nodiscard]] std::string clientName();
 
 }  // namespace cosmik::cli

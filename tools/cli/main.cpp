@@ -11,9 +11,9 @@
 #include <CLI/CLI.hpp>
 #include <lcm/lcm-cpp.hpp>
 
+#include "lcmtypes/operator_mac.hpp"
 #include "lcmtypes/wire_check.hpp"
 #include "tools/cli/cli_messages.hpp"
-#include "tools/cli/command_sequence.hpp"
 #include "tools/cli/goal_waiter.hpp"
 #include "tools/cli/status_view.hpp"
 
@@ -80,23 +80,30 @@ lcm::LCM openLcm(const std::string& url) {
   return lcm;
 }
 
-int publishGoal(const std::string& url, const goal_t& goal) {
+/// Signs `msg` and publishes it on `channel`.
+template <class Msg>
+void publishSigned(const std::string& url, const std::string& key_file, Msg& msg, const char* channel) {
+  lcmtypes::OperatorSigner signer(lcmtypes::loadOperatorKey(key_file, /*require_private=*/false), cli::clientName());
+  const std::vector<std::uint8_t> bytes = signer.sign(msg, channel);
   lcm::LCM lcm = openLcm(url);
-  if (lcm.publish(kGoalChannel, &goal) != 0) throw std::runtime_error("publishing on COSMIK_GOAL failed");
-  std::printf("published goal_t id %lld (%s) on %s\n", static_cast<long long>(goal.goal_id),
-              goal.type == goal_t::TYPE_EE_POSE ? "pose" : "joints", kGoalChannel);
+  if (lcm.publish(channel, bytes.data(), static_cast<unsigned>(bytes.size())) != 0)
+    throw std::runtime_error(std::string("publishing on ") + channel + " failed");
+}
+
+int publishGoal(const std::string& url, const std::string& key_file, goal_t goal) {
+  publishSigned(url, key_file, goal, kGoalChannel);
+  std::printf("published goal_t id %lld (%s) on %s as %s\n", static_cast<long long>(goal.goal_id),
+              goal.type == goal_t::TYPE_EE_POSE ? "pose" : "joints", kGoalChannel, goal.auth.client.c_str());
   return 0;
 }
 
-int publishCommand(const std::string& url, const std::string& name, std::int64_t sequence, const std::string& seq_file) {
+int publishCommand(const std::string& url, const std::string& key_file, const std::string& name) {
   const std::optional<std::int8_t> command = cli::commandFromName(name);
   if (!command) throw std::invalid_argument("command: unknown '" + name + "'");
-  const std::int64_t seq = sequence > 0 ? sequence : cli::nextCommandSequence(seq_file);
-  const command_t msg = cli::makeCommand(*command, seq, cli::commandSource(), wallClockUs());
-  lcm::LCM lcm = openLcm(url);
-  if (lcm.publish(kCommandChannel, &msg) != 0) throw std::runtime_error("publishing on COSMIK_COMMAND failed");
-  std::printf("published command_t %s sequence %lld source %s on %s\n", name.c_str(), static_cast<long long>(seq),
-              msg.source.c_str(), kCommandChannel);
+  command_t msg = cli::makeCommand(*command, wallClockUs());
+  publishSigned(url, key_file, msg, kCommandChannel);
+  std::printf("published command_t %s as %s (counter %lld) on %s\n", name.c_str(), msg.auth.client.c_str(),
+              static_cast<long long>(msg.auth.counter), kCommandChannel);
   return 0;
 }
 
@@ -159,6 +166,9 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   std::string url = "udpm://239.255.76.67:7667?ttl=0";
   app.add_option("--lcm-url", url, "LCM provider URL");
+  std::string key_file = "/etc/cosmik/operator.key";
+  app.add_option("--key-file", key_file, "operator key that signs goals and commands (readable by group cosmik)")
+      ->capture_default_str();
 
   CLI::App* goal = app.add_subcommand("goal", "publish a goal_t on COSMIK_GOAL (frame world)");
   goal->require_subcommand(1);
@@ -179,14 +189,9 @@ int main(int argc, char** argv) {
 
   CLI::App* command = app.add_subcommand("command", "publish a command_t on COSMIK_COMMAND");
   std::string command_name;
-  std::int64_t sequence = 0;
-  std::string sequence_file = cli::defaultSequenceFile();
   command->add_option("name", command_name, "enable | disable | hold | stop | resume")
       ->required()
       ->check(CLI::IsMember({"enable", "disable", "hold", "stop", "resume"}));
-  command->add_option("--sequence", sequence, "sequence number to send (default: the last one + 1)")
-      ->check(CLI::PositiveNumber);
-  command->add_option("--sequence-file", sequence_file, "where the last sequence number is kept");
 
   CLI::App* status = app.add_subcommand("status", "show status_t (+ robot_state_t, plan_t) once a second");
   bool follow = false, once = false;
@@ -209,13 +214,13 @@ int main(int argc, char** argv) {
       if (quat.size() == 4)
         for (std::size_t i = 0; i < 4; ++i) pose_args.quat_world_ee_wxyz[i] = quat[i];
       pose_args.goal_id = id;
-      return publishGoal(url, cli::makePoseGoal(pose_args, wallClockUs()));
+      return publishGoal(url, key_file, cli::makePoseGoal(pose_args, wallClockUs()));
     }
     if (joints->parsed()) {
       joint_args.goal_id = id;
-      return publishGoal(url, cli::makeJointGoal(joint_args, wallClockUs()));
+      return publishGoal(url, key_file, cli::makeJointGoal(joint_args, wallClockUs()));
     }
-    if (command->parsed()) return publishCommand(url, command_name, sequence, sequence_file);
+    if (command->parsed()) return publishCommand(url, key_file, command_name);
     if (status->parsed()) return showStatus(url, follow, once, status_timeout_s);
     if (wait->parsed()) return waitGoal(url, wait_id, wait_timeout_s);
   } catch (const std::exception& e) {

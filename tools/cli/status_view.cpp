@@ -73,7 +73,7 @@ std::string faultFlagNames(int fault_flags) {
       {status_t::FAULT_EXCHANGE_FAILED, "EXCHANGE_FAILED"}, {status_t::FAULT_POSITION_LIMIT, "POSITION_LIMIT"},
       {status_t::FAULT_VELOCITY_LIMIT, "VELOCITY_LIMIT"}, {status_t::FAULT_TORQUE_LIMIT, "TORQUE_LIMIT"},
       {status_t::FAULT_NONFINITE_COMMAND, "NONFINITE_COMMAND"}, {status_t::FAULT_PLANNER_HEARTBEAT, "PLANNER_HEARTBEAT"},
-      {status_t::FAULT_HUMAN_DATA_STALE, "HUMAN_DATA_STALE"}};
+      {status_t::FAULT_HUMAN_DATA_STALE, "HUMAN_DATA_STALE"}, {status_t::FAULT_SECOND_MASTER, "SECOND_MASTER"}};
   std::string names;
   int known = 0;
   for (const Flag& f : kFlags) {
@@ -118,7 +118,10 @@ std::string StatusView::block() const {
               s.rejected_commands, s.rejected_plans, quoted(s.last_rejection).c_str());
   b += format("guard    brakes %" PRId64 "  kept into contact %" PRId64 "  predicted capsules %d\n", s.contact_brakes,
               s.contact_brakes_worse, s.human_capsules_predicted);
-  b += format("can      errors %" PRId64 "  missed replies %" PRId64 "\n", s.can_errors, s.can_missed_replies);
+  // "missed replies N" ends the line: tests/hil/guest-init reads it there.
+  b += format("can      errors %" PRId64 "  unexpected frames %" PRId64, s.can_errors, s.can_unexpected_frames);
+  if (s.can_last_unexpected_id >= 0) b += format(" (last id 0x%" PRIX64 ")", s.can_last_unexpected_id);
+  b += format("  missed replies %" PRId64 "\n", s.can_missed_replies);
   b += format("fault    %s", faultFlagNames(s.fault_flags).c_str());
   if (s.fault_joint >= 0) b += format("  joint %d", s.fault_joint);
   b += "  " + quoted(s.fault_text) + "\n";

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   std::string json_path;
   std::string robot_yaml;
   app.add_option("--lcm-url", options.lcm_url, "LCM URL")->capture_default_str();
+  app.add_option("--key-file", options.key_file, "operator key that signs the goals")->capture_default_str();
   app.add_option("--truth-channel", options.truth_channel, "noise-free human capsules (cosmik-human)")->capture_default_str();
   app.add_option("--goal-timeout-s", options.goal_timeout_s, "per goal")->capture_default_str();
   app.add_option("--timeline", options.timeline_csv, "CSV of clearance and TCP speed over time");

@@ -40,7 +40,11 @@ std::vector<PickPlaceGoal> defaultSequence() {
 }
 
 PickPlaceRun::PickPlaceRun(const model::RobotDescription& robot, RunOptions options)
-    : robot_(robot), options_(std::move(options)), lcm_(options_.lcm_url), probe_(robot),
+    : robot_(robot),
+      options_(std::move(options)),
+      lcm_(options_.lcm_url),
+      signer_(lcmtypes::loadOperatorKey(options_.key_file, /*require_private=*/false), "cosmik-pick-place"),
+      probe_(robot),
       min_clearance_m_(std::numeric_limits<double>::infinity()),
       min_clearance_moving_m_(std::numeric_limits<double>::infinity()) {
   if (!lcm_.good()) throw std::runtime_error("LCM: cannot open " + options_.lcm_url);
@@ -120,7 +124,8 @@ void PickPlaceRun::sendGoal(const PickPlaceGoal& g, std::int64_t id) {
   m.orientation_tolerance_rad = g.tolerance_rad;
   m.n_joints = 0;
   m.joint_tolerance_rad = 0.0;
-  lcm_.publish(options_.goal_channel, &m);
+  const std::vector<std::uint8_t> bytes = signer_.sign(m, options_.goal_channel);
+  lcm_.publish(options_.goal_channel, bytes.data(), static_cast<unsigned>(bytes.size()));
 }
 
 void PickPlaceRun::pump(double seconds) {

@@ -15,6 +15,8 @@
 #include <Eigen/Geometry>
 #include <lcm/lcm-cpp.hpp>
 
+#include "lcmtypes/operator_mac.hpp"
+
 #include "cosmik/human_capsules_t.hpp"
 #include "cosmik/plan_t.hpp"
 #include "cosmik/robot_state_t.hpp"
@@ -44,6 +46,7 @@ struct RunOptions {
   std::string state_channel = "COSMIK_ROBOT_STATE";
   std::string plan_channel = "COSMIK_PLAN";
   std::string truth_channel = "COSMIK_HUMAN_TRUTH";
+  std::string key_file = "/etc/cosmik/operator.key";  ///< the operator key goals are signed with
   double goal_timeout_s = 40.0;   ///< per goal
   double ready_timeout_s = 20.0;  ///< for the daemon to report PHASE_RUNNING
   std::int64_t first_goal_id = 1;
@@ -88,6 +91,7 @@ class PickPlaceRun {
   const model::RobotDescription& robot_;
   RunOptions options_;
   lcm::LCM lcm_;
+  lcmtypes::OperatorSigner signer_;
   mppi::ClearanceProbe probe_;
   mppi::Scene human_;
   bool have_human_ = false;

@@ -70,6 +70,8 @@ int main(int argc, char** argv) {
   int dead_motor = 0;
   std::vector<std::string> fault_motors;
   double bus_off_after = -1.0;
+  double flood_hz = 0.0;
+  double second_master_at = -1.0;
   unsigned long seed = 1;
   int fifo_priority = 0;
   std::vector<int> cpus;
@@ -88,8 +90,17 @@ int main(int argc, char** argv) {
   app.add_option("--dead-motor", dead_motor, "joint number (1-based) that never answers");
   app.add_option("--fault-motor", fault_motors, "J:CODE, joint number (1-based) reporting Damiao error CODE (e.g. 3:0xA)");
   app.add_option("--bus-off-after", bus_off_after, "stop all traffic after S seconds (from SIGUSR1 with --faults-on-sigusr1)");
+  app.add_option("--flood-hz", flood_hz,
+                 "another node floods the bus with this many frames/s: foreign ids, replies of motors that do not "
+                 "exist, and every tenth a real reply id with a wrong length")
+      ->check(CLI::Range(0.0, 1e6));
+  app.add_option("--second-master-at-s", second_master_at,
+                 "after S seconds another master commands every motor (a passive MIT command every 10 ms), "
+                 "which the motors obey")
+      ->check(CLI::NonNegativeNumber);
   app.add_flag("--faults-on-sigusr1", faults_on_sigusr1,
-               "the injected faults (drop rate, delay, dead/fault motor, bus-off) begin at SIGUSR1, not at start");
+               "the injected faults (drop rate, delay, dead/fault motor, bus-off, flood, second master) begin at "
+               "SIGUSR1, not at start");
   app.add_option("--seed", seed, "seed of the frame-drop generator");
   app.add_option("--held-off-log", held_off_log,
                  "write when this process was held off the CPU to FILE on exit and on SIGUSR2");
@@ -122,6 +133,8 @@ int main(int argc, char** argv) {
     options.reply_delay = std::chrono::microseconds(static_cast<long>(reply_delay_ms * 1000.0));
     options.dead_motor = dead_motor - 1;
     options.bus_off_after_s = bus_off_after;
+    options.flood_hz = flood_hz;
+    options.second_master_after_s = second_master_at;
     options.seed = seed;
     options.faults_on_request = faults_on_sigusr1;
     options.held_off_log_path = held_off_log;

@@ -2,13 +2,19 @@
 
 #include <linux/can/error.h>
 
+#include <pthread.h>
+#include <sched.h>
+#include <sys/prctl.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <ctime>
 #include <stdexcept>
+#include <thread>
 
 #include "drivers/motor/damiao_status.hpp"
 #include "drivers/motor/motor_side_codec.hpp"
+#include "tools/simarm/foreign_traffic.hpp"
 
 namespace cosmik::simarm {
 
@@ -36,6 +42,8 @@ SimMotorBus::SimMotorBus(arm::ArmDriverConfig config, std::vector<std::unique_pt
   }
   if (!(options_.drop_rate >= 0.0 && options_.drop_rate <= 1.0))
     throw std::invalid_argument("simarm: drop rate must be in [0, 1]");
+  if (!(options_.flood_hz >= 0.0 && options_.flood_hz <= 1e6))
+    throw std::invalid_argument("simarm: flood rate must be in [0, 1e6] frames/s");
   tau_joint_Nm_ = Eigen::VectorXd::Zero(n);
 }
 
@@ -44,6 +52,15 @@ void SimMotorBus::run(std::chrono::nanoseconds duration) {
   const Clock::time_point start = Clock::now();
   for (auto& m : motors_) m.last_frame = start;
   if (!options_.faults_on_request) activateFaults(start);
+  // The flooding node runs beside the motors until run() returns, however it returns.
+  struct FloodNode {
+    std::atomic<bool>& over;
+    std::thread thread;
+    ~FloodNode() {
+      over.store(true, std::memory_order_relaxed);
+      if (thread.joinable()) thread.join();
+    }
+  } flood{run_over_, options_.flood_hz > 0.0 ? std::thread([this] { floodUntilStopped(); }) : std::thread()};
   Clock::time_point next = start + dt;
   while (!stop_.load(std::memory_order_relaxed)) {
     serveUntil(next);
@@ -78,6 +95,9 @@ void SimMotorBus::run(std::chrono::nanoseconds duration) {
 void SimMotorBus::activateFaults(Clock::time_point now) {
   faults_active_ = true;
   faults_since_ = now;
+  flood_on_.store(true, std::memory_order_relaxed);
+  if (options_.second_master_after_s >= 0.0)
+    next_second_master_ = now + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options_.second_master_after_s));
   if (options_.dead_motor >= 0) motors_[static_cast<std::size_t>(options_.dead_motor)].dead = true;
   for (const auto& [j, code] : options_.fault_codes) motors_[static_cast<std::size_t>(j)].fault_code = code;
 }
@@ -86,8 +106,9 @@ void SimMotorBus::serveUntil(Clock::time_point until) {
   for (;;) {
     const Clock::time_point now = Clock::now();
     sendDue(now);
+    const Clock::time_point next_foreign = sendSecondMaster(now);
     if (now >= until) return;
-    Clock::time_point wait = until;
+    Clock::time_point wait = std::min(until, next_foreign);
     if (pending_count_ > 0) wait = std::min(wait, pending_[pending_head_].due);
     // Several buses are polled in short slices so no bus waits behind another.
     if (buses_.size() > 1) wait = std::min(wait, now + std::chrono::microseconds(100));
@@ -193,6 +214,52 @@ void SimMotorBus::sendDue(Clock::time_point now) {
   }
 }
 
+SimMotorBus::Clock::time_point SimMotorBus::sendSecondMaster(Clock::time_point now) {
+  if (!faults_active_ || options_.second_master_after_s < 0.0 || traffic_stopped_.load(std::memory_order_relaxed))
+    return Clock::time_point::max();
+  if (now >= next_second_master_) {
+    next_second_master_ = now + kSecondMasterPeriod;
+    for (int j = 0; j < plant_.dof(); ++j) {
+      const arm::MotorConfig& mc = motors_[static_cast<std::size_t>(j)].config;
+      const double p_motor = mc.direction * mc.gear_ratio * (plant_.q()[static_cast<Eigen::Index>(j)] - mc.offset_rad);
+      const can::CanFrame f = secondMasterFrame(config_, mc, p_motor);
+      if (buses_[static_cast<std::size_t>(mc.bus)]->send(f)) second_master_frames_.fetch_add(1, std::memory_order_relaxed);
+      handleFrame(mc.bus, f, now);  // the motor hears it too
+    }
+  }
+  return next_second_master_;
+}
+
+void SimMotorBus::floodUntilStopped() {
+  // Off the motors' CPUs (when there are others) and at normal priority: see SimArmOptions::flood_hz.
+  const sched_param normal{};
+  pthread_setschedparam(pthread_self(), SCHED_OTHER, &normal);
+  prctl(PR_SET_TIMERSLACK, 1UL);  // 50 us sleeps: the default 50 us of slack would halve the rate
+  cpu_set_t motors_cpus, others;
+  CPU_ZERO(&others);
+  if (pthread_getaffinity_np(pthread_self(), sizeof(motors_cpus), &motors_cpus) == 0) {
+    for (int cpu = 0; cpu < static_cast<int>(std::thread::hardware_concurrency()) && cpu < CPU_SETSIZE; ++cpu)
+      if (!CPU_ISSET(cpu, &motors_cpus)) CPU_SET(cpu, &others);
+    if (CPU_COUNT(&others) > 0) pthread_setaffinity_np(pthread_self(), sizeof(others), &others);
+  }
+  const auto over = [this] { return stop_.load(std::memory_order_relaxed) || run_over_.load(std::memory_order_relaxed); };
+  while (!over() && !flood_on_.load(std::memory_order_relaxed)) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / options_.flood_hz));
+  Clock::time_point next = Clock::now();
+  for (std::uint64_t k = 0; !over() && !traffic_stopped_.load(std::memory_order_relaxed);) {
+    std::this_thread::sleep_until(next);
+    // Frames due while this thread slept late go out at once, up to a burst: the rate is kept on
+    // average without a storm after a long hold-off.
+    const Clock::time_point now = Clock::now();
+    for (int burst = 0; next <= now && burst < 64; ++burst, next += period, ++k) {
+      const int bus = static_cast<int>(k % buses_.size());
+      if (buses_[static_cast<std::size_t>(bus)]->send(floodFrame(config_, bus, k / buses_.size())))
+        flood_frames_.fetch_add(1, std::memory_order_relaxed);
+    }
+    if (next <= now) next = now + period;
+  }
+}
+
 void SimMotorBus::stepPlant(Clock::time_point now) {
   for (int j = 0; j < plant_.dof(); ++j) {
     Motor& m = motors_[static_cast<std::size_t>(j)];
@@ -262,7 +329,10 @@ std::string SimMotorBus::summary() const {
   std::string s = "simarm: frames in " + std::to_string(framesIn()) + " out " + std::to_string(framesOut()) +
                   " dropped " + std::to_string(framesDropped()) + ", plant steps " + std::to_string(plantSteps()) +
                   " (grid restarts " + std::to_string(gridRestarts()) + ")" +
-                  (trafficStopped() ? ", traffic stopped" : "") + ", motors:";
+                  (trafficStopped() ? ", traffic stopped" : "") +
+                  (floodFrames() > 0 ? ", flood frames " + std::to_string(floodFrames()) : "") +
+                  (secondMasterFrames() > 0 ? ", second-master frames " + std::to_string(secondMasterFrames()) : "") +
+                  ", motors:";
   for (int j = 0; j < plant_.dof(); ++j) {
     const Motor& m = motors_[static_cast<std::size_t>(j)];
     s += " " + (m.config.joint.empty() ? std::to_string(j) : m.config.joint) + "=";

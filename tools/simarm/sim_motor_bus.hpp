@@ -17,6 +17,7 @@
 #include <memory>
 #include <random>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -43,9 +44,19 @@ struct SimArmOptions {
   int dead_motor = -1;                         ///< joint index that never answers (-1: none)
   std::vector<std::pair<int, std::uint8_t>> fault_codes;  ///< joint index, Damiao code (e.g. 0xA)
   double bus_off_after_s = -1.0;               ///< stop all traffic after this long (< 0: never)
+  /// Another node floods each bus with this many frames per second (foreign_traffic.hpp:
+  /// floodFrame; 0: none). It is a thread of its own, SCHED_OTHER, on the CPUs the motors do not
+  /// run on: a foreign node costs the host nothing, and on the motors' CPU at their priority it
+  /// would hold off the torque thread, which would measure this tool, not the daemon.
+  double flood_hz = 0.0;
+  /// After this long, another master commands every motor every kSecondMasterPeriod (a passive
+  /// MIT command, secondMasterFrame), and the motors obey it as real ones would: they cannot
+  /// tell two masters apart (< 0: never).
+  double second_master_after_s = -1.0;
   /// Media that get a bus-off error frame when traffic stops (in-process buses only).
   std::vector<std::shared_ptr<can::InProcessMedium>> bus_off_media;
-  /// The faults above (drop rate, reply delay, dead motor, fault codes, traffic stop) begin only
+  /// The faults above (drop rate, reply delay, dead motor, fault codes, traffic stop, flood, second
+  /// master) begin only
   /// at armFaults() (cosmik-simarm: on SIGUSR1), so a test can inject them mid-motion; the
   /// traffic stop then counts from that moment. Off: they hold from the start.
   bool faults_on_request = false;
@@ -93,6 +104,10 @@ class SimMotorBus {
   /// meanwhile were late through no fault of the protocol. Overlapping times count once.
   [[nodiscard]] std::uint64_t heldOff() const { return held_off_.load(std::memory_order_relaxed); }
   [[nodiscard]] bool trafficStopped() const { return traffic_stopped_.load(std::memory_order_relaxed); }
+  /// Frames the flood and the second master put on the buses.
+  [[nodiscard]] std::uint64_t floodFrames() const { return flood_frames_.load(std::memory_order_relaxed); }
+  [[nodiscard]] std::uint64_t secondMasterFrames() const { return second_master_frames_.load(std::memory_order_relaxed); }
+  static constexpr std::chrono::milliseconds kSecondMasterPeriod{10};
   /// One line: frames in/out/dropped, plant steps, per-motor enable state, how often (and at
   /// most how long) the process was held off the CPU. After run() only.
   [[nodiscard]] std::string summary() const;
@@ -138,6 +153,10 @@ class SimMotorBus {
   void sendDue(Clock::time_point now);
   void stepPlant(Clock::time_point now);
   void stopTraffic();
+  /// Sends the second master's frames when due; returns when the next are (max(): never).
+  Clock::time_point sendSecondMaster(Clock::time_point now);
+  /// The flood's thread: sends floodFrame()s at flood_hz from the faults' start until stop.
+  void floodUntilStopped();
   /// Logs a held-off time when answering `request` took longer than kHeldOff since it arrived.
   void noteAnswerTime(const can::CanFrame& request);
   void logHeldOff(Clock::time_point from, Clock::time_point to);
@@ -162,8 +181,12 @@ class SimMotorBus {
   std::atomic<bool> arm_request_{false};
   bool faults_active_ = false;
   Clock::time_point faults_since_{};
+  Clock::time_point next_second_master_{};
+  std::atomic<bool> flood_on_{false};  ///< set with the faults, read by the flood's thread
+  std::atomic<bool> run_over_{false};  ///< run() has returned: the flood's thread ends
   std::atomic<bool> traffic_stopped_{false};
   std::atomic<std::uint64_t> frames_in_{0}, frames_out_{0}, dropped_{0}, steps_{0}, restarts_{0}, held_off_{0};
+  std::atomic<std::uint64_t> flood_frames_{0}, second_master_frames_{0};
   std::array<HeldOff, kMaxHeldOffLog> held_off_log_{};
 };
 

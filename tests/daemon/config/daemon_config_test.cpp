@@ -62,7 +62,14 @@ TEST(DaemonConfig, ShippedFilesLoadWithTheirDocumentedValues) {
   EXPECT_EQ(prod.robot.model.dof(), 7);
   EXPECT_EQ(prod.arm.buses.at(0).uri, "socketcan:can0");
   EXPECT_TRUE(prod.require_rt);
-  EXPECT_FALSE(prod.accept_remote_commands);
+  EXPECT_FALSE(prod.operator_channel.accept_enable_resume);
+  EXPECT_EQ(prod.operator_channel.key_file, "/etc/cosmik/operator.key");
+  EXPECT_FALSE(prod.arm.brakes);
+  // Inputs from this host only, and from the estimator it names.
+  EXPECT_TRUE(prod.lcm.accept_interfaces.empty());
+  EXPECT_TRUE(prod.lcm.accept_peers.empty());
+  ASSERT_EQ(prod.human.sources.size(), 1U);
+  EXPECT_EQ(prod.human.max_future, std::chrono::milliseconds(5));
   EXPECT_EQ(prod.torque_thread.fifo_priority, 80);
   EXPECT_EQ(prod.torque_loop.missed_reply_limit, 5u);
   EXPECT_EQ(prod.lcm.url, "udpm://239.255.76.67:7667?ttl=0");
@@ -85,7 +92,12 @@ TEST(DaemonConfig, ShippedFilesLoadWithTheirDocumentedValues) {
   const DaemonConfig sim = loadDaemonConfig(source("daemon/cosmikd_sim.yaml"));
   EXPECT_EQ(sim.arm.buses.at(0).uri, "loopback:cosmik-arm:0/2");
   EXPECT_FALSE(sim.require_rt);
-  EXPECT_TRUE(sim.accept_remote_commands);
+  EXPECT_TRUE(sim.operator_channel.accept_enable_resume);
+  // Relative to the file: the demo and the tests put a key beside their copy.
+  EXPECT_EQ(sim.operator_channel.key_file, source("daemon/operator.key"));
+  EXPECT_TRUE(sim.arm.brakes);
+  ASSERT_EQ(sim.human.sources.size(), 1U);
+  EXPECT_EQ(sim.human.sources[0].name, "cosmik-human");
   EXPECT_EQ(sim.torque_loop.pd_location, PdLocation::kMotor);
   // The motors' PD: every gain within its MIT field (the check's edge: kd_max 5 x 2^2 = 20).
   EXPECT_DOUBLE_EQ(sim.gains.kd_Nms_rad[0], 20.0);
@@ -104,6 +116,24 @@ TEST(DaemonConfig, ShippedFilesLoadWithTheirDocumentedValues) {
   EXPECT_DOUBLE_EQ(prod.human.prediction.lookahead_s, 0.3);
   EXPECT_EQ(prod.human.prediction.window_frames, 8);
   EXPECT_DOUBLE_EQ(sim.human.prediction.lookahead_s, 0.3);
+}
+
+TEST(DaemonConfig, PeersSourcesAndTheKeyAreReadAsWritten) {
+  const std::string path = variant("human:\n  sources: [cosmik-human]",
+                                   "lcm:\n  accept_from: {peers: [192.0.2.7, 10.1.2.3/16]}\n"
+                                   "human:\n  sources: [cam0, {name: cam1, clock_offset_ms: -1.5}]");
+  const DaemonConfig c = loadDaemonConfig(path);
+  ASSERT_EQ(c.lcm.accept_peers.size(), 2U);
+  EXPECT_EQ(c.lcm.accept_peers[0].address, 0xC0000207u);
+  EXPECT_EQ(c.lcm.accept_peers[0].mask, 0xFFFFFFFFu);
+  EXPECT_EQ(c.lcm.accept_peers[1].address, 0x0A010000u);  // the host bits cleared
+  EXPECT_EQ(c.lcm.accept_peers[1].mask, 0xFFFF0000u);
+  ASSERT_EQ(c.human.sources.size(), 2U);
+  EXPECT_EQ(c.human.sources[0].name, "cam0");
+  EXPECT_EQ(c.human.sources[0].clock_offset.count(), 0);
+  EXPECT_EQ(c.human.sources[1].name, "cam1");
+  EXPECT_EQ(c.human.sources[1].clock_offset.count(), -1500);
+  EXPECT_EQ(c.operator_channel.key_file, (std::filesystem::path(path).parent_path() / "operator.key").string());
 }
 
 TEST(DaemonConfig, EveryMistakeNamesItsKey) {
@@ -137,7 +167,19 @@ TEST(DaemonConfig, EveryMistakeNamesItsKey) {
       {"  stale_policy: stop", "  stale_policy: stop\n  prediction: {window_frames: 2}", "human.prediction.window_frames: must be in \\[3, 30\\]"},
       {"  stale_policy: stop", "  stale_policy: stop\n  prediction: {horizon_s: 0.2}", "human.prediction.horizon_s: unknown key"},
       {"require_rt: false", "require_rt: maybe", "require_rt: expected true or false"},
-      {"accept_remote_commands: true", "accept_remote_commands: [1]", "accept_remote_commands: expected true or false, got a list"},
+      {"  accept_enable_resume: true", "  accept_enable_resume: [1]", "operator.accept_enable_resume: expected true or false, got a list"},
+      {"operator:\n", "accept_remote_commands: true\noperator:\n", "accept_remote_commands: unknown key"},
+      {"  key_file: operator.key", "  key_file: \"\"", "operator.key_file: must not be empty"},
+      {"  key_file: operator.key", "  key_file: operator.key\n  max_age_ms: 0", "operator.max_age_ms: must be > 0"},
+      {"  sources: [cosmik-human]", "  sources: []", "human.sources: expected a list of at least one estimator"},
+      {"  sources: [cosmik-human]", "  sources: [cam0, cam0]", "human.sources\\[1\\]: 'cam0' is listed twice"},
+      {"  sources: [cosmik-human]", "  sources: [{name: cam0, clock_offset_ms: 20000}]", "human.sources\\[0\\].clock_offset_ms: beyond 10 s"},
+      {"  sources: [cosmik-human]", "  sources: [{name: cam0, offset: 1}]", "human.sources\\[0\\].offset: unknown key"},
+      {"human:\n", "lcm:\n  accept_from: {peers: [192.0.2.300]}\nhuman:\n", "lcm.accept_from.peers: '192.0.2.300' is not an IPv4 address"},
+      {"human:\n", "lcm:\n  accept_from: {peers: [192.0.2.0/33]}\nhuman:\n", "lcm.accept_from.peers: '192.0.2.0/33': the prefix length"},
+      {"human:\n", "lcm:\n  accept_from: {interfaces: [lo]}\nhuman:\n", "lcm.accept_from.interfaces: 'lo': this host is always accepted"},
+      {"human:\n", "lcm:\n  accept_from: {hosts: [a]}\nhuman:\n", "lcm.accept_from.hosts: unknown key"},
+      {"  reply_deadline_us: 800", "  reply_deadline_us: 800\n  brakes: maybe", "arm.brakes: "},
       {"    - {joint: panda_joint7, bus: arm0, command_id: 0x07, reply_id: 0x17, model: DM4340}\n", "",
        "arm.motors: 6 motors for a robot with 7 joints"},
       {"command_id: 0x07, reply_id: 0x17", "command_id: 0x06, reply_id: 0x17", "arm.motors\\[6\\].command_id"},

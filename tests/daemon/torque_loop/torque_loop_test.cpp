@@ -486,6 +486,23 @@ TEST(TorqueLoop, BusOffFaults) {
   expectDisabledAfterDamping(rig);
 }
 
+TEST(TorqueLoop, SecondMasterFaultsNamingTheJointWhoseCommandIdCameIn) {
+  // Like bus-off: another master on the bus means neither controls the arm.
+  LoopRig rig;
+  moveForHalfASecond(rig);
+  rig.io.health_state.second_master_joint = 2;
+  rig.io.health_state.second_master_bus = 0;
+  rig.io.health_state.second_master_id = 0x03;
+  rig.cycle();
+  EXPECT_EQ(rig.last.mode, LoopMode::kFault);
+  EXPECT_EQ(rig.last.fault_reason, FaultReason::kSecondMaster);
+  EXPECT_EQ(rig.last.fault_joint, 2);
+  EXPECT_TRUE(rig.last.events & kEventFault);
+  expectDampingCommand(rig, -1);
+  expectDisabledAfterDamping(rig);
+  EXPECT_STREQ(toString(FaultReason::kSecondMaster), "second_master");
+}
+
 TEST(TorqueLoop, MotorFaultFlagFaults) {
   LoopRig rig;
   moveForHalfASecond(rig);

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "drivers/arm/arm_driver.hpp"
+#include "drivers/arm/make_bus.hpp"
 #include "tests/drivers/arm/fake_motors.hpp"
 #include "tests/support/allocation_counter.hpp"
 
@@ -57,6 +58,28 @@ TEST(ArmDriverAllocation, TenThousandExchangesDoNotAllocate) {
   EXPECT_EQ(fb.consecutive_missed[3], 200u);
   EXPECT_FALSE(fb.fault[3]) << "silence is not a motor-reported error";
   EXPECT_TRUE(fb.fault[2]);
+
+  // The hostile-bus paths: frames that belong to no motor and another master's commands, sent
+  // from this thread by another node before each exchange.
+  can::InProcessBus other(inProcessMedium("arm-alloc"), "other node");
+  can::CanFrame unexpected;
+  unexpected.id = 0x11;
+  unexpected.fd = unexpected.brs = true;
+  unexpected.len = 3;
+  can::CanFrame command = unexpected;
+  command.id = 0x02;
+  command.len = 8;
+  const std::uint64_t unexpected_before = driver->unexpectedFrames();
+  counter.emplace(cosmik::test::AllocationCounter::Scope::kThisThread);
+  for (int k = 0; k < 200; ++k) {
+    for (int i = 0; i < 20; ++i) (void)other.send(unexpected);
+    (void)other.send(command);
+    exchange(std::chrono::microseconds(300));
+  }
+  EXPECT_EQ(counter->count(), 0u);
+  counter.reset();
+  EXPECT_GT(driver->unexpectedFrames() - unexpected_before, 1000u);
+  EXPECT_EQ(driver->health().second_master_joint, 1);
 }
 
 }  // namespace

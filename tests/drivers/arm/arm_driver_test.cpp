@@ -2,6 +2,8 @@
 
 #include <linux/can/error.h>
 
+#include <unistd.h>
+
 #include <atomic>
 #include <cmath>
 #include <thread>
@@ -295,6 +297,165 @@ TEST(ArmDriver, RejectsWrongBusCountAndOverloadedBus) {
   classic.bus_load_policy = BusLoadPolicy::kWarn;
   const auto d = makeArmDriver(classic);
   ASSERT_EQ(d->warnings().size(), 1u);
+}
+
+// ---- the bus as a hostile place: foreign frames, a second master, a second driver ---------------
+
+/// A frame another node puts on the fake bus: `len` bytes under `id`.
+can::CanFrame foreign(std::uint32_t id, std::uint8_t len = 8) {
+  can::CanFrame f;
+  f.id = id;
+  f.fd = true;
+  f.brs = true;
+  f.len = len;
+  return f;
+}
+
+TEST(ArmDriver, FramesThatBelongToNoMotorAreCountedWithTheLastId) {
+  ArmDriverConfig c = fakeConfig(2, "arm-unexpected");
+  FakeMotors fake(c);
+  auto driver = driverFor(c);
+  ASSERT_TRUE(driver->enableAll(500ms)) << driver->lastError();
+  EXPECT_EQ(driver->health().unexpected_frames, 0u);
+  EXPECT_EQ(driver->health().last_unexpected_id, -1);
+  can::InProcessBus other(inProcessMedium("arm-unexpected"), "other");
+  ASSERT_TRUE(other.send(foreign(0x11, 3)));   // motor 1's reply id, a length no reply has: counted
+  ASSERT_TRUE(other.send(foreign(0x300)));     // no motor's id: the driver's filter keeps it out
+  ASSERT_TRUE(other.send(foreign(0x12, 2)));   // counted, and the last
+  JointCommand cmd;
+  JointFeedback fb;
+  for (int k = 0; k < 5; ++k) ASSERT_TRUE(driver->exchange(cmd, fb, std::chrono::steady_clock::now() + 20ms));
+  EXPECT_TRUE(fb.fresh[0] && fb.fresh[1]) << "the motors' own replies still count";
+  const BusHealth h = driver->health();
+  EXPECT_EQ(h.unexpected_frames, 2u);
+  EXPECT_EQ(driver->unexpectedFrames(), 2u);
+  EXPECT_EQ(h.last_unexpected_id, 0x12);
+  EXPECT_EQ(h.second_master_joint, -1) << "foreign frames are no second master";
+}
+
+TEST(ArmDriver, AFrameWithOurCommandIdIsASecondMasterAndBlocksTheEnable) {
+  ArmDriverConfig c = fakeConfig(3, "arm-second-master");
+  FakeMotors fake(c);
+  auto driver = driverFor(c);
+  ASSERT_TRUE(driver->enableAll(500ms)) << driver->lastError();
+  JointCommand cmd;
+  JointFeedback fb;
+  ASSERT_TRUE(driver->exchange(cmd, fb, std::chrono::steady_clock::now() + 20ms));
+  EXPECT_EQ(driver->health().second_master_joint, -1) << "our own commands never come back to us";
+
+  // Another master commands motor 2 (command id 0x02).
+  can::InProcessBus other(inProcessMedium("arm-second-master"), "other master");
+  ASSERT_TRUE(other.send(foreign(0x02)));
+  ASSERT_TRUE(driver->exchange(cmd, fb, std::chrono::steady_clock::now() + 20ms));
+  BusHealth h = driver->health();
+  EXPECT_EQ(h.second_master_joint, 1);
+  EXPECT_EQ(h.second_master_bus, 0);
+  EXPECT_EQ(h.second_master_id, 0x02u);
+  EXPECT_EQ(h.unexpected_frames, 0u);
+  ASSERT_TRUE(driver->exchange(cmd, fb, std::chrono::steady_clock::now() + 20ms));
+  EXPECT_EQ(driver->health().second_master_joint, 1) << "latched until the next enable";
+
+  // While the other master keeps talking, the enable is refused naming the bus and the id.
+  ASSERT_TRUE(other.send(foreign(0x03)));
+  EXPECT_FALSE(driver->enableAll(500ms));
+  const std::string err = driver->lastError();
+  EXPECT_NE(err.find("another master sends command id 0x003"), std::string::npos) << err;
+  EXPECT_NE(err.find("on bus fake0"), std::string::npos) << err;
+  EXPECT_EQ(driver->health().second_master_joint, 2);
+  // Once it is quiet, ENABLE clears it.
+  ASSERT_TRUE(driver->enableAll(500ms)) << driver->lastError();
+  EXPECT_EQ(driver->health().second_master_joint, -1);
+}
+
+TEST(ArmDriver, ExchangeTakesAtMostABatchPerPhaseWhenItsDeadlineHasPassed) {
+  // 1000 frames that pass the filter (a motor's reply id, a wrong length) wait on the bus. An
+  // exchange whose deadline is already due takes one batch (32) while draining and one while
+  // collecting, and returns: the rest waits for later cycles. Counted in frames, not time: before
+  // this bound the drain read until the queue ran dry, however long a flood kept it full.
+  ArmDriverConfig c = fakeConfig(7, "arm-flood-bound");
+  auto driver = driverFor(c);
+  can::InProcessBus flood(inProcessMedium("arm-flood-bound"), "flood");
+  for (int k = 0; k < 1000; ++k) ASSERT_TRUE(flood.send(foreign(0x11, 3)));
+  JointCommand cmd;
+  JointFeedback fb;
+  ASSERT_TRUE(driver->exchange(cmd, fb, std::chrono::steady_clock::now()));
+  EXPECT_GE(driver->unexpectedFrames(), 1u);
+  EXPECT_LE(driver->unexpectedFrames(), 64u) << "the exchange read on past its deadline";
+  // The next cycles work the backlog off, each taking a bounded share.
+  std::uint64_t before = driver->unexpectedFrames();
+  int exchanges = 1;
+  while (driver->unexpectedFrames() < 1000 && exchanges < 200) {
+    ASSERT_TRUE(driver->exchange(cmd, fb, std::chrono::steady_clock::now()));
+    EXPECT_LE(driver->unexpectedFrames() - before, 64u);
+    before = driver->unexpectedFrames();
+    ++exchanges;
+  }
+  EXPECT_EQ(driver->unexpectedFrames(), 1000u);
+  EXPECT_GE(exchanges, 1000 / 64);
+}
+
+TEST(ArmDriver, ExchangeReturnsByItsDeadlineUnderALiveFlood) {
+  // Another node floods the bus as fast as it can, with frames the filter refuses and frames it
+  // passes; no motor answers. Every exchange must return about its deadline (generous bound:
+  // a hang check on a shared 2-core machine, not a timing test).
+  ArmDriverConfig c = fakeConfig(7, "arm-live-flood");
+  auto driver = driverFor(c);
+  can::InProcessBus flood(inProcessMedium("arm-live-flood"), "flood");
+  std::atomic<bool> stop{false};
+  std::thread flooder([&] {
+    for (std::uint32_t k = 0; !stop.load(std::memory_order_relaxed); ++k)
+      (void)flood.send(k % 4 == 0 ? foreign(0x11 + k % 7, 3) : foreign(0x200 + k % 0x100));
+  });
+  JointCommand cmd;
+  JointFeedback fb;
+  std::chrono::steady_clock::duration worst{0};
+  for (int k = 0; k < 200; ++k) {
+    const auto deadline = std::chrono::steady_clock::now() + 1ms;
+    ASSERT_TRUE(driver->exchange(cmd, fb, deadline));
+    worst = std::max(worst, std::chrono::steady_clock::now() - deadline);
+  }
+  stop = true;
+  flooder.join();
+  EXPECT_LT(worst, 100ms);
+  EXPECT_GT(driver->unexpectedFrames(), 100u) << "no flood reached the driver";
+  std::printf("200 exchanges under a flood: at most %.3f ms past the deadline, %llu unexpected frames\n",
+              std::chrono::duration<double, std::milli>(worst).count(),
+              static_cast<unsigned long long>(driver->unexpectedFrames()));
+}
+
+TEST(ArmDriver, ASecondDriverOfTheSameBusIsRefusedNamingTheFirst) {
+  // Two drivers on one loopback bus (nodes 0 and 1), in one process here; across processes the
+  // same lock holds (tests/drivers/can/bus_master_lock_test, and the fault matrix's second cosmikd).
+  const std::string bus = "arm-lock-" + std::to_string(::getpid());
+  ArmDriverConfig first = fakeConfig(2, "unused");
+  first.buses[0].uri = "loopback:" + bus + ":0/3";
+  ArmDriverConfig second = first;
+  second.buses[0].uri = "loopback:" + bus + ":2/3";
+  auto driver = makeArmDriver(first);
+  try {
+    (void)makeArmDriver(second);
+    FAIL() << "a second driver of " << bus << " was built";
+  } catch (const can::BusLockedError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("bus fake0: CAN bus loopback:" + bus + " already has a master: pid " + std::to_string(::getpid())),
+              std::string::npos)
+        << what;
+    EXPECT_EQ(e.holderPid(), ::getpid());
+  }
+  // The constructor that takes open buses holds the lock too.
+  std::vector<std::unique_ptr<can::CanBus>> buses;
+  buses.push_back(makeBus("inprocess:arm-lock-direct"));
+  EXPECT_THROW(ArmDriver(second, std::move(buses)), can::BusLockedError);
+  driver.reset();
+  EXPECT_NO_THROW((void)makeArmDriver(second)) << "the lock goes with the driver";
+}
+
+TEST(MakeBus, NamesTheMediumEveryNodeOfABusShares) {
+  EXPECT_EQ(busMedium("socketcan:can0"), "can0");
+  EXPECT_EQ(busMedium("loopback:cosmik-arm:0/2"), "loopback:cosmik-arm");
+  EXPECT_EQ(busMedium("loopback:cosmik-arm:1/2"), "loopback:cosmik-arm");
+  EXPECT_EQ(busMedium("inprocess:x"), "") << "one process's medium needs no lock";
+  EXPECT_EQ(busMedium("fake0"), "");
 }
 
 TEST(MakeBus, ParsesUris) {

@@ -1,6 +1,8 @@
 # Tests for drivers/can. SocketCAN tests skip (with the reason) on kernels without PF_CAN.
 cosmik_add_test(can_frame_test SOURCES can_frame_test.cpp LIBS cosmik_can)
 cosmik_add_test(can_error_test SOURCES can_error_test.cpp LIBS cosmik_can)
+cosmik_add_test(can_receive_filter_test SOURCES receive_filter_test.cpp LIBS cosmik_can)
+cosmik_add_test(can_bus_master_lock_test SOURCES bus_master_lock_test.cpp LIBS cosmik_can)
 cosmik_add_test(can_bus_semantics_test SOURCES bus_semantics_test.cpp LIBS cosmik_can)
 cosmik_add_test(can_loopback_bus_test SOURCES loopback_bus_test.cpp LIBS cosmik_can)
 cosmik_add_test(can_loopback_datagram_test SOURCES loopback_datagram_test.cpp LIBS cosmik_can)

@@ -2,10 +2,12 @@
 // in-process bus.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <chrono>
 #include <cstring>
 #include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "drivers/can/inprocess_bus.hpp"
@@ -18,10 +20,11 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using namespace std::chrono_literals;
 
-// Builds `n` nodes of one bus; node `own_node` (if >= 0) receives its own frames.
+// Builds `n` nodes of one bus; node `own_node` (if >= 0) receives its own frames; node 1 applies
+// `filter_of_node_1`.
 using Nodes = std::vector<std::unique_ptr<CanBus>>;
 
-Nodes makeNodes(const std::string& kind, int n, int own_node = -1) {
+Nodes makeNodes(const std::string& kind, int n, int own_node = -1, const ReceiveFilter& filter_of_node_1 = {}) {
   Nodes nodes;
   if (kind == "loopback") {
     const std::uint16_t base = test::freshBasePort();
@@ -32,12 +35,14 @@ Nodes makeNodes(const std::string& kind, int n, int own_node = -1) {
       o.node_count = n;
       o.node_index = i;
       o.receive_own = (i == own_node);
+      if (i == 1) o.filter = filter_of_node_1;
       nodes.push_back(std::make_unique<LoopbackBus>(o));
     }
   } else {
     auto medium = std::make_shared<InProcessMedium>(256);
     for (int i = 0; i < n; ++i) {
-      nodes.push_back(std::make_unique<InProcessBus>(medium, "mem" + std::to_string(i), i == own_node));
+      nodes.push_back(std::make_unique<InProcessBus>(medium, "mem" + std::to_string(i), i == own_node,
+                                                     i == 1 ? filter_of_node_1 : ReceiveFilter{}));
     }
   }
   return nodes;
@@ -205,6 +210,84 @@ TEST_P(BusSemantics, ReceivedFramesCarryARealtimeTimestamp) {
   ASSERT_EQ(got.size(), 1u);
   EXPECT_GE(got[0].rx_timestamp, before);
   EXPECT_LE(got[0].rx_timestamp, after);
+}
+
+// A master's filter: two reply ids, one 29-bit id, a masked range.
+ReceiveFilter replyFilter() {
+  ReceiveFilter f;
+  f.ids = {{0x11, kMaxExtendedId, false}, {0x12, kMaxExtendedId, false}, {0x1000, kMaxExtendedId, true},
+           {0x300, 0x7F0, false}};
+  return f;
+}
+
+CanFrame withId(std::uint32_t id, bool extended, int seq) {
+  CanFrame f = tagged(0, seq);
+  f.id = id;
+  f.extended = extended;
+  return f;
+}
+
+TEST_P(BusSemantics, AFilteredNodeGetsExactlyTheFramesItsFilterPassesInOrder) {
+  Nodes nodes = makeNodes(GetParam(), 3, -1, replyFilter());
+  struct Case {
+    std::uint32_t id;
+    bool extended;
+    bool passes;
+  };
+  const Case cases[] = {{0x11, false, true},  {0x13, false, false}, {0x12, false, true},  {0x11, true, false},
+                        {0x1000, true, true}, {0x1001, true, false}, {0x30A, false, true}, {0x310, false, false},
+                        {0x7FF, false, false}, {0x12, false, true}};
+  int passing = 0;
+  for (int k = 0; k < static_cast<int>(std::size(cases)); ++k) {
+    ASSERT_TRUE(nodes[0]->send(withId(cases[k].id, cases[k].extended, k)));
+    passing += cases[k].passes ? 1 : 0;
+  }
+  const auto got = receiveN(*nodes[1], passing);
+  ASSERT_EQ(got.size(), static_cast<std::size_t>(passing));
+  std::size_t next = 0;
+  for (int k = 0; k < static_cast<int>(std::size(cases)); ++k) {
+    if (!cases[k].passes) continue;
+    EXPECT_EQ(got[next].id, cases[k].id) << "case " << k;
+    EXPECT_EQ(got[next].extended, cases[k].extended) << "case " << k;
+    EXPECT_EQ(got[next].data[1], k) << "order";
+    ++next;
+  }
+  EXPECT_EQ(drainExtra(*nodes[1]), 0) << "a refused frame came through";
+  EXPECT_EQ(nodes[1]->stats().rx, static_cast<std::uint64_t>(passing)) << "refused frames are not received ones";
+  EXPECT_EQ(drainExtra(*nodes[2]), static_cast<int>(std::size(cases))) << "an unfiltered node gets everything";
+}
+
+TEST_P(BusSemantics, ReceiveEndsAtItsDeadlineUnderAFloodOfRefusedFrames) {
+  // Another node sends refused frames as fast as it can. Each call must end at its deadline
+  // (generous bounds: this is a hang check on a shared machine, not a timing test). A frame the
+  // filter passes gets through afterwards (during the flood the loopback bus's socket may
+  // overflow and lose it, as any socket would: which is why SocketCAN filters in the kernel).
+  Nodes nodes = makeNodes(GetParam(), 2, -1, replyFilter());
+  std::atomic<bool> stop{false};
+  std::atomic<std::uint64_t> flooded{0};
+  std::thread flood([&] {
+    for (int k = 0; !stop.load(std::memory_order_relaxed); ++k)
+      if (nodes[0]->send(withId(0x200 + static_cast<std::uint32_t>(k % 0x100), false, k))) flooded.fetch_add(1);
+  });
+  CanFrame buf[4];
+  int passed = 0;
+  for (int call = 0; call < 20; ++call) {
+    const auto deadline = Clock::now() + 5ms;
+    passed += nodes[1]->receive(buf, 4, deadline);
+    EXPECT_LT(Clock::now() - deadline, 500ms) << "call " << call << " ran far past its deadline";
+  }
+  // A drain (a deadline in the past) returns too.
+  const auto t0 = Clock::now();
+  passed += nodes[1]->receive(buf, 4, Clock::now() - 1s);
+  EXPECT_LT(Clock::now() - t0, 500ms);
+  stop = true;
+  flood.join();
+  EXPECT_EQ(passed, 0) << "a refused frame came through";
+  EXPECT_GT(flooded.load(), 1000u) << "no flood to speak of";
+  ASSERT_TRUE(nodes[0]->send(withId(0x11, false, 0)));
+  const auto got = receiveN(*nodes[1], 1);
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_EQ(got[0].id, 0x11u);
 }
 
 INSTANTIATE_TEST_SUITE_P(Transports, BusSemantics, ::testing::Values("loopback", "inprocess"),

@@ -64,6 +64,31 @@ TEST(InProcessBus, AckErrorCountsWithoutStateChange) {
   EXPECT_EQ(a.stats().state, BusState::kActive);
 }
 
+TEST(InProcessBus, TheFilterWorksOnDeliveryAsTheKernelDoes) {
+  // A refused frame takes no room in the receiver's queue, and error frames pass by class.
+  auto medium = std::make_shared<InProcessMedium>(4);
+  ReceiveFilter filter;
+  filter.ids = {{0x11, kMaxExtendedId, false}};
+  filter.error_classes = kMasterErrorClasses;
+  InProcessBus a(medium, "a", false, filter), b(medium, "b");
+  for (int k = 0; k < 100; ++k) ASSERT_TRUE(b.send(frame(0x200)));
+  ASSERT_TRUE(b.send(frame(0x11)));
+  ::can_frame prot{};
+  prot.can_id = CAN_ERR_PROT | CAN_ERR_BUSERROR;
+  medium->injectErrorFrame(prot);
+  ::can_frame bus_off{};
+  bus_off.can_id = CAN_ERR_BUSOFF;
+  medium->injectErrorFrame(bus_off);
+  CanFrame buf[4];
+  EXPECT_EQ(a.receive(buf, 4, Clock::now() - 1s), 1);
+  EXPECT_EQ(buf[0].id, 0x11u);
+  const BusStats s = a.stats();
+  EXPECT_EQ(s.rx_dropped, 0u) << "refused frames filled the queue";
+  EXPECT_EQ(s.error_frames, 1u) << "the protocol error was not asked for";
+  EXPECT_EQ(s.err_protocol, 0u);
+  EXPECT_EQ(s.state, BusState::kBusOff);
+}
+
 TEST(InProcessBus, FullTransmitBufferRefusesAndCounts) {
   auto medium = std::make_shared<InProcessMedium>();
   InProcessBus a(medium, "a"), b(medium, "b");

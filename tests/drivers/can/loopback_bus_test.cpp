@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <chrono>
 #include <system_error>
+#include <thread>
 
 #include "tests/drivers/can/test_ports.hpp"
 
@@ -154,6 +155,44 @@ TEST(LoopbackBus, MalformedDatagramFromPeerPortIsDiscarded) {
   CanFrame buf[2];
   EXPECT_EQ(a.receive(buf, 2, Clock::now() + 50ms), 0);
   EXPECT_EQ(a.stats().rx_invalid, 1u);
+}
+
+TEST(LoopbackBus, RefusedFramesNeverQueueAndStraysAreReadThroughABatchAtATime) {
+  // The kernel applies the filter (a socket filter on the id), so refused frames never reach
+  // the socket: a flood of them cannot stand between a reply and its reader, as on SocketCAN.
+  const std::uint16_t base = test::freshBasePort();
+  LoopbackOptions filtered = node(base, 0);
+  filtered.filter.ids = {{0x11, kMaxExtendedId, false}};
+  LoopbackBus a(filtered);
+  LoopbackBus b(node(base, 1));
+  for (int k = 0; k < 10; ++k) ASSERT_TRUE(b.send(seqFrame(0x200, k, false)));
+  ASSERT_TRUE(b.send(seqFrame(0x11 | 0x100, 7, false)));  // differs in a high id bit only
+  ASSERT_TRUE(b.send(seqFrame(0x11, 98, false)));
+  std::this_thread::sleep_for(20ms);  // all sent
+  CanFrame buf[4];
+  EXPECT_EQ(a.receive(buf, 4, Clock::now() - 1s), 1) << "past its deadline, the passing frame is the first in the socket";
+  EXPECT_EQ(buf[0].data[0], 98);
+  EXPECT_EQ(a.stats().rx_invalid, 0u) << "refused is not malformed";
+
+  // What the kernel cannot judge (datagrams from outside the bus) goes up and is counted; a
+  // call past its deadline reads at most `max` of them before it returns, the next goes on.
+  const int stray = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+  ASSERT_GE(stray, 0);
+  sockaddr_in to{};
+  to.sin_family = AF_INET;
+  to.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  to.sin_port = htons(base);
+  const std::uint8_t junk[3] = {1, 2, 3};
+  for (int k = 0; k < 10; ++k)
+    ASSERT_EQ(::sendto(stray, junk, sizeof junk, 0, reinterpret_cast<const sockaddr*>(&to), sizeof to), 3);
+  ::close(stray);
+  ASSERT_TRUE(b.send(seqFrame(0x11, 97, false)));
+  std::this_thread::sleep_for(20ms);
+  EXPECT_EQ(a.receive(buf, 4, Clock::now() - 1s), 0) << "4 strays read, then it returned";
+  EXPECT_EQ(a.receive(buf, 4, Clock::now() - 1s), 0);
+  EXPECT_EQ(a.receive(buf, 4, Clock::now() - 1s), 1) << "the last 2 strays, then the passing frame";
+  EXPECT_EQ(buf[0].data[0], 97);
+  EXPECT_EQ(a.stats().rx_invalid, 10u);
 }
 
 TEST(LoopbackBus, PeerThatIsNotUpJustMissesFrames) {

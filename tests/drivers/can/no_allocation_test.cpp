@@ -83,5 +83,31 @@ TEST(NoAllocation, InProcessBusCycle) {
   EXPECT_EQ(allocationsInCycles(controller, motors), 0);
 }
 
+// A master's filter (the seven reply ids) applied on the way in, in user space on these buses.
+ReceiveFilter replyIds() {
+  ReceiveFilter f;
+  f.error_classes = kMasterErrorClasses;
+  for (std::uint32_t j = 0; j < 7; ++j) f.ids.push_back({0x11 + j, kMaxExtendedId, false});
+  return f;
+}
+
+TEST(NoAllocation, FilteredLoopbackBusCycle) {
+  const std::uint16_t base = test::freshBasePort();
+  LoopbackOptions a;
+  a.base_port = base;
+  a.filter = replyIds();
+  LoopbackOptions b;
+  b.base_port = base;
+  b.node_index = 1;
+  LoopbackBus controller(a), motors(b);
+  EXPECT_EQ(allocationsInCycles(controller, motors), 0);
+}
+
+TEST(NoAllocation, FilteredInProcessBusCycle) {
+  auto medium = std::make_shared<InProcessMedium>(64);
+  InProcessBus controller(medium, "ctl", false, replyIds()), motors(medium, "motors");
+  EXPECT_EQ(allocationsInCycles(controller, motors), 0);
+}
+
 }  // namespace
 }  // namespace cosmik::can

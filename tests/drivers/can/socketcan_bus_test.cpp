@@ -5,12 +5,17 @@
 #include "drivers/can/socketcan_bus.hpp"
 
 #include <gtest/gtest.h>
+#include <linux/can/error.h>
+#include <net/if.h>
+#include <sys/ioctl.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <chrono>
 #include <cstdlib>
+#include <cstring>
+#include <memory>
 #include <string>
 #include <system_error>
 
@@ -80,7 +85,7 @@ TEST_F(SocketCanLive, TwoSocketsOnVcanExchangeFilteredFramesWithTimestamps) {
   SocketCanOptions tx_opt;
   tx_opt.interface = vcanName();
   SocketCanOptions rx_opt = tx_opt;
-  rx_opt.filters = {CanIdFilter{0x581, kMaxExtendedId, false}, CanIdFilter{0x1000, kMaxExtendedId, true}};
+  rx_opt.filter.ids = {CanIdFilter{0x581, kMaxExtendedId, false}, CanIdFilter{0x1000, kMaxExtendedId, true}};
   std::unique_ptr<SocketCanBus> tx, rx;
   try {
     tx = std::make_unique<SocketCanBus>(tx_opt);
@@ -141,6 +146,49 @@ TEST_F(SocketCanLive, FdFramesOnFdCapableVcan) {
   EXPECT_TRUE(buf[0].fd);
   EXPECT_EQ(buf[0].len, 64);
   EXPECT_EQ(buf[0].data, f.data);
+}
+
+TEST_F(SocketCanLive, TheKernelPassesErrorFramesByClassAsTheFilterAsks) {
+  // A master's filter (receive_filter.hpp: kMasterErrorClasses) against one that takes every
+  // class. vcan has no controller; a raw socket may send error frames, which the kernel delivers
+  // like a controller's to every socket whose error filter asks for one of their classes.
+  SocketCanOptions master;
+  master.interface = vcanName();
+  master.filter.ids = {CanIdFilter{0x11, kMaxExtendedId, false}};
+  master.filter.error_classes = kMasterErrorClasses;
+  SocketCanOptions everything;
+  everything.interface = vcanName();
+  std::unique_ptr<SocketCanBus> rx, all;
+  try {
+    rx = std::make_unique<SocketCanBus>(master);
+    all = std::make_unique<SocketCanBus>(everything);
+  } catch (const std::system_error& e) {
+    GTEST_SKIP() << e.what();
+  }
+  const int raw = ::socket(PF_CAN, SOCK_RAW, CAN_RAW);
+  ASSERT_GE(raw, 0);
+  ifreq ifr{};
+  std::strncpy(ifr.ifr_name, vcanName().c_str(), IFNAMSIZ - 1);
+  ASSERT_EQ(::ioctl(raw, SIOCGIFINDEX, &ifr), 0);
+  sockaddr_can addr{};
+  addr.can_family = AF_CAN;
+  addr.can_ifindex = ifr.ifr_ifindex;
+  ASSERT_EQ(::bind(raw, reinterpret_cast<sockaddr*>(&addr), sizeof(addr)), 0);
+  for (const canid_t cls : {canid_t{CAN_ERR_PROT | CAN_ERR_BUSERROR}, canid_t{CAN_ERR_LOSTARB}, canid_t{CAN_ERR_BUSOFF}}) {
+    can_frame ef{};
+    ef.can_id = CAN_ERR_FLAG | cls;
+    ef.len = CAN_ERR_DLC;
+    ASSERT_EQ(::write(raw, &ef, sizeof(ef)), static_cast<ssize_t>(sizeof(ef)));
+  }
+  ::close(raw);
+  CanFrame buf[4];
+  EXPECT_EQ(rx->receive(buf, 4, Clock::now() + 100ms), 0);
+  EXPECT_EQ(all->receive(buf, 4, Clock::now() + 100ms), 0);
+  EXPECT_EQ(rx->stats().error_frames, 1u) << "only bus-off is a class a master asks for";
+  EXPECT_EQ(rx->stats().err_bus_off, 1u);
+  EXPECT_EQ(rx->stats().err_protocol, 0u);
+  EXPECT_EQ(rx->stats().state, BusState::kBusOff);
+  EXPECT_EQ(all->stats().error_frames, 3u);
 }
 
 }  // namespace

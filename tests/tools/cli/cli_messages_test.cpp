@@ -6,7 +6,6 @@
 #include <fstream>
 
 #include "tools/cli/cli_messages.hpp"
-#include "tools/cli/command_sequence.hpp"
 #include "tools/cli/goal_waiter.hpp"
 #include "tools/cli/status_view.hpp"
 
@@ -65,27 +64,16 @@ TEST(CliMessages, JointGoalCarriesTheAngles) {
   EXPECT_EQ(g.frame_id, "world");
 }
 
-TEST(CliMessages, CommandsAndSource) {
+TEST(CliMessages, CommandsAndClient) {
   EXPECT_EQ(commandFromName("stop"), +command_t::COMMAND_STOP);
   EXPECT_EQ(commandFromName("enable"), +command_t::COMMAND_ENABLE);
   EXPECT_EQ(commandFromName("resume"), +command_t::COMMAND_RESUME);
   EXPECT_FALSE(commandFromName("jump").has_value());
-  EXPECT_EQ(commandSource().rfind("cosmik-cli@", 0), 0U);
-  const command_t c = makeCommand(+command_t::COMMAND_HOLD, 9, std::string(100, 'x'), 5);
-  EXPECT_EQ(c.source.size(), 64U);
-  EXPECT_EQ(c.sequence, 9);
+  EXPECT_EQ(clientName().rfind("cosmik-cli@", 0), 0U);
+  EXPECT_LE(clientName().size(), 64U);
+  const command_t c = makeCommand(+command_t::COMMAND_HOLD, 5);
+  EXPECT_EQ(c.utime, 5);
   EXPECT_EQ(c.command, +command_t::COMMAND_HOLD);
-}
-
-TEST(CommandSequence, IncreasesByOneAcrossCallsAndRejectsGarbage) {
-  const std::string path = ::testing::TempDir() + "cosmik-cli-test/command_sequence";
-  std::remove(path.c_str());
-  EXPECT_EQ(nextCommandSequence(path), 1);
-  EXPECT_EQ(nextCommandSequence(path), 2);
-  EXPECT_EQ(nextCommandSequence(path), 3);
-  std::ofstream(path) << "banana\n";
-  EXPECT_THROW((void)nextCommandSequence(path), std::runtime_error);
-  std::remove(path.c_str());
 }
 
 status_t statusFor(std::int64_t goal_id, std::int8_t goal_state) {

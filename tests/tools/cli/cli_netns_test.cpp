@@ -13,9 +13,11 @@
 
 #include <lcm/lcm-cpp.hpp>
 
+#include "lcmtypes/operator_mac.hpp"
 #include "lcmtypes/wire_check.hpp"
 #include "tests/support/child_process.hpp"
 #include "tests/support/private_netns.hpp"
+#include "tests/support/test_operator_key.hpp"
 
 namespace cosmik::cli {
 namespace {
@@ -27,24 +29,34 @@ using test::kTestLcmUrl;
 template <class Msg>
 struct Receiver {
   std::vector<Msg> messages;
-  void onRaw(const lcm::ReceiveBuffer* rbuf, const std::string&) {
+  int unsigned_messages = 0;  ///< without a valid MAC from the test key
+  void onRaw(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
     Msg m;
     const auto check = lcmtypes::decodeChecked(rbuf->data, static_cast<int>(rbuf->data_size), m);
     ASSERT_TRUE(check.ok) << check.reason;
+    if (!lcmtypes::operatorMacValid(test::testOperatorKey(), channel, static_cast<const std::uint8_t*>(rbuf->data), rbuf->data_size))
+      ++unsigned_messages;
     messages.push_back(std::move(m));
   }
 };
 
-/// Starts cosmik-cli on the test URL; stdout and stderr go to `<TempDir>/<stem>.stdout`, `.stderr`.
-ChildProcess startCli(std::vector<std::string> args, const std::string& stem) {
-  args.insert(args.begin(), {COSMIK_CLI_BIN, "--lcm-url", kTestLcmUrl});
+/// The test operator key, written once per process.
+const std::string& keyFile() {
+  static const std::string path = test::writeTestOperatorKey(::testing::TempDir());
+  return path;
+}
+
+/// Starts cosmik-cli on the test URL with the test key; stdout and stderr go to
+/// `<TempDir>/<stem>.stdout`, `.stderr`.
+ChildProcess startCli(std::vector<std::string> args, const std::string& stem, const std::string& key_file = keyFile()) {
+  args.insert(args.begin(), {COSMIK_CLI_BIN, "--lcm-url", kTestLcmUrl, "--key-file", key_file});
   const std::string base = ::testing::TempDir() + stem;
   return ChildProcess(std::move(args), base + ".stdout", base + ".stderr");
 }
 
 /// Runs cosmik-cli to completion while handling LCM; returns its exit code (negative: killed).
-int runCli(lcm::LCM& lcm, std::vector<std::string> args, const std::string& stem) {
-  ChildProcess child = startCli(std::move(args), stem);
+int runCli(lcm::LCM& lcm, std::vector<std::string> args, const std::string& stem, const std::string& key_file = keyFile()) {
+  ChildProcess child = startCli(std::move(args), stem, key_file);
   const auto deadline = Clock::now() + std::chrono::seconds(20);
   while (Clock::now() < deadline) {
     lcm.handleTimeout(20);
@@ -65,8 +77,6 @@ TEST(CliNetns, GoalPoseAndCommandStopPublishExactlyTheExpectedMessages) {
   Receiver<command_t> commands;
   lcm.subscribe("COSMIK_GOAL", &Receiver<goal_t>::onRaw, &goals);
   lcm.subscribe("COSMIK_COMMAND", &Receiver<command_t>::onRaw, &commands);
-  const std::string seq_file = ::testing::TempDir() + "cli_netns_command_sequence";
-  std::remove(seq_file.c_str());
 
   ASSERT_EQ(runCli(lcm, {"goal", "pose", "0.45", "-0.35", "0.25", "--quat", "0", "1", "0", "0", "--tol-m", "0.015", "--id", "12"},
                    "cli_goal"),
@@ -84,18 +94,24 @@ TEST(CliNetns, GoalPoseAndCommandStopPublishExactlyTheExpectedMessages) {
   EXPECT_DOUBLE_EQ(g.position_tolerance_m, 0.015);
   EXPECT_DOUBLE_EQ(g.orientation_tolerance_rad, 0.1);
   EXPECT_EQ(g.n_joints, 0);
+  EXPECT_EQ(g.auth.client.rfind("cosmik-cli@", 0), 0U) << g.auth.client;
 
-  for (int i = 1; i <= 2; ++i)
-    ASSERT_EQ(runCli(lcm, {"command", "stop", "--sequence-file", seq_file}, "cli_command"), 0);
+  // Two runs of the client: each command signed, the counter rising across runs.
+  for (int i = 1; i <= 2; ++i) ASSERT_EQ(runCli(lcm, {"command", "stop"}, "cli_command"), 0);
   ASSERT_EQ(commands.messages.size(), 2U);
   for (int i = 0; i < 2; ++i) {
     const command_t& c = commands.messages[static_cast<std::size_t>(i)];
     EXPECT_EQ(c.command, +command_t::COMMAND_STOP);
-    EXPECT_EQ(c.sequence, i + 1);
-    EXPECT_EQ(c.source.rfind("cosmik-cli@", 0), 0U) << c.source;
+    EXPECT_EQ(c.auth.client.rfind("cosmik-cli@", 0), 0U) << c.auth.client;
     EXPECT_GT(c.utime, 0);
   }
+  EXPECT_GT(commands.messages[1].auth.counter, commands.messages[0].auth.counter);
+  EXPECT_EQ(goals.unsigned_messages + commands.unsigned_messages, 0) << "every message carries the test key's MAC";
   EXPECT_TRUE(goals.messages.size() == 1U) << "nothing else on COSMIK_GOAL";
+
+  // Without a readable key nothing goes out, and the error names the file.
+  ASSERT_EQ(runCli(lcm, {"command", "stop"}, "cli_nokey", "/nonexistent/operator.key"), 1);
+  EXPECT_EQ(commands.messages.size(), 2U);
 }
 
 status_t status(std::int64_t goal_id, std::int8_t goal_state, std::int64_t sequence) {

@@ -101,7 +101,9 @@ scene:                        # obstacles known at start; a scene_t message repl
   boxes: []                   # {center_m: [x, y, z], half_extents_m: [hx, hy, hz], quat_wxyz: [1, 0, 0, 0]}
                               # (the surface the robot stands on is not an obstacle: link1's capsule reaches below z = 0)
 
-accept_remote_commands: false # ENABLE and RESUME over LCM (STOP, HOLD, DISABLE are always accepted)
+operator:
+  key_file: operator.key
+  accept_enable_resume: false
 require_rt: true              # missing SCHED_FIFO / mlockall permission is fatal
 enable_on_start: true         # enable the motors at start (false: wait for ENABLE)
 enable_timeout_ms: 1000

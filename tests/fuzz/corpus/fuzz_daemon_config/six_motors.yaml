@@ -37,5 +37,7 @@ human:
   stale_policy: stop
   speed_bound_m_s: 1.0        # cosmik-human's scripted person moves a hand at up to 0.6 m/s
 
-accept_remote_commands: true  # the demo and the tests drive the daemon with cosmik-cli
+operator:
+  key_file: operator.key
+  accept_enable_resume: true
 require_rt: false             # laptops and CI: run with a warning
