@@ -45,11 +45,16 @@ std::string describeOrigin(const sockaddr_in& from, int ifindex) {
          (named ? name : "interface " + std::to_string(ifindex));
 }
 
+/// The first four bytes, big-endian: LCM's magic (0 when there are fewer).
+std::uint32_t magicOf(const std::uint8_t* d, std::size_t n) {
+  return n < 4 ? 0 : (std::uint32_t{d[0]} << 24) | (std::uint32_t{d[1]} << 16) | (std::uint32_t{d[2]} << 8) | d[3];
+}
+
 /// The channel an LCM datagram names: after the 8-byte short header, or the 20-byte header of
 /// a message's first fragment. "" when there is none or it is not terminated.
 std::string channelOf(const std::uint8_t* d, std::size_t n) {
   if (n < 8) return "";
-  const std::uint32_t magic = (std::uint32_t{d[0]} << 24) | (std::uint32_t{d[1]} << 16) | (std::uint32_t{d[2]} << 8) | d[3];
+  const std::uint32_t magic = magicOf(d, n);
   std::size_t at = 0;
   if (magic == kLcmMagicShort) at = 8;
   else if (magic == kLcmMagicLong && n >= 20 && d[16] == 0 && d[17] == 0) at = 20;  // fragment_no 0
@@ -57,10 +62,6 @@ std::string channelOf(const std::uint8_t* d, std::size_t n) {
   const void* end = std::memchr(d + at, 0, std::min<std::size_t>(n - at, 64));
   if (end == nullptr) return "";
   return std::string(reinterpret_cast<const char*>(d + at), static_cast<const std::uint8_t*>(end) - (d + at));
-}
-
-bool isMagic(const std::uint8_t* d, std::size_t n, std::uint32_t magic) {
-  return n >= 4 && ((std::uint32_t{d[0]} << 24) | (std::uint32_t{d[1]} << 16) | (std::uint32_t{d[2]} << 8) | d[3]) == magic;
 }
 
 }  // namespace
@@ -230,8 +231,9 @@ std::optional<ForeignDatagram> ForeignDatagrams::next() {
   ForeignDatagram d;
   d.from = describeOrigin(from, ifindex);
   d.channel = channelOf(buf_.data(), size);
-  if (isMagic(buf_.data(), size, kLcmMagicShort)) d.why = "not from this host, a named interface or a named peer (lcm.accept_from)";
-  else if (isMagic(buf_.data(), size, kLcmMagicLong)) d.why = "a fragment of a large LCM message (no cosmikd input is one)";
+  const std::uint32_t magic = magicOf(buf_.data(), size);
+  if (magic == kLcmMagicShort) d.why = "not from this host, a named interface or a named peer (lcm.accept_from)";
+  else if (magic == kLcmMagicLong) d.why = "a fragment of a large LCM message (no cosmikd input is one)";
   else d.why = "not an LCM datagram";
   return d;
 }

@@ -56,6 +56,27 @@ TEST(TorqueLoopAllocation, TenThousandCyclesThroughEveryModeAllocateNothing) {
   EXPECT_EQ(rig.last.counters.cycles, 10'000u);
 }
 
+TEST(TorqueLoopAllocation, ASecondMasterFaultAndItsStopAllocateNothing) {
+  LoopRig rig;
+  const CosineShuttle shuttle{qReady(), 0.3, rig.nowS()};
+  for (int k = 0; k < 500; ++k) {
+    if (k % 20 == 0) {
+      rig.beat();
+      rig.publishPlan(shuttle);
+    }
+    rig.cycle();
+  }
+  std::optional<cosmik::test::AllocationCounter> counter;
+  counter.emplace();
+  rig.io.health_state.second_master_joint = 1;
+  for (int k = 0; k < 2000; ++k) rig.cycle();
+  const std::uint64_t allocations = counter->count();
+  counter.reset();
+  EXPECT_EQ(allocations, 0u);
+  EXPECT_EQ(rig.last.fault_reason, FaultReason::kSecondMaster);
+  EXPECT_EQ(rig.last.mode, LoopMode::kDisabled);
+}
+
 TEST(TorqueLoopAllocation, RunTorqueLoopDrivesTheLoopFromThePeriodicLoopWithoutAllocating) {
   LoopRig rig;
   rt::PeriodicLoopConfig pc;
