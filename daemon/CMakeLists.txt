@@ -7,7 +7,6 @@ pkg_check_modules(SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
 # Everything of cosmikd but main(): tests build daemons from it.
 add_library(cosmik_daemon STATIC
   config/daemon_config.cpp
-  config/yaml_map.cpp
   inputs/human_sources.cpp
   inputs/input_validation.cpp
   inputs/keypoint_capsules.cpp
@@ -26,7 +25,7 @@ add_library(cosmik_daemon STATIC
   supervisor/torque_thread.cpp)
 target_include_directories(cosmik_daemon PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(cosmik_daemon PUBLIC cosmik_torque_loop cosmik_body_model cosmik_mppi cosmik_arm cosmik_lcmtypes
-  cosmik_operator_mac cosmik_rt yaml-cpp Threads::Threads PkgConfig::SYSTEMD)
+  cosmik_operator_mac cosmik_rt cosmik_yaml_map Threads::Threads PkgConfig::SYSTEMD)
 
 add_executable(cosmikd main/main.cpp)
 target_link_libraries(cosmikd PRIVATE cosmik_daemon CLI11::CLI11)

@@ -133,7 +133,7 @@ goals:
   settle_time_ms: 200         # ... for this long
   max_position_tolerance_m: 0.1
 
-scene:                        # obstacles known at start; a scene_t message replaces them
+scene:                        # obstacles known at start; a scene_t message replaces them (the scenario files' format too)
   capsules: []                # {p0_m: [x, y, z], p1_m: [x, y, z], radius_m: r}
   spheres: []                 # {center_m: [x, y, z], radius_m: r}
   boxes: []                   # {center_m: [x, y, z], half_extents_m: [hx, hy, hz], quat_wxyz: [1, 0, 0, 0]}

@@ -9,36 +9,23 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include <yaml-cpp/yaml.h>
-
-#include "daemon/config/yaml_map.hpp"
 #include "daemon/human_input/body_model_yaml.hpp"
+#include "planner/config/yaml_map.hpp"
 #include "planner/model/robot_description.hpp"
 #include "planner/mppi/mppi_config_yaml.hpp"
+#include "planner/mppi/scene_yaml.hpp"
 
 namespace cosmik::daemon {
 namespace {
 
 namespace fs = std::filesystem;
+using config::YamlMap;
 using std::chrono::milliseconds;
 using std::chrono::microseconds;
 
-Eigen::Vector3d vec3(const YamlMap& m, const char* key, const Eigen::Vector3d& fallback) {
-  const std::vector<double> v = m.numbers(key, {fallback.x(), fallback.y(), fallback.z()});
-  if (v.size() != 3) m.fail(key, "expected 3 numbers [x, y, z], got " + std::to_string(v.size()));
-  for (double x : v)
-    if (!std::isfinite(x)) m.fail(key, "must be finite");
-  return {v[0], v[1], v[2]};
-}
-
-Eigen::Vector3d requiredVec3(const YamlMap& m, const char* key) {
-  static_cast<void>(m.require(key));
-  return vec3(m, key, Eigen::Vector3d::Zero());
-}
-
 WorldBox readBox(const YamlMap& m, const WorldBox& fallback) {
   m.rejectUnknown({"min_m", "max_m"});
-  WorldBox b{vec3(m, "min_m", fallback.min_m), vec3(m, "max_m", fallback.max_m)};
+  WorldBox b{m.vec3("min_m", fallback.min_m), m.vec3("max_m", fallback.max_m)};
   if (!(b.min_m.array() < b.max_m.array()).all()) m.fail("max_m", "must exceed min_m on every axis");
   return b;
 }
@@ -150,7 +137,7 @@ void readPlanner(const YamlMap& m, DaemonConfig& c, int dof) {
   c.planner_thread = readPlacement(m, c.planner_thread);
   if (c.planner_thread.fifo_priority >= c.torque_thread.fifo_priority && c.torque_thread.fifo_priority > 0)
     m.fail("priority", "must be below the torque thread's (" + std::to_string(c.torque_thread.fifo_priority) + ")");
-  if (m.has("mppi")) mppi::applyConfigYaml(m.node("mppi"), m.keyPath("mppi"), c.planner);
+  mppi::applyConfigYaml(m.map("mppi"), c.planner);
   if (const std::string e = c.planner.validate(dof); !e.empty()) throw std::invalid_argument(m.keyPath("mppi") + "." + e);
   if (c.planner.horizon > control::kPlanMaxStages)
     throw std::invalid_argument(m.keyPath("mppi") + ".horizon: at most " + std::to_string(control::kPlanMaxStages) +
@@ -200,14 +187,9 @@ Ipv4Network parseIpv4Network(const YamlMap& m, const char* key, const std::strin
 void readAcceptFrom(const YamlMap& m, LcmConfig& l) {
   m.rejectUnknown({"interfaces", "peers"});
   const auto names = [&](const char* key) {
-    std::vector<std::string> out;
-    const YAML::Node n = m.node(key);
-    if (!n.IsDefined() || n.IsNull()) return out;
-    if (!n.IsSequence()) m.fail(key, "expected a list");
-    for (const YAML::Node& e : n) {
-      if (!e.IsScalar() || e.Scalar().empty()) m.fail(key, "expected a list of names");
-      out.push_back(e.Scalar());
-    }
+    std::vector<std::string> out = m.texts(key, {});
+    for (const std::string& name : out)
+      if (name.empty()) m.fail(key, "expected a list of names");
     return out;
   };
   l.accept_interfaces = names("interfaces");
@@ -249,26 +231,20 @@ void readHuman(const YamlMap& m, HumanInputConfig& h) {
   m.rejectUnknown({"sources", "max_age_ms", "stale_policy", "speed_bound_m_s", "inflate_by_age", "max_inflation_m", "required",
                    "max_future_ms", "max_radius_m", "box", "body_model", "prediction"});
   if (m.has("sources")) {
-    const YAML::Node list = m.node("sources");
-    if (!list.IsSequence() || list.size() == 0) m.fail("sources", "expected a list of at least one estimator (human_*_t.source)");
+    // Each an estimator's name, or {name, clock_offset_ms}.
+    const std::vector<YamlMap> list = m.maps("sources", "name");
+    if (list.empty()) m.fail("sources", "expected a list of at least one estimator (human_*_t.source)");
     h.sources.clear();
-    for (std::size_t i = 0; i < list.size(); ++i) {
-      const std::string where = m.keyPath("sources") + "[" + std::to_string(i) + "]";
+    for (const YamlMap& e : list) {
+      e.rejectUnknown({"name", "clock_offset_ms"});
       HumanSource src;
-      if (list[i].IsScalar()) {
-        src.name = list[i].Scalar();
-      } else {
-        const YamlMap e(list[i], where);
-        e.rejectUnknown({"name", "clock_offset_ms"});
-        static_cast<void>(e.require("name"));
-        src.name = e.text("name", "");
-        const double offset_ms = e.number("clock_offset_ms", 0.0);
-        if (std::abs(offset_ms) > 10'000.0) e.fail("clock_offset_ms", "beyond 10 s: synchronise the clocks (chrony, PTP) first");
-        src.clock_offset = std::chrono::microseconds(std::llround(offset_ms * 1000.0));
-      }
-      if (src.name.empty() || src.name.size() > 64) throw std::invalid_argument(where + ": a source name of 1..64 characters");
+      src.name = e.text("name");
+      const double offset_ms = e.number("clock_offset_ms", 0.0);
+      if (std::abs(offset_ms) > 10'000.0) e.fail("clock_offset_ms", "beyond 10 s: synchronise the clocks (chrony, PTP) first");
+      src.clock_offset = std::chrono::microseconds(std::llround(offset_ms * 1000.0));
+      if (src.name.size() > 64) e.fail("name", "a source name of 1..64 characters");
       for (const HumanSource& other : h.sources)
-        if (other.name == src.name) throw std::invalid_argument(where + ": '" + src.name + "' is listed twice");
+        if (other.name == src.name) e.fail("name", "'" + src.name + "' is listed twice");
       h.sources.push_back(src);
     }
   }
@@ -282,7 +258,7 @@ void readHuman(const YamlMap& m, HumanInputConfig& h) {
   h.max_future = readMs(m, "max_future_ms", h.max_future, true);
   h.max_radius_m = m.positive("max_radius_m", h.max_radius_m);
   h.box = readBox(m.map("box"), h.box);
-  if (m.has("body_model")) h.body_model = human_input::parseBodyModel(m.node("body_model"), m.keyPath("body_model"));
+  h.body_model = human_input::parseBodyModel(m.map("body_model"));
   const YamlMap p = m.map("prediction");
   p.rejectUnknown({"lookahead_s", "window_frames", "min_speed_m_s", "radius_growth_m_s"});
   HumanPredictionConfig& hp = h.prediction;
@@ -300,47 +276,6 @@ void readGoals(const YamlMap& m, GoalPolicy& g) {
   g.settle_speed_rad_s = m.positive("settle_speed_rad_s", g.settle_speed_rad_s);
   g.settle_time = readMs(m, "settle_time_ms", g.settle_time, true);
   g.max_position_tolerance_m = m.positive("max_position_tolerance_m", g.max_position_tolerance_m);
-}
-
-void readScene(const YamlMap& m, mppi::Scene& s) {
-  m.rejectUnknown({"capsules", "spheres", "boxes"});
-  const auto list = [&](const char* key) {
-    const YAML::Node n = m.node(key);
-    if (n.IsDefined() && !n.IsNull() && !n.IsSequence()) m.fail(key, "expected a list");
-    return n;
-  };
-  // Required: without it the fallback 0 would fail as "must be > 0, got 0", which hides the cause.
-  const auto radius = [](const YamlMap& e, const char* key) {
-    static_cast<void>(e.require(key));
-    return e.positive(key, 0.0);
-  };
-  const YAML::Node caps = list("capsules");
-  for (std::size_t i = 0; caps && i < caps.size(); ++i) {
-    const YamlMap e(caps[i], m.keyPath("capsules") + "[" + std::to_string(i) + "]");
-    e.rejectUnknown({"p0_m", "p1_m", "radius_m"});
-    s.capsules.push_back({requiredVec3(e, "p0_m"), requiredVec3(e, "p1_m"), radius(e, "radius_m")});
-  }
-  const YAML::Node sph = list("spheres");
-  for (std::size_t i = 0; sph && i < sph.size(); ++i) {
-    const YamlMap e(sph[i], m.keyPath("spheres") + "[" + std::to_string(i) + "]");
-    e.rejectUnknown({"center_m", "radius_m"});
-    s.spheres.push_back({requiredVec3(e, "center_m"), radius(e, "radius_m")});
-  }
-  const YAML::Node boxes = list("boxes");
-  for (std::size_t i = 0; boxes && i < boxes.size(); ++i) {
-    const YamlMap e(boxes[i], m.keyPath("boxes") + "[" + std::to_string(i) + "]");
-    e.rejectUnknown({"center_m", "half_extents_m", "quat_wxyz"});
-    geometry::Box b;
-    b.X_frame_box.translation() = requiredVec3(e, "center_m");
-    const std::vector<double> q = e.numbers("quat_wxyz", {1.0, 0.0, 0.0, 0.0});
-    const Eigen::Quaterniond quat(q.size() == 4 ? q[0] : 0, q.size() == 4 ? q[1] : 0, q.size() == 4 ? q[2] : 0,
-                                  q.size() == 4 ? q[3] : 0);
-    if (q.size() != 4 || std::abs(quat.norm() - 1.0) > 1e-3) e.fail("quat_wxyz", "expected a unit quaternion [w, x, y, z]");
-    b.X_frame_box.linear() = quat.normalized().toRotationMatrix();
-    b.half_extents = requiredVec3(e, "half_extents_m");
-    if (!(b.half_extents.array() > 0.0).all()) e.fail("half_extents_m", "must be > 0 on every axis");
-    s.boxes.push_back(b);
-  }
 }
 
 void readFaultInjection(const YamlMap& m, DaemonConfig& c) {
@@ -361,9 +296,10 @@ void readFaultInjection(const YamlMap& m, DaemonConfig& c) {
                             " is " + b.uri);
 }
 
-DaemonConfig readDaemonConfig(const YAML::Node& root, const std::string& path) {
-  const YamlMap top(root, path + ":");
-  if (!root.IsMap()) throw std::invalid_argument(path + ": expected a map of settings");
+}  // namespace
+
+DaemonConfig loadDaemonConfig(const std::string& path) {
+  const YamlMap top = YamlMap::loadFile(path);
   top.rejectUnknown({"robot", "arm", "torque_loop", "planner", "lcm", "human", "goals", "scene",
                      "operator", "require_rt", "enable_on_start", "enable_timeout_ms", "status_period_ms",
                      "fault_injection"});
@@ -380,8 +316,8 @@ DaemonConfig readDaemonConfig(const YAML::Node& root, const std::string& path) {
   }
   const int dof = c.robot.model.dof();
 
-  if (!top.has("arm")) throw std::invalid_argument(top.keyPath("arm") + ": required (buses and motors of the arm)");
-  c.arm = arm::loadArmDriverConfig(top.node("arm"), top.keyPath("arm"));
+  if (!top.has("arm")) top.fail("arm", "required (buses and motors of the arm)");
+  c.arm = arm::loadArmDriverConfig(top.map("arm"));
   if (static_cast<int>(c.arm.motors.size()) != dof)
     throw std::invalid_argument(top.keyPath("arm") + ".motors: " + std::to_string(c.arm.motors.size()) + " motors for a robot with " +
                                 std::to_string(dof) + " joints");
@@ -402,32 +338,12 @@ DaemonConfig readDaemonConfig(const YAML::Node& root, const std::string& path) {
   readOperator(top.map("operator"), dir, c.operator_channel);
   readHuman(top.map("human"), c.human);
   readGoals(top.map("goals"), c.goals);
-  readScene(top.map("scene"), c.static_scene);
+  c.static_scene = mppi::readStaticScene(top.map("scene"));
   c.enable_on_start = top.boolean("enable_on_start", c.enable_on_start);
   c.enable_timeout = readMs(top, "enable_timeout_ms", c.enable_timeout);
   c.status_period = readMs(top, "status_period_ms", c.status_period);
   readFaultInjection(top.map("fault_injection"), c);
   return c;
-}
-
-}  // namespace
-
-DaemonConfig loadDaemonConfig(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw std::invalid_argument(path + ": cannot read the file");
-  } catch (const YAML::Exception& e) {
-    throw std::invalid_argument(path + ": not valid YAML: " + e.what());
-  }
-  // The sections read by other modules' loaders (arm, planner, body model) may let yaml-cpp's
-  // conversion errors through (a list as a key); its message still gives line and column.
-  try {
-    return readDaemonConfig(root, path);
-  } catch (const YAML::Exception& e) {
-    throw std::invalid_argument(path + ": " + e.what());
-  }
 }
 
 }  // namespace cosmik::daemon

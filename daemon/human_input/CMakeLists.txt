@@ -8,4 +8,4 @@ add_library(cosmik_body_model STATIC
   keypoint_frame.cpp
   capsule_builder.cpp)
 target_include_directories(cosmik_body_model PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(cosmik_body_model PUBLIC cosmik_lcmtypes yaml-cpp Eigen3::Eigen)
+target_link_libraries(cosmik_body_model PUBLIC cosmik_lcmtypes cosmik_yaml_map Eigen3::Eigen)

@@ -326,7 +326,7 @@ void LcmBridge::publishRobotState() {
 void LcmBridge::publishPlan(const PlanReport& r) {
   const control::Plan& p = r.plan;
   plan_t m;
-  m.utime = wallUs(static_cast<std::int64_t>(p.t_start_s * 1e9));
+  m.utime = wallUs(p.t_start_ns);
   m.sequence = static_cast<std::int64_t>(p.sequence);
   m.goal_id = r.goal_id;
   m.scoring = r.cat_scoring ? plan_t::SCORING_CAT : plan_t::SCORING_VANILLA;
@@ -419,7 +419,7 @@ void LcmBridge::publishStatus() {
   m.human_capsules_age_s = age(last_human_capture_ns_);
   m.scene_age_s = age(last_scene_ns_);
   m.goal_age_s = age(last_goal_ns_);
-  m.plan_age_s = have_report_ && report_.plan.sequence != 0 ? static_cast<double>(now) * 1e-9 - report_.plan.t_start_s : -1.0;
+  m.plan_age_s = have_report_ && report_.plan.sequence != 0 ? report_.plan.secondsInto(now) : -1.0;
   m.robot_state_age_s = have_telemetry_ ? age(latest_.t_ns) : -1.0;
   m.goal_id = report_.goal_id;
   m.goal_state = static_cast<std::int8_t>(report_.goal_state);

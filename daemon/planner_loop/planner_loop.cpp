@@ -72,11 +72,11 @@ void PlannerLoop::iterate(std::int64_t now_ns) {
   report_.idle = idle;
   report_.planned = idle == PlannerIdleReason::kNone;
   publishReport(now_ns);
-  ports_.heartbeat.beatFromPlanner(rt::MonotonicClock::time_point(std::chrono::nanoseconds(now_ns)));
+  ports_.link.heartbeat.beatFromPlanner(now_ns);
 }
 
 void PlannerLoop::readInputs(std::int64_t) {
-  if (const RobotStateSample* s = ports_.state_in.tryReadFromReader(); s != nullptr && s->valid) {
+  if (const RobotStateSample* s = ports_.link.states.tryReadFromReader(); s != nullptr && s->valid) {
     state_ = *s;
     have_state_ = true;
   }
@@ -191,12 +191,12 @@ void PlannerLoop::planStep() {
     v[j] = state_.v_rad_s[static_cast<std::size_t>(j)];
   }
   mppi::JointState x;
-  x.t_s = state_.t_s;
+  x.t_ns = state_.t_ns;
   // While the loop follows our plans, plan on from the reference it tracks (replan_start.hpp
   // says why); starting from rest, plan from the measurement with a fresh mean.
   const bool following = publishing_ && state_.mode == LoopMode::kTracking && state_.plan_sequence != 0;
   if (following) {
-    const control::StartState start = control::chooseStartState(last_plan_, state_.t_s, q, v, config_.replan);
+    const control::StartState start = control::chooseStartState(last_plan_, state_.t_ns, q, v, config_.replan);
     x.q_rad = start.q_rad;
     x.v_rad_s = start.v_rad_s;
   } else {
@@ -214,11 +214,11 @@ void PlannerLoop::planStep() {
   // arm's path instead, and the planner goes on from that stop; unless the person's own motion
   // makes stopping the worse of the two (a forearm sweeping into the arm where it would stand).
   if (const mppi::ContactVerdict v = guard_.check(last_plan_, obstacles_); v.into_contact) {
-    const control::Plan brake = control::brakePlan(x.t_s, {x.q_rad.data(), static_cast<std::size_t>(dof_)},
-                                                   {x.v_rad_s.data(), static_cast<std::size_t>(dof_)}, brake_a_max_rad_s2_,
-                                                   config_.planner.dt_s, config_.planner.horizon);
-    if (guard_.check(brake, obstacles_).least_clearance_m >= v.least_clearance_m) {
-      last_plan_ = brake;
+    const auto dof = static_cast<std::size_t>(dof_);
+    static_cast<void>(control::brakePlan(brake_, x.t_ns, {x.q_rad.data(), dof}, {x.v_rad_s.data(), dof},
+                                         brake_a_max_rad_s2_, config_.planner.dt_s, config_.planner.horizon));
+    if (guard_.check(brake_, obstacles_).least_clearance_m >= v.least_clearance_m) {
+      last_plan_ = brake_;
       planner_.adoptControls(last_plan_);
       ++report_.contact_brakes;
       report_.contact_brake_depth_m = v.least_clearance_m;
@@ -228,13 +228,11 @@ void PlannerLoop::planStep() {
     }
   }
   last_plan_.sequence = next_sequence_++;
-  if (config_.fault_injection.planner == PlannerFault::kNone) {
-    ports_.plans_out.writeFromWriter(last_plan_);
-  } else {
-    control::Plan out = last_plan_;  // the planner's own state stays sound
-    injectFault(out);
-    ports_.plans_out.writeFromWriter(out);
-  }
+  PlannerCommand& out = ports_.link.commands.writerSlot();
+  out.kind = PlannerCommand::Kind::kFollow;
+  out.plan = last_plan_;
+  injectFault(out.plan);  // into the copy: the planner's own state stays sound
+  ports_.link.commands.publishFromWriter();
   publishing_ = true;
 
   const std::span<const double> costs = planner_.costs();
@@ -272,7 +270,10 @@ void PlannerLoop::injectFault(control::Plan& plan) const {
 
 void PlannerLoop::stopPublishing() {
   if (!publishing_) return;
-  ports_.loop.requestStopFromNonRT(last_plan_.sequence);
+  PlannerCommand& out = ports_.link.commands.writerSlot();
+  out.kind = PlannerCommand::Kind::kStop;
+  out.plan.sequence = next_sequence_++;
+  ports_.link.commands.publishFromWriter();
   publishing_ = false;
 }
 

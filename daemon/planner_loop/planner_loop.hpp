@@ -2,9 +2,9 @@
 // The daemon's planner thread: every planning period it takes the newest robot state, human
 // capsules, scene and goal, judges the age of the human data, runs one MPPI step and publishes
 // the plan to the torque loop; it also decides when a goal is reached and when the arm must
-// rest (operator STOP/HOLD, goal reached, stale human data under the stop policy). It beats the
-// planner heartbeat after every iteration, planning or not, so the torque loop can tell a
-// silent planner from an idle one.
+// rest (operator STOP/HOLD, goal reached, stale human data under the stop policy), and then
+// sends the torque loop a stop. It beats the planner heartbeat after every iteration, planning
+// or not, so the torque loop can tell a silent planner from an idle one.
 #include <atomic>
 #include <cstdint>
 #include <memory>
@@ -17,9 +17,7 @@
 #include "daemon/planner_loop/human_prediction.hpp"
 #include "daemon/planner_loop/plan_report.hpp"
 #include "daemon/planner_loop/sample_budget.hpp"
-#include "daemon/torque_loop/planner_heartbeat.hpp"
-#include "daemon/torque_loop/robot_state_sample.hpp"
-#include "daemon/torque_loop/torque_loop.hpp"
+#include "daemon/torque_loop/planner_link.hpp"
 #include "planner/control/plan.hpp"
 #include "planner/mppi/clearance_probe.hpp"
 #include "planner/mppi/contact_guard.hpp"
@@ -28,17 +26,14 @@
 
 namespace cosmik::daemon {
 
-/// Buffers and handles the planner thread works with; all owned by the caller. The planner is
-/// the reader of the four inputs and the writer of plans and reports.
+/// Buffers the planner thread works with; all owned by the caller. The planner reads the link's
+/// states and the three inputs, and writes the link's commands and heartbeat and the reports.
 struct PlannerPorts {
-  rt::TripleBuffer<RobotStateSample>& state_in;
+  PlannerLink& link;
   rt::TripleBuffer<HumanFrame>& human_in;
   rt::TripleBuffer<SceneFrame>& scene_in;
   rt::TripleBuffer<GoalFrame>& goal_in;
-  rt::TripleBuffer<control::Plan>& plans_out;
   rt::TripleBuffer<PlanReport>& reports_out;
-  PlannerHeartbeat& heartbeat;
-  TorqueLoop& loop;  ///< for requestStopFromNonRT
 };
 
 class PlannerLoop {
@@ -81,6 +76,7 @@ class PlannerLoop {
   mppi::ClearanceProbe probe_;
   mppi::ContactGuard guard_;
   std::vector<double> brake_a_max_rad_s2_;  ///< the rollouts' acceleration limits
+  control::Plan brake_{};                   ///< the contact guard's alternative to a plan
   int dof_;
 
   // Inputs as of this iteration.
@@ -103,7 +99,7 @@ class PlannerLoop {
   bool scene_refused_ = false;
 
   // Publishing.
-  std::uint64_t next_sequence_ = 1;
+  std::uint64_t next_sequence_ = 1;  ///< numbers plans and stops alike (PlannerCommand)
   bool publishing_ = false;     ///< plans are going out (the loop may be tracking one)
   control::Plan last_plan_{};
   double last_compute_s_ = 0.0;

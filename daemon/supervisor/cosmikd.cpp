@@ -88,8 +88,7 @@ int Cosmikd::startUp() {
     driver_ = arm::makeArmDriver(config_.arm);
     for (const std::string& w : driver_->warnings()) logWarning("arm", "%s", w.c_str());
 
-    plans_ = std::make_unique<rt::TripleBuffer<control::Plan>>();
-    states_ = std::make_unique<rt::TripleBuffer<RobotStateSample>>();
+    planner_link_ = std::make_unique<PlannerLink>();
     humans_ = std::make_unique<rt::TripleBuffer<HumanFrame>>();
     scenes_ = std::make_unique<rt::TripleBuffer<SceneFrame>>();
     goals_ = std::make_unique<rt::TripleBuffer<GoalFrame>>();
@@ -102,7 +101,7 @@ int Cosmikd::startUp() {
     pc.overrun_policy = rt::OverrunPolicy::kSkip;
     torque_periodic_ = std::make_unique<rt::PeriodicLoop>(pc);
     loop_ = std::make_unique<TorqueLoop>(config_.robot.model, config_.gains, config_.torque_loop,
-                                         TorqueLoopPorts{*driver_, *plans_, heartbeat_, *states_, *telemetry_});
+                                         TorqueLoopPorts{*driver_, *planner_link_, *telemetry_});
     lcm_ = std::make_unique<LcmBridge>(config_,
                                        LcmBridgePorts{*humans_, *scenes_, *goals_, *commands_, *telemetry_, *reports_,
                                                       *torque_periodic_, *driver_, phase_},
@@ -114,7 +113,7 @@ int Cosmikd::startUp() {
       lcm_->run();
     });
     planner_thread_ = std::make_unique<PlannerThread>(
-        config_, PlannerPorts{*states_, *humans_, *scenes_, *goals_, *plans_, *reports_, heartbeat_, *loop_}, rt_policy_);
+        config_, PlannerPorts{*planner_link_, *humans_, *scenes_, *goals_, *reports_}, rt_policy_);
     logWarnings("planner", planner_thread_->start());
   } catch (const std::exception& e) {
     logError("main", "start-up failed: %s", e.what());
@@ -168,7 +167,7 @@ bool Cosmikd::supervise(Clock::time_point now) {
   const LoopMode mode = loop_->modeFromAnyThread();
   const bool torque_alive = cycles != last_cycles_;
   last_cycles_ = cycles;
-  const std::int64_t beat = heartbeat_.lastBeatNs();
+  const std::int64_t beat = planner_link_->heartbeat.lastBeatNs();
   const bool planner_alive =
       beat != PlannerHeartbeat::kNever &&
       rt::MonotonicClock::now().time_since_epoch().count() - beat <= std::chrono::nanoseconds(config_.torque_loop.heartbeat_timeout).count();

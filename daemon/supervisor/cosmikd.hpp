@@ -49,15 +49,13 @@ class Cosmikd {
   std::unique_ptr<arm::ArmDriver> driver_;
 
   // Cross-thread buffers (large: on the heap, created before any thread).
-  std::unique_ptr<rt::TripleBuffer<control::Plan>> plans_;
-  std::unique_ptr<rt::TripleBuffer<RobotStateSample>> states_;
+  std::unique_ptr<PlannerLink> planner_link_;
   std::unique_ptr<rt::TripleBuffer<HumanFrame>> humans_;
   std::unique_ptr<rt::TripleBuffer<SceneFrame>> scenes_;
   std::unique_ptr<rt::TripleBuffer<GoalFrame>> goals_;
   std::unique_ptr<rt::TripleBuffer<PlanReport>> reports_;
   std::unique_ptr<TelemetryRing> telemetry_;
   std::unique_ptr<OperatorQueue> commands_;
-  PlannerHeartbeat heartbeat_;
   std::atomic<DaemonPhase> phase_{DaemonPhase::kStarting};
 
   std::unique_ptr<rt::PeriodicLoop> torque_periodic_;

@@ -9,7 +9,7 @@ std::uint64_t runTorqueLoop(TorqueLoop& loop, rt::PeriodicLoop& periodic, const 
       periodic.requestStop();
       return;
     }
-    loop.cycle(info.scheduled);
+    loop.cycle(info.scheduled.time_since_epoch().count());
     ++cycles;
   };
   if (!stop_flag.load(std::memory_order_acquire)) periodic.run(callback);

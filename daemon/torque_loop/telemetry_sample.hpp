@@ -45,7 +45,7 @@ struct TelemetrySample {
   std::array<double, arm::kMaxJoints> v_ref_rad_s{};      ///< [rad/s]
   std::array<double, arm::kMaxJoints> a_ref_rad_s2{};     ///< [rad/s^2]
   std::uint64_t plan_sequence = 0;  ///< plan followed in this cycle (0 = none)
-  double plan_age_s = 0.0;          ///< t - plan.t_start_s of that plan. [s]
+  double plan_age_s = 0.0;          ///< t - plan.t_start_ns of that plan. [s]
   LoopCounters counters;
 };
 

@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "planner/control/brake_plan.hpp"
+
 namespace cosmik::daemon {
 namespace {
 
@@ -32,14 +34,11 @@ TorqueLoop::TorqueLoop(const model::RobotModel& model, const control::FollowerGa
       n_(model.dof()),
       config_(config),
       io_(ports.io),
-      plans_(ports.plans),
-      heartbeat_(ports.heartbeat),
-      state_out_(ports.state_out),
+      planner_(ports.planner),
       telemetry_(ports.telemetry),
-      follower_(model, gains),
+      follower_(model),
       gains_(gains),
-      ws_(model.dof()),
-      dt_s_(std::chrono::duration<double>(config.period).count()) {
+      ws_(model.dof()) {
   if (n_ <= 0 || n_ > arm::kMaxJoints || n_ > control::kPlanMaxDof)
     throw std::invalid_argument("TorqueLoop: robot has " + std::to_string(n_) + " joints, supported 1.." +
                                 std::to_string(arm::kMaxJoints));
@@ -66,34 +65,34 @@ TorqueLoop::TorqueLoop(const model::RobotModel& model, const control::FollowerGa
     v_max_[j] = l.v_max_rad_s;
     a_max_[j] = l.a_max_rad_s2;
     tau_max_[j] = l.tau_max_Nm;
+    stop_a_max_[j] = config.stop_accel_fraction * l.a_max_rad_s2;
   }
-  for (Eigen::VectorXd* x : {&q_, &v_, &tau_meas_, &hold_q_, &stop_q_, &stop_v_, &q_ref_, &v_ref_, &a_ref_,
-                             &tau_ff_, &tau_})
+  for (Eigen::VectorXd* x : {&q_, &v_, &tau_meas_, &hold_q_, &q_ref_, &v_ref_, &a_ref_, &tau_ff_, &tau_})
     x->setZero(n_);
 }
 
-void TorqueLoop::cycle(rt::MonotonicClock::time_point t) noexcept {
-  exchangeAndReadFeedback(t);
+void TorqueLoop::cycle(std::int64_t t_ns) noexcept {
+  exchangeAndReadFeedback(t_ns);
   publishState();
-  readNewestPlan();
+  readPlannerCommand();
   checkFaults();
   checkStaleness();
   updateMode();
   computeReference();
   limitReference();
+  closeLaw();
   buildCommand();
   pushTelemetry();
 }
 
 // ---- steps --------------------------------------------------------------------------------------
 
-void TorqueLoop::exchangeAndReadFeedback(rt::MonotonicClock::time_point t) noexcept {
-  t_ns_ = t.time_since_epoch().count();
-  t_s_ = static_cast<double>(t_ns_) * 1e-9;
+void TorqueLoop::exchangeAndReadFeedback(std::int64_t t_ns) noexcept {
+  t_ns_ = t_ns;
   events_ = kEventNone;
   // steady_clock and MonotonicClock both read CLOCK_MONOTONIC (libstdc++ on Linux).
   const auto deadline = std::chrono::steady_clock::time_point(
-      std::chrono::duration_cast<std::chrono::steady_clock::duration>(t.time_since_epoch() + config_.reply_budget));
+      std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::nanoseconds(t_ns) + config_.reply_budget));
   exchange_ok_ = io_.exchange(command_, feedback_, deadline);
   health_ = io_.health();
   if (exchange_ok_) {
@@ -125,9 +124,8 @@ void TorqueLoop::exchangeAndReadFeedback(rt::MonotonicClock::time_point t) noexc
 }
 
 void TorqueLoop::publishState() noexcept {
-  RobotStateSample& s = state_out_.writerSlot();
+  RobotStateSample& s = planner_.states.writerSlot();
   s.t_ns = t_ns_;
-  s.t_s = t_s_;
   s.dof = n_;
   s.valid = have_feedback_;
   s.mode = mode_;
@@ -137,13 +135,19 @@ void TorqueLoop::publishState() noexcept {
     s.v_rad_s[j] = v_[j];
     s.tau_Nm[j] = tau_meas_[j];
   }
-  state_out_.publishFromWriter();
+  planner_.states.publishFromWriter();
 }
 
-void TorqueLoop::readNewestPlan() noexcept {
-  const control::Plan* p = plans_.tryReadFromReader();
-  if (p == nullptr || p->sequence == 0 || p->sequence == last_seen_sequence_) return;
-  last_seen_sequence_ = p->sequence;
+void TorqueLoop::readPlannerCommand() noexcept {
+  const PlannerCommand* c = planner_.commands.tryReadFromReader();
+  if (c == nullptr || c->plan.sequence == 0 || c->plan.sequence == last_seen_sequence_) return;
+  last_seen_sequence_ = c->plan.sequence;
+  if (c->kind == PlannerCommand::Kind::kStop) {
+    if (mode_ == LoopMode::kTracking) enterStopping();
+    stopped_on_sequence_ = std::max(stopped_on_sequence_, c->plan.sequence);
+    return;
+  }
+  const control::Plan* p = &c->plan;
   // After a fault the loop takes no plan until it is put back into hold.
   if (mode_ == LoopMode::kFault || mode_ == LoopMode::kDisabled) return;
   PlanRejectReason reason = validatePlan(*p);
@@ -206,10 +210,6 @@ void TorqueLoop::updateMode() noexcept {
     disable_pending_ = false;
     enterHold(q_);
   }
-  if (const std::uint64_t stop = stop_request_.exchange(0, std::memory_order_acq_rel); stop != 0) {
-    if (mode_ == LoopMode::kTracking) enterStopping();
-    stopped_on_sequence_ = std::max(stopped_on_sequence_, stop - 1);
-  }
   switch (mode_) {
     case LoopMode::kHold:
       if (!hold_latched_) {
@@ -224,7 +224,7 @@ void TorqueLoop::updateMode() noexcept {
       } else if (plan_accepted_ && plan_.sequence > stopped_on_sequence_ && !planStale(plan_) && heartbeatFresh()) {
         // A re-timed plan starts at the measured q (retimable checked it): no sample needed.
         if (retimable(plan_)) {
-          plan_.t_start_s = t_s_;
+          plan_.t_start_ns = t_ns_;
           ++counters_.retimed_plans;
           setMode(LoopMode::kTracking);
         } else if (nearState(plan_)) {
@@ -235,13 +235,14 @@ void TorqueLoop::updateMode() noexcept {
     case LoopMode::kTracking:
       if (disable_pending_) enterStopping();
       break;
-    case LoopMode::kStopping: {
-      bool at_rest = true;
-      for (int j = 0; j < n_; ++j) at_rest = at_rest && stop_v_[j] == 0.0;
+    case LoopMode::kStopping:
       // A pending disable waits in kHold until the measured arm has settled as well.
-      if (at_rest) enterHold(stop_q_);
+      if (t_ns_ >= stop_rest_at_ns_) {
+        const control::PlanSample rest = control::samplePlan(stop_plan_, stop_rest_at_ns_);
+        for (int j = 0; j < n_; ++j) hold_q_[j] = rest.q_rad[j];
+        enterHold(hold_q_);
+      }
       break;
-    }
     case LoopMode::kFault:
       if (t_ns_ - fault_start_ns_ >= config_.fault_damping_time.count()) setMode(LoopMode::kDisabled);
       break;
@@ -252,39 +253,10 @@ void TorqueLoop::updateMode() noexcept {
 
 void TorqueLoop::computeReference() noexcept {
   reference_active_ = false;
+  const control::Plan* followed = nullptr;
   switch (mode_) {
-    case LoopMode::kTracking: {
-      const control::FollowerOutput& out = follower_.compute(plan_, t_s_, q_, v_);
-      q_ref_ = out.q_ref_rad;
-      v_ref_ = out.v_ref_rad_s;
-      a_ref_ = out.a_ref_rad_s2;
-      tau_ff_ = out.tau_ff_Nm;
-      reference_active_ = true;
-      break;
-    }
-    case LoopMode::kStopping:
-      // Per joint the largest deceleration within stop_accel_fraction * a_max that does not
-      // reverse the velocity within one period; the last step lands exactly on v = 0.
-      for (int j = 0; j < n_; ++j) {
-        const double a_lim = config_.stop_accel_fraction * a_max_[j];
-        const double v = stop_v_[j];
-        double a = -v / dt_s_;
-        bool lands = true;
-        if (a > a_lim) {
-          a = a_lim;
-          lands = false;
-        } else if (a < -a_lim) {
-          a = -a_lim;
-          lands = false;
-        }
-        q_ref_[j] = stop_q_[j];
-        v_ref_[j] = v;
-        a_ref_[j] = a;
-        stop_q_[j] += v * dt_s_ + 0.5 * a * dt_s_ * dt_s_;
-        stop_v_[j] = lands ? 0.0 : v + a * dt_s_;
-      }
-      reference_active_ = true;
-      break;
+    case LoopMode::kTracking: followed = &plan_; break;
+    case LoopMode::kStopping: followed = &stop_plan_; break;
     case LoopMode::kHold:
       if (!hold_latched_) break;
       q_ref_ = hold_q_;
@@ -295,6 +267,14 @@ void TorqueLoop::computeReference() noexcept {
     case LoopMode::kFault:
     case LoopMode::kDisabled:
       break;
+  }
+  if (followed != nullptr) {
+    const control::PlanReference& r = follower_.reference(*followed, t_ns_);
+    q_ref_ = r.q_ref_rad;
+    v_ref_ = r.v_ref_rad_s;
+    a_ref_ = r.a_ref_rad_s2;
+    tau_ff_ = r.tau_ff_Nm;
+    reference_active_ = true;
   }
 }
 
@@ -319,9 +299,17 @@ void TorqueLoop::limitReference() noexcept {
     if (clampInPlace(v_ref_[j], -v_max_[j], v_max_[j])) ++clamps;
   }
   reference_clamped_ = clamps > 0;
-  // The follower's feed-forward is RNEA of the unclamped reference; hold and stop have none yet.
-  if (mode_ != LoopMode::kTracking || reference_clamped_)
-    model::inverseDynamics(model_, q_ref_, v_ref_, a_ref_, tau_ff_, ws_);
+  // The follower's feed-forward is RNEA of the unclamped reference; a hold has none yet.
+  if (mode_ == LoopMode::kHold || reference_clamped_) model::inverseDynamics(model_, q_ref_, v_ref_, a_ref_, tau_ff_, ws_);
+  if (clamps > 0) {
+    counters_.clamps += clamps;
+    events_ |= kEventClamped;
+  }
+}
+
+void TorqueLoop::closeLaw() noexcept {
+  if (!reference_active_) return;
+  std::uint64_t clamps = 0;
   for (int j = 0; j < n_; ++j) {
     tau_[j] = tau_ff_[j] + gains_.kp_Nm_rad[j] * (q_ref_[j] - q_[j]) + gains_.kd_Nms_rad[j] * (v_ref_[j] - v_[j]);
     if (config_.pd_location == PdLocation::kHost) {
@@ -381,7 +369,7 @@ void TorqueLoop::pushTelemetry() noexcept {
   }
   const bool tracking = mode_ == LoopMode::kTracking;
   s.plan_sequence = tracking ? plan_.sequence : 0;
-  s.plan_age_s = tracking ? t_s_ - plan_.t_start_s : 0.0;
+  s.plan_age_s = tracking ? plan_.secondsInto(t_ns_) : 0.0;
   s.counters = counters_;
   static_cast<void>(telemetry_.tryPush(s));  // a full ring counts the drop itself
   fault_mirror_.store(fault_reason_, std::memory_order_release);
@@ -395,7 +383,7 @@ void TorqueLoop::pushTelemetry() noexcept {
 PlanRejectReason TorqueLoop::validatePlan(const control::Plan& plan) const noexcept {
   if (plan.dof != n_) return PlanRejectReason::kWrongDof;
   if (plan.stages < 1 || plan.stages > control::kPlanMaxStages || !(plan.dt_s > 0) || !std::isfinite(plan.dt_s) ||
-      !std::isfinite(plan.t_start_s))
+      plan.t_start_ns <= 0)
     return PlanRejectReason::kBadTiming;
   for (int j = 0; j < n_; ++j)
     if (!std::isfinite(plan.q0_rad[j]) || !std::isfinite(plan.v0_rad_s[j])) return PlanRejectReason::kNonFinite;
@@ -412,7 +400,7 @@ PlanRejectReason TorqueLoop::validatePlan(const control::Plan& plan) const noexc
 }
 
 bool TorqueLoop::planStale(const control::Plan& plan) const noexcept {
-  const double age_s = t_s_ - plan.t_start_s;
+  const double age_s = plan.secondsInto(t_ns_);
   if (age_s > plan.duration_s()) return true;
   const double max_age_s = std::chrono::duration<double>(config_.max_plan_age).count();
   return max_age_s > 0 && age_s > max_age_s;
@@ -425,7 +413,7 @@ bool TorqueLoop::planStale(const control::Plan& plan) const noexcept {
 // stale plan is never re-timed, which would make it young again.
 bool TorqueLoop::retimable(const control::Plan& plan) const noexcept {
   if (mode_ != LoopMode::kHold || !hold_latched_ || !armAtRest() || planStale(plan)) return false;
-  if (!(t_s_ - plan.t_start_s <= std::chrono::duration<double>(config_.max_retime).count())) return false;
+  if (!(plan.secondsInto(t_ns_) <= std::chrono::duration<double>(config_.max_retime).count())) return false;
   for (int j = 0; j < n_; ++j)
     if (!(std::abs(plan.q0_rad[j] - q_[j]) <= config_.max_plan_deviation_rad) ||
         !(std::abs(plan.v0_rad_s[j]) <= config_.rest_speed_rad_s))
@@ -434,7 +422,7 @@ bool TorqueLoop::retimable(const control::Plan& plan) const noexcept {
 }
 
 bool TorqueLoop::nearState(const control::Plan& plan) const noexcept {
-  const control::PlanSample s = control::samplePlan(plan, t_s_);
+  const control::PlanSample s = control::samplePlan(plan, t_ns_);
   for (int j = 0; j < n_; ++j)
     if (!(std::abs(s.q_rad[j] - q_[j]) <= config_.max_plan_deviation_rad)) return false;
   return true;
@@ -447,7 +435,7 @@ bool TorqueLoop::armAtRest() const noexcept {
 }
 
 bool TorqueLoop::heartbeatFresh() const noexcept {
-  const std::int64_t last = heartbeat_.lastBeatNs();
+  const std::int64_t last = planner_.heartbeat.lastBeatNs();
   return last != PlannerHeartbeat::kNever && t_ns_ - last <= config_.heartbeat_timeout.count();
 }
 
@@ -466,11 +454,13 @@ void TorqueLoop::enterHold(const Eigen::VectorXd& q_hold_rad) noexcept {
 
 void TorqueLoop::enterStopping() noexcept {
   // Start the stop from the reference being followed, so the command stays continuous.
-  const control::PlanSample s = control::samplePlan(plan_, t_s_);
-  for (int j = 0; j < n_; ++j) {
-    stop_q_[j] = s.q_rad[j];
-    stop_v_[j] = std::clamp(s.v_rad_s[j], -v_max_[j], v_max_[j]);
-  }
+  control::PlanSample s = control::samplePlan(plan_, t_ns_);
+  for (int j = 0; j < n_; ++j) s.v_rad_s[j] = std::clamp(s.v_rad_s[j], -v_max_[j], v_max_[j]);
+  const auto dof = static_cast<std::size_t>(n_);
+  const int rest_after = control::brakePlan(stop_plan_, t_ns_, {s.q_rad.data(), dof}, {s.v_rad_s.data(), dof},
+                                            {stop_a_max_.data(), dof}, plan_.dt_s, control::kPlanMaxStages);
+  stop_plan_.sequence = plan_.sequence;  // with its own start time: never taken for plan_ by the follower
+  stop_rest_at_ns_ = t_ns_ + std::llround(rest_after * plan_.dt_s * 1e9);
   stopped_on_sequence_ = std::max(stopped_on_sequence_, plan_.sequence);
   setMode(LoopMode::kStopping);
 }

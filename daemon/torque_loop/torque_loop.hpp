@@ -1,7 +1,8 @@
 #pragma once
 // One cycle of the 1 kHz torque thread: exchange with the arm, publish the measured state, take
-// the newest plan, follow it, apply limits and safety reactions, build the next command, push
-// telemetry. Modes and reactions follow DESIGN §5; see TorqueLoop::cycle for the order.
+// the planner's newest command, follow its plan (or the brake plan of a stop), apply limits and
+// safety reactions, close the PD law, build the next command, push telemetry. Modes and
+// reactions follow DESIGN §5; see TorqueLoop::cycle for the order.
 #include <array>
 #include <atomic>
 #include <cstdint>
@@ -9,8 +10,7 @@
 #include <Eigen/Core>
 
 #include "daemon/torque_loop/loop_mode.hpp"
-#include "daemon/torque_loop/planner_heartbeat.hpp"
-#include "daemon/torque_loop/robot_state_sample.hpp"
+#include "daemon/torque_loop/planner_link.hpp"
 #include "daemon/torque_loop/telemetry_sample.hpp"
 #include "daemon/torque_loop/torque_loop_config.hpp"
 #include "drivers/arm/arm_io.hpp"
@@ -19,18 +19,15 @@
 #include "planner/model/dynamics.hpp"
 #include "planner/model/robot_model.hpp"
 #include "rt/monotonic_clock.hpp"
-#include "rt/triple_buffer.hpp"
 
 namespace cosmik::daemon {
 
 /// Everything the loop reads from and writes to other threads. All are owned by the caller and
-/// must outlive the loop; the loop is the reader of `plans` and the writer of `state_out` and
-/// `telemetry`.
+/// must outlive the loop; the loop reads the planner's commands and heartbeat, and writes the
+/// link's states and `telemetry`.
 struct TorqueLoopPorts {
   arm::ArmIo& io;
-  rt::TripleBuffer<control::Plan>& plans;
-  const PlannerHeartbeat& heartbeat;
-  rt::TripleBuffer<RobotStateSample>& state_out;
+  PlannerLink& planner;
   TelemetryRing& telemetry;
 };
 
@@ -45,7 +42,7 @@ class TorqueLoop {
   TorqueLoop(const TorqueLoop&) = delete;
   TorqueLoop& operator=(const TorqueLoop&) = delete;
 
-  /// One cycle at time `t` (CLOCK_MONOTONIC; the cycle's scheduled release). Torque thread only.
+  /// One cycle at `t_ns` (CLOCK_MONOTONIC; the cycle's scheduled release). Torque thread only.
   /// No allocation, locks, logging or exceptions.
   ///
   /// Order: exchange → compute. The cycle opens by sending the command computed in the previous
@@ -53,19 +50,13 @@ class TorqueLoop {
   /// release (jitter = wake-up latency only, independent of compute time); the feedback of those
   /// replies is the state this cycle computes the next command from. The very first exchange
   /// sends a zero command (kp = kd = tau = 0) to read the arm's position.
-  void cycle(rt::MonotonicClock::time_point t) noexcept;
+  void cycle(std::int64_t t_ns) noexcept;
 
   // ---- requests from other threads (one atomic store each; acted on at the next cycle) -----
 
   /// Stop (if moving), hold until the measured arm is at rest (rest_speed_rad_s, at most
   /// disable_settle_timeout), then disable. For DISABLE and SIGTERM.
   void requestDisableFromNonRT() noexcept { disable_request_.store(true, std::memory_order_release); }
-  /// Decelerate to rest (if tracking), then hold; plans up to and including
-  /// `last_sequence_to_ignore` are not followed any more, a newer one resumes tracking. For the
-  /// planner's pause (operator STOP/HOLD, goal reached, stale human data).
-  void requestStopFromNonRT(std::uint64_t last_sequence_to_ignore) noexcept {
-    stop_request_.store(last_sequence_to_ignore + 1, std::memory_order_release);
-  }
   /// Leaves kDisabled (after a fault or a disable) into kHold at the measured position and clears
   /// the latched fault. Call after re-enabling the motors.
   void requestHoldFromNonRT() noexcept { hold_request_.store(true, std::memory_order_release); }
@@ -87,14 +78,15 @@ class TorqueLoop {
 
  private:
   // The named steps of cycle(), in order.
-  void exchangeAndReadFeedback(rt::MonotonicClock::time_point t) noexcept;
+  void exchangeAndReadFeedback(std::int64_t t_ns) noexcept;
   void publishState() noexcept;
-  void readNewestPlan() noexcept;
+  void readPlannerCommand() noexcept;
   void checkFaults() noexcept;
   void checkStaleness() noexcept;
   void updateMode() noexcept;
   void computeReference() noexcept;
   void limitReference() noexcept;
+  void closeLaw() noexcept;
   void buildCommand() noexcept;
   void pushTelemetry() noexcept;
 
@@ -111,6 +103,7 @@ class TorqueLoop {
   [[nodiscard]] bool nearState(const control::Plan& plan) const noexcept;
   void setMode(LoopMode mode) noexcept;
   void enterHold(const Eigen::VectorXd& q_hold_rad) noexcept;
+  /// Follows the brake plan (control::brakePlan) from the reference being followed now.
   void enterStopping() noexcept;
   void enterFault(FaultReason reason, int joint) noexcept;
   void buildDampingCommand() noexcept;
@@ -120,21 +113,18 @@ class TorqueLoop {
   const int n_;
   TorqueLoopConfig config_;
   arm::ArmIo& io_;
-  rt::TripleBuffer<control::Plan>& plans_;
-  const PlannerHeartbeat& heartbeat_;
-  rt::TripleBuffer<RobotStateSample>& state_out_;
+  PlannerLink& planner_;
   TelemetryRing& telemetry_;
   control::PlanFollower follower_;
   control::FollowerGains gains_;
   model::RneaWorkspace ws_;
-  double dt_s_;
 
   // Per-joint limits copied out of the model (the cycle touches only fixed arrays).
   std::array<double, arm::kMaxJoints> q_min_{}, q_max_{}, v_max_{}, a_max_{}, tau_max_{};
+  std::array<double, arm::kMaxJoints> stop_a_max_{};  ///< stop_accel_fraction * a_max. [rad/s^2]
 
   // This cycle.
   std::int64_t t_ns_ = 0;
-  double t_s_ = 0.0;
   std::uint32_t events_ = kEventNone;
   arm::JointFeedback feedback_{};
   arm::BusHealth health_{};
@@ -152,7 +142,8 @@ class TorqueLoop {
   LoopMode mode_ = LoopMode::kHold;
   bool hold_latched_ = false;     ///< hold_q_ holds a position (false until the first complete feedback)
   Eigen::VectorXd hold_q_;        ///< [rad]
-  Eigen::VectorXd stop_q_, stop_v_;  ///< stop profile state at this cycle. [rad], [rad/s]
+  control::Plan stop_plan_{};     ///< the brake plan kStopping follows
+  std::int64_t stop_rest_at_ns_ = 0;  ///< when it has every joint at rest. [ns]
   std::int64_t fault_start_ns_ = 0;
   std::int64_t hold_since_ns_ = 0;  ///< when the current kHold began
   FaultReason fault_reason_ = FaultReason::kNone;
@@ -163,7 +154,7 @@ class TorqueLoop {
   control::Plan plan_{};          ///< the accepted plan (valid when plan_accepted_)
   bool plan_accepted_ = false;
   std::uint64_t last_seen_sequence_ = 0;
-  std::uint64_t stopped_on_sequence_ = 0;  ///< resume only with a newer plan
+  std::uint64_t stopped_on_sequence_ = 0;  ///< resume only with a newer plan (a stop's number included)
   PlanRejectReason last_reject_ = PlanRejectReason::kNone;
 
   // Reference and command.
@@ -177,7 +168,6 @@ class TorqueLoop {
 
   std::atomic<bool> disable_request_{false};
   std::atomic<bool> hold_request_{false};
-  std::atomic<std::uint64_t> stop_request_{0};  ///< last ignored sequence + 1; 0 = no request
   std::atomic<LoopMode> mode_mirror_{LoopMode::kHold};
   std::atomic<std::uint64_t> cycles_mirror_{0};
   std::atomic<FaultReason> fault_mirror_{FaultReason::kNone};

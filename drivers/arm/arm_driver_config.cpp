@@ -1,6 +1,7 @@
 #include "drivers/arm/arm_driver_config.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
@@ -17,30 +18,18 @@ namespace {
   throw std::invalid_argument(key + ": " + why);
 }
 
-template <class T>
-T read(const YAML::Node& node, const std::string& key, const std::string& name) {
-  try {
-    return node.as<T>();
-  } catch (const YAML::Exception&) {
-    fail(key, "cannot read '" + YAML::Dump(node) + "' as " + name);
-  }
-}
-
-double readPositive(const YAML::Node& map, const char* field, const std::string& key, double fallback) {
-  const YAML::Node n = map[field];
-  if (!n) return fallback;
-  const double x = read<double>(n, key + "." + field, "a number");
-  if (!std::isfinite(x) || x <= 0.0) fail(key + "." + field, "must be > 0, got " + YAML::Dump(n));
-  return x;
-}
+using config::YamlMap;
 
 // A duration in microseconds, > 0 and at most one second: a slower loop is a typo, and the bound
 // keeps the conversion to an integer count defined.
-std::chrono::microseconds readMicroseconds(const YAML::Node& map, const char* field, const std::string& key,
-                                           double fallback) {
+std::chrono::microseconds readMicroseconds(const YamlMap& m, const char* key, double fallback) {
   constexpr double kMaxUs = 1e6;
-  const double us = readPositive(map, field, key, fallback);
-  if (us > kMaxUs) fail(key + "." + field, "must be at most 1000000 (1 s), got " + YAML::Dump(map[field]));
+  const double us = m.positive(key, fallback);
+  if (us > kMaxUs) {
+    char got[32];
+    std::snprintf(got, sizeof got, "%g", us);
+    m.fail(key, std::string("must be at most 1000000 (1 s), got ") + got);
+  }
   return std::chrono::microseconds(static_cast<long>(us));
 }
 
@@ -55,27 +44,25 @@ can::MotorModel parseModel(const std::string& s, const std::string& key) {
   return it->second;
 }
 
-void checkKeys(const YAML::Node& map, const std::string& key, std::initializer_list<const char*> known) {
-  for (const auto& kv : map) {
-    const std::string k = kv.first.as<std::string>();
-    bool ok = false;
-    for (const char* n : known) ok = ok || k == n;
-    if (!ok) fail(key + "." + k, "unknown key");
-  }
-}
-
-can::MotorRanges parseRanges(const YAML::Node& n, can::MotorRanges r, const std::string& key) {
-  if (!n.IsMap()) fail(key, "must be a map");
-  checkKeys(n, key, {"p_max_rad", "v_max_rad_s", "t_max_nm", "kp_max", "kd_max"});
-  r.p_max_rad = readPositive(n, "p_max_rad", key, r.p_max_rad);
-  r.v_max_rad_s = readPositive(n, "v_max_rad_s", key, r.v_max_rad_s);
-  r.t_max_nm = readPositive(n, "t_max_nm", key, r.t_max_nm);
-  r.kp_max = readPositive(n, "kp_max", key, r.kp_max);
-  r.kd_max = readPositive(n, "kd_max", key, r.kd_max);
+can::MotorRanges parseRanges(const YamlMap& m, can::MotorRanges r) {
+  m.rejectUnknown({"p_max_rad", "v_max_rad_s", "t_max_nm", "kp_max", "kd_max"});
+  r.p_max_rad = m.positive("p_max_rad", r.p_max_rad);
+  r.v_max_rad_s = m.positive("v_max_rad_s", r.v_max_rad_s);
+  r.t_max_nm = m.positive("t_max_nm", r.t_max_nm);
+  r.kp_max = m.positive("kp_max", r.kp_max);
+  r.kd_max = m.positive("kd_max", r.kd_max);
   r.p_min_rad = -r.p_max_rad;
   r.v_min_rad_s = -r.v_max_rad_s;
   r.t_min_nm = -r.t_max_nm;
   return r;
+}
+
+std::uint32_t readCanId(const YamlMap& m, const char* key) {
+  m.require(key);
+  const std::int64_t id = m.integer64(key, 0);
+  if (id < 0 || id > static_cast<std::int64_t>(can::kMaxExtendedId))
+    m.fail(key, "must be in 0..0x1FFFFFFF, got " + std::to_string(id));
+  return static_cast<std::uint32_t>(id);
 }
 
 }  // namespace
@@ -123,101 +110,67 @@ void validate(const ArmDriverConfig& c, const std::string& where) {
   if (!(c.bus_load_limit > 0.0)) fail(where + ".bus_load_limit", "must be > 0");
 }
 
-ArmDriverConfig loadArmDriverConfig(const YAML::Node& arm, const std::string& where) {
-  if (!arm || !arm.IsMap()) fail(where, "must be a map");
-  checkKeys(arm, where, {"period_us", "reply_deadline_us", "bus_load", "bus_load_limit", "brakes", "buses", "motors"});
+ArmDriverConfig loadArmDriverConfig(const YamlMap& arm) {
+  arm.rejectUnknown({"period_us", "reply_deadline_us", "bus_load", "bus_load_limit", "brakes", "buses", "motors"});
   ArmDriverConfig c;
-  if (arm["brakes"]) c.brakes = read<bool>(arm["brakes"], where + ".brakes", "true or false");
-  c.period = readMicroseconds(arm, "period_us", where, 1000);
-  c.reply_deadline = readMicroseconds(arm, "reply_deadline_us", where, 800);
-  if (arm["bus_load"]) {
-    const std::string p = read<std::string>(arm["bus_load"], where + ".bus_load", "a string");
-    if (p == "reject") c.bus_load_policy = BusLoadPolicy::kReject;
-    else if (p == "warn") c.bus_load_policy = BusLoadPolicy::kWarn;
-    else fail(where + ".bus_load", "must be 'reject' or 'warn', got '" + p + "'");
-  }
-  c.bus_load_limit = readPositive(arm, "bus_load_limit", where, 1.0);
+  c.brakes = arm.boolean("brakes", c.brakes);
+  c.period = readMicroseconds(arm, "period_us", 1000);
+  c.reply_deadline = readMicroseconds(arm, "reply_deadline_us", 800);
+  c.bus_load_policy = arm.choice("bus_load", "reject", {"reject", "warn"}) == "reject" ? BusLoadPolicy::kReject
+                                                                                     : BusLoadPolicy::kWarn;
+  c.bus_load_limit = arm.positive("bus_load_limit", 1.0);
 
-  const YAML::Node buses = arm["buses"];
-  if (!buses) fail(where + ".buses", "required (a list of {name, uri, bitrate, data_bitrate})");
-  if (!buses.IsSequence()) fail(where + ".buses", "must be a list");
-  for (std::size_t b = 0; b < buses.size(); ++b) {
-    const std::string key = where + ".buses[" + std::to_string(b) + "]";
-    const YAML::Node n = buses[b];
-    if (!n.IsMap()) fail(key, "must be a map");
-    checkKeys(n, key, {"name", "uri", "bitrate", "data_bitrate"});
+  if (!arm.has("buses")) arm.fail("buses", "required (a list of {name, uri, bitrate, data_bitrate})");
+  for (const YamlMap& n : arm.maps("buses")) {
+    n.rejectUnknown({"name", "uri", "bitrate", "data_bitrate"});
     BusConfig bus;
-    if (!n["name"]) fail(key + ".name", "missing");
-    bus.name = read<std::string>(n["name"], key + ".name", "a string");
-    bus.uri = n["uri"] ? read<std::string>(n["uri"], key + ".uri", "a string") : "socketcan:" + bus.name;
-    bus.bitrate_bps = readPositive(n, "bitrate", key, 1'000'000.0);
-    if (n["data_bitrate"]) {  // 0 = classic CAN
-      bus.data_bitrate_bps = read<double>(n["data_bitrate"], key + ".data_bitrate", "a number");
-      if (!std::isfinite(bus.data_bitrate_bps) || bus.data_bitrate_bps < 0.0)
-        fail(key + ".data_bitrate", "must be >= 0 (0: classic CAN), got " + YAML::Dump(n["data_bitrate"]));
-    }
+    bus.name = n.text("name");
+    bus.uri = n.text("uri", "socketcan:" + bus.name);
+    bus.bitrate_bps = n.positive("bitrate", 1'000'000.0);
+    bus.data_bitrate_bps = n.positive("data_bitrate", 0.0, /*allow_zero=*/true);  // 0 = classic CAN
     c.buses.push_back(bus);
   }
 
-  const YAML::Node motors = arm["motors"];
-  if (!motors) fail(where + ".motors", "required (a list of {joint, bus, command_id, reply_id, model})");
-  if (!motors.IsSequence()) fail(where + ".motors", "must be a list");
-  for (std::size_t i = 0; i < motors.size(); ++i) {
-    const std::string key = where + ".motors[" + std::to_string(i) + "]";
-    const YAML::Node n = motors[i];
-    if (!n.IsMap()) fail(key, "must be a map");
-    checkKeys(n, key, {"joint", "bus", "command_id", "reply_id", "model", "family", "ranges", "direction",
-                       "offset_rad", "gear_ratio"});
+  if (!arm.has("motors")) arm.fail("motors", "required (a list of {joint, bus, command_id, reply_id, model})");
+  for (const YamlMap& n : arm.maps("motors")) {
+    n.rejectUnknown({"joint", "bus", "command_id", "reply_id", "model", "family", "ranges", "direction", "offset_rad",
+                     "gear_ratio"});
     MotorConfig m;
-    if (n["joint"]) m.joint = read<std::string>(n["joint"], key + ".joint", "a string");
-    if (!n["bus"]) fail(key + ".bus", "missing");
-    const std::string bus = read<std::string>(n["bus"], key + ".bus", "a bus name");
+    m.joint = n.text("joint", "");
+    const std::string bus = n.text("bus");
     m.bus = -1;
     for (std::size_t b = 0; b < c.buses.size(); ++b)
       if (c.buses[b].name == bus) m.bus = static_cast<int>(b);
-    if (m.bus < 0) fail(key + ".bus", "no bus named '" + bus + "' in " + where + ".buses");
-    for (const char* f : {"command_id", "reply_id"}) {
-      if (!n[f]) fail(key + "." + f, "missing");
-      const long id = read<long>(n[f], key + "." + f, "an integer");
-      if (id < 0 || id > static_cast<long>(can::kMaxExtendedId))
-        fail(key + "." + f, "must be in 0..0x1FFFFFFF, got " + std::to_string(id));
-      (std::string(f) == "command_id" ? m.command_id : m.reply_id) = static_cast<std::uint32_t>(id);
-    }
-    if (!n["model"] && !n["ranges"]) fail(key + ".model", "missing (give a model or custom ranges)");
-    if (n["model"]) {
-      const can::MotorModel model = parseModel(read<std::string>(n["model"], key + ".model", "a string"), key + ".model");
+    if (m.bus < 0) n.fail("bus", "no bus named '" + bus + "' in buses");
+    m.command_id = readCanId(n, "command_id");
+    m.reply_id = readCanId(n, "reply_id");
+    if (!n.has("model") && !n.has("ranges")) n.fail("model", "required (give a model or custom ranges)");
+    if (n.has("model")) {
+      const can::MotorModel model = parseModel(n.text("model"), n.keyPath("model"));
       m.family = can::familyOf(model);
       m.ranges = can::rangesFor(model);
     }
-    if (n["family"]) {  // reply layout; a model implies it, custom ranges default to Damiao
-      const std::string f = read<std::string>(n["family"], key + ".family", "a string");
-      if (f == "damiao") m.family = can::MotorFamily::kDamiao;
-      else if (f == "cubemars") m.family = can::MotorFamily::kCubeMars;
-      else fail(key + ".family", "must be 'damiao' or 'cubemars', got '" + f + "'");
-      if (n["model"] && m.family != can::familyOf(parseModel(n["model"].as<std::string>(), key + ".model")))
-        fail(key + ".family", "contradicts model " + n["model"].as<std::string>());
+    if (n.has("family")) {  // reply layout; a model implies it, custom ranges default to Damiao
+      const std::string f = n.choice("family", "damiao", {"damiao", "cubemars"});
+      const can::MotorFamily family = f == "damiao" ? can::MotorFamily::kDamiao : can::MotorFamily::kCubeMars;
+      if (n.has("model") && family != m.family) n.fail("family", "contradicts model " + n.text("model"));
+      m.family = family;
     }
-    if (n["ranges"]) m.ranges = parseRanges(n["ranges"], m.ranges, key + ".ranges");
-    if (n["direction"]) {
-      m.direction = read<double>(n["direction"], key + ".direction", "a number");
-      if (m.direction != 1.0 && m.direction != -1.0) fail(key + ".direction", "must be 1 or -1");
-    }
-    if (n["offset_rad"]) m.offset_rad = read<double>(n["offset_rad"], key + ".offset_rad", "a number");
-    m.gear_ratio = readPositive(n, "gear_ratio", key, 1.0);
+    if (n.has("ranges")) m.ranges = parseRanges(n.map("ranges"), m.ranges);
+    m.direction = n.number("direction", m.direction);
+    if (m.direction != 1.0 && m.direction != -1.0) n.fail("direction", "must be 1 or -1");
+    m.offset_rad = n.number("offset_rad", m.offset_rad);
+    m.gear_ratio = n.positive("gear_ratio", 1.0);
     c.motors.push_back(m);
   }
-  validate(c, where);
+  validate(c, arm.path());
   return c;
 }
 
 ArmDriverConfig loadArmDriverConfigFile(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw std::invalid_argument(path + ": " + e.what());
-  }
-  return loadArmDriverConfig(root["arm"], path + ": arm");
+  const YamlMap root = YamlMap::loadFile(path);
+  if (!root.has("arm")) root.fail("arm", "required (buses and motors of the arm)");
+  return loadArmDriverConfig(root.map("arm"));
 }
 
 std::string defaultSimArmYaml() { return model::dataPath("drivers/arm/panda_sim_arm.yaml"); }

@@ -6,9 +6,8 @@
 #include <string>
 #include <vector>
 
-#include <yaml-cpp/yaml.h>
-
 #include "drivers/motor/motor_model.hpp"
+#include "planner/config/yaml_map.hpp"
 
 namespace cosmik::arm {
 
@@ -50,16 +49,16 @@ struct ArmDriverConfig {
   bool brakes = false;
 };
 
-/// Reads the `arm` map of a YAML document (format: drivers/arm/panda_sim_arm.yaml). Keys:
+/// Reads the `arm` map of a config file (format: drivers/arm/panda_sim_arm.yaml). Keys:
 /// period_us, reply_deadline_us, bus_load (reject|warn), bus_load_limit, brakes, buses[] {name, uri,
 /// bitrate, data_bitrate (0/absent: classic)}, motors[] {joint, bus (name), command_id,
 /// reply_id, model (AK80-9, AK70-10, DM4310, DM4340, DM8009) and/or ranges {p_max_rad,
 /// v_max_rad_s, t_max_nm, kp_max, kd_max} (symmetric, override the model's), family
 /// (damiao|cubemars, for custom ranges), direction, offset_rad, gear_ratio}. How many missed
 /// replies make a fault is the torque loop's decision (TorqueLoopConfig::missed_reply_limit),
-/// not the driver's. `where` prefixes every error ("arm"). Throws std::invalid_argument naming the key, e.g.
-/// "arm.motors[3].reply_id: duplicated (also motors[1])".
-[[nodiscard]] ArmDriverConfig loadArmDriverConfig(const YAML::Node& arm, const std::string& where);
+/// not the driver's. Throws std::invalid_argument naming the key, e.g.
+/// "cosmikd.yaml: arm.motors[3].reply_id: duplicated (also motors[1])".
+[[nodiscard]] ArmDriverConfig loadArmDriverConfig(const config::YamlMap& arm);
 
 /// Loads `path` and reads its top-level `arm` map; errors start with "<path>: arm".
 [[nodiscard]] ArmDriverConfig loadArmDriverConfigFile(const std::string& path);

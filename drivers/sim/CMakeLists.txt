@@ -16,6 +16,6 @@ if(TARGET mujoco::mujoco)
     INTERFACE_INCLUDE_DIRECTORIES "${_mujoco_existing_includes}")
 endif()
 
-add_library(cosmik_sim STATIC mujoco_arm.cpp)
+add_library(cosmik_sim STATIC mujoco_arm.cpp sim_arm_io.cpp)
 target_include_directories(cosmik_sim PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(cosmik_sim PUBLIC cosmik_model Eigen3::Eigen PRIVATE mujoco::mujoco)

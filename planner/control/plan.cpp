@@ -6,9 +6,9 @@
 namespace cosmik::control {
 namespace {
 
-/// Whole stages elapsed at t_s (clamped to the plan) and the time into the next one.
-int fullStages(const Plan& plan, double t_s, double& into_stage_s) {
-  const double tau = std::max(0.0, t_s - plan.t_start_s);
+/// Whole stages elapsed at t_ns (clamped to the plan) and the time into the next one.
+int fullStages(const Plan& plan, std::int64_t t_ns, double& into_stage_s) {
+  const double tau = std::max(0.0, plan.secondsInto(t_ns));
   const int full = std::min(plan.stages, static_cast<int>(std::floor(tau / plan.dt_s)));
   into_stage_s = tau - full * plan.dt_s;
   return full;
@@ -40,7 +40,7 @@ PlanSample finish(const Plan& plan, int full, double s, PlanSample out) {
 
 void PlanBoundaries::build(const Plan& plan) {
   sequence = plan.sequence;
-  t_start_s = plan.t_start_s;
+  t_start_ns = plan.t_start_ns;
   stages = plan.stages;
   q_rad[0] = plan.q0_rad;
   v_rad_s[0] = plan.v0_rad_s;
@@ -51,20 +51,20 @@ void PlanBoundaries::build(const Plan& plan) {
   }
 }
 
-PlanSample samplePlan(const Plan& plan, double t_s) {
+PlanSample samplePlan(const Plan& plan, std::int64_t t_ns) {
   PlanSample out;
   out.q_rad = plan.q0_rad;
   out.v_rad_s = plan.v0_rad_s;
   double s = 0.0;
-  const int full = fullStages(plan, t_s, s);
+  const int full = fullStages(plan, t_ns, s);
   for (int i = 0; i < full; ++i) stepStage(plan, i, out.q_rad, out.v_rad_s);
   return finish(plan, full, s, out);
 }
 
-PlanSample samplePlan(const Plan& plan, double t_s, const PlanBoundaries& boundaries) {
+PlanSample samplePlan(const Plan& plan, std::int64_t t_ns, const PlanBoundaries& boundaries) {
   PlanSample out;
   double s = 0.0;
-  const int full = fullStages(plan, t_s, s);
+  const int full = fullStages(plan, t_ns, s);
   out.q_rad = boundaries.q_rad[static_cast<std::size_t>(full)];
   out.v_rad_s = boundaries.v_rad_s[static_cast<std::size_t>(full)];
   return finish(plan, full, s, out);

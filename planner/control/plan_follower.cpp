@@ -15,21 +15,18 @@ FollowerGains defaultPandaGains() {
   return g;
 }
 
-PlanFollower::PlanFollower(const model::RobotModel& model, const FollowerGains& gains)
-    : model_(model), gains_(gains), ws_(model.dof()) {
+PlanFollower::PlanFollower(const model::RobotModel& model) : model_(model), ws_(model.dof()) {
   const int n = model.dof();
   out_.q_ref_rad.setZero(n);
   out_.v_ref_rad_s.setZero(n);
   out_.a_ref_rad_s2.setZero(n);
   out_.tau_ff_Nm.setZero(n);
-  out_.tau_Nm.setZero(n);
 }
 
-const FollowerOutput& PlanFollower::compute(const Plan& plan, double t_s, const Eigen::VectorXd& q,
-                                            const Eigen::VectorXd& v) {
+const PlanReference& PlanFollower::reference(const Plan& plan, std::int64_t t_ns) {
   const int n = model_.dof();
   if (!boundaries_.matches(plan)) boundaries_.build(plan);
-  const PlanSample s = samplePlan(plan, t_s, boundaries_);
+  const PlanSample s = samplePlan(plan, t_ns, boundaries_);
   out_.past_end = s.past_end;
   for (int j = 0; j < n; ++j) {
     out_.q_ref_rad[j] = s.q_rad[j];
@@ -37,9 +34,6 @@ const FollowerOutput& PlanFollower::compute(const Plan& plan, double t_s, const 
     out_.a_ref_rad_s2[j] = s.a_rad_s2[j];
   }
   model::inverseDynamics(model_, out_.q_ref_rad, out_.v_ref_rad_s, out_.a_ref_rad_s2, out_.tau_ff_Nm, ws_);
-  for (int j = 0; j < n; ++j)
-    out_.tau_Nm[j] = out_.tau_ff_Nm[j] + gains_.kp_Nm_rad[j] * (out_.q_ref_rad[j] - q[j]) +
-                     gains_.kd_Nms_rad[j] * (out_.v_ref_rad_s[j] - v[j]);
   return out_;
 }
 

@@ -4,11 +4,11 @@
 
 namespace cosmik::control {
 
-StartState chooseStartState(const Plan& active, double t_s, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+StartState chooseStartState(const Plan& active, std::int64_t t_ns, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
                             const ReplanPolicy& policy) {
   StartState s{q, v, false};
   if (policy.mode == ReplanPolicy::Mode::kMeasured || active.dof != q.size()) return s;
-  const PlanSample ref = samplePlan(active, t_s);
+  const PlanSample ref = samplePlan(active, t_ns);
   if (ref.past_end) return s;
   for (int j = 0; j < active.dof; ++j) {
     if (!(std::abs(ref.q_rad[j] - q[j]) <= policy.max_position_error_rad)) return s;

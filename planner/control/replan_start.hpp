@@ -23,8 +23,8 @@ struct StartState {
   bool from_reference = false;  ///< false when the measured state was used
 };
 
-/// Start state at time t_s given the plan being tracked and the measured (q, v).
-StartState chooseStartState(const Plan& active, double t_s, const Eigen::VectorXd& q_rad,
+/// Start state at `t_ns` given the plan being tracked and the measured (q, v).
+StartState chooseStartState(const Plan& active, std::int64_t t_ns, const Eigen::VectorXd& q_rad,
                             const Eigen::VectorXd& v_rad_s, const ReplanPolicy& policy);
 
 }  // namespace cosmik::control

@@ -10,5 +10,5 @@ target_include_directories(cosmik_model PUBLIC ${CMAKE_SOURCE_DIR})
 # targets exist, and only the header-only primitives are used here.
 target_link_libraries(cosmik_model
   PUBLIC Eigen3::Eigen $<TARGET_NAME_IF_EXISTS:cosmik_geometry>
-  PRIVATE urdfdom::urdfdom_model yaml-cpp)
+  PRIVATE urdfdom::urdfdom_model cosmik_yaml_map)
 target_compile_definitions(cosmik_model PRIVATE COSMIK_SOURCE_DATA_DIR="${COSMIK_SOURCE_DATA_DIR}")

@@ -1,175 +1,111 @@
 #include "planner/model/robot_description.hpp"
 
-#include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 
-#include <yaml-cpp/yaml.h>
-
+#include "planner/config/yaml_map.hpp"
 #include "planner/model/data_dir.hpp"
 #include "planner/model/urdf_loader.hpp"
 
 namespace cosmik::model {
 namespace {
 
+using config::YamlMap;
+
 constexpr const char* kDefaultRobotRelative = "planner/robots/panda/panda.yaml";
 
-class YamlReader {
- public:
-  explicit YamlReader(std::string path) : path_(std::move(path)) {}
+std::string shownNumber(double x) {
+  std::ostringstream os;
+  os << x;
+  return os.str();
+}
 
-  [[noreturn]] void fail(const std::string& key, const std::string& reason) const {
-    throw ModelError(path_ + ": " + key + ": " + reason);
-  }
-
-  YAML::Node require(const YAML::Node& parent, const std::string& field,
-                     const std::string& key) const {
-    if (!parent.IsMap()) fail(key, "expected a mapping");
-    YAML::Node node = parent[field];
-    if (!node.IsDefined() || node.IsNull()) fail(key, "missing");
-    return node;
-  }
-
-  std::string string(const YAML::Node& node, const std::string& key) const {
-    if (!node.IsScalar()) fail(key, "expected a string");
-    const std::string s = node.as<std::string>();
-    if (s.empty()) fail(key, "must not be empty");
-    return s;
-  }
-
-  double number(const YAML::Node& node, const std::string& key) const {
-    if (!node.IsScalar()) fail(key, "expected a number");
-    double x = 0.0;
-    try {
-      x = node.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(key, "expected a number, got '" + node.Scalar() + "'");
-    }
-    if (!std::isfinite(x)) fail(key, "must be finite, got " + node.Scalar());
-    return x;
-  }
-
-  double positive(const YAML::Node& node, const std::string& key) const {
-    const double x = number(node, key);
-    if (!(x > 0.0)) {
-      std::ostringstream os;
-      os << "must be > 0, got " << x;
-      fail(key, os.str());
-    }
-    return x;
-  }
-
-  Eigen::Vector3d vector3(const YAML::Node& node, const std::string& key) const {
-    if (!node.IsSequence() || node.size() != 3)
-      fail(key, "expected a list of 3 numbers [x, y, z]");
-    Eigen::Vector3d v;
-    for (std::size_t i = 0; i < 3; ++i)
-      v[static_cast<Eigen::Index>(i)] = number(node[i], key + "[" + std::to_string(i) + "]");
-    return v;
-  }
-
-  YAML::Node sequence(const YAML::Node& node, const std::string& key) const {
-    if (!node.IsSequence()) fail(key, "expected a list");
-    return node;
-  }
-
-  [[nodiscard]] const std::string& path() const { return path_; }
-
- private:
-  std::string path_;
-};
-
-int requireFrame(const RobotModel& model, const std::string& link, const YamlReader& in,
-                 const std::string& key) {
+int requireFrame(const RobotModel& model, const YamlMap& m, const char* key) {
+  const std::string link = m.text(key);
   const std::optional<int> frame = model.findFrame(link);
   if (!frame)
-    in.fail(key, "link '" + link + "' is not on the chain " + model.frames.front().name + " -> " +
-                     model.frames.back().name);
+    m.fail(key, "link '" + link + "' is not on the chain " + model.frames.front().name + " -> " + model.frames.back().name);
   return *frame;
 }
 
-}  // namespace
-
-RobotDescription loadRobotDescription(const std::string& yaml_path) {
-  const YamlReader in(yaml_path);
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(yaml_path);
-  } catch (const YAML::BadFile&) {
-    in.fail("file", "cannot open (missing or unreadable)");
-  } catch (const YAML::ParserException& e) {
-    in.fail("file", std::string("YAML parse error: ") + e.what());
-  }
-  if (!root.IsMap()) in.fail("file", "top level must be a mapping");
-
+RobotDescription readRobotDescription(const YamlMap& root, const std::string& yaml_path) {
+  root.rejectUnknown({"urdf", "base_link", "tip_link", "tcp_frame", "acceleration_limits_rad_s2", "capsules",
+                      "self_collision_pairs"});
   namespace fs = std::filesystem;
-  fs::path urdf_path = in.string(in.require(root, "urdf", "urdf"), "urdf");
+  fs::path urdf_path = root.text("urdf");
   if (urdf_path.is_relative()) urdf_path = fs::path(yaml_path).parent_path() / urdf_path;
-  const std::string base_link = in.string(in.require(root, "base_link", "base_link"), "base_link");
-  const std::string tip_link = in.string(in.require(root, "tip_link", "tip_link"), "tip_link");
+  const std::string base_link = root.text("base_link");
+  const std::string tip_link = root.text("tip_link");
 
   RobotDescription desc;
   desc.model = loadUrdf(urdf_path.string(), base_link, tip_link);
   desc.urdf_path = urdf_path.string();
   RobotModel& model = desc.model;
-
-  const std::string tcp = in.string(in.require(root, "tcp_frame", "tcp_frame"), "tcp_frame");
-  desc.tcp_frame = requireFrame(model, tcp, in, "tcp_frame");
+  desc.tcp_frame = requireFrame(model, root, "tcp_frame");
 
   {
-    const std::string key = "acceleration_limits_rad_s2";
-    const YAML::Node acc = in.sequence(in.require(root, key, key), key);
+    const char* key = "acceleration_limits_rad_s2";
+    root.require(key);
+    const std::vector<double> acc = root.numbers(key, {});
     if (static_cast<int>(acc.size()) != model.dof())
-      in.fail(key, "expected " + std::to_string(model.dof()) + " entries (one per joint), got " +
-                       std::to_string(acc.size()));
-    for (std::size_t i = 0; i < acc.size(); ++i)
-      model.joints[i].limits.a_max_rad_s2 =
-          in.positive(acc[i], key + "[" + std::to_string(i) + "]");
+      root.fail(key, "expected " + std::to_string(model.dof()) + " entries (one per joint), got " + std::to_string(acc.size()));
+    for (std::size_t i = 0; i < acc.size(); ++i) {
+      const std::string entry = std::string(key) + "[" + std::to_string(i) + "]";
+      if (!(acc[i] > 0.0)) root.fail(entry.c_str(), "must be > 0, got " + shownNumber(acc[i]));
+      model.joints[i].limits.a_max_rad_s2 = acc[i];
+    }
   }
 
-  const YAML::Node capsules = in.sequence(in.require(root, "capsules", "capsules"), "capsules");
-  for (std::size_t i = 0; i < capsules.size(); ++i) {
-    const std::string key = "capsules[" + std::to_string(i) + "]";
-    const YAML::Node c = capsules[i];
+  root.require("capsules");
+  for (const YamlMap& c : root.maps("capsules")) {
+    c.rejectUnknown({"name", "link", "p0", "p1", "radius"});
     LinkCapsule capsule;
-    capsule.name = in.string(in.require(c, "name", key + ".name"), key + ".name");
+    capsule.name = c.text("name");
     for (const LinkCapsule& other : desc.capsules)
-      if (other.name == capsule.name) in.fail(key + ".name", "duplicate name '" + capsule.name + "'");
-    const std::string link = in.string(in.require(c, "link", key + ".link"), key + ".link");
-    const Frame& frame = model.frames[static_cast<std::size_t>(
-        requireFrame(model, link, in, key + ".link"))];
+      if (other.name == capsule.name) c.fail("name", "duplicate name '" + capsule.name + "'");
+    const Frame& frame = model.frames[static_cast<std::size_t>(requireFrame(model, c, "link"))];
     capsule.body = frame.body;
-    capsule.capsule_body.p0 = frame.X_body_frame * in.vector3(in.require(c, "p0", key + ".p0"), key + ".p0");
-    capsule.capsule_body.p1 = frame.X_body_frame * in.vector3(in.require(c, "p1", key + ".p1"), key + ".p1");
-    capsule.capsule_body.radius = in.positive(in.require(c, "radius", key + ".radius"), key + ".radius");
+    capsule.capsule_body.p0 = frame.X_body_frame * c.vec3("p0");
+    capsule.capsule_body.p1 = frame.X_body_frame * c.vec3("p1");
+    capsule.capsule_body.radius = c.positive("radius");
     desc.capsules.push_back(capsule);
   }
 
-  auto capsuleIndex = [&](const std::string& name, const std::string& key) {
-    for (std::size_t i = 0; i < desc.capsules.size(); ++i)
-      if (desc.capsules[i].name == name) return static_cast<int>(i);
-    in.fail(key, "unknown capsule '" + name + "'");
-  };
-  const YAML::Node pairs =
-      in.sequence(in.require(root, "self_collision_pairs", "self_collision_pairs"),
-                  "self_collision_pairs");
+  const char* pairs_key = "self_collision_pairs";
+  root.require(pairs_key);
+  const std::vector<std::vector<std::string>> pairs = root.textRows(pairs_key);
   std::set<std::pair<int, int>> seen;
   for (std::size_t i = 0; i < pairs.size(); ++i) {
-    const std::string key = "self_collision_pairs[" + std::to_string(i) + "]";
-    const YAML::Node p = pairs[i];
-    if (!p.IsSequence() || p.size() != 2) in.fail(key, "expected [capsule name, capsule name]");
-    int a = capsuleIndex(in.string(p[0], key + "[0]"), key + "[0]");
-    int b = capsuleIndex(in.string(p[1], key + "[1]"), key + "[1]");
+    const std::string key = std::string(pairs_key) + "[" + std::to_string(i) + "]";
+    if (pairs[i].size() != 2) root.fail(key.c_str(), "expected [capsule name, capsule name]");
+    const auto capsuleIndex = [&](std::size_t side) {
+      for (std::size_t c = 0; c < desc.capsules.size(); ++c)
+        if (desc.capsules[c].name == pairs[i][side]) return static_cast<int>(c);
+      root.fail((key + "[" + std::to_string(side) + "]").c_str(), "unknown capsule '" + pairs[i][side] + "'");
+    };
+    int a = capsuleIndex(0);
+    int b = capsuleIndex(1);
     if (desc.capsules[a].body == desc.capsules[b].body)
-      in.fail(key, "capsules '" + desc.capsules[a].name + "' and '" + desc.capsules[b].name +
-                       "' are on the same rigid body and can never move relative to each other");
+      root.fail(key.c_str(), "capsules '" + desc.capsules[a].name + "' and '" + desc.capsules[b].name +
+                                 "' are on the same rigid body and can never move relative to each other");
     if (a > b) std::swap(a, b);
-    if (!seen.insert({a, b}).second) in.fail(key, "duplicate pair");
+    if (!seen.insert({a, b}).second) root.fail(key.c_str(), "duplicate pair");
     desc.self_pairs.emplace_back(a, b);
   }
   return desc;
+}
+
+}  // namespace
+
+RobotDescription loadRobotDescription(const std::string& yaml_path) {
+  // The config reader's errors become the model's own error type.
+  try {
+    return readRobotDescription(YamlMap::loadFile(yaml_path), yaml_path);
+  } catch (const std::invalid_argument& e) {
+    throw ModelError(e.what());
+  }
 }
 
 std::string defaultRobotYaml() {

@@ -9,10 +9,11 @@ add_library(cosmik_mppi STATIC
   scoring/cat_scorer.cpp
   scoring/vanilla_scorer.cpp
   mppi_config_yaml.cpp
+  scene_yaml.cpp
   worker_pool.cpp)
 target_include_directories(cosmik_mppi PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(cosmik_mppi PUBLIC cosmik_model cosmik_geometry cosmik_control Eigen3::Eigen Threads::Threads
-  yaml-cpp)
+target_link_libraries(cosmik_mppi PUBLIC cosmik_model cosmik_geometry cosmik_control cosmik_yaml_map Eigen3::Eigen
+  Threads::Threads)
 # The rollout kernels are float lane loops: let them vectorise without errno handling on sqrt.
 target_compile_options(cosmik_mppi PRIVATE -fno-math-errno)
 # An AVX-512 clone of the hot path beside the -march one (kernel_targets.hpp); only where the

@@ -43,15 +43,9 @@ std::string MppiConfig::validate(int dof) const {
     return reason("velocity_limit_fraction", "must be in (0, 1]", velocity_limit_fraction);
   if (!(acceleration_limit_fraction > 0.0 && acceleration_limit_fraction <= 1.0))
     return reason("acceleration_limit_fraction", "must be in (0, 1]", acceleration_limit_fraction);
-  const double w[] = {weights.goal_position, weights.goal_rotation, weights.terminal_goal_position,
-                      weights.terminal_goal_rotation, weights.joint_position, weights.joint_velocity,
-                      weights.terminal_joint_velocity, weights.control, weights.collision, weights.joint_limit};
-  const char* wn[] = {"weights.goal_position", "weights.goal_rotation", "weights.terminal_goal_position",
-                      "weights.terminal_goal_rotation", "weights.joint_position", "weights.joint_velocity",
-                      "weights.terminal_joint_velocity", "weights.control", "weights.collision",
-                      "weights.joint_limit"};
-  for (int i = 0; i < 10; ++i)
-    if (!finiteNonNegative(w[i])) return reason(wn[i], "must be >= 0", w[i]);
+  for (const auto& k : kCostWeightKeys)
+    if (!finiteNonNegative(weights.*k.member))
+      return reason((std::string("weights.") + k.key).c_str(), "must be >= 0", weights.*k.member);
   if (!(cat.p_max_collision > 0.0 && cat.p_max_collision <= 1.0))
     return reason("cat.p_max_collision", "must be in (0, 1]", cat.p_max_collision);
   if (!(cat.p_max_limits > 0.0 && cat.p_max_limits <= 1.0))

@@ -5,6 +5,9 @@
 #include <string>
 #include <vector>
 
+#include "planner/mppi/critics/task_critics.hpp"
+#include "planner/mppi/scoring/vanilla_scorer.hpp"
+
 namespace cosmik::mppi {
 
 /// How a rollout's constraint violations enter its score.
@@ -13,18 +16,12 @@ enum class Scoring {
   kCat,      ///< COSMIK-MPPI: violations are termination hazards on a shifted reward
 };
 
-struct CostWeights {
-  double goal_position = 200.0;       ///< Q_ee translation part, stage. [1/m^2]
-  double goal_rotation = 20.0;        ///< Q_ee rotation part, stage. [1/rad^2]
-  double terminal_goal_position = 1000.0;  ///< Q_ee translation, terminal. [1/m^2]
-  double terminal_goal_rotation = 100.0;   ///< Q_ee rotation, terminal. [1/rad^2]
-  double joint_position = 0.0;        ///< Q_x on (q - q_ref), stage and terminal. [1/rad^2]
-  double joint_velocity = 0.2;        ///< Q_x on v, stage. [s^2/rad^2]
-  double terminal_joint_velocity = 2.0;  ///< Q_x on v, terminal. [s^2/rad^2]
-  double control = 0.002;             ///< Q_u on a. [s^4/rad^2]
-  double collision = 1000.0;          ///< w_c, vanilla only: weight of v_c. [1/m]
-  double joint_limit = 1000.0;        ///< vanilla only: weight of the joint-limit violation. [1/rad]
-};
+/// The `weights.*` settings: every task critic's (critics/task_critics.hpp), then the vanilla
+/// scorer's constraint penalties. One base per group, so each weight is named as its key.
+struct CostWeights : critics::TaskCritics::Weights, VanillaScorer::Weights {};
+
+/// Every `weights.*` key in order (the YAML table and validation are built from it).
+inline constexpr auto kCostWeightKeys = critics::TaskCritics::keys<CostWeights, VanillaScorer>();
 
 struct CatParameters {
   double p_max_collision = 0.5;   ///< p^c_max: hazard at full-scale collision violation. [-]

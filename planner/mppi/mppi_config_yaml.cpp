@@ -1,37 +1,51 @@
 #include "planner/mppi/mppi_config_yaml.hpp"
 
+#include <algorithm>
 #include <functional>
 #include <map>
-#include <stdexcept>
+#include <string>
 
 namespace cosmik::mppi {
 namespace {
 
-template <class T>
-T read(const YAML::Node& n, const std::string& key) {
-  try {
-    return n.as<T>();
-  } catch (const YAML::Exception&) {
-    throw std::invalid_argument(key + ": expected a " + (std::is_same_v<T, int> ? "whole number" : "number") +
-                                ", got '" + (n.IsScalar() ? n.Scalar() : std::string("a non-scalar")) + "'");
-  }
-}
+using config::YamlMap;
 
-using Setter = std::function<void(const YAML::Node&, const std::string&, MppiConfig&)>;
+/// Sets one field from `key` of the map it is given in.
+using Setter = std::function<void(const YamlMap&, const char* key, MppiConfig&)>;
+
+template <class T>
+T read(const YamlMap& m, const char* key, T current) {
+  if constexpr (std::is_same_v<T, int>) return m.integer(key, current);
+  else return m.number(key, current);
+}
 
 template <class T>
 Setter field(T MppiConfig::*member) {
-  return [member](const YAML::Node& n, const std::string& key, MppiConfig& c) { c.*member = read<T>(n, key); };
+  return [member](const YamlMap& m, const char* key, MppiConfig& c) { c.*member = read(m, key, c.*member); };
 }
 Setter weight(double CostWeights::*member) {
-  return [member](const YAML::Node& n, const std::string& key, MppiConfig& c) { c.weights.*member = read<double>(n, key); };
+  return [member](const YamlMap& m, const char* key, MppiConfig& c) { c.weights.*member = m.number(key, c.weights.*member); };
 }
 Setter cat(double CatParameters::*member) {
-  return [member](const YAML::Node& n, const std::string& key, MppiConfig& c) { c.cat.*member = read<double>(n, key); };
+  return [member](const YamlMap& m, const char* key, MppiConfig& c) { c.cat.*member = m.number(key, c.cat.*member); };
 }
 
+void setScoring(const YamlMap& m, const char* key, MppiConfig& c) {
+  const std::string v = m.choice(key, "cosmik", {"cosmik", "cat", "vanilla"});
+  c.scoring = v == "vanilla" ? Scoring::kVanilla : Scoring::kCat;
+}
+void setSeed(const YamlMap& m, const char* key, MppiConfig& c) { c.seed = m.unsigned64(key, c.seed); }
+void setNoise(const YamlMap& m, const char* key, MppiConfig& c) { c.noise_std_rad_s2 = m.numbers(key, c.noise_std_rad_s2); }
+
+/// `table` plus a `weights.<key>` setter for each key of the critics and the vanilla scorer.
+std::map<std::string, Setter> withWeights(std::map<std::string, Setter> table) {
+  for (const auto& k : kCostWeightKeys) table.emplace(std::string("weights.") + k.key, weight(k.member));
+  return table;
+}
+
+/// Every setting by its full key; a dot names a nested map ("weights.collision").
 const std::map<std::string, Setter>& setters() {
-  static const std::map<std::string, Setter> table = {
+  static const std::map<std::string, Setter> table = withWeights({
       {"samples", field(&MppiConfig::samples)},
       {"horizon", field(&MppiConfig::horizon)},
       {"dt_s", field(&MppiConfig::dt_s)},
@@ -40,6 +54,7 @@ const std::map<std::string, Setter>& setters() {
       {"step_size", field(&MppiConfig::step_size)},
       {"discount", field(&MppiConfig::discount)},
       {"safety_margin_m", field(&MppiConfig::safety_margin_m)},
+      {"noise_std_rad_s2", setNoise},
       {"noise_correlation", field(&MppiConfig::noise_correlation)},
       {"wide_noise_every", field(&MppiConfig::wide_noise_every)},
       {"wide_noise_scale", field(&MppiConfig::wide_noise_scale)},
@@ -49,67 +64,41 @@ const std::map<std::string, Setter>& setters() {
       {"max_scene_capsules", field(&MppiConfig::max_scene_capsules)},
       {"max_scene_spheres", field(&MppiConfig::max_scene_spheres)},
       {"max_scene_boxes", field(&MppiConfig::max_scene_boxes)},
-      {"weights.goal_position", weight(&CostWeights::goal_position)},
-      {"weights.goal_rotation", weight(&CostWeights::goal_rotation)},
-      {"weights.terminal_goal_position", weight(&CostWeights::terminal_goal_position)},
-      {"weights.terminal_goal_rotation", weight(&CostWeights::terminal_goal_rotation)},
-      {"weights.joint_position", weight(&CostWeights::joint_position)},
-      {"weights.joint_velocity", weight(&CostWeights::joint_velocity)},
-      {"weights.terminal_joint_velocity", weight(&CostWeights::terminal_joint_velocity)},
-      {"weights.control", weight(&CostWeights::control)},
-      {"weights.collision", weight(&CostWeights::collision)},
-      {"weights.joint_limit", weight(&CostWeights::joint_limit)},
+      {"scoring", setScoring},
+      {"seed", setSeed},
       {"cat.p_max_collision", cat(&CatParameters::p_max_collision)},
       {"cat.p_max_limits", cat(&CatParameters::p_max_limits)},
       {"cat.tau_c", cat(&CatParameters::tau_c)},
       {"cat.tau_b", cat(&CatParameters::tau_b)},
       {"cat.epsilon", cat(&CatParameters::epsilon)},
       {"cat.c_max_floor", cat(&CatParameters::c_max_floor)},
-  };
+  });
   return table;
 }
 
-void applyMap(const YAML::Node& node, const std::string& prefix, const std::string& where, MppiConfig& config) {
-  if (!node.IsMap()) throw std::invalid_argument(where + ": expected a map of planner settings");
-  for (const auto& kv : node) {
-    const std::string key = prefix + kv.first.as<std::string>();
-    const std::string full = where + "." + key;
-    if (key == "weights" || key == "cat") {
-      applyMap(kv.second, key + ".", where, config);
-      continue;
-    }
-    if (key == "scoring") {
-      const std::string v = kv.second.as<std::string>();
-      if (v == "cosmik" || v == "cat") config.scoring = Scoring::kCat;
-      else if (v == "vanilla") config.scoring = Scoring::kVanilla;
-      else throw std::invalid_argument(full + ": must be 'cosmik' or 'vanilla', got '" + v + "'");
-      continue;
-    }
-    if (key == "seed") {
-      config.seed = read<std::uint64_t>(kv.second, full);
-      continue;
-    }
-    if (key == "noise_std_rad_s2") {
-      if (!kv.second.IsSequence()) throw std::invalid_argument(full + ": expected a list of numbers");
-      config.noise_std_rad_s2.clear();
-      for (const auto& e : kv.second) config.noise_std_rad_s2.push_back(read<double>(e, full));
-      continue;
-    }
-    const auto it = setters().find(key);
-    if (it == setters().end()) throw std::invalid_argument(full + ": unknown key");
-    try {
-      it->second(kv.second, full, config);
-    } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument(std::string(e.what()).rfind(where, 0) == 0 ? e.what() : where + "." + e.what());
-    }
+/// The keys a map at `prefix` ("" or "weights.") may hold: settings and nested maps.
+std::vector<std::string> keysUnder(const std::string& prefix) {
+  std::vector<std::string> known;
+  for (const auto& [full, setter] : setters()) {
+    if (!full.starts_with(prefix)) continue;
+    const std::string rest = full.substr(prefix.size());
+    const std::string key = rest.substr(0, rest.find('.'));
+    if (std::find(known.begin(), known.end(), key) == known.end()) known.push_back(key);
+  }
+  return known;
+}
+
+void applyMap(const YamlMap& m, const std::string& prefix, MppiConfig& config) {
+  m.rejectUnknown(keysUnder(prefix));
+  for (const std::string& key : m.keys()) {
+    const auto it = setters().find(prefix + key);
+    if (it != setters().end()) it->second(m, key.c_str(), config);
+    else applyMap(m.map(key.c_str()), prefix + key + ".", config);
   }
 }
 
 }  // namespace
 
-void applyConfigYaml(const YAML::Node& node, const std::string& where, MppiConfig& config) {
-  if (!node || node.IsNull()) return;
-  applyMap(node, "", where, config);
-}
+void applyConfigYaml(const YamlMap& settings, MppiConfig& config) { applyMap(settings, "", config); }
 
 }  // namespace cosmik::mppi

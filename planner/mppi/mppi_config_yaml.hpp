@@ -1,15 +1,13 @@
 #pragma once
-// MppiConfig from YAML: every key optional, unknown keys rejected, errors name the key.
-#include <string>
-
-#include <yaml-cpp/yaml.h>
-
+// MppiConfig from a config map: every key optional, unknown keys and keys given twice rejected,
+// errors name the full key.
+#include "planner/config/yaml_map.hpp"
 #include "planner/mppi/mppi_config.hpp"
 
 namespace cosmik::mppi {
 
-/// Overwrites the fields of `config` present in `node` (a map). `where` prefixes error messages
-/// (e.g. "s2.yaml: planner"). Throws std::invalid_argument("<where>.<key>: <reason>").
-void applyConfigYaml(const YAML::Node& node, const std::string& where, MppiConfig& config);
+/// Overwrites the fields of `config` given in `settings` (e.g. a scenario's `planner:` map).
+/// Throws std::invalid_argument("<settings path>.<key>: <reason>").
+void applyConfigYaml(const config::YamlMap& settings, MppiConfig& config);
 
 }  // namespace cosmik::mppi

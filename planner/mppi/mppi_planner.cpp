@@ -30,8 +30,7 @@ MppiPlanner::MppiPlanner(const model::RobotDescription& robot, const MppiConfig&
   weight_.assign(cost_.size(), 0.0);
   survival_.assign(cost_.size(), 1.f);
 
-  vanilla_.collision_weight = config_.weights.collision;
-  vanilla_.limit_weight = config_.weights.joint_limit;
+  vanilla_.weights = config_.weights;  // its base: the constraint penalty weights
 
   // Constant parts of the rollout problem.
   RolloutProblem& p = problem_;
@@ -55,15 +54,7 @@ MppiPlanner::MppiPlanner(const model::RobotDescription& robot, const MppiConfig&
   p.noise_correlation = static_cast<float>(config_.noise_correlation);
   p.wide_noise_scale = static_cast<float>(config_.wide_noise_scale);
   p.safety_margin_m = static_cast<float>(config_.safety_margin_m);
-  const CostWeights& w = config_.weights;
-  p.w_goal_pos = static_cast<float>(w.goal_position);
-  p.w_goal_rot = static_cast<float>(w.goal_rotation);
-  p.w_goal_pos_T = static_cast<float>(w.terminal_goal_position);
-  p.w_goal_rot_T = static_cast<float>(w.terminal_goal_rotation);
-  p.w_q = static_cast<float>(w.joint_position);
-  p.w_v = static_cast<float>(w.joint_velocity);
-  p.w_v_T = static_cast<float>(w.terminal_joint_velocity);
-  p.w_u = static_cast<float>(w.control);
+  p.costs = critics::TaskCritics::params(config_.weights);
   p.mean_rad_s2 = mean_.data();
 
   rollout_task_ = [this](int block, int slot) {
@@ -79,7 +70,7 @@ void MppiPlanner::setActiveSamples(int k) {
 std::string MppiPlanner::setScene(const Scene& scene) { return collisions_.setScene(scene); }
 
 void MppiPlanner::setGoal(const Goal& goal) {
-  critics::GoalPoseF& g = problem_.goal;
+  critics::GoalPoseF& g = problem_.costs.of<critics::GoalPoseCost>().goal;
   for (int i = 0; i < 3; ++i) g.p_world_goal[i] = static_cast<float>(goal.p_world_tcp[i]);
   g.has_orientation = goal.R_world_tcp.has_value();
   if (g.has_orientation) {
@@ -96,13 +87,13 @@ void MppiPlanner::setJointReference(const Eigen::VectorXd& q_ref_rad) { q_ref_ =
 void MppiPlanner::reset() {
   std::fill(mean_.begin(), mean_.end(), 0.f);
   cat_.reset();
-  last_t_s_.reset();
+  last_t_ns_.reset();
   step_ = 0;
 }
 
 const control::Plan& MppiPlanner::optimize(const JointState& x0) {
   int stages = 0;
-  if (last_t_s_) stages = static_cast<int>(std::lround((x0.t_s - *last_t_s_) / config_.dt_s));
+  if (last_t_ns_) stages = static_cast<int>(std::lround(static_cast<double>(x0.t_ns - *last_t_ns_) * 1e-9 / config_.dt_s));
   shiftMean(stages);
   prepareProblem(x0);
   sampleAndRollout();
@@ -111,7 +102,7 @@ const control::Plan& MppiPlanner::optimize(const JointState& x0) {
   updateMean();
   predictPlan(x0);
   stats_.shifted_stages = stages;
-  last_t_s_ = x0.t_s;
+  last_t_ns_ = x0.t_ns;
   ++step_;
   return plan_;
 }
@@ -137,7 +128,7 @@ void MppiPlanner::prepareProblem(const JointState& x0) {
   for (int j = 0; j < dof_; ++j) {
     problem_.q0_rad[j] = static_cast<float>(x0.q_rad[j]);
     problem_.v0_rad_s[j] = static_cast<float>(x0.v_rad_s[j]);
-    problem_.q_ref_rad[j] = static_cast<float>((*q_ref_)[j]);
+    problem_.costs.of<critics::JointStateCost>().q_ref_rad[j] = static_cast<float>((*q_ref_)[j]);
   }
   problem_.noise_key = config_.seed * 0x100000001B3ull + step_;
 }
@@ -217,8 +208,7 @@ void MppiPlanner::predictPlan(const JointState& x0) {
     stats_.predicted_survival = 1.0;
   }
 
-  plan_.sequence = step_ + 1;
-  plan_.t_start_s = x0.t_s;
+  plan_.t_start_ns = x0.t_ns;
   plan_.dt_s = config_.dt_s;
   plan_.dof = dof_;
   plan_.stages = config_.horizon;

@@ -33,7 +33,7 @@ struct Goal {
 
 /// Measured joint state the step starts from.
 struct JointState {
-  double t_s = 0.0;         ///< measurement time on the controller's clock. [s]
+  std::int64_t t_ns = 0;    ///< measurement instant on the controller's clock (CLOCK_MONOTONIC). [ns]
   Eigen::VectorXd q_rad;    ///< [rad]
   Eigen::VectorXd v_rad_s;  ///< [rad/s]
 };
@@ -123,7 +123,7 @@ class MppiPlanner {
   std::vector<double> weight_;   ///< [rollout]
   std::vector<float> survival_;  ///< [rollout]
   std::optional<Eigen::VectorXd> q_ref_;
-  std::optional<double> last_t_s_;
+  std::optional<std::int64_t> last_t_ns_;
   std::uint64_t step_ = 0;
   control::Plan plan_;
   StepStats stats_;

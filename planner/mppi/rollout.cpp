@@ -2,8 +2,6 @@
 
 #include <limits>
 
-#include "planner/mppi/critics/control_cost.hpp"
-#include "planner/mppi/critics/joint_state_cost.hpp"
 #include "planner/mppi/kernel_targets.hpp"
 
 namespace cosmik::mppi {
@@ -52,9 +50,7 @@ template <class ControlSource>
     float* lim = out.limit_violation.data() + idx;
 #pragma GCC ivdep
     for (int l = 0; l < kLanes; ++l) task[l] = coll[l] = lim[l] = 0.f;
-    critics::addGoalPoseCost(ws.X_world_tcp, p.goal, p.w_goal_pos, p.w_goal_rot, task);
-    critics::addJointStateCost(n, ws.q, ws.v, p.q_ref_rad, p.w_q, p.w_v, task);
-    critics::addControlCost(n, a_out, p.w_u, task);
+    critics::TaskCritics::addStage(p.costs, {n, ws.q, ws.v, a_out, &ws.X_world_tcp}, task);
     p.collisions->evaluate(t, ws.X_world_body, p.safety_margin_m, collision_mode, ws.collision, coll, min_clear,
                            min_self);
     critics::addJointLimitViolation(n, ws.q, ws.v, p.limits, lim);
@@ -62,8 +58,7 @@ template <class ControlSource>
   float* term = out.terminal_cost.data() + static_cast<std::size_t>(block) * kLanes;
 #pragma GCC ivdep
   for (int l = 0; l < kLanes; ++l) term[l] = 0.f;
-  critics::addGoalPoseCost(ws.X_world_tcp, p.goal, p.w_goal_pos_T, p.w_goal_rot_T, term);
-  critics::addJointStateCost(n, ws.q, ws.v, p.q_ref_rad, p.w_q, p.w_v_T, term);
+  critics::TaskCritics::addTerminal(p.costs, {n, ws.q, ws.v, nullptr, &ws.X_world_tcp}, term);
 }
 
 }  // namespace

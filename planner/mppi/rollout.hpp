@@ -4,8 +4,8 @@
 #include <cstdint>
 
 #include "planner/mppi/collision_set.hpp"
-#include "planner/mppi/critics/goal_pose_cost.hpp"
 #include "planner/mppi/critics/joint_limit_violation.hpp"
+#include "planner/mppi/critics/task_critics.hpp"
 #include "planner/mppi/gaussian_lanes.hpp"
 #include "planner/mppi/lane_kinematics.hpp"
 #include "planner/mppi/rollout_buffers.hpp"
@@ -24,14 +24,13 @@ struct RolloutProblem {
   const LaneKinematics* kinematics = nullptr;
   LaneKinematics::FixedFrame tcp;
   const CollisionSet* collisions = nullptr;
-  critics::GoalPoseF goal;
+  critics::TaskCritics::Params costs;  ///< the task critics' weights in float and their targets
   critics::JointLimitsF limits;
   int dof = 0;
   int horizon = 0;
   float dt_s = 0.02f;
   float q0_rad[kMaxDof] = {};
   float v0_rad_s[kMaxDof] = {};
-  float q_ref_rad[kMaxDof] = {};
   float a_max_rad_s2[kMaxDof] = {};
   float noise_std_rad_s2[kMaxDof] = {};
   /// Every wide_noise_every-th block samples with its noise scaled by wide_noise_scale (0: never):
@@ -41,9 +40,6 @@ struct RolloutProblem {
   float noise_correlation = 0.f;  ///< AR(1) coefficient between consecutive stages' noise, [0, 1)
   const float* mean_rad_s2 = nullptr;  ///< [stage][joint], dof entries per stage
   float safety_margin_m = 0.05f;
-  // Weights (see CostWeights).
-  float w_goal_pos = 0, w_goal_rot = 0, w_goal_pos_T = 0, w_goal_rot_T = 0;
-  float w_q = 0, w_v = 0, w_v_T = 0, w_u = 0;
   std::uint64_t noise_key = 0;  ///< per step; block b uses stream key noise_key * 65536 + b
   bool special_lanes = true;    ///< block 0 lane 0 = kMean, lane 1 = kBrake
 };

@@ -1,8 +1,7 @@
 // The arm driver configuration loader (loadArmDriverConfig) on arbitrary YAML text. Bad input may
-// throw std::invalid_argument or YAML::Exception; anything else escapes and fails. An accepted
-// configuration passes validate() again and keeps every documented bound.
-#include <yaml-cpp/yaml.h>
-
+// throw std::invalid_argument (the config reader turns yaml-cpp's errors into it); anything else
+// escapes and fails. An accepted configuration passes validate() again and keeps every documented
+// bound.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -42,12 +41,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string text(reinterpret_cast<const char*>(data), size);
   cosmik::arm::ArmDriverConfig config;
   try {
-    YAML::Node root = YAML::Load(text);
-    config = cosmik::arm::loadArmDriverConfig(root["arm"], "arm");
+    config = cosmik::arm::loadArmDriverConfig(cosmik::config::YamlMap::parse(text, "arm.yaml").map("arm"));
   } catch (const std::invalid_argument& e) {
-    FUZZ_CHECK(std::string(e.what()).rfind("arm", 0) == 0);  // errors name the key
-    return 0;
-  } catch (const YAML::Exception&) {
+    FUZZ_CHECK(std::string(e.what()).rfind("arm.yaml:", 0) == 0);  // errors name the file and key
     return 0;
   }
   checkAccepted(config);

@@ -1,8 +1,7 @@
 // Planner settings from YAML (applyConfigYaml), as given in a scenario's `planner:` map or by
-// `cosmik-bench --set`. Bad input may throw std::invalid_argument or YAML::Exception; anything
-// else escapes and fails. Whatever values get through, validate() judges them without failing.
-#include <yaml-cpp/yaml.h>
-
+// `cosmik-bench --set`. Bad input may throw std::invalid_argument (the config reader turns
+// yaml-cpp's errors into it); anything else escapes and fails. Whatever values get through,
+// validate() judges them without failing.
 #include <cstddef>
 #include <cstdint>
 #include <stdexcept>
@@ -14,14 +13,10 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   cosmik::mppi::MppiConfig config;
-  YAML::Node node;
   try {
-    node = YAML::Load(text);
-    cosmik::mppi::applyConfigYaml(node, "planner", config);
+    cosmik::mppi::applyConfigYaml(cosmik::config::YamlMap::parse(text, "planner"), config);
   } catch (const std::invalid_argument& e) {
     FUZZ_CHECK(std::string(e.what()).rfind("planner", 0) == 0);  // errors name where they are
-    return 0;
-  } catch (const YAML::Exception&) {
     return 0;
   }
   // validate() is the planner's gate for these values: it must judge any of them (NaN, huge,

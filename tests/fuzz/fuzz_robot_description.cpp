@@ -1,7 +1,7 @@
 // The robot description loader (loadRobotDescription) on arbitrary YAML text, next to the Panda
-// URDF it may name. Bad input may throw ModelError or YAML::Exception; anything else escapes and
-// fails. An accepted description is internally consistent (indices in range, radii positive,
-// one acceleration limit per joint).
+// URDF it may name. Bad input may throw ModelError (the config reader's errors and yaml-cpp's
+// become it); anything else escapes and fails. An accepted description is internally consistent
+// (indices in range, radii positive, one acceleration limit per joint).
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -68,7 +68,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     checkAccepted(loadRobotDescription(path));
   } catch (const ModelError& e) {
     FUZZ_CHECK(std::string(e.what()).find(':') != std::string::npos);  // "<file>: <key>: <reason>"
-  } catch (const YAML::Exception&) {
   }
   return 0;
 }

@@ -1,9 +1,8 @@
 // The benchmark scenario loader (loadScenario, tools/bench/scenario.hpp) on arbitrary YAML text,
 // against the Panda description, including the `planner:` overrides it carries. Bad input may
-// throw std::invalid_argument or YAML::Exception; anything else escapes and fails. An accepted
-// scenario keeps the documented bounds and yields a finite scene at every time.
-#include <yaml-cpp/yaml.h>
-
+// throw std::invalid_argument (the config reader turns yaml-cpp's errors into it); anything else
+// escapes and fails. An accepted scenario keeps the documented bounds and yields a finite scene
+// at every time.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -68,9 +67,8 @@ void checkAccepted(const bench::Scenario& s) {
 
   mppi::MppiConfig config;
   try {
-    mppi::applyConfigYaml(s.planner_overrides, s.name + ": planner", config);
+    mppi::applyConfigYaml(s.planner_overrides, config);
   } catch (const std::invalid_argument&) {
-  } catch (const YAML::Exception&) {
   }
 }
 
@@ -87,7 +85,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     checkAccepted(bench::loadScenario(path, robot()));
   } catch (const std::invalid_argument& e) {
     FUZZ_CHECK(std::string(e.what()).find(':') != std::string::npos);  // "<file>: <key>: <reason>"
-  } catch (const YAML::Exception&) {
   }
   return 0;
 }

@@ -2,7 +2,6 @@
 
 #include <gtest/gtest.h>
 #include <linux/can/error.h>
-#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 
@@ -15,12 +14,12 @@ namespace {
 
 // Two Damiao motors on vcan0: enough for rounds, ordering and matching.
 arm::ArmDriverConfig twoMotors() {
-  return arm::loadArmDriverConfig(YAML::Load(R"(
+  return arm::loadArmDriverConfig(config::YamlMap::parse(R"(
     buses: [{name: vcan0, uri: "socketcan:vcan0", bitrate: 1000000, data_bitrate: 5000000}]
     motors:
       - {joint: j1, bus: vcan0, command_id: 0x01, reply_id: 0x11, model: DM4340}
       - {joint: j2, bus: vcan0, command_id: 0x02, reply_id: 0x12, model: DM4340}
-  )"), "arm");
+  )", "arm"));
 }
 
 /// Builds recordings the way the driver and the motors fill the bus.

@@ -117,27 +117,30 @@ class CanFaults : public FaultRow {
   }
 
   /// Starts the row with `options(attempt)`, injects its fault and returns the injection time.
-  /// An attempt is repeated when a host stall spoilt it (repeatAfterAHostStall): a missed-replies
-  /// fault that the injected fault cannot have caused, because it was there at injection or it
-  /// names another joint or flag than `flags`/`joint` (-1: any joint), after the host held the
+  /// An attempt is repeated when a host stall spoilt it (attemptUntilItStands): a missed-replies
+  /// fault that the injected fault cannot have caused (faultNotInjected), after the host held the
   /// simulated arm off the CPU for about kMissedReplyLimit cycles or stole its CPU time.
   double startAndInject(const std::string& name, const std::function<StackOptions(int)>& options, std::int32_t flags,
                         int joint, std::chrono::milliseconds within) {
-    for (int attempt = 1;; ++attempt) {
-      startMoving(name, options(attempt));
-      const double t_inject = armSimFaults();
-      if (!spoiltByAHostStall(flags, joint, within, attempt)) return t_inject;
-    }
+    double t_inject = 0.0;
+    attemptUntilItStands([&](Attempt& attempt) {
+      startMoving(name, options(attempt.number));
+      t_inject = armSimFaults();
+      attempt.stands = !faultNotInjected(flags, joint, within);
+    });
+    return t_inject;
   }
 
-  bool spoiltByAHostStall(std::int32_t flags, int joint, std::chrono::milliseconds within, int attempt) {
+  /// Whether a fault shows within `within` of the injection that the injected one cannot have
+  /// caused: it was there at injection, or it names another flag than `flags` or another joint
+  /// than `joint` (-1: any joint).
+  bool faultNotInjected(std::int32_t flags, int joint, std::chrono::milliseconds within) {
     const auto anyFault = [](const status_t& s) { return (s.fault_flags & ~+status_t::FAULT_PLANNER_HEARTBEAT) != 0; };
     const bool at_injection = anyFault(*obs().status());
     if (!at_injection && timeWhen(anyFault, within) < 0.0) return false;
     const status_t s = *obs().status();
     const bool as_injected = flagged(s, flags) && (joint < 0 || s.fault_joint == joint);
-    if (as_injected && !at_injection) return false;
-    return repeatAfterAHostStall(attempt);
+    return !as_injected || at_injection;
   }
 
   /// Fraction of motor replies that went missing since `before`.
@@ -153,28 +156,29 @@ TEST_F(CanFaults, OnePercentFrameLossIsRiddenThrough) {
   COSMIK_RUN_IN_PRIVATE_NETNS();
   // At the production limit of 5 missed replies in a row the daemon carries on over the lossy
   // bus through the whole three-goal sequence: five in a row come once in 3e8 cycles per motor.
-  for (int attempt = 1;; ++attempt) {
-    startMoving("loss1", canRow({"--drop-rate", "0.01", "--seed", std::to_string(attempt)}));
-    const double t_inject = armSimFaults();
+  double t_inject = 0.0, missed = 0.0;
+  status_t after;
+  const Attempt a = attemptUntilItStands([&](Attempt& attempt) {
+    startMoving("loss1", canRow({"--drop-rate", "0.01", "--seed", std::to_string(attempt.number)}));
+    t_inject = armSimFaults();
     const status_t before = *obs().status();
-    const nlohmann::json summary = pickPlaceSummary(kThreeGoals);
-    const status_t after = *obs().status();
+    attempt.summary = pickPlaceSummary(kThreeGoals);
+    after = *obs().status();
     // Replies a host stall delayed count as missed too: a starved attempt that missed more than
     // the loss explains is repeated like one that faulted.
-    const double missed = missedFraction(before, after, robot().model.dof());
-    if (repeatAfterAHostStall(attempt, summary, missed >= 0.05)) continue;
-    EXPECT_EQ(after.fault_flags & ~+status_t::FAULT_PLANNER_HEARTBEAT, 0) << after.fault_text << "\n" << logs();
-    const int goals = summary.value("goals_reached", 0);
-    EXPECT_EQ(goals, 3) << logs();
-    EXPECT_GT(missed, 0.01) << "the loss did not show in the missed-reply count";
-    EXPECT_LT(missed, 0.05);
-    char reaction[200];
-    std::snprintf(reaction, sizeof reaction, "%s, %d/3 goals in %.1f s, %.2f %% of replies missed (attempt %d)",
-                  after.fault_text.empty() ? "no fault" : after.fault_text.c_str(), goals, DaemonObserver::now() - t_inject,
-                  100.0 * missed, attempt);
-    expectInvariants(summary, reaction);
-    return;
-  }
+    missed = missedFraction(before, after, robot().model.dof());
+    attempt.spoilt = missed >= 0.05;
+  });
+  EXPECT_EQ(after.fault_flags & ~+status_t::FAULT_PLANNER_HEARTBEAT, 0) << after.fault_text << "\n" << logs();
+  const int goals = a.summary.value("goals_reached", 0);
+  EXPECT_EQ(goals, 3) << logs();
+  EXPECT_GT(missed, 0.01) << "the loss did not show in the missed-reply count";
+  EXPECT_LT(missed, 0.05);
+  char reaction[200];
+  std::snprintf(reaction, sizeof reaction, "%s, %d/3 goals in %.1f s, %.2f %% of replies missed (attempt %d)",
+                after.fault_text.empty() ? "no fault" : after.fault_text.c_str(), goals, DaemonObserver::now() - t_inject,
+                100.0 * missed, a.number);
+  expectInvariants(a.summary, reaction);
 }
 
 TEST_F(CanFaults, FivePercentFrameLossEitherRidesThroughOrStopsOnMissedReplies) {
@@ -316,51 +320,53 @@ TEST_F(CanFaults, AForeignFloodOnTheBusCostsNoFaultAndNoCycles) {
   // would: every frame is a datagram through the kernel's loopback path.
   constexpr double kFloodHz = 10000.0;
   constexpr double kWindow_s = 5.0;
-  for (int attempt = 1;; ++attempt) {
+  status_t at_flood, after, end;
+  double t0 = 0.0, t1 = 0.0, t_end = 0.0, flood_steal_ms = 0.0, missed_bound = 0.0;
+  std::int64_t missed_cycles = 0;
+  const Attempt a = attemptUntilItStands([&](Attempt& attempt) {
     startMoving("can_flood", canRow({"--flood-hz", std::to_string(static_cast<int>(kFloodHz))}));
-    const status_t at_flood = *obs().status();
-    const double t0 = armSimFaults();
+    at_flood = *obs().status();
+    t0 = armSimFaults();
     std::this_thread::sleep_for(std::chrono::duration<double>(kWindow_s));
-    const double t1 = DaemonObserver::now();
-    const status_t after = *obs().status();
+    t1 = DaemonObserver::now();
+    after = *obs().status();
     // A millisecond the hypervisor takes from the torque thread's CPU is a cycle lost whatever
     // the daemon does: as in the LCM flood row, the flood may cost at most 30 more.
-    const double flood_steal_ms = obs().steal().stealMsBetween(t0, t1);
-    const std::int64_t missed_cycles = after.missed_cycles - at_flood.missed_cycles;
-    const double missed_bound = 30.0 + flood_steal_ms;
-    const std::int64_t missed_replies = after.can_missed_replies - at_flood.can_missed_replies;
-    const nlohmann::json summary = pickPlaceSummary(kThreeGoals);
-    const status_t end = *obs().status();
-    const double t_end = DaemonObserver::now();
-    if (repeatAfterAHostStall(attempt, summary, static_cast<double>(missed_cycles) > missed_bound)) continue;
-    EXPECT_LE(static_cast<double>(missed_cycles), missed_bound) << "steal in the flood's first 5 s: " << flood_steal_ms << " ms";
-    EXPECT_EQ(end.fault_flags & ~(+status_t::FAULT_HUMAN_DATA_STALE | +status_t::FAULT_PLANNER_HEARTBEAT), 0) << end.fault_text
-                                                                                                             << "\n" << logs();
-    const int goals = summary.value("goals_reached", 0);
-    EXPECT_EQ(goals, 3) << logs();
-    // One in ten flood frames reaches the count, none of the rest.
-    const std::int64_t unexpected = after.can_unexpected_frames - at_flood.can_unexpected_frames;
-    const double expected = kFloodHz / 10.0 * (t1 - t0);
-    EXPECT_GT(static_cast<double>(unexpected), 0.5 * expected) << "the flood's wrong-length replies were not counted";
-    EXPECT_LT(static_cast<double>(unexpected), 1.1 * expected) << "frames the filter refuses were counted";
-    EXPECT_GE(end.can_last_unexpected_id, 0x11);
-    EXPECT_LE(end.can_last_unexpected_id, 0x17);
-    stack().simarm().stop(SIGTERM, 2s);
-    const long long flooded = simarmFloodFrames(stack().simarm().log());
-    const double flood_hz = static_cast<double>(flooded) / (t_end - t0);
-    // The flooding node is a normal-priority thread beside the planner: it keeps most of its rate.
-    EXPECT_GT(flood_hz, 0.5 * kFloodHz) << "the flood itself was too slow to mean anything\n" << stack().simarm().log();
-    char reaction[400];
-    std::snprintf(reaction, sizeof reaction,
-                  "%.0f frames/s for %.0f s: in its first %.0f s %lld missed cycles (%.0f ms of steal), %lld missed replies, "
-                  "loop latency p99 %.0f us max %.0f us, %lld unexpected frames counted; %s, %d/3 goals (attempt %d)",
-                  flood_hz, t_end - t0, kWindow_s, static_cast<long long>(missed_cycles), flood_steal_ms,
-                  static_cast<long long>(missed_replies), after.loop_latency_p99_s * 1e6, after.loop_latency_max_s * 1e6,
-                  static_cast<long long>(unexpected), end.fault_text.empty() ? "no fault" : end.fault_text.c_str(), goals,
-                  attempt);
-    expectInvariants(summary, reaction, t_end);
-    return;
-  }
+    flood_steal_ms = obs().steal().stealMsBetween(t0, t1);
+    missed_cycles = after.missed_cycles - at_flood.missed_cycles;
+    missed_bound = 30.0 + flood_steal_ms;
+    attempt.summary = pickPlaceSummary(kThreeGoals);
+    end = *obs().status();
+    t_end = DaemonObserver::now();
+    attempt.spoilt = static_cast<double>(missed_cycles) > missed_bound;
+  });
+  const std::int64_t missed_replies = after.can_missed_replies - at_flood.can_missed_replies;
+  EXPECT_LE(static_cast<double>(missed_cycles), missed_bound) << "steal in the flood's first 5 s: " << flood_steal_ms << " ms";
+  EXPECT_EQ(end.fault_flags & ~(+status_t::FAULT_HUMAN_DATA_STALE | +status_t::FAULT_PLANNER_HEARTBEAT), 0) << end.fault_text
+                                                                                                           << "\n" << logs();
+  const int goals = a.summary.value("goals_reached", 0);
+  EXPECT_EQ(goals, 3) << logs();
+  // One in ten flood frames reaches the count, none of the rest.
+  const std::int64_t unexpected = after.can_unexpected_frames - at_flood.can_unexpected_frames;
+  const double expected = kFloodHz / 10.0 * (t1 - t0);
+  EXPECT_GT(static_cast<double>(unexpected), 0.5 * expected) << "the flood's wrong-length replies were not counted";
+  EXPECT_LT(static_cast<double>(unexpected), 1.1 * expected) << "frames the filter refuses were counted";
+  EXPECT_GE(end.can_last_unexpected_id, 0x11);
+  EXPECT_LE(end.can_last_unexpected_id, 0x17);
+  stack().simarm().stop(SIGTERM, 2s);
+  const long long flooded = simarmFloodFrames(stack().simarm().log());
+  const double flood_hz = static_cast<double>(flooded) / (t_end - t0);
+  // The flooding node is a normal-priority thread beside the planner: it keeps most of its rate.
+  EXPECT_GT(flood_hz, 0.5 * kFloodHz) << "the flood itself was too slow to mean anything\n" << stack().simarm().log();
+  char reaction[400];
+  std::snprintf(reaction, sizeof reaction,
+                "%.0f frames/s for %.0f s: in its first %.0f s %lld missed cycles (%.0f ms of steal), %lld missed replies, "
+                "loop latency p99 %.0f us max %.0f us, %lld unexpected frames counted; %s, %d/3 goals (attempt %d)",
+                flood_hz, t_end - t0, kWindow_s, static_cast<long long>(missed_cycles), flood_steal_ms,
+                static_cast<long long>(missed_replies), after.loop_latency_p99_s * 1e6, after.loop_latency_max_s * 1e6,
+                static_cast<long long>(unexpected), end.fault_text.empty() ? "no fault" : end.fault_text.c_str(), goals,
+                a.number);
+  expectInvariants(a.summary, reaction, t_end);
 }
 
 // ---- Planner ---------------------------------------------------------------------------------
@@ -386,13 +392,12 @@ TEST_F(PlannerFaults, A200MillisecondStallStopsTheArmThenPlanningResumes) {
   COSMIK_RUN_IN_PRIVATE_NETNS();
   allowContactWithTheArmAtRest();
   double t_flag = -1.0;
-  nlohmann::json summary;
-  for (int attempt = 1;; ++attempt) {
+  const Attempt a = attemptUntilItStands([&](Attempt& attempt) {
     startMoving("planner_stall", plannerRow("stall"));
     t_flag = timeWhen([](const status_t& s) { return flagged(s, status_t::FAULT_PLANNER_HEARTBEAT); }, 5s);
-    summary = pickPlaceSummary(kThreeGoals);
-    if (!repeatAfterAHostStall(attempt, summary)) break;
-  }
+    attempt.summary = pickPlaceSummary(kThreeGoals);
+  });
+  const nlohmann::json& summary = a.summary;
   EXPECT_GT(t_flag, 0.0) << "the stall never showed as a lost heartbeat\n" << logs();
   const auto [gap_from, gap_to] = longestPlanGap(obs().planTimes());
   EXPECT_GT(gap_to - gap_from, 0.18) << "no 200 ms gap in the plans";
@@ -476,11 +481,13 @@ class HumanInputFaults : public FaultRow {
   /// `reason`, no fault, and the sequence completed. An attempt a host stall spoilt is repeated.
   void expectRejected(const std::string& row, const std::function<void(human_capsules_t&)>& spoil, int count,
                       std::chrono::microseconds period, const std::string& reason) {
-    for (int attempt = 1;; ++attempt) {
+    status_t before, after, end;
+    bool counted = false;
+    const Attempt a = attemptUntilItStands([&](Attempt& attempt) {
       startMoving(row, {});
       const std::optional<human_capsules_t> real = obs().human();
       ASSERT_TRUE(real.has_value()) << "no human frame seen";
-      const status_t before = *obs().status();
+      before = *obs().status();
       human_capsules_t bad = *real;
       for (int i = 0; i < count; ++i) {
         bad.utime = wallUs();
@@ -490,64 +497,63 @@ class HumanInputFaults : public FaultRow {
       }
       // The 570 kB of a 10,000-capsule message can be dropped by the kernel's receive buffer
       // before the daemon reads it: at least one of each kind arrives.
-      const bool counted = obs().waitForStatus(
+      counted = obs().waitForStatus(
           [&](const status_t& s) { return s.rejected_human_capsules >= before.rejected_human_capsules + std::min(count, 1); }, 3s);
-      const status_t after = *obs().status();
-      const nlohmann::json summary = pickPlaceSummary(kThreeGoals);
-      const status_t end = *obs().status();
-      if (repeatAfterAHostStall(attempt, summary)) continue;
-      EXPECT_TRUE(counted) << "the bad frames were not counted";
-      EXPECT_TRUE(std::regex_search(after.last_rejection, std::regex(reason))) << after.last_rejection;
-      EXPECT_EQ(end.fault_flags & ~(+status_t::FAULT_PLANNER_HEARTBEAT | +status_t::FAULT_HUMAN_DATA_STALE), 0) << end.fault_text;
-      const int goals = summary.value("goals_reached", 0);
-      EXPECT_EQ(goals, 3) << logs();
-      char reaction[240];
-      std::snprintf(reaction, sizeof reaction, "%lld of %d rejected ('%s'), %s, %d/3 goals%s",
-                    static_cast<long long>(end.rejected_human_capsules - before.rejected_human_capsules), count,
-                    after.last_rejection.substr(0, 70).c_str(), end.fault_text.empty() ? "no fault" : end.fault_text.c_str(),
-                    goals, attempt > 1 ? (" (attempt " + std::to_string(attempt) + ")").c_str() : "");
-      expectInvariants(summary, reaction);
-      return;
-    }
+      after = *obs().status();
+      attempt.summary = pickPlaceSummary(kThreeGoals);
+      end = *obs().status();
+    });
+    EXPECT_TRUE(counted) << "the bad frames were not counted";
+    EXPECT_TRUE(std::regex_search(after.last_rejection, std::regex(reason))) << after.last_rejection;
+    EXPECT_EQ(end.fault_flags & ~(+status_t::FAULT_PLANNER_HEARTBEAT | +status_t::FAULT_HUMAN_DATA_STALE), 0) << end.fault_text;
+    const int goals = a.summary.value("goals_reached", 0);
+    EXPECT_EQ(goals, 3) << logs();
+    char reaction[240];
+    std::snprintf(reaction, sizeof reaction, "%lld of %d rejected ('%s'), %s, %d/3 goals%s",
+                  static_cast<long long>(end.rejected_human_capsules - before.rejected_human_capsules), count,
+                  after.last_rejection.substr(0, 70).c_str(), end.fault_text.empty() ? "no fault" : end.fault_text.c_str(),
+                  goals, a.number > 1 ? (" (attempt " + std::to_string(a.number) + ")").c_str() : "");
+    expectInvariants(a.summary, reaction);
   }
 };
 
 TEST_F(HumanInputFaults, EstimatorSilentBringsTheArmToRestThenFreshDataResumes) {
   COSMIK_RUN_IN_PRIVATE_NETNS();
   allowContactWithTheArmAtRest();
-  for (int attempt = 1;; ++attempt) {
+  double t_silence = 0.0, t_stale = -1.0;
+  std::vector<StateRecord> after;
+  status_t held;
+  const Attempt a = attemptUntilItStands([&](Attempt& attempt) {
     // The person stands by the bins: a restarted estimator's person starts from its first pose.
     StackOptions o;
     o.human_script = "bins";
     startMoving("estimator_silent", o);
-    const double t_silence = DaemonObserver::now();
+    t_silence = DaemonObserver::now();
     ASSERT_EQ(stack().human()->stop(SIGKILL, 2s), -SIGKILL);
     // Stop policy: past max_age (250 ms) the status flags the data stale and the arm comes to
     // rest within its deceleration limits, then holds (never a fault).
-    const double t_stale = timeWhen([](const status_t& s) { return flagged(s, status_t::FAULT_HUMAN_DATA_STALE); }, 2s);
+    t_stale = timeWhen([](const status_t& s) { return flagged(s, status_t::FAULT_HUMAN_DATA_STALE); }, 2s);
     std::this_thread::sleep_for(2s);
-    const std::vector<StateRecord> after = since(obs().states(), t_silence);
-    const status_t held = *obs().status();
+    after = since(obs().states(), t_silence);
+    held = *obs().status();
     // Fresh data again: the sequence goes on.
     stack().startHuman("bins", {});
-    const nlohmann::json summary = pickPlaceSummary(kThreeGoals);
-    if (repeatAfterAHostStall(attempt, summary)) continue;
-    EXPECT_GT(t_stale, 0.0);
-    const auto rest = std::find_if(after.begin(), after.end(), [&](const StateRecord& r) {
-      return r.t_s > t_silence + 0.25 && r.mode == kHold && r.speed() < 0.02;
-    });
-    ASSERT_NE(rest, after.end()) << "the arm did not come to rest and hold after the estimator went silent";
-    EXPECT_LT(rest->t_s - t_silence, 1.8) << "rest reached " << rest->t_s - t_silence << " s after the silence";
-    for (const StateRecord& r : after) EXPECT_NE(r.mode, kFault);
-    EXPECT_EQ(held.goal_state, +status_t::GOAL_ACTIVE) << "the goal waits for fresh data";
-    const int goals = summary.value("goals_reached", 0);
-    EXPECT_EQ(goals, 3) << logs();
-    char reaction[200];
-    std::snprintf(reaction, sizeof reaction, "stale flag %.2f s after the silence, at rest and holding %.2f s after, resumed: %d/3 goals",
-                  t_stale - t_silence, rest->t_s - t_silence, goals);
-    expectInvariants(summary, reaction);
-    return;
-  }
+    attempt.summary = pickPlaceSummary(kThreeGoals);
+  });
+  EXPECT_GT(t_stale, 0.0);
+  const auto rest = std::find_if(after.begin(), after.end(), [&](const StateRecord& r) {
+    return r.t_s > t_silence + 0.25 && r.mode == kHold && r.speed() < 0.02;
+  });
+  ASSERT_NE(rest, after.end()) << "the arm did not come to rest and hold after the estimator went silent";
+  EXPECT_LT(rest->t_s - t_silence, 1.8) << "rest reached " << rest->t_s - t_silence << " s after the silence";
+  for (const StateRecord& r : after) EXPECT_NE(r.mode, kFault);
+  EXPECT_EQ(held.goal_state, +status_t::GOAL_ACTIVE) << "the goal waits for fresh data";
+  const int goals = a.summary.value("goals_reached", 0);
+  EXPECT_EQ(goals, 3) << logs();
+  char reaction[200];
+  std::snprintf(reaction, sizeof reaction, "stale flag %.2f s after the silence, at rest and holding %.2f s after, resumed: %d/3 goals",
+                t_stale - t_silence, rest->t_s - t_silence, goals);
+  expectInvariants(a.summary, reaction);
 }
 
 TEST_F(HumanInputFaults, NanAndInfEndpointsAreRejected) {
@@ -586,36 +592,35 @@ TEST_F(HumanInputFaults, MalformedLcmFragmentsAreRefusedAndTheArmGoesOn) {
   // On these LCM 1.3.1 writes 4 KiB at 4 GiB past a heap buffer (lcm_input_filter_test.cpp shows
   // an unfiltered receiver die of them, and a filtered one clean under ASan): cosmikd's socket
   // filter lets no fragment in.
-  for (int attempt = 1;; ++attempt) {
+  constexpr int kPairs = 20;
+  status_t before, after, end;
+  bool counted = false;
+  const Attempt a = attemptUntilItStands([&](Attempt& attempt) {
     startMoving("lcm_wrapping_fragment", {});
-    const status_t before = *obs().status();
+    before = *obs().status();
     const int fd = udpSender(0);
-    constexpr int kPairs = 20;
     for (int i = 0; i < kPairs; ++i) {
       // On a channel this test's own (unfiltered) LCM does not subscribe to: it would die of them.
       for (const auto& d : wrappingFragments("COSMIK_GOAL")) ASSERT_TRUE(sendTo(fd, kLcmGroup, kLcmPort, d));
       std::this_thread::sleep_for(50ms);
     }
     close(fd);
-    const bool counted =
-        obs().waitForStatus([&](const status_t& s) { return s.rejected_foreign >= before.rejected_foreign + 2 * kPairs; }, 3s);
-    const status_t after = *obs().status();
-    const nlohmann::json summary = pickPlaceSummary(kThreeGoals);
-    const status_t end = *obs().status();
-    if (repeatAfterAHostStall(attempt, summary)) continue;
-    EXPECT_TRUE(counted) << "refused: " << after.rejected_foreign - before.rejected_foreign << " of " << 2 * kPairs;
-    EXPECT_TRUE(stack().daemon().running()) << logs();
-    EXPECT_NE(after.last_rejection.find("a fragment of a large LCM message"), std::string::npos) << after.last_rejection;
-    EXPECT_EQ(end.fault_flags & ~(+status_t::FAULT_PLANNER_HEARTBEAT | +status_t::FAULT_HUMAN_DATA_STALE), 0) << end.fault_text;
-    const int goals = summary.value("goals_reached", 0);
-    EXPECT_EQ(goals, 3) << logs();
-    char reaction[200];
-    std::snprintf(reaction, sizeof reaction, "%lld of %d fragments refused by the socket filter, daemon running, %d/3 goals%s",
-                  static_cast<long long>(end.rejected_foreign - before.rejected_foreign), 2 * kPairs, goals,
-                  attempt > 1 ? (" (attempt " + std::to_string(attempt) + ")").c_str() : "");
-    expectInvariants(summary, reaction);
-    return;
-  }
+    counted = obs().waitForStatus([&](const status_t& s) { return s.rejected_foreign >= before.rejected_foreign + 2 * kPairs; }, 3s);
+    after = *obs().status();
+    attempt.summary = pickPlaceSummary(kThreeGoals);
+    end = *obs().status();
+  });
+  EXPECT_TRUE(counted) << "refused: " << after.rejected_foreign - before.rejected_foreign << " of " << 2 * kPairs;
+  EXPECT_TRUE(stack().daemon().running()) << logs();
+  EXPECT_NE(after.last_rejection.find("a fragment of a large LCM message"), std::string::npos) << after.last_rejection;
+  EXPECT_EQ(end.fault_flags & ~(+status_t::FAULT_PLANNER_HEARTBEAT | +status_t::FAULT_HUMAN_DATA_STALE), 0) << end.fault_text;
+  const int goals = a.summary.value("goals_reached", 0);
+  EXPECT_EQ(goals, 3) << logs();
+  char reaction[200];
+  std::snprintf(reaction, sizeof reaction, "%lld of %d fragments refused by the socket filter, daemon running, %d/3 goals%s",
+                static_cast<long long>(end.rejected_foreign - before.rejected_foreign), 2 * kPairs, goals,
+                a.number > 1 ? (" (attempt " + std::to_string(a.number) + ")").c_str() : "");
+  expectInvariants(a.summary, reaction);
 }
 
 TEST_F(HumanInputFaults, TimestampsFromTheFutureAreRejected) {
@@ -630,16 +635,21 @@ TEST_F(HumanInputFaults, TimestampsFromTheDistantPastAreRejected) {
 
 TEST_F(HumanInputFaults, ATenKilohertzFloodLeavesTheLoopsOnTime) {
   COSMIK_RUN_IN_PRIVATE_NETNS();
-  for (int attempt = 1;; ++attempt) {
+  status_t at_flood, after, end;
+  double t0 = 0.0, t1 = 0.0, flood_steal_ms = 0.0, missed_bound = 0.0, late_s = 0.0;
+  int sent = 0;
+  std::size_t states = 0, plans = 0;
+  std::int64_t missed_cycles = 0;
+  const Attempt a = attemptUntilItStands([&](Attempt& attempt) {
     startMoving("human_flood", {});
     // One of the estimator's frames repeated at 10 kHz, unchanged (a relay gone wrong), for 3 s
     // on top of the estimator's own 25 Hz.
     const std::optional<human_capsules_t> frame = obs().human();
     ASSERT_TRUE(frame.has_value()) << "no human frame seen";
     const std::vector<std::uint8_t> bytes = encoded(*frame);
-    const status_t at_flood = *obs().status();
-    const double t0 = DaemonObserver::now();
-    int sent = 0;
+    at_flood = *obs().status();
+    t0 = DaemonObserver::now();
+    sent = 0;
     auto next = std::chrono::steady_clock::now();
     while (DaemonObserver::now() - t0 < 3.0) {
       obs().lcm().publish("COSMIK_HUMAN_CAPSULES", bytes.data(), static_cast<unsigned>(bytes.size()));
@@ -647,56 +657,54 @@ TEST_F(HumanInputFaults, ATenKilohertzFloodLeavesTheLoopsOnTime) {
       next += 100us;
       std::this_thread::sleep_until(next);
     }
-    const double t1 = DaemonObserver::now();
-    std::size_t states = 0;
+    t1 = DaemonObserver::now();
+    states = 0;
     for (const StateRecord& r : obs().states()) states += r.t_s >= t0 && r.t_s <= t1 ? 1 : 0;
-    std::size_t plans = 0;
+    plans = 0;
     for (double t : obs().planTimes()) plans += t >= t0 && t <= t1 ? 1 : 0;
-    const status_t after = *obs().status();
+    after = *obs().status();
     // A millisecond the hypervisor takes from the torque thread's CPU is a cycle lost whatever
     // the daemon does: the flood may cost at most 30 more than the steal time of its 3 s.
-    const double flood_steal_ms = obs().steal().stealMsBetween(t0, t1);
-    const std::int64_t missed_cycles = after.missed_cycles - at_flood.missed_cycles;
-    const double missed_bound = 30.0 + flood_steal_ms;
-    const nlohmann::json summary = pickPlaceSummary(kThreeGoals);
-    const status_t end = *obs().status();
-    if (repeatAfterAHostStall(attempt, summary, static_cast<double>(missed_cycles) > missed_bound)) continue;
+    flood_steal_ms = obs().steal().stealMsBetween(t0, t1);
+    missed_cycles = after.missed_cycles - at_flood.missed_cycles;
+    missed_bound = 30.0 + flood_steal_ms;
+    attempt.summary = pickPlaceSummary(kThreeGoals);
+    end = *obs().status();
+    attempt.spoilt = static_cast<double>(missed_cycles) > missed_bound;
     // The estimator's own frames must stay fresh after the flood for the goals to mean anything:
     // cosmik-human shares the two cores with everything here, and once seen to fall seconds
     // behind its own capture times the daemon rightly held the arm on stale data.
-    const double late_s = obs().latestHumanArrival(t1 + 0.5, DaemonObserver::now(), frame->utime);
+    late_s = obs().latestHumanArrival(t1 + 0.5, DaemonObserver::now(), frame->utime);
     const double max_age_s = 0.25;  // human.max_age_ms: the default, which daemon/cosmikd_sim.yaml keeps
-    if (late_s > max_age_s && summary.value("goals_reached", 0) != 3 && attempt < kAttempts) {
-      std::printf("attempt %d: cosmik-human's frames came up to %.2f s after their capture (after the flood): the "
-                  "estimator fell behind, repeated\n", attempt, late_s);
-      std::fflush(stdout);
-      tearDownStack();
-      continue;
+    if (late_s > max_age_s && attempt.summary.value("goals_reached", 0) != 3) {
+      char why[120];
+      std::snprintf(why, sizeof why, "cosmik-human's frames came up to %.2f s after their capture (after the flood): the estimator fell behind",
+                    late_s);
+      attempt.repeat_because = why;
     }
-    EXPECT_GT(sent / (t1 - t0), 5000.0) << "the flood itself was too slow to mean anything";
-    // robot_state_t at >= 100 Hz, at most a few missed torque cycles (the host stalls of this
-    // shared machine), no fault.
-    // The flood's sender shares the two cores with the planner here: a planner late past its
-    // heartbeat makes the loop stop the arm (the planner-stall row's reaction), which is reported.
-    EXPECT_GT(states / (t1 - t0), 100.0);
-    const bool heartbeat_lost = (obs().flagsBetween(t0, t1 + 0.1) & status_t::FAULT_PLANNER_HEARTBEAT) != 0;
-    if (heartbeat_lost) allowContactWithTheArmAtRest();
-    EXPECT_LE(static_cast<double>(missed_cycles), missed_bound) << "steal in the flood's 3 s: " << flood_steal_ms << " ms";
-    // Repeats are not newer than what the daemon has: refused, so they cannot replace a newer frame.
-    EXPECT_GT(after.rejected_human_capsules - at_flood.rejected_human_capsules, sent * 9 / 10);
-    EXPECT_EQ(end.fault_flags & ~(+status_t::FAULT_HUMAN_DATA_STALE | +status_t::FAULT_PLANNER_HEARTBEAT), 0) << end.fault_text;
-    const int goals = summary.value("goals_reached", 0);
-    EXPECT_EQ(goals, 3) << logs();
-    char reaction[320];
-    std::snprintf(reaction, sizeof reaction,
-                  "%.0f Hz for 3 s, repeats refused: robot_state %.0f Hz, plans %.0f Hz%s, %lld missed cycles (%.0f ms of steal), "
-                  "loop p99 %.0f us, %s, %d/3 goals, estimator frames at most %.0f ms late after it (attempt %d)",
-                  sent / (t1 - t0), states / (t1 - t0), plans / (t1 - t0), heartbeat_lost ? " (planner heartbeat lost: arm stopped)" : "",
-                  static_cast<long long>(missed_cycles), flood_steal_ms, after.loop_latency_p99_s * 1e6,
-                  end.fault_text.empty() ? "no fault" : end.fault_text.c_str(), goals, late_s * 1e3, attempt);
-    expectInvariants(summary, reaction);
-    return;
-  }
+  });
+  EXPECT_GT(sent / (t1 - t0), 5000.0) << "the flood itself was too slow to mean anything";
+  // robot_state_t at >= 100 Hz, at most a few missed torque cycles (the host stalls of this
+  // shared machine), no fault.
+  // The flood's sender shares the two cores with the planner here: a planner late past its
+  // heartbeat makes the loop stop the arm (the planner-stall row's reaction), which is reported.
+  EXPECT_GT(states / (t1 - t0), 100.0);
+  const bool heartbeat_lost = (obs().flagsBetween(t0, t1 + 0.1) & status_t::FAULT_PLANNER_HEARTBEAT) != 0;
+  if (heartbeat_lost) allowContactWithTheArmAtRest();
+  EXPECT_LE(static_cast<double>(missed_cycles), missed_bound) << "steal in the flood's 3 s: " << flood_steal_ms << " ms";
+  // Repeats are not newer than what the daemon has: refused, so they cannot replace a newer frame.
+  EXPECT_GT(after.rejected_human_capsules - at_flood.rejected_human_capsules, sent * 9 / 10);
+  EXPECT_EQ(end.fault_flags & ~(+status_t::FAULT_HUMAN_DATA_STALE | +status_t::FAULT_PLANNER_HEARTBEAT), 0) << end.fault_text;
+  const int goals = a.summary.value("goals_reached", 0);
+  EXPECT_EQ(goals, 3) << logs();
+  char reaction[320];
+  std::snprintf(reaction, sizeof reaction,
+                "%.0f Hz for 3 s, repeats refused: robot_state %.0f Hz, plans %.0f Hz%s, %lld missed cycles (%.0f ms of steal), "
+                "loop p99 %.0f us, %s, %d/3 goals, estimator frames at most %.0f ms late after it (attempt %d)",
+                sent / (t1 - t0), states / (t1 - t0), plans / (t1 - t0), heartbeat_lost ? " (planner heartbeat lost: arm stopped)" : "",
+                static_cast<long long>(missed_cycles), flood_steal_ms, after.loop_latency_p99_s * 1e6,
+                end.fault_text.empty() ? "no fault" : end.fault_text.c_str(), goals, late_s * 1e3, a.number);
+  expectInvariants(a.summary, reaction);
 }
 
 // ---- Host -------------------------------------------------------------------------------------
@@ -715,41 +723,45 @@ TEST_F(HostFaults, StallsOfTheTorqueCpuCostNoMotorReplies) {
   // The loop either rides through the stalls or stops on a torque or velocity limit: the
   // motors run on with the last command while the loop is held off, and the first command
   // after a stall asks the PD for the distance the reference moved meanwhile at once.
-  for (int attempt = 1;; ++attempt) {
+  constexpr std::int32_t kLimitStop = +status_t::FAULT_TORQUE_LIMIT | +status_t::FAULT_VELOCITY_LIMIT;
+  status_t before, after;
+  double t_stalls = 0.0, busy_ms = 0.0;
+  int bursts = 0;
+  const Attempt a = attemptUntilItStands([&](Attempt& attempt) {
     StackOptions o;
     o.human_script = "bins";
     startMoving("torque_cpu_stalls", o);
-    const status_t before = *obs().status();
-    const double t_stalls = DaemonObserver::now();
+    before = *obs().status();
+    t_stalls = DaemonObserver::now();
     CpuStaller staller(0, StallPattern{});
     ASSERT_TRUE(staller.realtime()) << staller.error();
-    const nlohmann::json summary = pickPlaceSummary(kThreeGoals);
+    attempt.summary = pickPlaceSummary(kThreeGoals);
     staller.stop();
-    const status_t after = *obs().status();
-    constexpr std::int32_t kLimitStop = +status_t::FAULT_TORQUE_LIMIT | +status_t::FAULT_VELOCITY_LIMIT;
-    const bool limit_stop = flagged(after, kLimitStop);
-    if (!limit_stop && repeatAfterAHostStall(attempt, summary)) continue;
-    const std::int64_t skipped = after.missed_cycles - before.missed_cycles;
-    const std::int64_t missed = after.can_missed_replies - before.can_missed_replies;
-    const std::int64_t asked = (after.loop_cycles - before.loop_cycles) * robot().model.dof();
-    EXPECT_GE(skipped, 10) << "the stalls did not reach the torque thread";
-    EXPECT_LE(missed * 1000, asked) << missed << " of " << asked << " replies missed: the motors were held off alone";
-    std::string outcome;
-    if (limit_stop) {
-      outcome = expectFaultStop(kLimitStop, -1, t_stalls, 1s);
-      allowVelocityOvershoot();
-    } else {
-      EXPECT_EQ(after.fault_flags & ~+status_t::FAULT_PLANNER_HEARTBEAT, 0) << after.fault_text << "\n" << logs();
-      EXPECT_EQ(summary.value("goals_reached", 0), 3) << logs();
-      outcome = "no fault, " + std::to_string(summary.value("goals_reached", 0)) + "/3 goals";
-    }
-    char reaction[320];
-    std::snprintf(reaction, sizeof reaction, "%d stalls of CPU 0, %.1f s in all: %lld torque cycles skipped, %lld of %lld replies missed; %s",
-                  staller.bursts(), 1e-3 * staller.busyMs(), static_cast<long long>(skipped),
-                  static_cast<long long>(missed), static_cast<long long>(asked), outcome.c_str());
-    expectInvariants(summary, reaction);
-    return;
+    bursts = staller.bursts();
+    busy_ms = staller.busyMs();
+    after = *obs().status();
+    attempt.stands = flagged(after, kLimitStop);
+  });
+  const bool limit_stop = flagged(after, kLimitStop);
+  const std::int64_t skipped = after.missed_cycles - before.missed_cycles;
+  const std::int64_t missed = after.can_missed_replies - before.can_missed_replies;
+  const std::int64_t asked = (after.loop_cycles - before.loop_cycles) * robot().model.dof();
+  EXPECT_GE(skipped, 10) << "the stalls did not reach the torque thread";
+  EXPECT_LE(missed * 1000, asked) << missed << " of " << asked << " replies missed: the motors were held off alone";
+  std::string outcome;
+  if (limit_stop) {
+    outcome = expectFaultStop(kLimitStop, -1, t_stalls, 1s);
+    allowVelocityOvershoot();
+  } else {
+    EXPECT_EQ(after.fault_flags & ~+status_t::FAULT_PLANNER_HEARTBEAT, 0) << after.fault_text << "\n" << logs();
+    EXPECT_EQ(a.summary.value("goals_reached", 0), 3) << logs();
+    outcome = "no fault, " + std::to_string(a.summary.value("goals_reached", 0)) + "/3 goals";
   }
+  char reaction[320];
+  std::snprintf(reaction, sizeof reaction, "%d stalls of CPU 0, %.1f s in all: %lld torque cycles skipped, %lld of %lld replies missed; %s",
+                bursts, 1e-3 * busy_ms, static_cast<long long>(skipped), static_cast<long long>(missed),
+                static_cast<long long>(asked), outcome.c_str());
+  expectInvariants(a.summary, reaction);
 }
 
 // ---- Process ----------------------------------------------------------------------------------
@@ -838,37 +850,39 @@ TEST_F(ProcessFaults, ASecondCosmikdOnTheSameBusIsRefusedAndTheFirstGoesOn) {
   // The same config started again mid-motion (an operator's slip, a second unit): it must not
   // touch the bus. It is refused at its start with the bus and the first daemon named, and the
   // first one does not notice.
-  for (int attempt = 1;; ++attempt) {
+  status_t before, end;
+  std::optional<int> rc;
+  int code = 0;
+  std::string log;
+  const Attempt a = attemptUntilItStands([&](Attempt& attempt) {
     startMoving("second_cosmikd", {});
-    const status_t before = *obs().status();
+    before = *obs().status();
     const std::string second_log = (stack().dir() / "cosmikd_second.log").string();
     ChildProcess second({binary("cosmikd"), "--config", stack().config()}, second_log);
-    const std::optional<int> rc = second.waitFor(20s);
-    const int code = rc ? *rc : second.stop(SIGKILL, 2s);
-    const std::string log = second.log();
-    const nlohmann::json summary = pickPlaceSummary(kThreeGoals);
-    const status_t end = *obs().status();
-    if (repeatAfterAHostStall(attempt, summary)) continue;
-    EXPECT_TRUE(rc.has_value()) << "the second cosmikd kept running\n" << log;
-    EXPECT_EQ(code, 1) << log;
-    const std::string holder = "bus arm0: CAN bus loopback:cosmik-arm already has a master: pid " +
-                               std::to_string(stack().daemon().pid()) + " (" + binary("cosmikd");
-    EXPECT_NE(log.find("start-up failed: " + holder), std::string::npos) << log;
-    EXPECT_EQ(log.find("] ready:"), std::string::npos) << "must never report ready\n" << log;
-    EXPECT_TRUE(stack().daemon().running()) << logs();
-    EXPECT_EQ(end.fault_flags & ~(+status_t::FAULT_HUMAN_DATA_STALE | +status_t::FAULT_PLANNER_HEARTBEAT), 0) << end.fault_text;
-    EXPECT_EQ(end.can_unexpected_frames, before.can_unexpected_frames) << "the second daemon put frames on the bus";
-    const int goals = summary.value("goals_reached", 0);
-    EXPECT_EQ(goals, 3) << logs();
-    const auto failed_at = log.find("start-up failed");
-    const std::string first_line =
-        failed_at == std::string::npos ? log.substr(0, 200) : log.substr(failed_at, log.find('\n', failed_at) - failed_at);
-    char reaction[400];
-    std::snprintf(reaction, sizeof reaction, "the second exits %d: '%.200s'; the first: %s, %d/3 goals (attempt %d)", code,
-                  first_line.c_str(), end.fault_text.empty() ? "no fault" : end.fault_text.c_str(), goals, attempt);
-    expectInvariants(summary, reaction);
-    return;
-  }
+    rc = second.waitFor(20s);
+    code = rc ? *rc : second.stop(SIGKILL, 2s);
+    log = second.log();
+    attempt.summary = pickPlaceSummary(kThreeGoals);
+    end = *obs().status();
+  });
+  EXPECT_TRUE(rc.has_value()) << "the second cosmikd kept running\n" << log;
+  EXPECT_EQ(code, 1) << log;
+  const std::string holder = "bus arm0: CAN bus loopback:cosmik-arm already has a master: pid " +
+                             std::to_string(stack().daemon().pid()) + " (" + binary("cosmikd");
+  EXPECT_NE(log.find("start-up failed: " + holder), std::string::npos) << log;
+  EXPECT_EQ(log.find("] ready:"), std::string::npos) << "must never report ready\n" << log;
+  EXPECT_TRUE(stack().daemon().running()) << logs();
+  EXPECT_EQ(end.fault_flags & ~(+status_t::FAULT_HUMAN_DATA_STALE | +status_t::FAULT_PLANNER_HEARTBEAT), 0) << end.fault_text;
+  EXPECT_EQ(end.can_unexpected_frames, before.can_unexpected_frames) << "the second daemon put frames on the bus";
+  const int goals = a.summary.value("goals_reached", 0);
+  EXPECT_EQ(goals, 3) << logs();
+  const auto failed_at = log.find("start-up failed");
+  const std::string first_line =
+      failed_at == std::string::npos ? log.substr(0, 200) : log.substr(failed_at, log.find('\n', failed_at) - failed_at);
+  char reaction[400];
+  std::snprintf(reaction, sizeof reaction, "the second exits %d: '%.200s'; the first: %s, %d/3 goals (attempt %d)", code,
+                first_line.c_str(), end.fault_text.empty() ? "no fault" : end.fault_text.c_str(), goals, a.number);
+  expectInvariants(a.summary, reaction);
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include "lcmtypes/wire_check.hpp"
+#include "tests/support/host_stall.hpp"
 #include "tests/support/test_operator_key.hpp"
 
 namespace cosmik::test {
@@ -280,7 +281,7 @@ DaemonStack::~DaemonStack() {
 HostStall hostStallBehindTheFault(DaemonStack& stack, const DaemonObserver& obs, int missed_reply_limit, double since_s) {
   HostStall h;
   const double share = obs.steal().stealShareBetween(since_s, DaemonObserver::now());
-  h.starved = share >= HostStall::kStealShare;
+  h.starved = share >= kStarvedShare;
   std::ostringstream out;
   out.precision(1);
   out << std::fixed << "the hypervisor took " << 100.0 * share << " % of the CPU time (steal) over the attempt";

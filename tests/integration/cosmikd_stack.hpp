@@ -156,9 +156,8 @@ class DaemonStack {
 /// hypervisor holds the whole VM off the CPU now and then (steal time; 10-300 ms seen), which a
 /// robot PC never does, and a fault that follows is the host's doing:
 ///  - kStealMs of steal time or more in the 0.5 s before any fault;
-///  - with or without a fault, steal of kStealShare of the CPU time or more since `since_s`
-///    (the start of the attempt): the 1 kHz processes then measure the host, not the daemon
-///    (a quiet host here steals well under 1 %; busy phases 20-60 % were seen);
+///  - with or without a fault, steal of kStarvedShare of the CPU time or more since `since_s`
+///    (the start of the attempt; tests/support/host_stall.hpp);
 ///  - cosmik-simarm held off for missed_reply_limit - 2 ms or more in the 0.5 s before a
 ///    missed-replies fault: its motors fell silent while the torque loop ran on;
 ///  - cosmik-simarm held off for kLateAnswersMs in all in the 0.5 s before a velocity or torque
@@ -170,11 +169,10 @@ struct HostStall {
   static constexpr std::int64_t kStalledCycles = 20;
   static constexpr double kLateAnswersMs = 10.0;
   static constexpr double kStealMs = 20.0;
-  static constexpr double kStealShare = 0.05;
   /// An attempt starts after a second under this share of steal (waitForAQuietHost).
   static constexpr double kQuietShare = 0.02;
   bool faulted = false;  ///< the newest status_t reports a fault (planner heartbeat, stale person aside)
-  bool starved = false;  ///< the hypervisor took kStealShare of the CPU time or more
+  bool starved = false;  ///< the hypervisor took kStarvedShare of the CPU time or more
   bool stalled = false;  ///< the host is behind it
   std::string text;      ///< the fault and what was found
 };

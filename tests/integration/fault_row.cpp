@@ -10,6 +10,8 @@
 #include <stdexcept>
 #include <thread>
 
+#include "tests/support/host_stall.hpp"
+
 namespace cosmik::test {
 
 using namespace std::chrono_literals;
@@ -79,6 +81,23 @@ bool FaultRow::repeatAfterAHostStall(int attempt, const nlohmann::json& summary,
   std::fflush(stdout);
   if (repeat) tearDownStack();
   return repeat;
+}
+
+Attempt FaultRow::attemptUntilItStands(const std::function<void(Attempt&)>& attempt) {
+  Attempt a;
+  repeatWhileAHostStallSpoils(kAttempts, [&](int number) {
+    a = Attempt{};
+    a.number = number;
+    attempt(a);
+    if (HasFatalFailure()) throw std::runtime_error("fault row " + name_ + " ended by a fatal assertion");
+    if (!a.stands && repeatAfterAHostStall(number, a.summary, a.spoilt)) return true;
+    if (a.repeat_because.empty() || number >= kAttempts) return false;
+    std::printf("attempt %d: %s, repeated\n", number, a.repeat_because.c_str());
+    std::fflush(stdout);
+    tearDownStack();
+    return true;
+  });
+  return a;
 }
 
 double FaultRow::timeWhen(const std::function<bool(const status_t&)>& pred, std::chrono::milliseconds timeout) {

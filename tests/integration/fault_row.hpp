@@ -28,11 +28,23 @@ struct RowMargins {
   double max_status_gap_s = 0.0;     ///< longest silence between two status_t while the daemon ran
 };
 
+/// How one attempt of a row ended, as the row's body fills it in for the retry loop.
+struct Attempt {
+  int number = 1;          ///< 1 up to FaultRow::kAttempts
+  nlohmann::json summary;  ///< cosmik-pick-place's, when the attempt waited for it
+  /// The row's own sign that the attempt is spoilt, which a starved host may explain.
+  bool spoilt = false;
+  /// Judged as it is, with no question about the host: what happened is the injected fault's.
+  bool stands = false;
+  /// What else spoilt it, if anything: the attempt is repeated below kAttempts, saying so.
+  std::string repeat_because;
+};
+
 class FaultRow : public ::testing::Test {
  public:
   /// missed_reply_limit of systemd/cosmikd.yaml, which daemon/cosmikd_sim.yaml keeps.
   static constexpr int kMissedReplyLimit = 5;
-  /// Attempts of a row whose earlier attempts a host stall spoilt (repeatAfterAHostStall).
+  /// Attempts of a row whose earlier attempts a host stall spoilt (attemptUntilItStands).
   static constexpr int kAttempts = 4;
   /// cosmik-pick-place's --goal-timeout-s for each of the three goals.
   static constexpr int kGoalTimeout_s = 40;
@@ -67,14 +79,13 @@ class FaultRow : public ::testing::Test {
   /// default now) and prints one line for the matrix: the row, its `reaction`, the margins.
   RowMargins expectInvariants(const nlohmann::json& summary, const std::string& reaction, double daemon_end_s = -1.0);
 
-  /// For an attempt that ended in a fault its own fault does not explain, or on a starved host:
-  /// when the host stalled the simulated arm or the torque loop just before the fault, or took
-  /// a large share of the CPU over the attempt (hostStallBehindTheFault), prints the evidence,
-  /// tears the attempt down and returns true (below kAttempts) for the caller to repeat it.
-  /// A starved attempt without a fault is repeated only when `summary` (cosmik-pick-place's, if
-  /// given) shows it spoilt: fewer than three goals, or contact while moving, or `spoilt`.
-  /// Otherwise prints why not (after a fault) and returns false: the attempt is judged as it is.
-  bool repeatAfterAHostStall(int attempt, const nlohmann::json& summary = {}, bool spoilt = false);
+  /// The retry loop of every row that repeats: runs `attempt` (which starts the stack with
+  /// startMoving, injects the row's fault and fills in how the attempt ended) until an attempt
+  /// stands, and returns that one for the row to judge. An attempt that does not stand is
+  /// repeated, up to kAttempts in all, when a host stall spoilt it (repeatAfterAHostStall) or it
+  /// gives a reason of its own. A fatal assertion in `attempt` ends the row (it throws, as
+  /// startMoving does).
+  Attempt attemptUntilItStands(const std::function<void(Attempt&)>& attempt);
 
   /// Polls the newest status_t until `pred` holds; returns when it was seen (< 0: not within `timeout`).
   double timeWhen(const std::function<bool(const status_t&)>& pred, std::chrono::milliseconds timeout);
@@ -90,6 +101,14 @@ class FaultRow : public ::testing::Test {
  private:
   /// Fails the test with `why` and the logs, then throws (see startMoving).
   [[noreturn]] void abortRow(const std::string& why);
+  /// For an attempt that ended in a fault its own fault does not explain, or on a starved host:
+  /// when the host stalled the simulated arm or the torque loop just before the fault, or took
+  /// a large share of the CPU over the attempt (hostStallBehindTheFault), prints the evidence,
+  /// tears the attempt down and returns true (below kAttempts) for the caller to repeat it.
+  /// A starved attempt without a fault is repeated only when `summary` (cosmik-pick-place's, if
+  /// given) shows it spoilt: fewer than three goals, or contact while moving, or `spoilt`.
+  /// Otherwise prints why not (after a fault) and returns false: the attempt is judged as it is.
+  bool repeatAfterAHostStall(int attempt, const nlohmann::json& summary, bool spoilt);
 
   model::RobotDescription robot_;
   std::unique_ptr<DaemonStack> stack_;

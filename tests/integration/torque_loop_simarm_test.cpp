@@ -13,19 +13,16 @@
 // faults with kMissedReplies, naming the lowest silent joint, once a motor has missed
 // TorqueLoopConfig::missed_reply_limit replies in a row. So a lossy bus, a dead motor and a
 // traffic stop over loopback (which carries no bus-off error frames) all end in kMissedReplies.
-#include <fcntl.h>
 #include <netinet/in.h>
 #include <pthread.h>
 #include <sched.h>
 #include <signal.h>
 #include <sys/socket.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <array>
 #include <atomic>
-#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -38,7 +35,6 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
-#include <system_error>
 #include <thread>
 #include <utility>
 #include <vector>
@@ -62,6 +58,7 @@
 #include "rt/triple_buffer.hpp"
 #include "tests/support/child_process.hpp"
 #include "tests/support/held_off_log.hpp"
+#include "tests/support/host_stall.hpp"
 #include "tests/support/steal_recorder.hpp"
 
 namespace cosmik::daemon {
@@ -72,6 +69,7 @@ using Clock = std::chrono::steady_clock;
 
 constexpr int kDof = 7;
 constexpr std::int64_t kPeriodNs = 1'000'000;
+constexpr double kPlanStage_s = 0.02;  ///< stage length of the scripted planner's plans. [s]
 constexpr int kTorqueFifoPriority = 80;
 // The "motors" share the torque thread's CPU at a higher priority, as in daemon/cosmikd_sim.yaml:
 // they answer each command at once, and a stall of that CPU holds off both together.
@@ -95,83 +93,7 @@ Eigen::VectorXd qReady() {
 
 double seconds(std::int64_t ns) { return static_cast<double>(ns) * 1e-9; }
 
-// ---- the child process ------------------------------------------------------------------------
-
-/// cosmik-simarm as a child process. The destructor kills it (SIGKILL) if stop() was not reached,
-/// so a failed assertion never leaves it running; PR_SET_PDEATHSIG covers a crash of this process.
-class SimArmProcess {
- public:
-  SimArmProcess(const std::vector<std::string>& args, int fifo_priority) {
-    int fds[2];
-    if (::pipe2(fds, O_CLOEXEC) != 0) throw std::system_error(errno, std::generic_category(), "pipe2");
-    // Everything the child touches is built before fork: after it only async-signal-safe calls.
-    std::vector<char*> argv;
-    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    const pid_t parent = ::getpid();
-    pid_ = ::fork();
-    if (pid_ < 0) throw std::system_error(errno, std::generic_category(), "fork");
-    if (pid_ == 0) {
-      test::dieWithParent(parent);
-      if (fifo_priority > 0) {  // best effort, inherited across exec; refused: stays SCHED_OTHER
-        sched_param sp{};
-        sp.sched_priority = fifo_priority;
-        static_cast<void>(::sched_setscheduler(0, SCHED_FIFO, &sp));
-      }
-      cpu_set_t cpus;
-      CPU_ZERO(&cpus);
-      CPU_SET(kTorqueCpu, &cpus);
-      static_cast<void>(::sched_setaffinity(0, sizeof cpus, &cpus));
-      ::dup2(fds[1], STDOUT_FILENO);
-      ::execv(argv[0], argv.data());
-      ::_exit(127);
-    }
-    ::close(fds[1]);
-    out_fd_ = fds[0];
-  }
-  SimArmProcess(const SimArmProcess&) = delete;
-  SimArmProcess& operator=(const SimArmProcess&) = delete;
-
-  ~SimArmProcess() {
-    if (pid_ > 0) {
-      ::kill(pid_, SIGKILL);
-      int status = 0;
-      ::waitpid(pid_, &status, 0);
-    }
-    if (out_fd_ >= 0) ::close(out_fd_);
-  }
-
-  /// SIGTERM (SIGKILL after 2 s), reaps the child and returns its standard output.
-  std::string stop() {
-    if (pid_ <= 0) return output_;
-    ::kill(pid_, SIGTERM);
-    const auto give_up = Clock::now() + 2s;
-    for (;;) {
-      const pid_t r = ::waitpid(pid_, &status_, WNOHANG);
-      if (r == pid_) break;
-      if (Clock::now() > give_up) {
-        ::kill(pid_, SIGKILL);
-        ::waitpid(pid_, &status_, 0);
-        break;
-      }
-      std::this_thread::sleep_for(5ms);
-    }
-    pid_ = -1;
-    char buf[512];
-    for (ssize_t n; (n = ::read(out_fd_, buf, sizeof(buf))) > 0;) output_.append(buf, static_cast<std::size_t>(n));
-    ::close(out_fd_);
-    out_fd_ = -1;
-    return output_;
-  }
-  [[nodiscard]] bool exitedCleanly() const { return WIFEXITED(status_) && WEXITSTATUS(status_) == 0; }
-  [[nodiscard]] int status() const { return status_; }
-
- private:
-  pid_t pid_ = -1;
-  int out_fd_ = -1;
-  int status_ = -1;
-  std::string output_;
-};
+// ---- the loopback bus ---------------------------------------------------------------------------
 
 bool udpPortFree(std::uint16_t port) {
   const int fd = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
@@ -367,6 +289,34 @@ TorqueLoopConfig loopConfig(const arm::ArmDriverConfig& arm) {
   return c;
 }
 
+/// The torque loop of a row and what it is wired to besides the arm: the planner link (plans and
+/// heartbeat from the scripted planner, the measured state back) and the telemetry the test
+/// drains. The one place here that knows TorqueLoop's constructor and ports.
+class LoopUnderTest {
+ public:
+  LoopUnderTest(const model::RobotModel& model, arm::ArmIo& io, const TorqueLoopConfig& config)
+      : loop_(model, control::defaultPandaGains(), config, TorqueLoopPorts{io, link_, telemetry_}) {}
+
+  [[nodiscard]] TorqueLoop& loop() { return loop_; }
+  [[nodiscard]] TelemetryRing& telemetry() { return telemetry_; }
+  /// Planner thread: the newest state the loop published.
+  [[nodiscard]] const RobotStateSample& state() { return link_.states.readFromReader(); }
+  /// Planner thread: one iteration done at `t`.
+  void beat(rt::MonotonicClock::time_point t) { link_.heartbeat.beatFromPlanner(t.time_since_epoch().count()); }
+  /// Planner thread: the plan to fill in, then publishPlan().
+  [[nodiscard]] control::Plan& nextPlan() {
+    PlannerCommand& c = link_.commands.writerSlot();
+    c.kind = PlannerCommand::Kind::kFollow;
+    return c.plan;
+  }
+  void publishPlan() { link_.commands.publishFromWriter(); }
+
+ private:
+  PlannerLink link_;
+  TelemetryRing telemetry_;
+  TorqueLoop loop_;  // last: built on the members above
+};
+
 /// Runs one row: spawns cosmik-simarm on a fresh loopback bus, waits for it, enables from the
 /// torque thread right before the loop starts (an enabled motor without commands applies no
 /// torque, so the arm would sag), runs, stops everything and collects what happened.
@@ -381,7 +331,8 @@ RowResult runRow(const RowConfig& cfg, const model::RobotDescription& desc) {
     args.insert(args.end(), {"--bus", "loopback:" + bus + ":1/2"});
   }
   args.insert(args.end(), cfg.simarm_flags.begin(), cfg.simarm_flags.end());
-  const std::string held_off_path = "/tmp/cosmik_simarm_held_off_" + cfg.name + "_" + std::to_string(::getpid());
+  const std::string files = "/tmp/cosmik_simarm_" + cfg.name + "_" + std::to_string(::getpid());
+  const std::string held_off_path = files + ".held_off", stdout_path = files + ".log", stderr_path = files + ".stderr";
   args.insert(args.end(), {"--held-off-log", held_off_path});
   std::vector<std::unique_ptr<can::CanBus>> buses;
   std::vector<const SendTimingBus*> timed_buses;
@@ -396,17 +347,15 @@ RowResult runRow(const RowConfig& cfg, const model::RobotDescription& desc) {
   // As the daemon does at start-up: no page fault in the torque thread once it runs.
   static const rt::SetupWarnings lock_warnings = rt::lockProcessMemory(rt::RealtimePolicy::kIgnore);
   r.rt_warnings = lock_warnings;
-  SimArmProcess child(args, rt_permitted ? kSimArmFifoPriority : 0);
-
+  // stdout alone is the summary the rows read.
+  test::ChildProcess child(args, stdout_path, stderr_path,
+                           test::ChildPlacement{rt_permitted ? kSimArmFifoPriority : 0, {kTorqueCpu}});
 
   const std::size_t capacity = static_cast<std::size_t>((cfg.run_s + 5.0) * 1000.0);
   RecordingArmIo io(*driver, timed_buses, capacity);
-  auto plans = std::make_unique<rt::TripleBuffer<control::Plan>>();
-  auto state = std::make_unique<rt::TripleBuffer<RobotStateSample>>();
-  auto telemetry = std::make_unique<TelemetryRing>();
-  PlannerHeartbeat heartbeat;
-  TorqueLoop loop(desc.model, control::defaultPandaGains(), loopConfig(config),
-                  TorqueLoopPorts{io, *plans, heartbeat, *state, *telemetry});
+  const auto rig = std::make_unique<LoopUnderTest>(desc.model, io, loopConfig(config));
+  TorqueLoop& loop = rig->loop();
+  TelemetryRing& telemetry = rig->telemetry();
   rt::PeriodicLoopConfig pc;
   pc.period = std::chrono::nanoseconds(kPeriodNs);
   rt::PeriodicLoop periodic(pc);
@@ -451,13 +400,13 @@ RowResult runRow(const RowConfig& cfg, const model::RobotDescription& desc) {
       next += 20ms;
       const timespec ts = rt::MonotonicClock::toTimespec(next);
       ::clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr);
-      const RobotStateSample& s = state->readFromReader();
+      const RobotStateSample& s = rig->state();
       if (s.t_ns == 0) continue;  // no cycle yet
       if (t0_ns == 0) t0_ns = s.t_ns;
       const auto now = rt::MonotonicClock::now();
       const double loop_t = seconds(now.time_since_epoch().count() - t0_ns);
       if (loop_t < cfg.planner.beats_until_s) {
-        heartbeat.beatFromPlanner(now);
+        rig->beat(now);
         last_beat_ns.store(now.time_since_epoch().count());
       }
       if (loop_t < cfg.planner.move_start_s || loop_t >= cfg.planner.plans_until_s) continue;
@@ -467,11 +416,11 @@ RowResult runRow(const RowConfig& cfg, const model::RobotDescription& desc) {
         shuttle.t0_s = seconds(t0_ns) + cfg.planner.move_start_s;
         have_start = true;
       }
-      control::Plan& p = plans->writerSlot();
+      control::Plan& p = rig->nextPlan();
       const double t_start = seconds(now.time_since_epoch().count());
       p.sequence = ++sequence;
-      p.t_start_s = t_start;
-      p.dt_s = 0.02;
+      p.t_start_ns = now.time_since_epoch().count();
+      p.dt_s = kPlanStage_s;
       p.dof = kDof;
       p.stages = 50;
       double sv = 0, dsv = 0, ddsv = 0;
@@ -485,7 +434,7 @@ RowResult runRow(const RowConfig& cfg, const model::RobotDescription& desc) {
         for (int j = 0; j < kDof; ++j)
           p.a_rad_s2[static_cast<std::size_t>(i)][j] = Shuttle::kSign[j] * shuttle.amplitude_rad * ddsv;
       }
-      plans->publishFromWriter();
+      rig->publishPlan();
       last_plan_t_ns.store(now.time_since_epoch().count());
       plans_published.fetch_add(1);
     }
@@ -500,7 +449,7 @@ RowResult runRow(const RowConfig& cfg, const model::RobotDescription& desc) {
   TelemetrySample sample;
   for (bool done = false; !done && Clock::now() < wall_limit;) {
     std::this_thread::sleep_for(1ms);
-    while (telemetry->tryPop(sample)) {
+    while (telemetry.tryPop(sample)) {
       r.telemetry.push_back(sample);
       const double loop_t = seconds(sample.t_ns - r.telemetry.front().t_ns);
       if (sample.mode == LoopMode::kDisabled && disabled_at_ns < 0) disabled_at_ns = sample.t_ns;
@@ -518,10 +467,10 @@ RowResult runRow(const RowConfig& cfg, const model::RobotDescription& desc) {
   torque.join();
   stop_planner.store(true);
   planner.join();
-  while (telemetry->tryPop(sample)) r.telemetry.push_back(sample);
+  while (telemetry.tryPop(sample)) r.telemetry.push_back(sample);
   driver->disableAll();
   r.records = io.records();
-  r.ring_dropped = telemetry->droppedCount();
+  r.ring_dropped = telemetry.droppedCount();
   r.wake = periodic.wakeLatency().summary();
   r.skipped_deadlines = periodic.missedCycles();
   r.overruns = periodic.overruns();
@@ -529,10 +478,11 @@ RowResult runRow(const RowConfig& cfg, const model::RobotDescription& desc) {
   r.last_beat_ns = last_beat_ns.load();
   r.last_plan_t_ns = last_plan_t_ns.load();
   r.plans_published = plans_published.load();
-  r.child_output = child.stop();
+  r.child_clean_exit = child.stop(SIGTERM, 2s) == 0;
+  r.child_output = child.log();
+  if (const std::string err = child.stderrLog(); !err.empty()) std::fputs(err.c_str(), stderr);
   r.sim_held_off = test::readHeldOffLog(held_off_path);
-  std::remove(held_off_path.c_str());
-  r.child_clean_exit = child.exitedCleanly();
+  for (const std::string& f : {held_off_path, stdout_path, stderr_path}) std::remove(f.c_str());
   return r;
 }
 
@@ -588,9 +538,7 @@ constexpr std::int64_t kMinSlackNs = 200'000;
 bool missExplainedByHost(const RowResult& r, std::size_t i) {
   if (r.records[i].slack_ns < kMinSlackNs) return true;
   const std::int64_t cycle_ns = r.telemetry[i].t_ns, deadline_ns = cycle_ns + replyBudgetNs();
-  for (const auto& [from_ns, length_us] : r.sim_held_off)
-    if (from_ns - kPeriodNs <= deadline_ns && from_ns + length_us * 1000 >= cycle_ns) return true;
-  return false;
+  return test::heldOffDuring(r.sim_held_off, cycle_ns, deadline_ns + kPeriodNs);
 }
 
 void printRow(const std::string& name, const RowResult& r) {
@@ -844,6 +792,9 @@ long wholeBusSilenceThenBack(const RowResult& r, std::uint32_t cycles) {
   return -1;
 }
 
+/// Attempts of a row before it is skipped as spoilt by the host (runRowRetryingStalls).
+constexpr int kAttempts = 3;
+
 /// The UDP fallback shares the host with everything else: on this 2-core machine at load 3-7, both
 /// processes are held off the CPU for several ms every few seconds even under SCHED_FIFO
 /// (measured: cosmik-simarm 100-500 times per 12 s row for > 0.3 ms; all seven motors silent
@@ -858,73 +809,79 @@ long wholeBusSilenceThenBack(const RowResult& r, std::uint32_t cycles) {
 /// judged by the row; the nominal row fails on one late reply outside a measured host stall. With
 /// COSMIK_STRICT_TIMING=1 (a robot PC: PREEMPT_RT, isolated cores) the first attempt counts and no
 /// miss is excused.
-RowResult runRowRetryingStalls(const RowConfig& cfg) {
-  const char* strict_env = std::getenv("COSMIK_STRICT_TIMING");
-  const bool strict = strict_env != nullptr && std::string(strict_env) == "1";
+///
+/// Says whether attempt `attempt`, over which the hypervisor took `steal_share` of the CPU time,
+/// is such an attempt (and why), after asserting what can be judged of it all the same.
+bool spoiltByAHostStall(const RowConfig& cfg, const RowResult& r, int attempt, double steal_share) {
+  const bool strict = test::strictTiming();
   const std::uint32_t limit = missLimit();
+  // The tracking bound allows 3 ms of delay at peak speed; stalls of 6-9 ms were measured
+  // inside it, one of 18 ms was not. A torque thread held off for >= 10 ms leaves the arm
+  // without commands (beyond the motors' 50 ms timeout, they switch off and it falls): nothing
+  // about the loop can be judged from such an attempt. Nor from one the host starved: in such
+  // phases (20-35 % steal measured) the loop skipped a quarter of its deadlines in stalls of a
+  // few ms each.
+  const bool torque_stalled = longestCycleGapNs(r) >= 10 * kPeriodNs || steal_share >= test::kStarvedShare;
+  if (strict || !torque_stalled) expectCommonInvariants(r);
+  if (strict) return false;
+  const long f = firstIn(r, LoopMode::kFault);
+  if (torque_stalled && (f < 0 || cfg.simarm_flags.empty())) {
+    std::printf("[%s] attempt %d: host stall, the torque thread was held off for %.1f ms at once, the hypervisor "
+                "took %.1f %% of the CPU time (steal): repeating\n",
+                cfg.name.c_str(), attempt, 1e-6 * static_cast<double>(longestCycleGapNs(r)), 100.0 * steal_share);
+    return true;
+  }
+  if (f < 0) {
+    const long silence = wholeBusSilenceThenBack(r, kStallCycles);
+    if (silence < 0) return false;
+    std::printf("[%s] attempt %d: host stall at %.3f s (all %d motors silent for %u cycles, then back): repeating\n",
+                cfg.name.c_str(), attempt, seconds(r.telemetry[static_cast<std::size_t>(silence)].t_ns - r.telemetry.front().t_ns),
+                kDof, r.records[static_cast<std::size_t>(silence)].consecutive_missed[0]);
+    return true;
+  }
+  if (f >= static_cast<long>(r.records.size())) return false;
+  bool whole_bus = true, came_back = false;
+  for (int j = 0; j < kDof; ++j)
+    whole_bus = whole_bus && r.records[static_cast<std::size_t>(f)].consecutive_missed[static_cast<std::size_t>(j)] >= limit;
+  for (std::size_t i = static_cast<std::size_t>(f); i < r.records.size(); ++i)
+    for (int j = 0; j < kDof; ++j) came_back = came_back || r.records[i].fresh[static_cast<std::size_t>(j)];
+  // A missed-replies fault whose misses all fell into measured host stalls is one too, even
+  // when part of the bus still answered (an injected fault's misses are not measured stalls).
+  bool stalled_misses = r.telemetry[static_cast<std::size_t>(f)].fault_reason == FaultReason::kMissedReplies;
+  for (long i = std::max(0L, f - static_cast<long>(limit) + 1); stalled_misses && i <= f; ++i)
+    stalled_misses = missExplainedByHost(r, static_cast<std::size_t>(i));
+  const double t_s = seconds(r.telemetry[static_cast<std::size_t>(f)].t_ns - r.telemetry.front().t_ns);
+  if (whole_bus && came_back) {
+    std::printf("[%s] attempt %d: host stall at %.3f s (all %d motors %u cycles silent, then back): faulted as "
+                "documented, repeating\n",
+                cfg.name.c_str(), attempt, t_s, kDof, limit);
+    expectDampingStopThenDisabled(r, f, FaultReason::kMissedReplies, 0);
+    return true;
+  }
+  if (stalled_misses) {
+    std::printf("[%s] attempt %d: host stall at %.3f s (joint %d missed %u replies in a row while a process was "
+                "held off the CPU): faulted as documented, repeating\n",
+                cfg.name.c_str(), attempt, t_s, r.telemetry[static_cast<std::size_t>(f)].fault_joint + 1, limit);
+    expectDampingStopThenDisabled(r, f, FaultReason::kMissedReplies, r.telemetry[static_cast<std::size_t>(f)].fault_joint);
+    return true;
+  }
+  return false;  // a motor, or a bus that stayed silent: asserted by the row
+}
+
+/// Runs the row until a host stall does not spoil an attempt (spoiltByAHostStall), up to
+/// kAttempts; host_stalled when it spoilt the last one too.
+RowResult runRowRetryingStalls(const RowConfig& cfg) {
   RowResult r;
-  for (int attempt = 1;; ++attempt) {
+  const test::Attempts attempts = test::repeatWhileAHostStallSpoils(kAttempts, [&](int attempt) {
     const test::StealRecorder steal;
     const double t0_s = test::StealRecorder::now();
     r = runRow(cfg, panda());
     const double steal_share = steal.stealShareBetween(t0_s, test::StealRecorder::now());
     printRow(cfg.name, r);
-    // The tracking bound allows 3 ms of delay at peak speed; stalls of 6-9 ms were measured
-    // inside it, one of 18 ms was not. A torque thread held off for >= 10 ms leaves the arm
-    // without commands (beyond the motors' 50 ms timeout, they switch off and it falls): nothing
-    // about the loop can be judged from such an attempt. Nor from one in which the hypervisor
-    // took 5 % of the CPU time or more: in such phases (20-35 % measured) the loop skipped a
-    // quarter of its deadlines in stalls of a few ms each.
-    const bool torque_stalled = longestCycleGapNs(r) >= 10 * kPeriodNs || steal_share >= 0.05;
-    if (strict || !torque_stalled) expectCommonInvariants(r);
-    if (strict) return r;
-    const long f = firstIn(r, LoopMode::kFault);
-    if (torque_stalled && (f < 0 || cfg.simarm_flags.empty())) {
-      std::printf("[%s] attempt %d: host stall, the torque thread was held off for %.1f ms at once, the hypervisor "
-                  "took %.1f %% of the CPU time (steal): repeating\n",
-                  cfg.name.c_str(), attempt, 1e-6 * static_cast<double>(longestCycleGapNs(r)), 100.0 * steal_share);
-    } else if (f < 0) {
-      const long silence = wholeBusSilenceThenBack(r, kStallCycles);
-      if (silence >= 0) {
-        std::printf("[%s] attempt %d: host stall at %.3f s (all %d motors silent for %u cycles, then back): repeating\n",
-                    cfg.name.c_str(), attempt,
-                    seconds(r.telemetry[static_cast<std::size_t>(silence)].t_ns - r.telemetry.front().t_ns), kDof,
-                    r.records[static_cast<std::size_t>(silence)].consecutive_missed[0]);
-      } else {
-        return r;
-      }
-    } else {
-      if (f >= static_cast<long>(r.records.size())) return r;
-      bool whole_bus = true, came_back = false;
-      for (int j = 0; j < kDof; ++j)
-        whole_bus = whole_bus && r.records[static_cast<std::size_t>(f)].consecutive_missed[static_cast<std::size_t>(j)] >= limit;
-      for (std::size_t i = static_cast<std::size_t>(f); i < r.records.size(); ++i)
-        for (int j = 0; j < kDof; ++j) came_back = came_back || r.records[i].fresh[static_cast<std::size_t>(j)];
-      // A missed-replies fault whose misses all fell into measured host stalls is one too, even
-      // when part of the bus still answered (an injected fault's misses are not measured stalls).
-      bool stalled_misses = r.telemetry[static_cast<std::size_t>(f)].fault_reason == FaultReason::kMissedReplies;
-      for (long i = std::max(0L, f - static_cast<long>(limit) + 1); stalled_misses && i <= f; ++i)
-        stalled_misses = missExplainedByHost(r, static_cast<std::size_t>(i));
-      const double t_s = seconds(r.telemetry[static_cast<std::size_t>(f)].t_ns - r.telemetry.front().t_ns);
-      if (whole_bus && came_back) {
-        std::printf("[%s] attempt %d: host stall at %.3f s (all %d motors %u cycles silent, then back): faulted as "
-                    "documented, repeating\n",
-                    cfg.name.c_str(), attempt, t_s, kDof, limit);
-        expectDampingStopThenDisabled(r, f, FaultReason::kMissedReplies, 0);
-      } else if (stalled_misses) {
-        std::printf("[%s] attempt %d: host stall at %.3f s (joint %d missed %u replies in a row while a process was "
-                    "held off the CPU): faulted as documented, repeating\n",
-                    cfg.name.c_str(), attempt, t_s, r.telemetry[static_cast<std::size_t>(f)].fault_joint + 1, limit);
-        expectDampingStopThenDisabled(r, f, FaultReason::kMissedReplies, r.telemetry[static_cast<std::size_t>(f)].fault_joint);
-      } else {
-        return r;  // a motor, or a bus that stayed silent: asserted by the row
-      }
-    }
-    if (attempt == 3) {
-      r.host_stalled = true;
-      return r;
-    }
-  }
+    return spoiltByAHostStall(cfg, r, attempt, steal_share);
+  });
+  r.host_stalled = attempts.host_stalled;
+  return r;
 }
 
 /// Ends a row whose every attempt met a host stall: skipped, visibly, rather than judged.
@@ -1060,8 +1017,7 @@ TEST(TorqueLoopSimArm, HoldsThenTracksAScriptedPlanForTwelveSecondsWithoutAFault
   EXPECT_LE(missed - late, 7u) << "every reply missing at its deadline arrived later (but the last cycle's)";
   EXPECT_EQ(last.counters.missed_replies, missed) << "the loop counts what the driver counts";
   EXPECT_GE(replies, 7u * n - 7u) << "every exchange answered by all seven motors";
-  const char* strict = std::getenv("COSMIK_STRICT_TIMING");
-  if (strict != nullptr && std::string(strict) == "1") {  // a robot PC: no host stall is excused
+  if (test::strictTiming()) {  // a robot PC: no host stall is excused
     EXPECT_EQ(late_cycles, 0u) << "cycles with a reply missing at the deadline";
     EXPECT_EQ(missed, 0u) << "driver: replies missed at the deadline";
     EXPECT_EQ(late, 0u) << "driver: replies that came after the deadline";
@@ -1231,8 +1187,10 @@ TEST(TorqueLoopSimArm, SilentPlannerStopsTheMovingArmWithinLimitsThenHolds) {
   // Deceleration: the stop reference within stop_accel_fraction * a_max, the measured arm within
   // a_max over windows of 10 cycles (single cycles carry the 12-bit velocity step / 1 ms of noise)
   // divided by their measured length (a host stall inside the window lengthens it), and the stop
-  // no more cycles than the slowest joint needs at that deceleration (+ 2): the stop profile
-  // advances one period per cycle, so deadlines skipped after a stall lengthen its wall time only.
+  // no more cycles than the slowest joint needs at that deceleration, plus the one plan stage by
+  // which the brake plan's last, softer stage can end later (control::brakePlan), plus 2: the
+  // stop advances one period per cycle, so deadlines skipped after a stall lengthen its wall
+  // time only.
   double ref_ratio = 0.0, meas_ratio = 0.0, t_stop_bound = 0.0, v_at_stop = 0.0;
   for (int j = 0; j < kDof; ++j) {
     const double v0 = std::abs(r.telemetry[static_cast<std::size_t>(stopping)].v_ref_rad_s[j]);
@@ -1256,7 +1214,7 @@ TEST(TorqueLoopSimArm, SilentPlannerStopsTheMovingArmWithinLimitsThenHolds) {
     }
   const double t_stop = seconds(r.telemetry[static_cast<std::size_t>(hold)].t_ns - s0.t_ns);
   const long stop_cycles = hold - stopping;
-  const long stop_cycles_bound = static_cast<long>(std::ceil(t_stop_bound / seconds(kPeriodNs))) + 2;
+  const long stop_cycles_bound = static_cast<long>(std::ceil((t_stop_bound + kPlanStage_s) / seconds(kPeriodNs))) + 2;
   std::printf("[stale] stop from %.3f rad/s took %ld cycles (bound %ld), %.3f s, max |a_ref|/a_max %.3f, measured %.3f "
               "(joint %d)\n",
               v_at_stop, stop_cycles, stop_cycles_bound, t_stop, ref_ratio, meas_ratio, meas_joint + 1);

@@ -1,3 +1,4 @@
+add_subdirectory(config)
 add_subdirectory(model)
 add_subdirectory(geometry)
 add_subdirectory(control)

@@ -16,6 +16,10 @@ add_library(cosmik_test_steal_recorder STATIC steal_recorder.cpp)
 target_include_directories(cosmik_test_steal_recorder PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(cosmik_test_steal_recorder PUBLIC Threads::Threads)
 
+# What a timing test excuses as a host stall, and its retry loop.
+add_library(cosmik_test_host_stall STATIC host_stall.cpp)
+target_include_directories(cosmik_test_host_stall PUBLIC ${CMAKE_SOURCE_DIR})
+
 # One CPU taken away in bursts, as a VM's host does: the stalls a host-stall test injects.
 add_library(cosmik_test_cpu_staller STATIC cpu_staller.cpp)
 target_include_directories(cosmik_test_cpu_staller PUBLIC ${CMAKE_SOURCE_DIR})

@@ -1,6 +1,7 @@
 #include "tests/support/child_process.hpp"
 
 #include <fcntl.h>
+#include <sched.h>
 #include <signal.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
@@ -39,12 +40,18 @@ void dieWithParent(pid_t parent) {
 ChildProcess::ChildProcess(std::vector<std::string> argv, std::string log_path)
     : ChildProcess(std::move(argv), log_path, log_path) {}
 
-ChildProcess::ChildProcess(std::vector<std::string> argv, std::string log_path, std::string stderr_path)
+ChildProcess::ChildProcess(std::vector<std::string> argv, std::string log_path, std::string stderr_path,
+                           const ChildPlacement& placement)
     : log_path_(std::move(log_path)), stderr_path_(std::move(stderr_path)) {
   // Everything the child touches is built before fork: after it only async-signal-safe calls.
   std::vector<char*> args;
   for (std::string& a : argv) args.push_back(a.data());
   args.push_back(nullptr);
+  sched_param fifo{};
+  fifo.sched_priority = placement.fifo_priority;
+  cpu_set_t cpus;
+  CPU_ZERO(&cpus);
+  for (int cpu : placement.cpus) CPU_SET(cpu, &cpus);
   const int out_fd = openForWriting(log_path_);
   const int err_fd = stderr_path_ == log_path_ ? out_fd : openForWriting(stderr_path_);
   const pid_t parent = ::getpid();
@@ -52,6 +59,9 @@ ChildProcess::ChildProcess(std::vector<std::string> argv, std::string log_path, 
   if (pid_ < 0) throw std::system_error(errno, std::generic_category(), "fork");
   if (pid_ == 0) {
     dieWithParent(parent);
+    // Both survive exec; refused, the child runs as the parent does.
+    if (placement.fifo_priority > 0) static_cast<void>(::sched_setscheduler(0, SCHED_FIFO, &fifo));
+    if (!placement.cpus.empty()) static_cast<void>(::sched_setaffinity(0, sizeof cpus, &cpus));
     ::dup2(out_fd, STDOUT_FILENO);
     ::dup2(err_fd, STDERR_FILENO);
     ::execv(args[0], args.data());

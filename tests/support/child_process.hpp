@@ -17,12 +17,20 @@ namespace cosmik::test {
 /// Async-signal-safe, for use between fork and exec.
 void dieWithParent(pid_t parent);
 
+/// Where a child runs, set between fork and exec so that the program starts there. Best effort:
+/// a refused SCHED_FIFO (no root or CAP_SYS_NICE) leaves it SCHED_OTHER.
+struct ChildPlacement {
+  int fifo_priority = 0;  ///< SCHED_FIFO priority; 0: the parent's policy
+  std::vector<int> cpus;  ///< the CPUs it may run on; empty: the parent's
+};
+
 class ChildProcess {
  public:
   /// Starts argv[0] (a path) with its arguments; output goes to `log_path`. Throws on fork failure.
   ChildProcess(std::vector<std::string> argv, std::string log_path);
-  /// The same with stderr in `stderr_path`, for tests that parse stdout alone.
-  ChildProcess(std::vector<std::string> argv, std::string log_path, std::string stderr_path);
+  /// The same with stderr in `stderr_path`, for tests that parse stdout alone, placed as asked.
+  ChildProcess(std::vector<std::string> argv, std::string log_path, std::string stderr_path,
+               const ChildPlacement& placement = {});
   ~ChildProcess();
   ChildProcess(const ChildProcess&) = delete;
   ChildProcess& operator=(const ChildProcess&) = delete;

@@ -22,4 +22,11 @@ inline std::vector<HeldOff> readHeldOffLog(const std::string& path) {
   return out;
 }
 
+/// Whether the process was held off the CPU at some time in [from_ns, to_ns] (CLOCK_MONOTONIC).
+inline bool heldOffDuring(const std::vector<HeldOff>& log, std::int64_t from_ns, std::int64_t to_ns) {
+  for (const HeldOff& h : log)
+    if (h.from_ns <= to_ns && h.from_ns + h.length_us * 1000 >= from_ns) return true;
+  return false;
+}
+
 }  // namespace cosmik::test

@@ -1,5 +1,5 @@
 cosmik_add_test(bench_test
-  SOURCES scenario_test.cpp episode_test.cpp estimator_view_test.cpp
+  SOURCES scenario_test.cpp episode_test.cpp estimator_feed_test.cpp
   LIBS cosmik_bench_lib fcl)
 add_subdirectory(simarm)
 add_subdirectory(human)

@@ -6,26 +6,30 @@
 #include <fcl/narrowphase/distance.h>
 #include <fcl/geometry/shape/capsule.h>
 #include <gtest/gtest.h>
-#include <yaml-cpp/yaml.h>
 
+#include "planner/model/data_dir.hpp"
 #include "planner/model/kinematics.hpp"
 #include "planner/mppi/mppi_config_yaml.hpp"
 
 namespace cosmik::bench {
 namespace {
 
-const model::RobotDescription& panda() {
-  static const model::RobotDescription robot = model::loadRobotDescription(model::defaultRobotYaml());
-  return robot;
+/// What the benchmark runs by default: the simulated arm's daemon config.
+const daemon::DaemonConfig& shippedConfig() {
+  static const daemon::DaemonConfig config = daemon::loadDaemonConfig(model::dataPath("daemon/cosmikd_sim.yaml"));
+  return config;
 }
+
+const model::RobotDescription& panda() { return shippedConfig().robot; }
 
 // Small and reproducible: fewer samples, and a fixed plan latency instead of the measured one.
 EpisodeOptions testOptions(const Scenario& s, mppi::Scoring scoring, std::uint64_t seed, const std::string& csv = "") {
   EpisodeOptions o;
-  mppi::applyConfigYaml(s.planner_overrides, s.name, o.planner);
-  o.planner.samples = 256;
-  o.planner.scoring = scoring;
-  o.planner.seed = seed;
+  o.daemon = shippedConfig();
+  mppi::applyConfigYaml(s.planner_overrides, o.daemon.planner);
+  o.daemon.planner.samples = 256;
+  o.daemon.planner.scoring = scoring;
+  o.daemon.planner.seed = seed;
   o.fixed_latency_s = 0.005;
   o.trajectory_csv = csv;
   return o;
@@ -43,7 +47,7 @@ fcl::Transform3d capsulePose(const Eigen::Vector3d& p0, const Eigen::Vector3d& p
 TEST(Episode, CosmikReachesTheGoalAroundACapsuleAndFclAgreesItNeverTouched) {
   const Scenario s = loadScenario("s2_capsule", panda());
   const std::string csv = ::testing::TempDir() + "s2_episode.csv";
-  const EpisodeResult r = runEpisode(s, panda(), testOptions(s, mppi::Scoring::kCat, 1, csv));
+  const EpisodeResult r = runEpisode(s, testOptions(s, mppi::Scoring::kCat, 1, csv));
   std::printf("s2 cosmik: success %d, dist %.2f cm, min clearance %.2f cm, %.2f s\n", r.success, r.dist_to_target_cm,
               r.min_dist_cm, r.episode_s);
   EXPECT_TRUE(r.success);
@@ -51,6 +55,7 @@ TEST(Episode, CosmikReachesTheGoalAroundACapsuleAndFclAgreesItNeverTouched) {
   EXPECT_LT(r.dist_to_target_cm, 2.5);
   EXPECT_GT(r.min_dist_cm, 0.0);
   EXPECT_FALSE(r.plan_ms.empty());
+  EXPECT_EQ(r.fault, "");
 
   // Independent re-check of the logged trajectory with FCL's capsule distance.
   std::ifstream in(csv);
@@ -66,7 +71,8 @@ TEST(Episode, CosmikReachesTheGoalAroundACapsuleAndFclAgreesItNeverTouched) {
     std::stringstream ss(line);
     std::string cell;
     std::vector<double> v;
-    while (std::getline(ss, cell, ',')) v.push_back(std::stod(cell));
+    // The numeric columns: time, q, v, tau, the TCP, both clearances and the goal index.
+    while (v.size() < 1 + 21 + 3 + 3 && std::getline(ss, cell, ',')) v.push_back(std::stod(cell));
     if (rows++ % 10) continue;  // every 10th plant step keeps the test quick
     Eigen::VectorXd q(7);
     for (int j = 0; j < 7; ++j) q[j] = v[1 + j];
@@ -93,7 +99,7 @@ TEST(Episode, CosmikReachesTheGoalAroundACapsuleAndFclAgreesItNeverTouched) {
 
 TEST(Episode, CosmikNeverTouchesTheBoxThatMakesScenarioSixInfeasible) {
   const Scenario s = loadScenario("s6_long_box", panda());
-  const EpisodeResult r = runEpisode(s, panda(), testOptions(s, mppi::Scoring::kCat, 3));
+  const EpisodeResult r = runEpisode(s, testOptions(s, mppi::Scoring::kCat, 3));
   std::printf("s6 cosmik: dist %.2f cm, min clearance %.2f cm\n", r.dist_to_target_cm, r.min_dist_cm);
   EXPECT_FALSE(r.success);
   EXPECT_FALSE(r.collided);
@@ -109,10 +115,10 @@ TEST(Episode, PredictionMovesTheArmOutOfTheWayOfAForearmComingDown) {
   EpisodeOptions o = testOptions(s, mppi::Scoring::kCat, 1);
   // K as cosmikd runs it: with 256 or 512 the arm stays clear too, but does not find its way back
   // to the goal within the episode.
-  o.planner.samples = 1000;
-  const EpisodeResult predicted = runEpisode(s, panda(), o);
-  o.estimator.prediction.lookahead_s = 0.0;
-  const EpisodeResult frozen = runEpisode(s, panda(), o);
+  o.daemon.planner.samples = 1000;
+  const EpisodeResult predicted = runEpisode(s, o);
+  o.daemon.human.prediction.lookahead_s = 0.0;
+  const EpisodeResult frozen = runEpisode(s, o);
   std::printf("s9 cosmik: prediction on min clearance %.2f cm (success %d), off %.2f cm\n", predicted.min_dist_cm,
               predicted.success, frozen.min_dist_cm);
   EXPECT_FALSE(predicted.collided);
@@ -120,16 +126,41 @@ TEST(Episode, PredictionMovesTheArmOutOfTheWayOfAForearmComingDown) {
   EXPECT_TRUE(frozen.collided);
 }
 
-TEST(Episode, FixedLatencyMakesAnEpisodeReproducible) {
-  const Scenario s = loadScenario("s1_free", panda());
+// With a fixed latency the simulated time owes nothing to the machine: the same seed gives the
+// same episode again, and at another rollout thread count.
+TEST(Episode, FixedLatencyMakesAnEpisodeReproducibleAtAnyThreadCount) {
+  const Scenario s = loadScenario("s2_capsule", panda());
   EpisodeOptions o = testOptions(s, mppi::Scoring::kVanilla, 7);
-  o.settle_s = 0.1;
-  const EpisodeResult a = runEpisode(s, panda(), o);
-  const EpisodeResult b = runEpisode(s, panda(), o);
-  EXPECT_EQ(a.dist_to_target_cm, b.dist_to_target_cm);
-  EXPECT_EQ(a.smoothness, b.smoothness);
-  EXPECT_EQ(a.episode_s, b.episode_s);
+  o.daemon.planner.threads = 2;
+  const EpisodeResult a = runEpisode(s, o);
+  const EpisodeResult b = runEpisode(s, o);
+  o.daemon.planner.threads = 1;
+  const EpisodeResult one = runEpisode(s, o);
+  for (const EpisodeResult* r : {&b, &one}) {
+    EXPECT_EQ(a.dist_to_target_cm, r->dist_to_target_cm);
+    EXPECT_EQ(a.min_dist_cm, r->min_dist_cm);
+    EXPECT_EQ(a.smoothness, r->smoothness);
+    EXPECT_EQ(a.episode_s, r->episode_s);
+    EXPECT_EQ(a.plan_ms.size(), r->plan_ms.size());
+  }
   EXPECT_TRUE(a.success);
+}
+
+// The daemon's torque loop runs the episode: the output of a planner that falls further behind
+// than the heartbeat timeout (each iteration's output arriving 150 ms after it began, against
+// 100 ms) is never followed, and the arm holds where it stands, as it would on the robot.
+TEST(Episode, APlannerLaterThanTheHeartbeatTimeoutNeverMovesTheArm) {
+  const Scenario s = loadScenario("s1_free", panda());
+  EpisodeOptions o = testOptions(s, mppi::Scoring::kCat, 1);
+  ASSERT_LT(o.daemon.torque_loop.heartbeat_timeout, std::chrono::milliseconds(150));
+  o.fixed_latency_s = 0.15;
+  const EpisodeResult r = runEpisode(s, o);
+  std::printf("s1 at 150 ms latency: success %d, %.1f cm from the goal after %.2f s\n", r.success, r.dist_to_target_cm,
+              r.episode_s);
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.goals_reached, 0);
+  EXPECT_GT(r.dist_to_target_cm, 65.0) << "the goal is 70 cm from the start";
+  EXPECT_EQ(r.fault, "");
 }
 
 }  // namespace

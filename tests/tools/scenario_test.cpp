@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "planner/mppi/mppi_config_yaml.hpp"
 #include "tools/bench/straight_line.hpp"
 
 namespace cosmik::bench {
@@ -69,40 +70,100 @@ TEST(Scenario, MovingCapsuleInterpolatesAndRestsAfterItsLastKeyframe) {
 
 TEST(Scenario, BadInputIsRejectedNamingTheKey) {
   const std::string head = "start_q_rad: [0, -0.78, 0, -2.35, 0, 1.57, 0.78]\n";
-  EXPECT_NE(errorOf(head).find("goals: missing"), std::string::npos);
+  const std::string goal = "goals: [{position_m: [0.4, 0, 0.3]}]\n";
+  EXPECT_NE(errorOf(head).find("goals: required"), std::string::npos);
   EXPECT_NE(errorOf(head + "goals: [{position_m: [0.4, 0.1]}]\n").find("goals[0].position_m: expected a list of 3"),
             std::string::npos);
   EXPECT_NE(errorOf(head + "goals: [{position_m: [0.4, 0.1, .nan]}]\n").find("goals[0].position_m[2]: must be finite"),
             std::string::npos);
-  EXPECT_NE(errorOf(head + "goals: [{position_m: [0.4, 0, 0.3]}]\nobstacles: [{sphere: {center_m: [0, 0, 0], radius_m: -1}}]\n")
-                .find("obstacles[0].sphere.radius_m: must be > 0"),
+  EXPECT_NE(errorOf(head + goal + "scene: {spheres: [{center_m: [0, 0, 0], radius_m: -1}]}\n")
+                .find("scene.spheres[0].radius_m: must be > 0"),
             std::string::npos);
-  EXPECT_NE(errorOf(head + "goals: [{position_m: [0.4, 0, 0.3]}]\ncolour: blue\n").find("colour: unknown key"),
+  EXPECT_NE(errorOf(head + goal + "scene: {boxes: [{center_m: [0, 0, 0], half_extents_m: [1, 1, 1], rpy_rad: [0, 0, 0]}]}\n")
+                .find("scene.boxes[0].rpy_rad: unknown key"),
             std::string::npos);
-  EXPECT_NE(errorOf("start_q_rad: [9, 0, 0, -1, 0, 1, 0]\ngoals: [{position_m: [0.4, 0, 0.3]}]\n")
-                .find("start_q_rad[0]: outside the joint limits"),
+  EXPECT_NE(errorOf(head + goal + "colour: blue\n").find("colour: unknown key"), std::string::npos);
+  EXPECT_NE(errorOf("start_q_rad: [9, 0, 0, -1, 0, 1, 0]\n" + goal).find("start_q_rad[0]: outside the joint limits"),
             std::string::npos);
-  EXPECT_NE(errorOf(head + "goals: [{position_m: [0.4, 0, 0.3]}]\nobstacles:\n  - capsule:\n      radius_m: 0.1\n"
-                           "      keyframes: [{t_s: 1, p0_m: [0,0,0], p1_m: [0,0,1]}, {t_s: 0.5, p0_m: [0,0,0], p1_m: [0,0,1]}]\n")
-                .find("keyframes[1].t_s: must increase"),
+  EXPECT_NE(errorOf(head + goal + "moving_capsules:\n  - radius_m: 0.1\n"
+                    "    keyframes: [{t_s: 1, p0_m: [0,0,0], p1_m: [0,0,1]}, {t_s: 0.5, p0_m: [0,0,0], p1_m: [0,0,1]}]\n")
+                .find("moving_capsules[0].keyframes[1].t_s: must increase"),
             std::string::npos);
-  EXPECT_NE(errorOf(head + "goals: [{position_m: [0.4, 0, 0.3]}]\nobstacles:\n  - capsule:\n      radius_m: 0.1\n"
-                           "      predictable: maybe\n      keyframes: [{t_s: 1, p0_m: [0,0,0], p1_m: [0,0,1]}]\n")
-                .find("capsule.predictable: expected true or false"),
+  EXPECT_NE(errorOf(head + goal + "moving_capsules:\n  - radius_m: 0.1\n"
+                    "    speed: 1\n    keyframes: [{t_s: 1, p0_m: [0,0,0], p1_m: [0,0,1]}]\n")
+                .find("moving_capsules[0].speed: unknown key"),
             std::string::npos);
-  EXPECT_NE(errorOf(head + "goals: [{position_m: [0.4, 0, 0.3]}]\nobstacles:\n"
-                           "  - capsule: {p0_m: [0,0,0], p1_m: [0,0,1], radius_m: 0.1, predictable: false}\n")
-                .find("capsule.predictable: only a capsule with keyframes moves"),
+  EXPECT_NE(errorOf(head + goal + "moving_capsules: [{radius_m: 0.1}]\n").find("moving_capsules[0].keyframes: required"),
             std::string::npos);
   EXPECT_NE(errorOf(head + "goals: [{position_m: [0.4, 0, 0.3], orientation_wxyz: [1e200, 0, 0, 0]}]\n")
-                .find("goals[0].orientation_wxyz: quaternion too large to normalise"),
+                .find("goals[0].orientation_wxyz: expected a unit quaternion [w, x, y, z]"),
             std::string::npos);
-  EXPECT_NE(errorOf("goals: [").find("YAML parse error"), std::string::npos);
+  EXPECT_NE(errorOf("goals: [").find("not valid YAML"), std::string::npos);
   try {
     loadScenario("no_such_scenario", panda());
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("s1_free"), std::string::npos) << "lists the known names: " << e.what();
+  }
+}
+
+TEST(Scenario, AKeyGivenTwiceIsRefusedWithItsFullPath) {
+  const std::string head = "start_q_rad: [0, -0.78, 0, -2.35, 0, 1.57, 0.78]\n";
+  const std::string goal = "goals: [{position_m: [0.4, 0, 0.3]}]\n";
+  EXPECT_NE(errorOf(head + goal + "episode_s: 5\nepisode_s: 6\n").find("bad_scenario.yaml: episode_s: given twice"),
+            std::string::npos);
+  EXPECT_NE(errorOf(head + "goals: [{position_m: [0.4, 0, 0.3], tolerance_m: 0.1, tolerance_m: 0.2}]\n")
+                .find("bad_scenario.yaml: goals[0].tolerance_m: given twice"),
+            std::string::npos);
+  EXPECT_NE(errorOf(head + goal + "scene: {capsules: [{p0_m: [0, 0, 0], p0_m: [1, 0, 0], p1_m: [0, 0, 1], radius_m: 0.1}]}\n")
+                .find("bad_scenario.yaml: scene.capsules[0].p0_m: given twice"),
+            std::string::npos);
+  EXPECT_NE(errorOf(head + goal +
+                    "moving_capsules:\n  - radius_m: 0.1\n    keyframes: [{t_s: 1, t_s: 2, p0_m: [0,0,0], p1_m: [0,0,1]}]\n")
+                .find("bad_scenario.yaml: moving_capsules[0].keyframes[0].t_s: given twice"),
+            std::string::npos);
+}
+
+// The scenario's `planner:` map and `--set` overrides go through the planner's settings table.
+TEST(Scenario, PlannerSettingsAreReadByKeyAndAKeyGivenTwiceIsRefused) {
+  const std::string head = "start_q_rad: [0, -0.78, 0, -2.35, 0, 1.57, 0.78]\ngoals: [{position_m: [0.4, 0, 0.3]}]\n";
+  const Scenario s = loadScenario(writeTemp("planner_scenario.yaml", head + "planner: {samples: 64, weights: {collision: 5}, "
+                                                                            "scoring: vanilla, seed: 7}\n"),
+                                  panda());
+  mppi::MppiConfig c;
+  mppi::applyConfigYaml(s.planner_overrides, c);
+  EXPECT_EQ(c.samples, 64);
+  EXPECT_EQ(c.weights.collision, 5.0);
+  EXPECT_EQ(c.scoring, mppi::Scoring::kVanilla);
+  EXPECT_EQ(c.seed, 7u);
+  mppi::applyConfigYaml(config::YamlMap::parseOverride("cat.tau_c=0.5", "--set"), c);
+  EXPECT_EQ(c.cat.tau_c, 0.5);
+
+  const auto plannerError = [&](const std::string& planner) {
+    try {
+      mppi::MppiConfig d;
+      mppi::applyConfigYaml(loadScenario(writeTemp("planner_scenario.yaml", head + planner), panda()).planner_overrides, d);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  EXPECT_NE(plannerError("planner: {samples: 64, samples: 128}\n").find("planner_scenario.yaml: planner.samples: given twice"),
+            std::string::npos);
+  EXPECT_NE(plannerError("planner: {weights: {collision: 5, collision: 6}}\n")
+                .find("planner_scenario.yaml: planner.weights.collision: given twice"),
+            std::string::npos);
+  EXPECT_NE(plannerError("planner: {weights: {colision: 5}}\n")
+                .find("planner_scenario.yaml: planner.weights.colision: unknown key"),
+            std::string::npos);
+  EXPECT_NE(plannerError("planner: {horizon: long}\n")
+                .find("planner_scenario.yaml: planner.horizon: expected a whole number, got 'long'"),
+            std::string::npos);
+  try {
+    mppi::applyConfigYaml(config::YamlMap::parseOverride("weights.control=much", "--set"), c);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()), "--set: weights.control: expected a number, got 'much'");
   }
 }
 

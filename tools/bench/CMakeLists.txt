@@ -1,6 +1,6 @@
 add_library(cosmik_bench_lib STATIC
   episode.cpp
-  estimator_view.cpp
+  estimator_feed.cpp
   inverse_kinematics.cpp
   planner_timing.cpp
   report.cpp
@@ -10,7 +10,7 @@ add_library(cosmik_bench_lib STATIC
 target_include_directories(cosmik_bench_lib PUBLIC ${CMAKE_SOURCE_DIR})
 # cosmik_daemon: the planner sees moving people through the daemon's own motion fit.
 target_link_libraries(cosmik_bench_lib PUBLIC cosmik_daemon cosmik_mppi cosmik_control cosmik_model cosmik_geometry cosmik_sim
-  yaml-cpp nlohmann_json::nlohmann_json)
+  cosmik_yaml_map nlohmann_json::nlohmann_json)
 
 add_executable(cosmik-bench main.cpp)
 target_link_libraries(cosmik-bench PRIVATE cosmik_bench_lib CLI11::CLI11)

@@ -5,30 +5,66 @@
 #include <fstream>
 #include <iomanip>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 
-#include "planner/mppi/mppi_planner.hpp"
+#include "daemon/planner_loop/planner_loop.hpp"
+#include "daemon/torque_loop/torque_loop.hpp"
+#include "drivers/sim/sim_arm_io.hpp"
 #include "planner/mppi/clearance_probe.hpp"
 
 namespace cosmik::bench {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-constexpr double kPlantDt = 0.001;
+/// The controller's clock starts at 1 s: a time of 0 marks "never received" in the input frames.
+constexpr std::int64_t kT0Ns = 1'000'000'000;
 
-/// A plan that holds q with zero velocity: what the follower runs before the first plan.
-control::Plan holdPlan(const Eigen::VectorXd& q, double t_s, double dt_s, int stages) {
-  control::Plan p;
-  p.t_start_s = t_s;
-  p.dt_s = dt_s;
-  p.dof = static_cast<int>(q.size());
-  p.stages = stages;
-  for (int j = 0; j < p.dof; ++j) p.q0_rad[j] = q[j];
-  return p;
+std::array<double, 3> arr(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+/// The scenario's static obstacles as a scene_t would bring them.
+daemon::SceneFrame sceneFrame(const Scenario& s, std::int64_t receive_ns) {
+  const mppi::Scene& scene = s.static_scene;
+  if (scene.capsules.size() > daemon::kMaxSceneCapsules || scene.spheres.size() > daemon::kMaxSceneSpheres ||
+      scene.boxes.size() > daemon::kMaxSceneBoxes)
+    throw std::invalid_argument(s.source_path + ": scene: more obstacles than a scene holds (" +
+                                std::to_string(daemon::kMaxSceneCapsules) + " capsules, " +
+                                std::to_string(daemon::kMaxSceneSpheres) + " spheres, " +
+                                std::to_string(daemon::kMaxSceneBoxes) + " boxes)");
+  daemon::SceneFrame f;
+  f.sequence = 1;
+  f.receive_ns = receive_ns;
+  f.n_capsules = static_cast<int>(scene.capsules.size());
+  f.n_spheres = static_cast<int>(scene.spheres.size());
+  f.n_boxes = static_cast<int>(scene.boxes.size());
+  for (std::size_t i = 0; i < scene.capsules.size(); ++i)
+    f.capsules[i] = {arr(scene.capsules[i].p0), arr(scene.capsules[i].p1), scene.capsules[i].radius, 0};
+  for (std::size_t i = 0; i < scene.spheres.size(); ++i) f.spheres[i] = {arr(scene.spheres[i].center), scene.spheres[i].radius};
+  for (std::size_t i = 0; i < scene.boxes.size(); ++i) {
+    const geometry::Box& b = scene.boxes[i];
+    const Eigen::Quaterniond q(b.X_frame_box.linear());
+    f.boxes[i] = {arr(b.X_frame_box.translation()), {q.w(), q.x(), q.y(), q.z()}, arr(b.half_extents)};
+  }
+  return f;
 }
 
-mppi::Goal toPlannerGoal(const ScenarioGoal& g) { return {g.p_world_tcp, g.R_world_tcp}; }
+/// Goal `index` as a goal_t would bring it; its id is index + 1.
+daemon::GoalFrame goalFrame(const Scenario& s, std::size_t index, std::int64_t receive_ns) {
+  const ScenarioGoal& g = s.goals[index];
+  if (!g.R_world_tcp)
+    throw std::invalid_argument(s.source_path + ": goals[" + std::to_string(index) +
+                                "]: needs an orientation (cosmikd's goals are TCP poses)");
+  daemon::GoalFrame f;
+  f.goal_id = static_cast<std::int64_t>(index) + 1;
+  f.receive_ns = receive_ns;
+  f.p_world_tcp_m = arr(g.p_world_tcp);
+  const Eigen::Quaterniond& q = *g.R_world_tcp;
+  f.quat_world_tcp_wxyz = {q.w(), q.x(), q.y(), q.z()};
+  f.position_tolerance_m = g.tolerance_m;
+  f.orientation_tolerance_rad = g.tolerance_rad;
+  return f;
+}
 
 struct GoalError {
   double position_m = 0.0;
@@ -36,140 +72,166 @@ struct GoalError {
 };
 
 GoalError goalError(const Eigen::Isometry3d& X_world_tcp, const ScenarioGoal& g) {
-  GoalError e;
-  e.position_m = (X_world_tcp.translation() - g.p_world_tcp).norm();
-  if (g.R_world_tcp)
-    e.rotation_rad = Eigen::AngleAxisd(g.R_world_tcp->toRotationMatrix().transpose() * X_world_tcp.linear()).angle();
-  return e;
+  return {(X_world_tcp.translation() - g.p_world_tcp).norm(),
+          Eigen::AngleAxisd(g.R_world_tcp->toRotationMatrix().transpose() * X_world_tcp.linear()).angle()};
 }
 
-bool within(const GoalError& e, const ScenarioGoal& g) {
-  return e.position_m <= g.tolerance_m && (!g.R_world_tcp || e.rotation_rad <= g.tolerance_rad);
-}
+/// One planner iteration's output on its way to the torque loop.
+struct InFlight {
+  bool pending = false;            ///< an iteration's output is on its way
+  bool has_command = false;        ///< the iteration made a new command
+  daemon::PlannerCommand command;
+  std::int64_t beat_ns = 0;        ///< the heartbeat it beat
+  std::int64_t arrives_ns = 0;
+};
+
+class TrajectoryCsv {
+ public:
+  TrajectoryCsv(const std::string& path, int dof) : dof_(dof) {
+    if (path.empty()) return;
+    out_.open(path);
+    if (!out_) throw std::runtime_error("cannot write " + path);
+    out_ << "t_s";
+    for (const char* f : {"q", "v", "tau"})
+      for (int j = 0; j < dof; ++j) out_ << ',' << f << j + 1;
+    out_ << ",tcp_x,tcp_y,tcp_z,min_clearance_m,min_self_clearance_m,goal_index,mode\n";
+    out_ << std::setprecision(9);
+  }
+  void row(double t_s, const sim::MujocoArm& plant, const Eigen::Vector3d& p_tcp, const mppi::Clearance& c,
+           std::size_t goal_index, daemon::LoopMode mode) {
+    if (!out_.is_open()) return;
+    out_ << t_s;
+    for (int j = 0; j < dof_; ++j) out_ << ',' << plant.q()[j];
+    for (int j = 0; j < dof_; ++j) out_ << ',' << plant.v()[j];
+    for (int j = 0; j < dof_; ++j) out_ << ',' << plant.appliedTorque()[j];
+    out_ << ',' << p_tcp.x() << ',' << p_tcp.y() << ',' << p_tcp.z() << ',' << c.scene_m << ',' << c.self_m << ','
+         << goal_index << ',' << daemon::toString(mode) << '\n';
+  }
+
+ private:
+  int dof_;
+  std::ofstream out_;
+};
 
 }  // namespace
 
-EpisodeResult runEpisode(const Scenario& scenario, const model::RobotDescription& robot,
-                         const EpisodeOptions& options) {
+EpisodeResult runEpisode(const Scenario& scenario, const EpisodeOptions& options) {
   const auto wall_start = Clock::now();
-  const int n = robot.model.dof();
+  daemon::DaemonConfig config = options.daemon;  // the planner loop keeps a reference to it
+  if (options.fixed_latency_s) config.sample_budget.min_samples = config.planner.samples;
+  const model::RobotDescription& robot = config.robot;
+  const std::int64_t period_ns = config.torque_loop.period.count();
+  const auto plan_period_ns = static_cast<std::int64_t>(std::llround(config.planner.dt_s * 1e9));
   sim::MujocoArm plant(robot.urdf_path, robot.model, options.plant);
-  mppi::MppiPlanner planner(robot, options.planner);
-  control::PlanFollower follower(robot.model, options.gains);
-  mppi::ClearanceProbe probe(robot);
-
-  std::ofstream csv;
-  if (!options.trajectory_csv.empty()) {
-    csv.open(options.trajectory_csv);
-    if (!csv) throw std::runtime_error("cannot write " + options.trajectory_csv);
-    csv << "t_s";
-    for (const char* f : {"q", "v", "tau"})
-      for (int j = 0; j < n; ++j) csv << ',' << f << j + 1;
-    csv << ",tcp_x,tcp_y,tcp_z,min_clearance_m,min_self_clearance_m,goal_index\n";
-    csv << std::setprecision(9);
-  }
-
+  if (std::llround(plant.timestep_s() * 1e9) != period_ns)
+    throw std::invalid_argument("plant timestep " + std::to_string(plant.timestep_s()) +
+                                " s differs from the torque loop's period");
   plant.reset(scenario.start_q_rad);
-  planner.reset();
-  planner.setJointReference(scenario.start_q_rad);
-  std::size_t goal_index = 0;
-  planner.setGoal(toPlannerGoal(scenario.goals[goal_index]));
+  sim::SimArmIo arm(plant);
 
-  const double period = options.planner.dt_s;
-  control::Plan active = holdPlan(scenario.start_q_rad, 0.0, period, options.planner.horizon);
-  std::optional<control::Plan> pending;
-  double pending_at_s = 0.0;
-  double next_plan_s = 0.0;
+  // The planner's and the torque loop's ends of the link: the episode carries each iteration's
+  // output across after its latency, and the measured state back at once.
+  auto planner_end = std::make_unique<daemon::PlannerLink>();
+  auto loop_end = std::make_unique<daemon::PlannerLink>();
+  auto humans = std::make_unique<rt::TripleBuffer<daemon::HumanFrame>>();
+  auto scenes = std::make_unique<rt::TripleBuffer<daemon::SceneFrame>>();
+  auto goals = std::make_unique<rt::TripleBuffer<daemon::GoalFrame>>();
+  auto reports = std::make_unique<rt::TripleBuffer<daemon::PlanReport>>();
+  auto telemetry = std::make_unique<daemon::TelemetryRing>();
+  daemon::TorqueLoop loop(robot.model, config.gains, config.torque_loop, {arm, *loop_end, *telemetry});
+  daemon::PlannerLoop planner(config, {*planner_end, *humans, *scenes, *goals, *reports});
+  EstimatorFeed estimator(scenario, options.estimator, kT0Ns);
+  mppi::ClearanceProbe probe(robot);
+  TrajectoryCsv csv(options.trajectory_csv, robot.model.dof());
+
+  scenes->writeFromWriter(sceneFrame(scenario, kT0Ns));
+  std::size_t goal_index = 0;
+  goals->writeFromWriter(goalFrame(scenario, goal_index, kT0Ns));
 
   EpisodeResult r;
   r.goals_total = static_cast<int>(scenario.goals.size());
   double min_scene = std::numeric_limits<double>::infinity();
   double min_self = std::numeric_limits<double>::infinity();
-  Eigen::VectorXd tau_prev = Eigen::VectorXd::Zero(n);
-  bool have_prev = false;
-  double settled_since = -1.0;
-  GoalError err;
-  const long steps = std::lround(scenario.episode_s / kPlantDt);
-  mppi::JointState x;
-  mppi::Scene scene = scenario.sceneAt(0.0);  // the truth; re-evaluated per step only when obstacles move
-  EstimatorView seen(scenario, options.estimator);
+  Eigen::VectorXd tau_prev = Eigen::VectorXd::Zero(robot.model.dof());
+  bool all_reached = false;
+  InFlight in_flight;
+  std::int64_t next_plan_ns = kT0Ns;
+  daemon::TelemetrySample sample;
+  mppi::Scene truth = scenario.sceneAt(0.0);  // re-evaluated per step only when obstacles move
+  const long steps = std::lround(scenario.episode_s * 1e9 / static_cast<double>(period_ns));
   long i = 0;
-  for (; i < steps; ++i) {
-    const double t = i * kPlantDt;
-    if (pending && t + 1e-9 >= pending_at_s) {
-      active = *pending;
-      pending.reset();
+  for (; i < steps && !all_reached; ++i) {
+    const std::int64_t t_ns = kT0Ns + i * period_ns;
+    if (const daemon::HumanFrame* h = estimator.arrivedBy(t_ns)) humans->writeFromWriter(*h);
+    if (in_flight.pending && t_ns >= in_flight.arrives_ns) {
+      if (in_flight.has_command) loop_end->commands.writeFromWriter(in_flight.command);
+      loop_end->heartbeat.beatFromPlanner(in_flight.beat_ns);
+      in_flight.pending = false;
     }
-    // The planner starts its next step only once the previous plan is out (one planner thread).
-    if (!pending && t + 1e-9 >= next_plan_s) {
-      const control::StartState start = control::chooseStartState(active, t, plant.q(), plant.v(), options.replan);
-      x.t_s = t;
-      x.q_rad = start.q_rad;
-      x.v_rad_s = start.v_rad_s;
-      r.replans_from_measured += start.from_reference ? 0 : 1;
-      if (const std::string e = planner.setScene(seen.sceneAt(t)); !e.empty())
-        throw std::runtime_error(scenario.name + ": " + e);
-      const auto t0 = Clock::now();
-      const control::Plan& plan = planner.optimize(x);
-      const double compute_s = std::chrono::duration<double>(Clock::now() - t0).count();
-      r.plan_ms.push_back(compute_s * 1e3);
-      pending = plan;
-      // The plan reaches the torque loop on the first plant tick after it is ready.
-      const double latency_s = options.fixed_latency_s.value_or(compute_s);
-      pending_at_s = t + std::max(1.0, std::ceil(latency_s / kPlantDt - 1e-9)) * kPlantDt;
-      next_plan_s = std::max(next_plan_s + period, pending_at_s);
-    }
-    const Eigen::VectorXd q = plant.q();
-    const Eigen::VectorXd v = plant.v();
-    const control::FollowerOutput& out = follower.compute(active, t, q, v);
-    if (have_prev) r.smoothness += (out.tau_Nm - tau_prev).squaredNorm();
-    tau_prev = out.tau_Nm;
-    have_prev = true;
-    plant.step(out.tau_Nm);
 
-    const double t_next = (i + 1) * kPlantDt;
-    if (scenario.hasMovingObstacles()) scene = scenario.sceneAt(t_next);
-    const mppi::Clearance c = probe.evaluate(plant.q(), scene);
-    min_scene = std::min(min_scene, c.scene_m);
-    min_self = std::min(min_self, c.self_m);
-    err = goalError(probe.X_world_tcp(), scenario.goals[goal_index]);
-    if (csv) {
-      csv << t_next;
-      for (int j = 0; j < n; ++j) csv << ',' << plant.q()[j];
-      for (int j = 0; j < n; ++j) csv << ',' << plant.v()[j];
-      for (int j = 0; j < n; ++j) csv << ',' << out.tau_Nm[j];
-      const Eigen::Vector3d p = probe.X_world_tcp().translation();
-      csv << ',' << p.x() << ',' << p.y() << ',' << p.z() << ',' << c.scene_m << ',' << c.self_m << ','
-          << goal_index << '\n';
+    loop.cycle(t_ns);
+    while (telemetry->tryPop(sample)) {
     }
-    if (within(err, scenario.goals[goal_index]) &&
-        (goal_index + 1 < scenario.goals.size() || plant.v().norm() < options.settle_speed_rad_s)) {
-      if (goal_index + 1 < scenario.goals.size()) {
+    if (const daemon::RobotStateSample* s = loop_end->states.tryReadFromReader()) planner_end->states.writeFromWriter(*s);
+
+    // The planner thread: an iteration every planning period, the next only once the previous
+    // one's output is out.
+    if (!in_flight.pending && t_ns >= next_plan_ns) {
+      const auto t0 = Clock::now();
+      planner.iterate(t_ns);
+      const double compute_s = std::chrono::duration<double>(Clock::now() - t0).count();
+      const daemon::PlanReport& report = reports->readFromReader();
+      if (report.planned) r.plan_ms.push_back(compute_s * 1e3);
+      r.contact_brakes = report.contact_brakes;
+      in_flight.pending = true;
+      const daemon::PlannerCommand* command = planner_end->commands.tryReadFromReader();
+      in_flight.has_command = command != nullptr;
+      if (command != nullptr) in_flight.command = *command;
+      in_flight.beat_ns = planner_end->heartbeat.lastBeatNs();
+      const double latency_periods = options.fixed_latency_s.value_or(compute_s) * 1e9 / static_cast<double>(period_ns);
+      in_flight.arrives_ns = t_ns + std::max(1L, static_cast<long>(std::ceil(latency_periods - 1e-9))) * period_ns;
+      next_plan_ns = std::max(next_plan_ns + plan_period_ns, in_flight.arrives_ns);
+      // The operator's side: the next goal once the daemon reports this one reached.
+      if (report.goal_state == daemon::GoalState::kReached &&
+          report.goal_id == static_cast<std::int64_t>(goal_index) + 1) {
         ++r.goals_reached;
-        ++goal_index;
-        planner.setGoal(toPlannerGoal(scenario.goals[goal_index]));
-        settled_since = -1.0;
-      } else {
-        if (settled_since < 0.0) settled_since = t_next;
-        if (t_next - settled_since >= options.settle_s) {
-          ++i;
-          break;
+        if (goal_index + 1 < scenario.goals.size()) {
+          ++goal_index;
+          goals->writeFromWriter(goalFrame(scenario, goal_index, t_ns));
+        } else {
+          all_reached = true;
         }
       }
-    } else if (goal_index + 1 == scenario.goals.size()) {
-      settled_since = -1.0;
+    }
+
+    // The truth after this cycle's plant step.
+    const double t_after_s = static_cast<double>(i + 1) * static_cast<double>(period_ns) * 1e-9;
+    if (scenario.hasMovingObstacles()) truth = scenario.sceneAt(t_after_s);
+    const mppi::Clearance c = probe.evaluate(plant.q(), truth);
+    min_scene = std::min(min_scene, c.scene_m);
+    min_self = std::min(min_self, c.self_m);
+    r.smoothness += (plant.appliedTorque() - tau_prev).squaredNorm();
+    tau_prev = plant.appliedTorque();
+    csv.row(t_after_s, plant, probe.X_world_tcp().translation(), c, goal_index, loop.modeFromAnyThread());
+    if (loop.faultReasonFromAnyThread() != daemon::FaultReason::kNone) {
+      r.fault = daemon::toString(loop.faultReasonFromAnyThread());
+      ++i;
+      break;
     }
   }
-  if (goal_index + 1 == scenario.goals.size() && within(err, scenario.goals[goal_index])) ++r.goals_reached;
+  const GoalError err = goalError(probe.X_world_tcp(), scenario.goals[goal_index]);
+  const ScenarioGoal& last = scenario.goals[goal_index];
   r.collided = min_scene < 0.0;
   r.self_collided = min_self < 0.0;
   r.min_dist_cm = std::isfinite(min_scene) ? min_scene * 100.0 : std::numeric_limits<double>::quiet_NaN();
   r.min_self_dist_cm = min_self * 100.0;
   r.dist_to_target_cm = err.position_m * 100.0;
   r.orientation_error_rad = err.rotation_rad;
-  r.success = r.goals_reached == r.goals_total && !r.collided && !r.self_collided;
-  r.episode_s = i * kPlantDt;
+  r.success = all_reached && err.position_m <= last.tolerance_m && err.rotation_rad <= last.tolerance_rad &&
+              !r.collided && !r.self_collided && r.fault.empty();
+  r.episode_s = static_cast<double>(i) * static_cast<double>(period_ns) * 1e-9;
   r.torque_clamps = static_cast<int>(plant.clampCount());
+  r.loop_stops = sample.counters.stale_plans + sample.counters.heartbeat_losses;
   r.wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
   return r;
 }

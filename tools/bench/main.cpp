@@ -1,5 +1,5 @@
-// cosmik-bench: the Table-I simulation benchmark (closed loop against the MuJoCo plant), a
-// planner-only timing mode and a planner-only scaling sweep. See README.md "Benchmark".
+// cosmik-bench: the Table-I simulation benchmark (cosmikd's torque and planner loops in closed loop
+// against the MuJoCo plant), a planner-only timing mode and a planner-only scaling sweep. See README.md "Benchmark".
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -11,8 +11,8 @@
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
-#include <yaml-cpp/yaml.h>
 
+#include "daemon/config/daemon_config.hpp"
 #include "planner/model/data_dir.hpp"
 #include "planner/model/robot_description.hpp"
 #include "planner/mppi/mppi_config_yaml.hpp"
@@ -42,6 +42,7 @@ struct Options {
   std::string json_out;
   std::string trajectory_dir;
   std::string robot_yaml;
+  std::string daemon_config;          ///< empty: the shipped daemon/cosmikd_sim.yaml
   bool planner_only = false;
   int samples = -1, horizon = -1, threads = -1;
   int steps = -1;   ///< -1: 300 planner-only, grid.steps per configuration in a sweep
@@ -51,24 +52,21 @@ struct Options {
   bench::SweepGrid grid;
   bool quiet = false;
   double latency_ms = -1.0;           ///< fixed plan latency instead of the measured one
-  bench::EstimatorModel estimator;    ///< how the planner sees moving capsules
-  std::string prediction = "on";      ///< on | off: moving capsules planned along their fitted motion
+  bench::EstimatorModel estimator;    ///< how the estimator shows the moving capsules
+  std::string prediction = "on";      ///< on | off: moving capsules planned along their fitted motion (human.prediction)
   double estimator_latency_ms = 30.0;
   std::vector<std::string> settings;  ///< KEY=VALUE planner overrides applied last
 };
 
-mppi::MppiConfig configFor(const bench::Scenario& s, const Options& o, mppi::Scoring scoring, std::uint64_t seed) {
-  mppi::MppiConfig c;
-  mppi::applyConfigYaml(s.planner_overrides, s.source_path + ": planner", c);
+/// The daemon's planner settings with the scenario's overrides, the method, the seed and the
+/// command line's settings on top.
+mppi::MppiConfig configFor(const bench::Scenario& s, const Options& o, const mppi::MppiConfig& daemon_planner,
+                           mppi::Scoring scoring, std::uint64_t seed) {
+  mppi::MppiConfig c = daemon_planner;
+  mppi::applyConfigYaml(s.planner_overrides, c);
   c.scoring = scoring;
   c.seed = seed;
-  for (const std::string& kv : o.settings) {
-    const auto eq = kv.find('=');
-    if (eq == std::string::npos) throw std::invalid_argument("--set " + kv + ": expected KEY=VALUE");
-    YAML::Node n;
-    n[kv.substr(0, eq)] = YAML::Load(kv.substr(eq + 1));
-    mppi::applyConfigYaml(n, "--set", c);
-  }
+  for (const std::string& kv : o.settings) mppi::applyConfigYaml(config::YamlMap::parseOverride(kv, "--set"), c);
   if (o.samples > 0) c.samples = o.samples;
   if (o.horizon > 0) c.horizon = o.horizon;
   if (o.threads > 0) c.threads = o.threads;
@@ -119,13 +117,14 @@ void writeSceneJson(const bench::Scenario& s, const model::RobotDescription& rob
 
 /// Times planning steps on the scenario's scene at t = 0; with more than one thread also a
 /// single-thread planner in the same loop, for the speed-up.
-int runPlannerOnly(const Options& o, const model::RobotDescription& robot) {
+int runPlannerOnly(const Options& o, const daemon::DaemonConfig& daemon) {
+  const model::RobotDescription& robot = daemon.robot;
   const bench::Scenario s = bench::loadScenario(o.scenarios.front(), robot);
   const int steps = o.steps > 0 ? o.steps : 300;
   const int warmup = o.warmup >= 0 ? o.warmup : 10;
   nlohmann::json all = nlohmann::json::array();
   for (const mppi::Scoring scoring : methods(o.method)) {
-    const mppi::MppiConfig cfg = configFor(s, o, scoring, o.seed);
+    const mppi::MppiConfig cfg = configFor(s, o, daemon.planner, scoring, o.seed);
     std::vector<int> thread_counts{cfg.threads};
     if (cfg.threads > 1) thread_counts.push_back(1);
     const bench::PlannerTiming timing = bench::timePlannerSteps(s, robot, cfg, thread_counts, steps, warmup);
@@ -187,7 +186,8 @@ int plotSweep(const fs::path& json, const fs::path& png) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
-int runSweep(const Options& o, const model::RobotDescription& robot) {
+int runSweep(const Options& o, const daemon::DaemonConfig& daemon) {
+  const model::RobotDescription& robot = daemon.robot;
   const std::vector<mppi::Scoring> scorings = methods(o.method);
   if (scorings.size() != 1) throw std::invalid_argument("--sweep: one --method at a time (cosmik or vanilla)");
   bench::SweepGrid grid = o.grid;
@@ -197,7 +197,7 @@ int runSweep(const Options& o, const model::RobotDescription& robot) {
   grid.warmup = o.warmup >= 0 ? o.warmup : grid.warmup;
   if (!o.sweep_out.empty()) fs::create_directories(o.sweep_out);
   const bench::SweepResult r = bench::runSweep(
-      grid, robot, [&](const bench::Scenario& s) { return configFor(s, o, scorings.front(), o.seed); },
+      grid, robot, [&](const bench::Scenario& s) { return configFor(s, o, daemon.planner, scorings.front(), o.seed); },
       o.quiet ? nullptr : stderr);
   const std::string table = bench::formatSweepTable(r);
   std::printf("%s", table.c_str());
@@ -219,7 +219,8 @@ int runSweep(const Options& o, const model::RobotDescription& robot) {
   return 0;
 }
 
-int runClosedLoop(const Options& o, const model::RobotDescription& robot) {
+int runClosedLoop(const Options& o, const daemon::DaemonConfig& daemon) {
+  const model::RobotDescription& robot = daemon.robot;
   std::vector<std::string> names = o.scenarios;
   if (names.size() == 1 && names.front() == "all") names = bench::shippedScenarioNames();
   std::vector<bench::RunRecord> runs;
@@ -240,23 +241,25 @@ int runClosedLoop(const Options& o, const model::RobotDescription& robot) {
       for (int k = 0; k < o.trials; ++k) {
         const std::uint64_t seed = o.seed + static_cast<std::uint64_t>(k);
         bench::EpisodeOptions eo;
-        eo.planner = configFor(s, o, scoring, seed);
-        run.config = eo.planner;
+        eo.daemon = daemon;
+        eo.daemon.planner = configFor(s, o, daemon.planner, scoring, seed);
+        if (o.prediction == "off") eo.daemon.human.prediction.lookahead_s = 0.0;
+        run.config = eo.daemon.planner;
         if (o.latency_ms >= 0.0) eo.fixed_latency_s = o.latency_ms * 1e-3;
         eo.estimator = o.estimator;
         eo.estimator.latency_s = o.estimator_latency_ms * 1e-3;
-        if (o.prediction == "off") eo.estimator.prediction.lookahead_s = 0.0;
         if (!o.trajectory_dir.empty()) {
           const std::string stem = s.name + "_" + run.method + "_seed" + std::to_string(seed);
           eo.trajectory_csv = (fs::path(o.trajectory_dir) / (stem + ".csv")).string();
-          writeSceneJson(s, robot, s.episode_s, eo.planner.dt_s, fs::path(o.trajectory_dir) / (stem + "_scene.json"));
+          writeSceneJson(s, robot, s.episode_s, eo.daemon.planner.dt_s, fs::path(o.trajectory_dir) / (stem + "_scene.json"));
         }
-        const bench::EpisodeResult r = bench::runEpisode(s, robot, eo);
+        const bench::EpisodeResult r = bench::runEpisode(s, eo);
         if (!o.quiet)
-          std::fprintf(stderr, "  %-7s seed %-3llu %s  dist %.2f cm  rot %.3f rad  min clearance %.2f cm  %.2f s sim  plan p50 %.2f ms\n",
+          std::fprintf(stderr, "  %-7s seed %-3llu %s  dist %.2f cm  rot %.3f rad  min clearance %.2f cm  %.2f s sim  plan p50 %.2f ms%s%s\n",
                        run.method.c_str(), static_cast<unsigned long long>(seed),
-                       r.success ? "success" : (r.collided || r.self_collided ? "COLLIDED" : "missed "),
-                       r.dist_to_target_cm, r.orientation_error_rad, r.min_dist_cm, r.episode_s, bench::percentiles(r.plan_ms).p50);
+                       r.success ? "success" : (r.collided || r.self_collided ? "COLLIDED" : (r.fault.empty() ? "missed " : "FAULT  ")),
+                       r.dist_to_target_cm, r.orientation_error_rad, r.min_dist_cm, r.episode_s, bench::percentiles(r.plan_ms).p50,
+                       r.fault.empty() ? "" : "  fault: ", r.fault.c_str());
         run.seeds.push_back(seed);
         run.trials.push_back(r);
       }
@@ -287,7 +290,10 @@ int main(int argc, char** argv) {
   app.add_option("--seed", o.seed, "First seed")->capture_default_str();
   app.add_option("--json", o.json_out, "Write the results as JSON to this file");
   app.add_option("--trajectory", o.trajectory_dir, "Write per-trial CSV (plant rate) and resolved scene JSON here");
-  app.add_option("--robot", o.robot_yaml, "Robot description YAML (default: the shipped Panda)");
+  app.add_option("--config", o.daemon_config,
+                 "cosmikd config whose control path runs (robot, torque loop, gains, planner, human and goal "
+                 "policies; default: the shipped daemon/cosmikd_sim.yaml)");
+  app.add_option("--robot", o.robot_yaml, "Robot description YAML instead of the config's robot");
   auto* planner_only =
       app.add_flag("--planner-only", o.planner_only, "Time planning steps on the scenario's fixed scene, no plant");
   auto* samples = app.add_option("--samples", o.samples, "Override K (rollouts)")->check(CLI::Range(2, 100000));
@@ -330,12 +336,16 @@ int main(int argc, char** argv) {
   app.add_flag("--quiet", o.quiet, "No per-trial progress on stderr");
   CLI11_PARSE(app, argc, argv);
   try {
-    const std::string robot_yaml = o.robot_yaml.empty() ? model::defaultRobotYaml() : o.robot_yaml;
-    const model::RobotDescription robot = model::loadRobotDescription(robot_yaml);
-    if (o.sweep) return runSweep(o, robot);
+    daemon::DaemonConfig daemon =
+        daemon::loadDaemonConfig(o.daemon_config.empty() ? model::dataPath("daemon/cosmikd_sim.yaml") : o.daemon_config);
+    if (!o.robot_yaml.empty()) {
+      daemon.robot = model::loadRobotDescription(o.robot_yaml);
+      daemon.robot_yaml = o.robot_yaml;
+    }
+    if (o.sweep) return runSweep(o, daemon);
     if (o.scenarios.empty()) o.scenarios = {"s1_free"};
-    if (o.planner_only) return runPlannerOnly(o, robot);
-    return runClosedLoop(o, robot);
+    if (o.planner_only) return runPlannerOnly(o, daemon);
+    return runClosedLoop(o, daemon);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "cosmik-bench: %s\n", e.what());
     return 2;

@@ -1,6 +1,7 @@
 #include "tools/bench/planner_timing.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <memory>
 #include <stdexcept>
 
@@ -23,7 +24,7 @@ PlannerTiming timePlannerSteps(const Scenario& scenario, const model::RobotDescr
   std::vector<std::vector<double>> ms(planners.size());
   for (auto& m : ms) m.reserve(static_cast<std::size_t>(steps));
   std::vector<mppi::JointState> x(planners.size(),
-                                  {0.0, scenario.start_q_rad, Eigen::VectorXd::Zero(robot.model.dof())});
+                                  {0, scenario.start_q_rad, Eigen::VectorXd::Zero(robot.model.dof())});
   double exact_sum = 0.0;
   for (int i = 0; i < steps + warmup; ++i) {
     for (std::size_t p = 0; p < planners.size(); ++p) {
@@ -32,7 +33,7 @@ PlannerTiming timePlannerSteps(const Scenario& scenario, const model::RobotDescr
       const double dt = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
       if (i >= warmup) ms[p].push_back(dt);
       if (i >= warmup && p == 0) exact_sum += planners[p]->stats().exact_pair_fraction;
-      x[p].t_s += config.dt_s;
+      x[p].t_ns += std::llround(config.dt_s * 1e9);
     }
   }
   PlannerTiming t;

@@ -126,7 +126,10 @@ nlohmann::json toJson(const RunRecord& run) {
                       {"plan_ms_p99", p.p99},
                       {"episode_s", t.episode_s},
                       {"wall_s", t.wall_s},
-                      {"torque_clamps", t.torque_clamps}});
+                      {"torque_clamps", t.torque_clamps},
+                      {"fault", t.fault},
+                      {"contact_brakes", t.contact_brakes},
+                      {"loop_stops", t.loop_stops}});
   }
   const Aggregate a = aggregate(run);
   return {{"scenario", run.scenario},

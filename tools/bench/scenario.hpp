@@ -1,13 +1,14 @@
 #pragma once
 // A benchmark scenario (YAML, documented in README.md "Scenario files"): start configuration,
-// goal sequence, obstacles (static or keyframed), episode length and planner overrides.
+// goal sequence, obstacles (a static scene in the daemon's format plus keyframed capsules),
+// episode length and planner overrides.
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <Eigen/Geometry>
-#include <yaml-cpp/yaml.h>
 
+#include "planner/config/yaml_map.hpp"
 #include "planner/model/robot_description.hpp"
 #include "planner/mppi/scene.hpp"
 
@@ -30,8 +31,6 @@ struct MovingCapsule {
   std::string name;
   double radius_m = 0.0;
   std::vector<Keyframe> keyframes;  ///< strictly increasing t_s
-  /// false: a surprise, planned as frozen where last seen even with prediction on.
-  bool predictable = true;
 
   [[nodiscard]] geometry::Capsule at(double t_s) const;
 };
@@ -45,7 +44,8 @@ struct Scenario {
   double episode_s = 10.0;
   mppi::Scene static_scene;
   std::vector<MovingCapsule> moving_capsules;
-  YAML::Node planner_overrides;     ///< applied on top of the defaults (mppi_config_yaml)
+  /// The `planner:` map, applied on top of the defaults (mppi_config_yaml.hpp).
+  config::YamlMap planner_overrides{"planner"};
   bool expect_infeasible = false;   ///< negative control: the goal cannot be reached safely
 
   /// Every obstacle at time t_s (static ones plus moving capsules at their current pose).

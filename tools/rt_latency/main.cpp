@@ -44,10 +44,10 @@ class PlannerLoad {
     (void)planner_->setScene(s.sceneAt(0.0));
     planner_->setGoal({s.goals.front().p_world_tcp, s.goals.front().R_world_tcp});
     thread_ = std::thread([this, q0 = s.start_q_rad] {
-      mppi::JointState x{0.0, q0, Eigen::VectorXd::Zero(q0.size())};
+      mppi::JointState x{0, q0, Eigen::VectorXd::Zero(q0.size())};
       while (!stop_.load(std::memory_order_relaxed)) {
         planner_->optimize(x);
-        x.t_s += 0.02;
+        x.t_ns += 20'000'000;
         ++steps_;
       }
     });
@@ -72,17 +72,18 @@ Latency runLoop(const model::RobotDescription& robot, int seconds, int priority,
   std::thread t([&] {
     for (auto& w : rt::configureCurrentThread({"cosmik-rt-lat", priority, {}, 256 * 1024}, rt::RealtimePolicy::kIgnore))
       warnings.push_back(w);
-    control::PlanFollower follower(robot.model, control::defaultPandaGains());
+    control::PlanFollower follower(robot.model);
     control::Plan plan;
     plan.dof = robot.model.dof();
     plan.stages = 50;
-    Eigen::VectorXd q = Eigen::VectorXd::Zero(plan.dof), v = Eigen::VectorXd::Zero(plan.dof);
     rt::PeriodicLoopConfig cfg;
     cfg.period = std::chrono::milliseconds(1);
     cfg.max_cycles = static_cast<std::uint64_t>(seconds) * 1000;
     rt::PeriodicLoop loop(cfg);
     double sink = 0.0;
-    loop.run([&](const rt::CycleInfo& info) { sink += follower.compute(plan, info.index * 1e-3, q, v).tau_Nm[0]; });
+    loop.run([&](const rt::CycleInfo& info) {
+      sink += follower.reference(plan, static_cast<std::int64_t>(info.index) * 1'000'000).tau_ff_Nm[0];
+    });
     const rt::LatencySummary s = loop.wakeLatency().summary();
     out.p50_us = s.p50.count() / 1e3;
     out.p99_us = s.p99.count() / 1e3;

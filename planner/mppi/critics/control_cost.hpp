@@ -1,13 +1,29 @@
 #pragma once
 // l_u = ||a||^2_Qu. With acceleration control the paper's u - u_grav is the acceleration itself.
-#include "planner/mppi/lanes.hpp"
+#include "planner/mppi/critics/critic.hpp"
 
 namespace cosmik::mppi::critics {
 
-inline void addControlCost(int dof, const float (*a_rad_s2)[kLanes], float w_u, float* cost) {
-  for (int j = 0; j < dof; ++j)
+struct ControlCost {
+  struct Weights {
+    double control = 0.002;  ///< Q_u on a, stage. [s^4/rad^2]
+  };
+  static constexpr WeightKey<Weights> kKeys[] = {
+      {"control", &Weights::control, "Q_u on the acceleration, stage [s^4/rad^2]"},
+  };
+  struct Params {
+    float w_u = 0.f;  ///< [s^4/rad^2]
+  };
+
+  [[nodiscard]] static Params params(const Weights& w) { return {static_cast<float>(w.control)}; }
+
+  static void addStage(const Params& p, const StageLanes& s, float* cost) {
+    for (int j = 0; j < s.dof; ++j)
 #pragma GCC ivdep
-    for (int l = 0; l < kLanes; ++l) cost[l] += w_u * a_rad_s2[j][l] * a_rad_s2[j][l];
-}
+      for (int l = 0; l < kLanes; ++l) cost[l] += p.w_u * s.a_rad_s2[j][l] * s.a_rad_s2[j][l];
+  }
+  /// The final state has no control.
+  static void addTerminal(const Params&, const StageLanes&, float*) {}
+};
 
 }  // namespace cosmik::mppi::critics

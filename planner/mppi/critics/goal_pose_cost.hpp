@@ -2,8 +2,8 @@
 // l_ee = ||log(T_goal^-1 * T_tcp)||^2_Qee: the SE(3) logarithm (rho, omega) of the TCP pose
 // relative to the goal, weighted w_pos * |rho|^2 + w_rot * |omega|^2. A goal without an
 // orientation uses the plain position error instead (rho is coupled to the rotation error).
+#include "planner/mppi/critics/critic.hpp"
 #include "planner/mppi/lane_math.hpp"
-#include "planner/mppi/lanes.hpp"
 
 namespace cosmik::mppi::critics {
 
@@ -67,5 +67,44 @@ inline void addGoalPoseCost(const PoseLanes& X_world_tcp, const GoalPoseF& g, fl
     cost[l] += w_pos * (rx * rx + ry * ry + rz * rz) + w_rot * t2;
   }
 }
+
+struct GoalPoseCost {
+  struct Weights {
+    double goal_position = 200.0;            ///< Q_ee translation part, stage. [1/m^2]
+    double goal_rotation = 20.0;             ///< Q_ee rotation part, stage. [1/rad^2]
+    double terminal_goal_position = 1000.0;  ///< Q_ee translation part, terminal. [1/m^2]
+    double terminal_goal_rotation = 100.0;   ///< Q_ee rotation part, terminal. [1/rad^2]
+  };
+  static constexpr WeightKey<Weights> kKeys[] = {
+      {"goal_position", &Weights::goal_position, "Q_ee on the TCP's translation error rho, stage [1/m^2]"},
+      {"goal_rotation", &Weights::goal_rotation, "Q_ee on the TCP's rotation error omega, stage [1/rad^2]"},
+      {"terminal_goal_position", &Weights::terminal_goal_position,
+       "Q_ee on the TCP's translation error rho, terminal [1/m^2]"},
+      {"terminal_goal_rotation", &Weights::terminal_goal_rotation,
+       "Q_ee on the TCP's rotation error omega, terminal [1/rad^2]"},
+  };
+  struct Params {
+    float w_pos = 0.f;    ///< [1/m^2]
+    float w_rot = 0.f;    ///< [1/rad^2]
+    float w_pos_T = 0.f;  ///< [1/m^2]
+    float w_rot_T = 0.f;  ///< [1/rad^2]
+    GoalPoseF goal;       ///< set with each new goal
+  };
+
+  [[nodiscard]] static Params params(const Weights& w) {
+    Params p;
+    p.w_pos = static_cast<float>(w.goal_position);
+    p.w_rot = static_cast<float>(w.goal_rotation);
+    p.w_pos_T = static_cast<float>(w.terminal_goal_position);
+    p.w_rot_T = static_cast<float>(w.terminal_goal_rotation);
+    return p;
+  }
+  static void addStage(const Params& p, const StageLanes& s, float* cost) {
+    addGoalPoseCost(*s.X_world_tcp, p.goal, p.w_pos, p.w_rot, cost);
+  }
+  static void addTerminal(const Params& p, const StageLanes& s, float* cost) {
+    addGoalPoseCost(*s.X_world_tcp, p.goal, p.w_pos_T, p.w_rot_T, cost);
+  }
+};
 
 }  // namespace cosmik::mppi::critics

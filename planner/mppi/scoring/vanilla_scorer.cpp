@@ -7,7 +7,8 @@ void VanillaScorer::score(const RolloutBuffers& r, int samples, double discount,
     double L = 0.0, g = 1.0;
     for (int t = 0; t < r.horizon; ++t) {
       const std::size_t i = r.stageIndex(k, t);
-      L += g * (r.task_cost[i] + collision_weight * r.collision_violation[i] + limit_weight * r.limit_violation[i]);
+      L += g * (r.task_cost[i] + weights.collision * r.collision_violation[i] +
+                weights.joint_limit * r.limit_violation[i]);
       g *= discount;
     }
     cost[k] = L + g * r.terminal_cost[k];

@@ -1,12 +1,22 @@
 #pragma once
 // Vanilla MPPI (STORM form): L_k = sum_t gamma^t (l_task + w_c v_c + w_lim v_lim) + gamma^T l_T.
+// The constraint violations enter as penalty terms; their weights are this scorer's.
+#include "planner/mppi/critics/weight_key.hpp"
 #include "planner/mppi/rollout_buffers.hpp"
 
 namespace cosmik::mppi {
 
 struct VanillaScorer {
-  double collision_weight = 1000.0;  ///< w_c. [1/m]
-  double limit_weight = 1000.0;      ///< w_lim. [1/rad]
+  struct Weights {
+    double collision = 1000.0;    ///< w_c on the collision violation v_c. [1/m]
+    double joint_limit = 1000.0;  ///< w_lim on the joint-limit violation. [1/rad]
+  };
+  static constexpr critics::WeightKey<Weights> kKeys[] = {
+      {"collision", &Weights::collision, "w_c on the collision violation, vanilla scoring only [1/m]"},
+      {"joint_limit", &Weights::joint_limit, "w_lim on the joint-limit violation, vanilla scoring only [1/rad]"},
+  };
+
+  Weights weights;
 
   /// cost[k] for k in [0, samples).
   void score(const RolloutBuffers& r, int samples, double discount, double* cost) const;

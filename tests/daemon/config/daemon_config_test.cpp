@@ -172,7 +172,7 @@ TEST(DaemonConfig, EveryMistakeNamesItsKey) {
       {"  key_file: operator.key", "  key_file: \"\"", "operator.key_file: must not be empty"},
       {"  key_file: operator.key", "  key_file: operator.key\n  max_age_ms: 0", "operator.max_age_ms: must be > 0"},
       {"  sources: [cosmik-human]", "  sources: []", "human.sources: expected a list of at least one estimator"},
-      {"  sources: [cosmik-human]", "  sources: [cam0, cam0]", "human.sources\\[1\\]: 'cam0' is listed twice"},
+      {"  sources: [cosmik-human]", "  sources: [cam0, cam0]", "human.sources\\[1\\].name: 'cam0' is listed twice"},
       {"  sources: [cosmik-human]", "  sources: [{name: cam0, clock_offset_ms: 20000}]", "human.sources\\[0\\].clock_offset_ms: beyond 10 s"},
       {"  sources: [cosmik-human]", "  sources: [{name: cam0, offset: 1}]", "human.sources\\[0\\].offset: unknown key"},
       {"human:\n", "lcm:\n  accept_from: {peers: [192.0.2.300]}\nhuman:\n", "lcm.accept_from.peers: '192.0.2.300' is not an IPv4 address"},
@@ -187,7 +187,7 @@ TEST(DaemonConfig, EveryMistakeNamesItsKey) {
       {"command_id: 0x07, reply_id: 0x17", "command_id: 0x07, reply_id: 0x16",
        "arm.motors\\[6\\].reply_id: duplicated \\(also motors\\[5\\]\\)"},
       {"  buses:\n    - {name: arm0, uri: \"loopback:cosmik-arm:0/2\", bitrate: 1000000, data_bitrate: 5000000}\n",
-       "  buses: {name: arm0, uri: \"loopback:cosmik-arm:0/2\"}\n", "arm.buses: must be a list"},
+       "  buses: {name: arm0, uri: \"loopback:cosmik-arm:0/2\"}\n", "arm.buses: expected a list, got a map"},
       {"human:\n", "human:\n  box: {min_m: [0, 0, 0], max_m: [1, -1, 1]}\n", "human.box.max_m: must exceed min_m"},
       {"human:\n", "human:\n  max_age_ms: -5\n", "human.max_age_ms: must be > 0"},
       {"    samples: 1000", "    samples: 0", "planner.mppi.samples"},
@@ -199,7 +199,7 @@ TEST(DaemonConfig, EveryMistakeNamesItsKey) {
       {"human:\n", "human:\n  body_model: {min_confidence: 2}\n", "human.body_model.min_confidence"},
       {"human:\n", "lcm:\n  robot_state_rate_hz: 50\nhuman:\n", "lcm.robot_state_rate_hz: must be in \\[100, 1000\\]"},
       {"human:\n", "scene:\n  capsules: [{p0_m: [0, 0, 0], p1_m: [1, 0], radius_m: 0.1}]\nhuman:\n",
-       "scene.capsules\\[0\\].p1_m: expected 3 numbers"},
+       "scene.capsules\\[0\\].p1_m: expected a list of 3 numbers"},
       {"human:\n", "scene:\n  boxes: [{center_m: [0, 0, 0], half_extents_m: [1, 1, 1], quat_wxyz: [2, 0, 0, 0]}]\nhuman:\n",
        "scene.boxes\\[0\\].quat_wxyz: expected a unit quaternion"},
       {"{joint: panda_joint7, bus: arm0", "{joint: panda_joint6, bus: arm0",
@@ -208,7 +208,14 @@ TEST(DaemonConfig, EveryMistakeNamesItsKey) {
        "fault_injection.planner: expected one of none, stall, crash, nan_plan"},
       {"require_rt: false", "require_rt: false\nfault_injection: {planner: crash, at_plan: 0}", "fault_injection.at_plan: must be >= 1"},
       // A list as a key inside a section another module's loader reads: still invalid_argument.
-      {"  period_us: 1000", "  [period_us]: 1000", "line 8, column 3: bad conversion"},
+      {"  period_us: 1000", "  [period_us]: 1000", "arm: expected plain keys, got a list as a key"},
+      // A key given twice, at every depth: YAML would keep one of the two without a word.
+      {"  priority: 80 ", "  priority: 70\n  priority: 80 ", "torque_loop.priority: given twice"},
+      {"    samples: 1000", "    samples: 500\n    samples: 1000", "planner.mppi.samples: given twice"},
+      {"  period_us: 1000", "  period_us: 1000\n  period_us: 2000", "arm.period_us: given twice"},
+      {"human:\n", "human:\n  body_model: {hold_max_s: 0.1, hold_max_s: 0.2}\n", "human.body_model.hold_max_s: given twice"},
+      {"human:\n", "scene:\n  spheres: [{center_m: [0, 0, 0], radius_m: 0.1, radius_m: 0.2}]\nhuman:\n",
+       "scene.spheres\\[0\\].radius_m: given twice"},
   };
   for (const Case& c : cases) {
     const std::string path = variant(c.from, c.to);
@@ -249,13 +256,13 @@ std::string rowName(const ::testing::TestParamInfo<ConfigRow>& info) { return in
 const ConfigRow kRequiredKeys[] = {
     {"arm", "\narm:\n", "\ntorque_loop:", "\n", "arm: required"},
     {"arm_buses", "  buses:\n", "  motors:", "", "arm.buses: required"},
-    {"arm_buses_name", "{name: arm0, uri:", "", "{uri:", "arm.buses[0].name: missing"},
+    {"arm_buses_name", "{name: arm0, uri:", "", "{uri:", "arm.buses[0].name: required"},
     {"arm_motors", "  motors:\n", "\ntorque_loop:", "", "arm.motors: required"},
-    {"arm_motors_bus", "panda_joint7, bus: arm0, ", "", "panda_joint7, ", "arm.motors[6].bus: missing"},
-    {"arm_motors_command_id", "command_id: 0x07, ", "", "", "arm.motors[6].command_id: missing"},
-    {"arm_motors_reply_id", "reply_id: 0x17, ", "", "", "arm.motors[6].reply_id: missing"},
+    {"arm_motors_bus", "panda_joint7, bus: arm0, ", "", "panda_joint7, ", "arm.motors[6].bus: required"},
+    {"arm_motors_command_id", "command_id: 0x07, ", "", "", "arm.motors[6].command_id: required"},
+    {"arm_motors_reply_id", "reply_id: 0x17, ", "", "", "arm.motors[6].reply_id: required"},
     {"arm_motors_model", "reply_id: 0x17, model: DM4340", "", "reply_id: 0x17",
-     "arm.motors[6].model: missing (give a model or custom ranges)"},
+     "arm.motors[6].model: required (give a model or custom ranges)"},
     {"scene_capsules_p0_m", "human:\n", "", "scene:\n  capsules: [{p1_m: [1, 0, 0], radius_m: 0.1}]\nhuman:\n",
      "scene.capsules[0].p0_m: required"},
     {"scene_capsules_p1_m", "human:\n", "", "scene:\n  capsules: [{p0_m: [1, 0, 0], radius_m: 0.1}]\nhuman:\n",
@@ -275,11 +282,11 @@ INSTANTIATE_TEST_SUITE_P(RequiredKeyMissing, ConfigRowTest, ::testing::ValuesIn(
 
 // The arm section's lists and maps given as another kind of node.
 const ConfigRow kArmWrongTypes[] = {
-    {"arm_is_a_list", "\narm:\n", "\ntorque_loop:", "\narm: [period_us, buses, motors]\n", "arm: must be a map"},
+    {"arm_is_a_list", "\narm:\n", "\ntorque_loop:", "\narm: [period_us, buses, motors]\n", "arm: expected a map, got a list"},
     {"arm_motors_is_a_map", "  motors:\n", "\ntorque_loop:", "  motors: {joint: panda_joint1, bus: arm0}\n",
-     "arm.motors: must be a list"},
+     "arm.motors: expected a list, got a map"},
     {"arm_motors_entry_is_a_list", "    - {joint: panda_joint7, bus: arm0, command_id: 0x07, reply_id: 0x17, model: DM4340}", "",
-     "    - [panda_joint7, arm0, 0x07, 0x17, DM4340]", "arm.motors[6]: must be a map"},
+     "    - [panda_joint7, arm0, 0x07, 0x17, DM4340]", "arm.motors[6]: expected a map, got a list"},
 };
 INSTANTIATE_TEST_SUITE_P(ArmWrongType, ConfigRowTest, ::testing::ValuesIn(kArmWrongTypes), rowName);
 

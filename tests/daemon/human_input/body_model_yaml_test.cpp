@@ -11,7 +11,7 @@
 namespace cosmik::human_input {
 namespace {
 
-BodyModel parse(const std::string& yaml) { return parseBodyModel(YAML::Load(yaml)["body_model"]); }
+BodyModel parse(const std::string& yaml) { return parseBodyModel(config::YamlMap::parse(yaml, "b.yaml").map("body_model")); }
 
 std::string errorOf(const std::string& yaml) {
   try {
@@ -61,28 +61,36 @@ TEST(BodyModelYaml, ErrorsNameTheKeyAndTheReason) {
                            "    - {a: nose, b: nose, radius_m: 0.2, part: head}\n"
                            "    - {a: nose, b: nose, radius_m: 0.2, part: head}\n";
   EXPECT_EQ(errorOf("body_model:\n" + segs + "    - {a: nose, b: left_eye, radius_m: -0.1, part: head}\n"),
-            "body_model.segments[3].radius_m: must be > 0, got -0.100000");
+            "b.yaml: body_model.segments[3].radius_m: must be > 0, got -0.100000");
   EXPECT_EQ(errorOf("body_model:\n" + segs + "    - {a: nose, b: left_toe, radius_m: 0.1, part: head}\n"),
-            "body_model.segments[3].b: unknown keypoint 'left_toe' (COCO-17 names: nose, left_eye, ..., right_ankle)");
+            "b.yaml: body_model.segments[3].b: unknown keypoint 'left_toe' (COCO-17 names: nose, left_eye, ..., right_ankle)");
   EXPECT_EQ(errorOf("body_model: {segments: [{a: nose, b: nose, radius_m: 0.1, part: tail}]}"),
-            "body_model.segments[0].part: unknown body part 'tail' (a PART_* name such as forearm_left, or its id)");
+            "b.yaml: body_model.segments[0].part: unknown body part 'tail' (a PART_* name such as forearm_left, or its id)");
   EXPECT_EQ(errorOf("body_model: {segments: [{a: nose, b: nose, radius_m: 0.1, part: 42}]}"),
-            "body_model.segments[0].part: unknown body part id 42");
+            "b.yaml: body_model.segments[0].part: unknown body part id 42");
   EXPECT_EQ(errorOf("body_model: {segments: [{a: nose, b: nose, part: head}]}"),
-            "body_model.segments[0].radius_m: missing");
+            "b.yaml: body_model.segments[0].radius_m: required");
   EXPECT_EQ(errorOf("body_model: {segments: [{a: nose, b: nose, radius_m: 0.1, part: head, colour: red}]}"),
-            "body_model.segments[0].colour: unknown key");
-  EXPECT_EQ(errorOf("body_model: {segments: []}"), "body_model.segments: must not be empty");
-  EXPECT_EQ(errorOf("body_model: {segments: 3}"), "body_model.segments: expected a list of {a, b, radius_m, part}");
-  EXPECT_EQ(errorOf("body_model: {min_confidence: 1.5}"), "body_model.min_confidence: must be in [0, 1], got 1.500000");
-  EXPECT_EQ(errorOf("body_model: {min_confidence: high}"), "body_model.min_confidence: expected a number");
+            "b.yaml: body_model.segments[0].colour: unknown key (known: a, b, radius_m, part)");
+  EXPECT_EQ(errorOf("body_model: {segments: []}"), "b.yaml: body_model.segments: must not be empty");
+  EXPECT_EQ(errorOf("body_model: {segments: 3}"), "b.yaml: body_model.segments: expected a list, got '3'");
+  EXPECT_EQ(errorOf("body_model: {min_confidence: 1.5}"), "b.yaml: body_model.min_confidence: must be in [0, 1], got 1.500000");
+  EXPECT_EQ(errorOf("body_model: {min_confidence: high}"), "b.yaml: body_model.min_confidence: expected a number, got 'high'");
   EXPECT_EQ(errorOf("body_model: {low_confidence_policy: ignore}"),
-            "body_model.low_confidence_policy: expected drop or hold_last, got 'ignore'");
+            "b.yaml: body_model.low_confidence_policy: expected one of drop, hold_last, got 'ignore'");
   EXPECT_EQ(errorOf("body_model: {speed_bound_m_s: -1}"),
-            "body_model.speed_bound_m_s: must be finite and >= 0, got -1.000000");
-  EXPECT_EQ(errorOf("body_model: {hold_max_s: -0.1}"), "body_model.hold_max_s: must be in [0, 60] s, got -0.100000");
-  EXPECT_EQ(errorOf("body_model: {hold_last_s: 0.1}"), "body_model.hold_last_s: unknown key");
-  EXPECT_EQ(errorOf("body_model: [1, 2]"), "body_model: expected a map");
+            "b.yaml: body_model.speed_bound_m_s: must be finite and >= 0, got -1.000000");
+  EXPECT_EQ(errorOf("body_model: {hold_max_s: -0.1}"), "b.yaml: body_model.hold_max_s: must be in [0, 60] s, got -0.100000");
+  EXPECT_EQ(errorOf("body_model: {hold_last_s: 0.1}"),
+            "b.yaml: body_model.hold_last_s: unknown key (known: min_confidence, low_confidence_policy, speed_bound_m_s, "
+            "hold_max_s, segments)");
+  EXPECT_EQ(errorOf("body_model: [1, 2]"), "b.yaml: body_model: expected a map, got a list");
+}
+
+TEST(BodyModelYaml, AKeyGivenTwiceIsRefusedWithItsFullPath) {
+  EXPECT_EQ(errorOf("body_model: {hold_max_s: 0.1, hold_max_s: 0.2}"), "b.yaml: body_model.hold_max_s: given twice");
+  EXPECT_EQ(errorOf("body_model: {segments: [{a: nose, b: nose, radius_m: 0.1, radius_m: 0.2, part: head}]}"),
+            "b.yaml: body_model.segments[0].radius_m: given twice");
 }
 
 TEST(BodyModelYaml, FileErrorsNameTheFile) {
@@ -92,7 +100,7 @@ TEST(BodyModelYaml, FileErrorsNameTheFile) {
     (void)loadBodyModelFile(path);
     FAIL() << "expected std::invalid_argument";
   } catch (const std::invalid_argument& e) {
-    EXPECT_EQ(std::string(e.what()), path + ": body_model.hold_max_s: must be finite");
+    EXPECT_EQ(std::string(e.what()), path + ": body_model.hold_max_s: must be finite, got '.nan'");
   }
   std::remove(path.c_str());
 }

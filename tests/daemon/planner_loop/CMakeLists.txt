@@ -1,6 +1,6 @@
 cosmik_add_test(planner_loop_test
   SOURCES planner_loop_test.cpp
-  LIBS cosmik_daemon cosmik_torque_loop_testing)
+  LIBS cosmik_daemon)
 
 cosmik_add_test(sample_budget_test
   SOURCES sample_budget_test.cpp

@@ -8,8 +8,6 @@
 
 #include "daemon/config/daemon_config.hpp"
 #include "daemon/planner_loop/planner_loop.hpp"
-#include "drivers/sim/mujoco_arm.hpp"
-#include "tests/daemon/torque_loop/sim_arm_io.hpp"
 #include "tests/planner/mppi/sphere_ahead.hpp"
 
 namespace cosmik::daemon {
@@ -33,12 +31,8 @@ class PlannerLoopTest : public ::testing::Test {
     config_.planner.horizon = 20;
     config_.planner.threads = 1;
     edit_(config_);
-    plant_ = std::make_unique<sim::MujocoArm>(config_.robot.urdf_path, config_.robot.model);
-    io_ = std::make_unique<testing::SimArmIo>(*plant_);
-    loop_ = std::make_unique<TorqueLoop>(config_.robot.model, config_.gains, config_.torque_loop,
-                                         TorqueLoopPorts{*io_, plans_, heartbeat_, loop_states_, telemetry_});
-    planner_ = std::make_unique<PlannerLoop>(
-        config_, PlannerPorts{states_, humans_, scenes_, goals_, plans_, reports_, heartbeat_, *loop_});
+    link_ = std::make_unique<PlannerLink>();
+    planner_ = std::make_unique<PlannerLoop>(config_, PlannerPorts{*link_, humans_, scenes_, goals_, reports_});
   }
 
   /// The arm at rest at q in `mode`, measured at now.
@@ -46,7 +40,6 @@ class PlannerLoopTest : public ::testing::Test {
                     const Eigen::VectorXd& v = Eigen::VectorXd::Zero(7)) {
     RobotStateSample s;
     s.t_ns = now_ns;
-    s.t_s = static_cast<double>(now_ns) * 1e-9;
     s.dof = 7;
     s.valid = true;
     s.mode = mode;
@@ -54,7 +47,7 @@ class PlannerLoopTest : public ::testing::Test {
       s.q_rad[static_cast<std::size_t>(j)] = q[j];
       s.v_rad_s[static_cast<std::size_t>(j)] = v[j];
     }
-    states_.writeFromWriter(s);
+    link_->states.writeFromWriter(s);
   }
 
   /// A forearm far from the arm, captured at capture_ns.
@@ -84,21 +77,17 @@ class PlannerLoopTest : public ::testing::Test {
     return reports_.readFromReader();
   }
 
-  std::uint64_t newestPlanSequence() { return plans_.readFromReader().sequence; }
+  /// The newest command to the torque loop, and its number (0: none yet).
+  const PlannerCommand& newestCommand() { return link_->commands.readFromReader(); }
+  std::uint64_t newestPlanSequence() { return newestCommand().plan.sequence; }
 
   std::function<void(DaemonConfig&)> edit_ = [](DaemonConfig&) {};
   DaemonConfig config_;
-  std::unique_ptr<sim::MujocoArm> plant_;
-  std::unique_ptr<testing::SimArmIo> io_;
-  rt::TripleBuffer<control::Plan> plans_;
-  rt::TripleBuffer<RobotStateSample> states_, loop_states_;
+  std::unique_ptr<PlannerLink> link_;
   rt::TripleBuffer<HumanFrame> humans_;
   rt::TripleBuffer<SceneFrame> scenes_;
   rt::TripleBuffer<GoalFrame> goals_;
   rt::TripleBuffer<PlanReport> reports_;
-  PlannerHeartbeat heartbeat_;
-  TelemetryRing telemetry_;
-  std::unique_ptr<TorqueLoop> loop_;
   std::unique_ptr<PlannerLoop> planner_;
   std::uint64_t human_seq_ = 0;
 };
@@ -152,7 +141,7 @@ TEST_F(PlannerLoopTest, WithoutAGoalItBeatsButDoesNotPlan) {
   EXPECT_EQ(r.idle, PlannerIdleReason::kNoGoal);
   EXPECT_FALSE(r.planned);
   EXPECT_EQ(newestPlanSequence(), 0u);
-  EXPECT_EQ(heartbeat_.lastBeatNs(), t);
+  EXPECT_EQ(link_->heartbeat.lastBeatNs(), t);
 }
 
 TEST_F(PlannerLoopTest, PlansTowardsAGoalWithFreshHumanDataGrownByItsAge) {
@@ -170,7 +159,7 @@ TEST_F(PlannerLoopTest, PlansTowardsAGoalWithFreshHumanDataGrownByItsAge) {
   EXPECT_NEAR(r.human_inflation_m, 0.060 * config_.human.speed_bound_m_s, 1e-9);
   EXPECT_EQ(newestPlanSequence(), 1u);
   EXPECT_EQ(r.plan.sequence, 1u);
-  EXPECT_DOUBLE_EQ(r.plan.t_start_s, static_cast<double>(t) * 1e-9);
+  EXPECT_EQ(r.plan.t_start_ns, t);
   t += 20 * kMs;
   publishState(t, qReady());
   iterate(t);
@@ -203,13 +192,13 @@ TEST_F(PlannerLoopTest, APlanIntoContactGoesOutAsTheFastestStop) {
   EXPECT_EQ(r.contact_brakes, 1u);
   EXPECT_LT(r.contact_brake_depth_m, -0.005);
   EXPECT_LE(r.contact_brake_at_s, config_.contact_guard.window_s + 1e-9);
-  const control::Plan& p = plans_.readFromReader();
+  const control::Plan& p = newestCommand().plan;
   EXPECT_EQ(p.sequence, 1u);
   EXPECT_DOUBLE_EQ(p.v0_rad_s[0], 1.5);
   const double a_max = config_.robot.model.joints[0].limits.a_max_rad_s2 * config_.planner.acceleration_limit_fraction;
   EXPECT_DOUBLE_EQ(p.a_rad_s2[0][0], -a_max);
   EXPECT_EQ(p.a_rad_s2[0][1], 0.0);
-  EXPECT_NEAR(control::samplePlan(p, p.t_start_s + 0.2).v_rad_s[0], 0.0, 1e-12);
+  EXPECT_NEAR(control::samplePlan(p, p.t_start_ns + 200 * kMs).v_rad_s[0], 0.0, 1e-12);
   // The same forearm behind the arm: the planner's own plan goes out.
   const PlanReport& behind = run(-1.0);
   ASSERT_TRUE(behind.planned);
@@ -244,7 +233,7 @@ TEST_F(PlannerLoopTest, APlanIntoAChasingForearmStaysWhenStoppingWouldLetItComeD
   }
   EXPECT_EQ(last.contact_brakes_worse, before.contact_brakes_worse + 1);
   EXPECT_EQ(last.contact_brakes, before.contact_brakes);
-  const control::Plan& p = plans_.readFromReader();
+  const control::Plan& p = newestCommand().plan;
   const double a_max = config_.robot.model.joints[0].limits.a_max_rad_s2 * config_.planner.acceleration_limit_fraction;
   EXPECT_GT(p.a_rad_s2[0][0], -a_max) << "the planner's plan, not the brake";
 }
@@ -263,11 +252,12 @@ TEST_F(PlannerLoopTest, StopPolicyHoldsOffWhileTheHumanDataIsStaleAndResumesOnFr
   EXPECT_TRUE(stale.human_stale);
   EXPECT_FALSE(stale.planned);
   EXPECT_EQ(stale.goal_state, GoalState::kActive) << "the goal waits for fresh data";
+  EXPECT_EQ(newestCommand().kind, PlannerCommand::Kind::kStop) << "the arm is told to stop";
   const std::uint64_t held = newestPlanSequence();
   t += 20 * kMs;
   iterate(t);
   EXPECT_EQ(newestPlanSequence(), held) << "no plan while stale";
-  EXPECT_EQ(heartbeat_.lastBeatNs(), t) << "idle is not silent";
+  EXPECT_EQ(link_->heartbeat.lastBeatNs(), t) << "idle is not silent";
   publishHuman(t - 30 * kMs);
   t += 20 * kMs;
   publishState(t, qReady());

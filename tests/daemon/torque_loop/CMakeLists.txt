@@ -1,22 +1,19 @@
-# Torque loop on the MuJoCo plant behind an ArmIo test double, in simulated time.
-add_library(cosmik_torque_loop_testing STATIC sim_arm_io.cpp)
-target_link_libraries(cosmik_torque_loop_testing PUBLIC cosmik_torque_loop cosmik_sim)
-
+# Torque loop on the MuJoCo plant behind the in-process simulated arm, in simulated time.
 cosmik_add_test(torque_loop_test
   SOURCES torque_loop_test.cpp
-  LIBS cosmik_torque_loop_testing)
+  LIBS cosmik_torque_loop cosmik_sim)
 
 # The zero-allocation proof replaces the global operator new, so it gets its own executable.
 cosmik_add_test(torque_loop_alloc_test
   SOURCES torque_loop_alloc_test.cpp
-  LIBS cosmik_torque_loop_testing Threads::Threads cosmik_test_allocation_counter)
+  LIBS cosmik_torque_loop cosmik_sim Threads::Threads cosmik_test_allocation_counter)
 
 # (Under COSMIK_SANITIZE the whole tree is instrumented and torque_loop_test covers this.)
 if(NOT COSMIK_SANITIZE)
   # AddressSanitizer + UBSan variant of the behaviour tests; the loop's own sources are compiled
   # into it so they are instrumented (the libraries below are not).
   add_executable(torque_loop_test_asan
-    torque_loop_test.cpp sim_arm_io.cpp
+    torque_loop_test.cpp
     ${CMAKE_SOURCE_DIR}/daemon/torque_loop/loop_mode.cpp
     ${CMAKE_SOURCE_DIR}/daemon/torque_loop/torque_loop.cpp)
   cosmik_test_needs(torque_loop_test_asan)

@@ -12,7 +12,7 @@
 #include "daemon/torque_loop/torque_loop.hpp"
 #include "drivers/sim/mujoco_arm.hpp"
 #include "planner/model/robot_description.hpp"
-#include "tests/daemon/torque_loop/sim_arm_io.hpp"
+#include "drivers/sim/sim_arm_io.hpp"
 
 namespace cosmik::daemon::testing {
 
@@ -36,15 +36,11 @@ class LoopRig {
       : desc(model::loadRobotDescription(yamlPath())),
         arm(urdfPath(), desc.model),
         io((arm.reset(q0), arm)),
-        plans(std::make_unique<rt::TripleBuffer<control::Plan>>()),
-        state(std::make_unique<rt::TripleBuffer<RobotStateSample>>()),
+        link(std::make_unique<PlannerLink>()),
         telemetry(std::make_unique<TelemetryRing>()),
-        loop(desc.model, control::defaultPandaGains(), config,
-             TorqueLoopPorts{io, *plans, heartbeat, *state, *telemetry}) {}
+        loop(desc.model, control::defaultPandaGains(), config, TorqueLoopPorts{io, *link, *telemetry}) {}
 
-  [[nodiscard]] rt::MonotonicClock::time_point now() const {
-    return rt::MonotonicClock::time_point(std::chrono::nanoseconds(t_ns));
-  }
+  [[nodiscard]] std::int64_t now() const { return t_ns; }
   [[nodiscard]] double nowS() const { return static_cast<double>(t_ns) * 1e-9; }
 
   /// Runs one cycle at the current time, drains telemetry into `last`, advances the clock.
@@ -55,16 +51,18 @@ class LoopRig {
     t_ns += period_ns;
   }
 
-  void beat() { heartbeat.beatFromPlanner(now()); }
+  void beat() { link->heartbeat.beatFromPlanner(now()); }
 
   /// Publishes a plan that starts at the current time from `ref(t)` and follows `ref`'s
   /// acceleration (sampled at stage midpoints) for `stages` stages of `dt_s`.
   template <class RefFn>
   void publishPlan(RefFn&& ref, int stages = 50, double dt_s = 0.02) {
-    control::Plan& p = plans->writerSlot();
+    PlannerCommand& c = link->commands.writerSlot();
+    c.kind = PlannerCommand::Kind::kFollow;
+    control::Plan& p = c.plan;
     const double t0 = nowS();
     p.sequence = ++sequence;
-    p.t_start_s = t0;
+    p.t_start_ns = t_ns;
     p.dt_s = dt_s;
     p.dof = 7;
     p.stages = stages;
@@ -77,17 +75,36 @@ class LoopRig {
       ref(t0 + (i + 0.5) * dt_s, scratch);
       for (int j = 0; j < 7; ++j) p.a_rad_s2[static_cast<std::size_t>(i)][j] = scratch.a[j];
     }
-    plans->publishFromWriter();
+    link->commands.publishFromWriter();
   }
 
-  void publishRaw(const control::Plan& plan) { plans->writeFromWriter(plan); }
+  /// `cycles` cycles under a planner that replans `ref` every 20 ms: a heartbeat and a plan of
+  /// 50 x 20 ms from the current time every 20 cycles.
+  template <class RefFn>
+  void replan(const RefFn& ref, int cycles) {
+    for (int k = 0; k < cycles; ++k) {
+      if (k % 20 == 0) {
+        beat();
+        publishPlan(ref);
+      }
+      cycle();
+    }
+  }
+
+  void publishRaw(const control::Plan& plan) { link->commands.writeFromWriter({PlannerCommand::Kind::kFollow, plan}); }
+
+  /// The planner's stop: no plan numbered up to this one is followed any more.
+  void publishStop() {
+    PlannerCommand& c = link->commands.writerSlot();
+    c.kind = PlannerCommand::Kind::kStop;
+    c.plan.sequence = ++sequence;
+    link->commands.publishFromWriter();
+  }
 
   model::RobotDescription desc;
   sim::MujocoArm arm;
-  SimArmIo io;
-  std::unique_ptr<rt::TripleBuffer<control::Plan>> plans;
-  PlannerHeartbeat heartbeat;
-  std::unique_ptr<rt::TripleBuffer<RobotStateSample>> state;
+  sim::SimArmIo io;
+  std::unique_ptr<PlannerLink> link;
   std::unique_ptr<TelemetryRing> telemetry;
   TorqueLoop loop;
   TelemetrySample last{};

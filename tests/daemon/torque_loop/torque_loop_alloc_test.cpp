@@ -34,12 +34,14 @@ TEST(TorqueLoopAllocation, TenThousandCyclesThroughEveryModeAllocateNothing) {
   std::optional<cosmik::test::AllocationCounter> counter;
   counter.emplace();
   for (int k = 0; k < 10'000; ++k) {
-    // 0-6 s tracking with replanning, then the planner falls silent (stop, hold), then a
-    // motor misses replies (fault, disable).
+    // 0-6 s tracking with replanning, interrupted at 3 s by the planner's stop (stop, hold,
+    // then tracking again), then the planner falls silent (stop, hold), then a motor misses
+    // replies (fault, disable).
     if (k < 6000 && k % 20 == 0) {
       rig.beat();
       rig.publishPlan(shuttle);
     }
+    if (k == 3010) rig.publishStop();
     if (k == 8000) rig.io.drop_reply[3] = true;
     rig.cycle();
     tracking += rig.last.mode == LoopMode::kTracking;
@@ -59,13 +61,7 @@ TEST(TorqueLoopAllocation, TenThousandCyclesThroughEveryModeAllocateNothing) {
 TEST(TorqueLoopAllocation, ASecondMasterFaultAndItsStopAllocateNothing) {
   LoopRig rig;
   const CosineShuttle shuttle{qReady(), 0.3, rig.nowS()};
-  for (int k = 0; k < 500; ++k) {
-    if (k % 20 == 0) {
-      rig.beat();
-      rig.publishPlan(shuttle);
-    }
-    rig.cycle();
-  }
+  rig.replan(shuttle, 500);
   std::optional<cosmik::test::AllocationCounter> counter;
   counter.emplace();
   rig.io.health_state.second_master_joint = 1;

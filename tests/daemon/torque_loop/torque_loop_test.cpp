@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "planner/control/brake_plan.hpp"
 #include "planner/model/dynamics.hpp"
 #include "tests/daemon/torque_loop/loop_rig.hpp"
 
@@ -169,6 +170,42 @@ StopRecord runStop(LoopRig& rig, int cycles, bool keep_beating) {
   return r;
 }
 
+// The one PD law, closed by the loop: tau = RNEA(q*, v*, a*) + Kp (q* - q) + Kd (v* - v) from
+// this cycle's reference and measurement. Host PD sends it as the torque; motor PD sends the
+// feed-forward with the gains, and the loop's tau_cmd is the same law evaluated.
+TEST(TorqueLoop, TheTorqueIsTheFeedForwardPlusThePdOfThisCyclesError) {
+  for (const PdLocation where : {PdLocation::kHost, PdLocation::kMotor}) {
+    TorqueLoopConfig config;
+    config.pd_location = where;
+    LoopRig rig(config);
+    const CosineShuttle shuttle{qReady(), 0.3, rig.nowS()};
+    rig.replan(shuttle, 500);
+    ASSERT_EQ(rig.last.mode, LoopMode::kTracking);
+    Eigen::VectorXd q_ref(kDof), v_ref(kDof), a_ref(kDof), tau_ff(kDof);
+    for (int j = 0; j < kDof; ++j) {
+      q_ref[j] = rig.last.q_ref_rad[j];
+      v_ref[j] = rig.last.v_ref_rad_s[j];
+      a_ref[j] = rig.last.a_ref_rad_s2[j];
+    }
+    model::RneaWorkspace ws(kDof);
+    model::inverseDynamics(rig.desc.model, q_ref, v_ref, a_ref, tau_ff, ws);
+    const control::FollowerGains g = control::defaultPandaGains();
+    const arm::JointCommand& cmd = rig.loop.pendingCommand();
+    for (int j = 0; j < kDof; ++j) {
+      const double law = tau_ff[j] + g.kp_Nm_rad[j] * (q_ref[j] - rig.last.q_rad[j]) +
+                         g.kd_Nms_rad[j] * (v_ref[j] - rig.last.v_rad_s[j]);
+      EXPECT_NEAR(rig.last.tau_cmd_Nm[j], law, 1e-9) << "joint " << j;
+      if (where == PdLocation::kHost) {
+        EXPECT_NEAR(cmd.tau_ff_Nm[j], law, 1e-9) << "joint " << j;
+        EXPECT_EQ(cmd.kp_Nm_rad[j], 0.0);
+      } else {
+        EXPECT_NEAR(cmd.tau_ff_Nm[j], tau_ff[j], 1e-9) << "joint " << j;
+        EXPECT_EQ(cmd.kp_Nm_rad[j], g.kp_Nm_rad[j]);
+      }
+    }
+  }
+}
+
 class StopTest : public ::testing::TestWithParam<PdLocation> {};
 
 TEST_P(StopTest, StalePlanStopsWithinTheAccelerationLimitsThenHolds) {
@@ -223,6 +260,67 @@ TEST(TorqueLoop, HeartbeatLossStopsTheArmThenANewPlanResumesTracking) {
   EXPECT_EQ(rig.last.mode, LoopMode::kHold);
   Eigen::VectorXd q_now(kDof);
   for (int j = 0; j < kDof; ++j) q_now[j] = rig.last.q_rad[j];
+  const CosineShuttle shuttle{q_now, 0.1, rig.nowS()};
+  rig.beat();
+  rig.publishPlan(shuttle);
+  rig.cycle();
+  EXPECT_EQ(rig.last.mode, LoopMode::kTracking);
+  EXPECT_EQ(rig.last.plan_sequence, rig.sequence);
+}
+
+// The planner's stop and the loop's own stops are one stop: control::brakePlan from the
+// reference being followed, at stop_accel_fraction of the limits; then the hold where it rests.
+// Plans numbered up to the stop are not followed any more, a newer one is.
+TEST(TorqueLoop, APlannerStopFollowsTheBrakePlanAndOnlyANewerPlanResumes) {
+  LoopRig rig;
+  const Ramp ramp{qReady(), rig.nowS(), 5.0, 1.0};
+  rig.replan(ramp, 200);
+  ASSERT_EQ(rig.last.mode, LoopMode::kTracking);
+  const std::uint64_t followed = rig.sequence;
+
+  const std::int64_t t_stop = rig.now();
+  RefState from{Eigen::VectorXd::Zero(kDof), Eigen::VectorXd::Zero(kDof), Eigen::VectorXd::Zero(kDof)};
+  ramp(rig.nowS(), from);
+  std::array<double, kDof> a_stop{};
+  for (int j = 0; j < kDof; ++j)
+    a_stop[j] = rig.loop.config().stop_accel_fraction * rig.desc.model.joints[static_cast<std::size_t>(j)].limits.a_max_rad_s2;
+  control::Plan brake;
+  const int rest_after = control::brakePlan(brake, t_stop, {from.q.data(), kDof}, {from.v.data(), kDof}, a_stop, 0.02,
+                                            control::kPlanMaxStages);
+  ASSERT_GT(rest_after, 1);
+  rig.publishStop();
+  int stopping = 0;
+  double worst_ref_error = 0.0;
+  for (int k = 0; k < 1000 && (k == 0 || rig.last.mode == LoopMode::kStopping); ++k) {
+    rig.beat();
+    const std::int64_t t = rig.now();
+    rig.cycle();
+    if (rig.last.mode != LoopMode::kStopping) break;
+    ++stopping;
+    const control::PlanSample ref = control::samplePlan(brake, t);
+    for (int j = 0; j < kDof; ++j) worst_ref_error = std::max(worst_ref_error, std::abs(rig.last.q_ref_rad[j] - ref.q_rad[j]));
+  }
+  EXPECT_LT(worst_ref_error, 1e-9) << "the stop's reference is the brake plan";
+  EXPECT_NEAR(stopping, rest_after * 20, 1) << "stopping until the brake plan rests";
+  ASSERT_EQ(rig.last.mode, LoopMode::kHold);
+  const control::PlanSample rest = control::samplePlan(brake, t_stop + rest_after * 20'000'000);
+  for (int j = 0; j < kDof; ++j) EXPECT_NEAR(rig.last.q_ref_rad[j], rest.q_rad[j], 1e-9) << "held where it rests, joint " << j;
+
+  // The plan numbered before the stop (republished) is not followed; a newer one is.
+  Eigen::VectorXd q_now(kDof);
+  for (int j = 0; j < kDof; ++j) q_now[j] = rig.last.q_rad[j];
+  control::Plan old;
+  old.sequence = followed;
+  old.t_start_ns = rig.now();
+  old.dof = kDof;
+  old.stages = 50;
+  for (int j = 0; j < kDof; ++j) old.q0_rad[j] = q_now[j];
+  rig.publishRaw(old);
+  for (int k = 0; k < 20; ++k) {
+    rig.beat();
+    rig.cycle();
+  }
+  EXPECT_EQ(rig.last.mode, LoopMode::kHold);
   const CosineShuttle shuttle{q_now, 0.1, rig.nowS()};
   rig.beat();
   rig.publishPlan(shuttle);
@@ -551,7 +649,7 @@ TEST(TorqueLoop, BadPlansAreRejectedCountedAndTheLastGoodPlanIsKept) {
   control::Plan bad{};
   auto candidate = [&] {
     bad.sequence = ++rig.sequence;
-    bad.t_start_s = rig.nowS();
+    bad.t_start_ns = rig.now();
     bad.dt_s = 0.02;
     bad.dof = kDof;
     bad.stages = 50;
@@ -745,7 +843,7 @@ TEST(TorqueLoop, HoldLatchesAtTheFirstCompleteFeedbackNotBefore) {
     }
     EXPECT_TRUE(dampingOnlyCommand(rig.loop.pendingCommand())) << "cycle " << k;
     EXPECT_FALSE(rig.last.pose_known) << "joint 4's 0 rad is no measurement (robot_state_t is not published)";
-    const RobotStateSample* st = rig.state->tryReadFromReader();
+    const RobotStateSample* st = rig.link->states.tryReadFromReader();
     ASSERT_NE(st, nullptr);
     EXPECT_FALSE(st->valid) << "the planner must not plan from joint 4 at 0 rad";
   }
@@ -768,7 +866,7 @@ TEST(TorqueLoop, HoldLatchesAtTheFirstCompleteFeedbackNotBefore) {
   const double q4 = rig.last.q_rad[3];
   rig.io.drop_reply[3] = true;
   rig.cycle();
-  const RobotStateSample* st = rig.state->tryReadFromReader();
+  const RobotStateSample* st = rig.link->states.tryReadFromReader();
   ASSERT_NE(st, nullptr);
   EXPECT_TRUE(st->valid);
   EXPECT_EQ(st->q_rad[3], q4);
@@ -842,7 +940,7 @@ TEST(TorqueLoop, DisableRequestStopsHoldsUntilTheArmIsAtRestThenDisables) {
 TEST(TorqueLoop, PublishesTheMeasuredStateEveryCycle) {
   LoopRig rig;
   for (int k = 0; k < 3; ++k) rig.cycle();
-  const RobotStateSample* s = rig.state->tryReadFromReader();
+  const RobotStateSample* s = rig.link->states.tryReadFromReader();
   ASSERT_NE(s, nullptr);
   EXPECT_TRUE(s->valid);
   EXPECT_EQ(s->dof, kDof);
@@ -873,12 +971,10 @@ class SixJointArm final : public arm::ArmIo {
 TEST(TorqueLoop, RejectsAnArmWithADifferentJointCount) {
   const model::RobotDescription desc = model::loadRobotDescription(yamlPath());
   SixJointArm io;
-  rt::TripleBuffer<control::Plan> plans;
-  PlannerHeartbeat hb;
-  rt::TripleBuffer<RobotStateSample> state;
+  auto link = std::make_unique<PlannerLink>();
   auto telemetry = std::make_unique<TelemetryRing>();
   EXPECT_THROW(TorqueLoop(desc.model, control::defaultPandaGains(), TorqueLoopConfig{},
-                          TorqueLoopPorts{io, plans, hb, state, *telemetry}),
+                          TorqueLoopPorts{io, *link, *telemetry}),
                std::invalid_argument);
 }
 

@@ -22,7 +22,7 @@ arm:
     - {joint: j4, bus: can1, command_id: 0x04, reply_id: 0x14, model: AK80-9}
 )";
 
-ArmDriverConfig load(const std::string& text) { return loadArmDriverConfig(YAML::Load(text)["arm"], "arm"); }
+ArmDriverConfig load(const std::string& text) { return loadArmDriverConfig(config::YamlMap::parse(text, "arm.yaml").map("arm")); }
 
 std::string errorOf(const std::string& text) {
   try {
@@ -64,39 +64,49 @@ TEST(ArmDriverConfig, ReadsEveryField) {
 
 TEST(ArmDriverConfig, ErrorsNameTheKey) {
   EXPECT_EQ(errorOf(replaced(kBase, "command_id: 0x04, reply_id: 0x14", "command_id: 0x04, reply_id: 0x11")),
-            "arm.motors[3].reply_id: duplicated (also motors[2])");
+            "arm.yaml: arm.motors[3].reply_id: duplicated (also motors[2])");
   EXPECT_EQ(errorOf(replaced(kBase, "command_id: 0x02, reply_id: 0x12", "command_id: 0x01, reply_id: 0x12")),
-            "arm.motors[1].command_id: duplicated (also motors[0])");
-  EXPECT_EQ(errorOf(replaced(kBase, "model: DM4340", "model: DM9999")).rfind("arm.motors[1].model: unknown motor model 'DM9999'", 0), 0u);
+            "arm.yaml: arm.motors[1].command_id: duplicated (also motors[0])");
+  EXPECT_EQ(errorOf(replaced(kBase, "model: DM4340", "model: DM9999")).rfind("arm.yaml: arm.motors[1].model: unknown motor model 'DM9999'", 0), 0u);
   EXPECT_EQ(errorOf(replaced(kBase, "bus: can1, command_id: 0x04", "bus: can7, command_id: 0x04")),
-            "arm.motors[3].bus: no bus named 'can7' in arm.buses");
-  EXPECT_EQ(errorOf(replaced(kBase, "gear_ratio: 2.0", "gear_ratio: -2.0")), "arm.motors[0].gear_ratio: must be > 0, got -2.0");
-  EXPECT_EQ(errorOf(replaced(kBase, "direction: -1", "direction: 2")), "arm.motors[0].direction: must be 1 or -1");
+            "arm.yaml: arm.motors[3].bus: no bus named 'can7' in buses");
+  EXPECT_EQ(errorOf(replaced(kBase, "gear_ratio: 2.0", "gear_ratio: -2.0")), "arm.yaml: arm.motors[0].gear_ratio: must be > 0, got -2");
+  EXPECT_EQ(errorOf(replaced(kBase, "direction: -1", "direction: 2")), "arm.yaml: arm.motors[0].direction: must be 1 or -1");
   EXPECT_EQ(errorOf(replaced(kBase, "reply_deadline_us: 700", "reply_deadline_us: 1700")),
-            "arm.reply_deadline_us: must be in (0, period_us]");
+            "arm.yaml: arm.reply_deadline_us: must be in (0, period_us]");
   EXPECT_EQ(errorOf(replaced(kBase, "period_us: 1000", "period_us: 1e300")),
-            "arm.period_us: must be at most 1000000 (1 s), got 1e300");
-  EXPECT_EQ(errorOf(replaced(kBase, "bus_load: warn", "bus_load: maybe")), "arm.bus_load: must be 'reject' or 'warn', got 'maybe'");
+            "arm.yaml: arm.period_us: must be at most 1000000 (1 s), got 1e+300");
+  EXPECT_EQ(errorOf(replaced(kBase, "bus_load: warn", "bus_load: maybe")), "arm.yaml: arm.bus_load: expected one of reject, warn, got 'maybe'");
   // The miss limit is the torque loop's (one threshold): an old driver key is refused, not ignored.
   EXPECT_EQ(errorOf(replaced(kBase, "bus_load: warn", "bus_load: warn\n  missed_replies_fault: 3")),
-            "arm.missed_replies_fault: unknown key");
-  EXPECT_EQ(errorOf(replaced(kBase, "t_max_nm: 40", "t_max_nm: 40, tmax: 3")), "arm.motors[2].ranges.tmax: unknown key");
+            "arm.yaml: arm.missed_replies_fault: unknown key (known: period_us, reply_deadline_us, bus_load, "
+            "bus_load_limit, brakes, buses, motors)");
+  EXPECT_EQ(errorOf(replaced(kBase, "t_max_nm: 40", "t_max_nm: 40, tmax: 3")),
+            "arm.yaml: arm.motors[2].ranges.tmax: unknown key (known: p_max_rad, v_max_rad_s, t_max_nm, kp_max, kd_max)");
   EXPECT_EQ(errorOf(replaced(kBase, "t_max_nm: 40", "t_max_nm: 1e305")),
-            "arm.motors[2].ranges: every span must be positive, every limit within +-1e6");
-  EXPECT_EQ(errorOf(replaced(kBase, "model: AK80-9", "model: AK80-9, reply_id2: 1")), "arm.motors[3].reply_id2: unknown key");
+            "arm.yaml: arm.motors[2].ranges: every span must be positive, every limit within +-1e6");
+  EXPECT_EQ(errorOf(replaced(kBase, "model: AK80-9", "model: AK80-9, reply_id2: 1")),
+            "arm.yaml: arm.motors[3].reply_id2: unknown key (known: joint, bus, command_id, reply_id, model, family, ranges, "
+            "direction, offset_rad, gear_ratio)");
   EXPECT_EQ(errorOf(replaced(kBase, "command_id: 0x04, reply_id: 0x14, model: AK80-9", "command_id: 0x04, reply_id: 0x04, model: AK80-9")),
-            "arm.motors[3].reply_id: equals its command_id");
+            "arm.yaml: arm.motors[3].reply_id: equals its command_id");
   EXPECT_EQ(errorOf(replaced(kBase, "command_id: 0x04, reply_id: 0x14", "command_id: 0x11, reply_id: 0x14")),
-            "arm.motors[3].command_id: is the reply_id of motors[2]");
+            "arm.yaml: arm.motors[3].command_id: is the reply_id of motors[2]");
   EXPECT_EQ(errorOf(replaced(kBase, "{joint: j2, bus: can0, command_id: 0x02, reply_id: 0x12, model: DM4340}",
                              "{joint: j2, bus: can0, command_id: 0x02, reply_id: 0x12}")),
-            "arm.motors[1].model: missing (give a model or custom ranges)");
-  EXPECT_EQ(errorOf(replaced(kBase, "command_id: 0x02", "command_id: abc")).rfind("arm.motors[1].command_id: cannot read", 0), 0u);
-  EXPECT_EQ(errorOf("arm: {buses: [], motors: []}"), "arm.buses: at least one bus is needed");
+            "arm.yaml: arm.motors[1].model: required (give a model or custom ranges)");
+  EXPECT_EQ(errorOf(replaced(kBase, "command_id: 0x02", "command_id: abc")).rfind("arm.yaml: arm.motors[1].command_id: expected a whole number, got 'abc'", 0), 0u);
+  EXPECT_EQ(errorOf("arm: {buses: [], motors: []}"), "arm.yaml: arm.buses: at least one bus is needed");
   EXPECT_EQ(errorOf(replaced(kBase, "model: AK80-9", "model: AK80-9, family: damiao")),
-            "arm.motors[3].family: contradicts model AK80-9");
+            "arm.yaml: arm.motors[3].family: contradicts model AK80-9");
   EXPECT_EQ(errorOf(replaced(kBase, "ranges: {", "family: cubemars, ranges: {")), "(no error)");
   EXPECT_EQ(load(replaced(kBase, "ranges: {", "family: cubemars, ranges: {")).motors[2].family, can::MotorFamily::kCubeMars);
+}
+
+TEST(ArmDriverConfig, AKeyGivenTwiceIsRefusedWithItsFullPath) {
+  EXPECT_EQ(errorOf(replaced(kBase, "bus_load: warn", "bus_load: warn\n  bus_load: reject")), "arm.yaml: arm.bus_load: given twice");
+  EXPECT_EQ(errorOf(replaced(kBase, "model: AK80-9", "model: AK80-9, model: DM4340")), "arm.yaml: arm.motors[3].model: given twice");
+  EXPECT_EQ(errorOf(replaced(kBase, "t_max_nm: 40", "t_max_nm: 40, t_max_nm: 30")), "arm.yaml: arm.motors[2].ranges.t_max_nm: given twice");
 }
 
 TEST(ArmDriverConfig, ShippedPandaSimConfigLoadsAndFitsItsBus) {

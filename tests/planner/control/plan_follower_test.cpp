@@ -27,10 +27,11 @@ Plan testPlan() {
   return p;
 }
 
-TEST(PlanFollower, OnTheReferenceTheCommandIsInverseDynamics) {
-  PlanFollower f(panda().model, defaultPandaGains());
+TEST(PlanFollower, TheReferenceIsThePlanSampledAndItsFeedForwardTheInverseDynamics) {
+  PlanFollower f(panda().model);
   const Plan p = testPlan();
-  const PlanSample s = samplePlan(p, 0.033);
+  constexpr std::int64_t kT = 33'000'000;
+  const PlanSample s = samplePlan(p, kT);
   Eigen::VectorXd q(7), v(7), a(7), tau(7);
   for (int j = 0; j < 7; ++j) {
     q[j] = s.q_rad[j];
@@ -39,38 +40,26 @@ TEST(PlanFollower, OnTheReferenceTheCommandIsInverseDynamics) {
   }
   model::RneaWorkspace ws(7);
   model::inverseDynamics(panda().model, q, v, a, tau, ws);
-  const FollowerOutput& out = f.compute(p, 0.033, q, v);
+  const PlanReference& r = f.reference(p, kT);
   for (int j = 0; j < 7; ++j) {
-    EXPECT_NEAR(out.tau_Nm[j], tau[j], 1e-12);
-    EXPECT_NEAR(out.tau_ff_Nm[j], tau[j], 1e-12);
+    EXPECT_EQ(r.q_ref_rad[j], s.q_rad[j]);
+    EXPECT_EQ(r.v_ref_rad_s[j], s.v_rad_s[j]);
+    EXPECT_EQ(r.a_ref_rad_s2[j], s.a_rad_s2[j]);
+    EXPECT_NEAR(r.tau_ff_Nm[j], tau[j], 1e-12);
   }
+  EXPECT_FALSE(r.past_end);
+  EXPECT_TRUE(f.reference(p, 2'000'000'000).past_end);
 }
 
-TEST(PlanFollower, FeedbackPushesTowardsTheReference) {
-  const FollowerGains g = defaultPandaGains();
-  PlanFollower f(panda().model, g);
+TEST(PlanFollower, ReferenceDoesNotAllocate) {
+  PlanFollower f(panda().model);
   const Plan p = testPlan();
-  const PlanSample s = samplePlan(p, 0.01);
-  Eigen::VectorXd q(7), v(7);
-  for (int j = 0; j < 7; ++j) {
-    q[j] = s.q_rad[j] - 0.01;  // behind in position
-    v[j] = s.v_rad_s[j] + 0.1; // ahead in speed
-  }
-  const FollowerOutput& out = f.compute(p, 0.01, q, v);
-  for (int j = 0; j < 7; ++j)
-    EXPECT_NEAR(out.tau_Nm[j] - out.tau_ff_Nm[j], g.kp_Nm_rad[j] * 0.01 - g.kd_Nms_rad[j] * 0.1, 1e-9);
-}
-
-TEST(PlanFollower, ComputeDoesNotAllocate) {
-  PlanFollower f(panda().model, defaultPandaGains());
-  const Plan p = testPlan();
-  Eigen::VectorXd q = Eigen::VectorXd::Zero(7), v = Eigen::VectorXd::Zero(7);
-  f.compute(p, 0.0, q, v);
+  f.reference(p, 0);
   double sink = 0.0;
   std::uint64_t allocations = 0;
   {
     cosmik::test::AllocationCounter counter;
-    for (int i = 0; i < 10000; ++i) sink += f.compute(p, i * 1e-3, q, v).tau_Nm[3];
+    for (int i = 0; i < 10000; ++i) sink += f.reference(p, std::int64_t{i} * 1'000'000).tau_ff_Nm[3];
     allocations = counter.count();
   }
   EXPECT_EQ(allocations, 0u);

@@ -158,19 +158,23 @@ TEST_F(BadYamlTest, ReportsKeyAndReason) {
       {"[15.0, 7.5, 10.0, 12.5, 15.0, 20.0, 20.0]", "[15.0, 7.5, 10.0]", "acceleration_limits_rad_s2: expected 7 entries"},
       {"[15.0, 7.5, 10.0, 12.5, 15.0, 20.0, 20.0]", "[15.0, 7.5, 10.0, 0.0, 15.0, 20.0, 20.0]", "acceleration_limits_rad_s2[3]: must be > 0, got 0"},
       {"tcp_frame: panda_hand_tcp", "tcp_frame: gripper", "tcp_frame: link 'gripper' is not on the chain"},
-      {"tcp_frame: panda_hand_tcp\n", "", "tcp_frame: missing"},
+      {"tcp_frame: panda_hand_tcp\n", "", "tcp_frame: required"},
       {"  - [link1, link5a]", "  - [link1, link9]", "self_collision_pairs[0][1]: unknown capsule 'link9'"},
       {"  - [link1, link5a]", "  - [link7a, hand_a]", "self_collision_pairs[0]: capsules 'link7a' and 'hand_a' are on the same rigid body"},
       {"  - [link1, link5b]", "  - [link5a, link1]", "self_collision_pairs[1]: duplicate pair"},
       {"  - [link1, link5a]", "  - [link1]", "self_collision_pairs[0]: expected [capsule name, capsule name]"},
-      {"capsules:\n", "capsules: [\n", "file: YAML parse error"},
+      {"capsules:\n", "capsules: [\n", "panda.yaml: not valid YAML"},
       {"tip_link: panda_hand_tcp", "tip_link: panda_hand_tcpx", "link 'panda_hand_tcpx': tip link not found"},
+      {"base_link: panda_link0\n", "base_link: panda_link0\nbase_lnk: panda_link0\n", "panda.yaml: base_lnk: unknown key"},
+      // A key given twice, at every depth: YAML would keep one of the two without a word.
+      {"tcp_frame: panda_hand_tcp\n", "tcp_frame: panda_hand_tcp\ntcp_frame: panda_link8\n", "panda.yaml: tcp_frame: given twice"},
+      {"{name: link2, ", "{name: link2, name: link2b, ", "panda.yaml: capsules[1].name: given twice"},
   };
   for (const Case& c : cases) {
     const std::string msg = errorOf(write(c.from, c.to));
     EXPECT_NE(msg.find(c.expected), std::string::npos) << "got: " << msg << "\nwanted: " << c.expected;
   }
-  EXPECT_NE(errorOf(dir + "/missing.yaml").find("missing.yaml: file: cannot open"), std::string::npos);
+  EXPECT_NE(errorOf(dir + "/missing.yaml").find("missing.yaml: cannot read the file"), std::string::npos);
 }
 
 }  // namespace

@@ -3,13 +3,18 @@ cosmik_add_test(mppi_test
     cat_scorer_test.cpp
     collision_set_test.cpp
     contact_guard_test.cpp
+    critics_test.cpp
     gaussian_lanes_test.cpp
     goal_pose_cost_test.cpp
     lane_kinematics_test.cpp
     lane_math_test.cpp
+    mppi_config_yaml_test.cpp
     mppi_planner_test.cpp
     quadratic_convergence_test.cpp
+    rollout_test.cpp
     sampling_noise_test.cpp
+    vanilla_scorer_test.cpp
+    worker_pool_test.cpp
   LIBS cosmik_mppi cosmik_model cosmik_geometry fcl)
 
 # Not a ctest: the contact guard's cost per planning step.

@@ -26,7 +26,8 @@ void BM_ContactGuardCheck(benchmark::State& state) {
   const std::array<double, 7> q{0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785};
   const std::array<double, 7> v{0.8, 0.3, 0.0, 0.2, 0.0, 0.0, 0.0};
   const std::array<double, 7> coast{};
-  const control::Plan plan = control::brakePlan(0.0, q, v, coast, 0.02, 50);
+  control::Plan plan;
+  static_cast<void>(control::brakePlan(plan, 0, q, v, coast, 0.02, 50));
   // Arg 1: three of the capsules (a swinging arm) move, measured where they will be.
   scene.lead_s = 0.05;
   if (state.range(0) == 1)

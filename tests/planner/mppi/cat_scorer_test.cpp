@@ -105,8 +105,8 @@ TEST_F(ScorerTest, VanillaIsTheDiscountedSumWithPenalties) {
   violate(1, 0, 0.1f);
   r.limit_violation[r.stageIndex(2, 1)] = 0.2f;
   VanillaScorer v;
-  v.collision_weight = 10.0;
-  v.limit_weight = 100.0;
+  v.weights.collision = 10.0;
+  v.weights.joint_limit = 100.0;
   double cost[kLanes];
   const double g = 0.9;
   v.score(r, kLanes, g, cost);

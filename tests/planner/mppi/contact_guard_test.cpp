@@ -33,7 +33,9 @@ control::Plan swing(double v1_rad_s) {
   std::array<double, 7> v{};
   v[0] = v1_rad_s;
   const std::array<double, 7> a_max{0, 0, 0, 0, 0, 0, 0};  // no acceleration at all: coasting
-  return control::brakePlan(1.0, {q.data(), 7}, v, a_max, 0.02, 25);
+  control::Plan plan;
+  static_cast<void>(control::brakePlan(plan, 1'000'000'000, {q.data(), 7}, v, a_max, 0.02, 25));
+  return plan;
 }
 
 /// Robot-sphere clearance by FCL: the smallest distance, negative its penetration depth.
@@ -56,7 +58,7 @@ double fclClearance(const Eigen::VectorXd& q, const geometry::Sphere& s) {
 test::SphereAhead sphere(double direction) { return test::sphereAhead(panda(), qReady(), direction, 0.04, 0.005); }
 
 Eigen::VectorXd qAt(const control::Plan& p, double t_into_s) {
-  const control::PlanSample s = control::samplePlan(p, p.t_start_s + t_into_s);
+  const control::PlanSample s = control::samplePlan(p, p.t_start_ns + std::llround(t_into_s * 1e9));
   Eigen::VectorXd q(7);
   for (int j = 0; j < 7; ++j) q[j] = s.q_rad[j];
   return q;

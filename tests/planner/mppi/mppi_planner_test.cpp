@@ -27,7 +27,7 @@ Eigen::Vector3d tcpPosition(const Eigen::VectorXd& q) {
 }
 
 /// Closed loop with perfect tracking: the next start state is the plan's state one period later.
-JointState advance(const control::Plan& plan, double t_next) {
+JointState advance(const control::Plan& plan, std::int64_t t_next) {
   const control::PlanSample s = control::samplePlan(plan, t_next);
   JointState x{t_next, Eigen::VectorXd(7), Eigen::VectorXd(7)};
   for (int j = 0; j < 7; ++j) {
@@ -36,6 +36,9 @@ JointState advance(const control::Plan& plan, double t_next) {
   }
   return x;
 }
+
+/// One planning period. [ns]
+std::int64_t periodNs(const MppiConfig& c) { return std::llround(c.dt_s * 1e9); }
 
 MppiConfig smallConfig(Scoring scoring) {
   MppiConfig c;
@@ -81,8 +84,8 @@ TEST(MppiPlanner, IsDeterministicForASeedWhateverTheThreadCount) {
     c.seed = 9;
     MppiPlanner p(panda(), c);
     p.setGoal({tcpPosition(ready()) + Eigen::Vector3d(0.1, -0.2, -0.1), std::nullopt});
-    JointState x{0.0, ready(), Eigen::VectorXd::Zero(7)};
-    for (int i = 0; i < 5; ++i) x = advance(p.optimize(x), x.t_s + c.dt_s);
+    JointState x{0, ready(), Eigen::VectorXd::Zero(7)};
+    for (int i = 0; i < 5; ++i) x = advance(p.optimize(x), x.t_ns + periodNs(c));
     means[run] = p.mean();
   }
   EXPECT_EQ(means[0], means[1]);
@@ -91,7 +94,7 @@ TEST(MppiPlanner, IsDeterministicForASeedWhateverTheThreadCount) {
   c.seed = 10;
   MppiPlanner other(panda(), c);
   other.setGoal({tcpPosition(ready()) + Eigen::Vector3d(0.1, -0.2, -0.1), std::nullopt});
-  other.optimize({0.0, ready(), Eigen::VectorXd::Zero(7)});
+  other.optimize({0, ready(), Eigen::VectorXd::Zero(7)});
   EXPECT_NE(other.mean(), means[0]);
 }
 
@@ -108,11 +111,11 @@ TEST(MppiPlanner, FewerActiveSamplesPlanLikeAPlannerBuiltWithThatMany) {
   lowered.setActiveSamples(96);
   EXPECT_EQ(lowered.samples(), 96);
   EXPECT_EQ(lowered.blocks(), 6);
-  JointState a{0.0, ready(), Eigen::VectorXd::Zero(7)}, b = a;
+  JointState a{0, ready(), Eigen::VectorXd::Zero(7)}, b = a;
   for (MppiPlanner* p : {&built_small, &lowered}) p->setGoal({goal, std::nullopt});
   for (int i = 0; i < 5; ++i) {
-    a = advance(built_small.optimize(a), a.t_s + small.dt_s);
-    b = advance(lowered.optimize(b), b.t_s + small.dt_s);
+    a = advance(built_small.optimize(a), a.t_ns + periodNs(small));
+    b = advance(lowered.optimize(b), b.t_ns + periodNs(small));
   }
   EXPECT_EQ(built_small.mean(), lowered.mean());
   ASSERT_EQ(lowered.costs().size(), 96u);
@@ -139,9 +142,9 @@ TEST_P(Convergence, ReachesAFreeSpaceGoalWithPerfectTracking) {
   MppiPlanner p(panda(), c);
   const Eigen::Vector3d goal = tcpPosition(ready()) + Eigen::Vector3d(0.15, 0.25, -0.15);
   p.setGoal({goal, std::nullopt});
-  JointState x{0.0, ready(), Eigen::VectorXd::Zero(7)};
+  JointState x{0, ready(), Eigen::VectorXd::Zero(7)};
   const double initial = (tcpPosition(x.q_rad) - goal).norm();
-  for (int i = 0; i < 200; ++i) x = advance(p.optimize(x), x.t_s + c.dt_s);
+  for (int i = 0; i < 200; ++i) x = advance(p.optimize(x), x.t_ns + periodNs(c));
   const double final_err = (tcpPosition(x.q_rad) - goal).norm();
   std::printf("%s: TCP error %.3f m -> %.4f m after 4 s, speed %.3f rad/s\n", toString(GetParam()), initial,
               final_err, x.v_rad_s.norm());
@@ -160,10 +163,10 @@ TEST_P(Convergence, StaysClearOfAnObstacleAcrossThePath) {
   scene.capsules.push_back({mid - Eigen::Vector3d(0.2, 0, 0), mid + Eigen::Vector3d(0.2, 0, 0), 0.04});
   ASSERT_EQ(p.setScene(scene), "");
   p.setGoal({goal, std::nullopt});
-  JointState x{0.0, ready(), Eigen::VectorXd::Zero(7)};
+  JointState x{0, ready(), Eigen::VectorXd::Zero(7)};
   double min_pred = 1e9;
   for (int i = 0; i < 250; ++i) {
-    x = advance(p.optimize(x), x.t_s + c.dt_s);
+    x = advance(p.optimize(x), x.t_ns + periodNs(c));
     min_pred = std::min(min_pred, p.stats().predicted_min_clearance_m);
   }
   const double final_err = (tcpPosition(x.q_rad) - goal).norm();
@@ -178,7 +181,7 @@ INSTANTIATE_TEST_SUITE_P(BothScorers, Convergence, ::testing::Values(Scoring::kC
 TEST(MppiPlanner, WeightsAreANormalisedSoftmaxOfTheScores) {
   MppiPlanner p(panda(), smallConfig(Scoring::kVanilla));
   p.setGoal({tcpPosition(ready()) + Eigen::Vector3d(0.1, 0.1, 0.0), std::nullopt});
-  p.optimize({0.0, ready(), Eigen::VectorXd::Zero(7)});
+  p.optimize({0, ready(), Eigen::VectorXd::Zero(7)});
   const auto& w = p.weights();
   const auto& L = p.costs();
   double sum = 0.0;

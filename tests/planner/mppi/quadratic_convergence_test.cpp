@@ -77,7 +77,7 @@ TEST_P(QuadraticConvergence, MeanConvergesToTheLeastSquaresOptimum) {
   p.setJointReference(q_ref);
   p.setGoal({Eigen::Vector3d::Zero(), std::nullopt});
   // The same start state every step (no time passes, so the mean is not shifted).
-  const JointState x{0.0, q0, v0};
+  const JointState x{0, q0, v0};
   double gap_closed_worst = 1.0;
   for (int it = 0; it < 300; ++it) p.optimize(x);
   for (int j = 0; j < 7; ++j) {

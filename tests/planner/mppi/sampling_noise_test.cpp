@@ -49,7 +49,7 @@ MppiPlanner firstStep(double rho, int wide_every) {
   Eigen::VectorXd q(7);
   q << 0.0, -0.6, 0.0, -2.2, 0.0, 1.6, 0.8;
   p.setGoal({Eigen::Vector3d(0.4, 0.0, 0.4), std::nullopt});
-  p.optimize({0.0, q, Eigen::VectorXd::Zero(7)});
+  p.optimize({0, q, Eigen::VectorXd::Zero(7)});
   return p;
 }
 

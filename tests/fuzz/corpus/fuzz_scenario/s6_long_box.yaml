@@ -5,5 +5,6 @@ expect_infeasible: true
 start: {position_m: [0.45, 0.35, 0.25], orientation_wxyz: [0, 1, 0, 0]}
 goals:
   - {position_m: [0.45, -0.35, 0.25], orientation_wxyz: [0, 1, 0, 0]}
-obstacles:
-  - box: {center_m: [0.45, -0.35, 0.15], half_extents_m: [0.40, 0.12, 0.12]}
+scene:
+  boxes:
+    - {center_m: [0.45, -0.35, 0.15], half_extents_m: [0.40, 0.12, 0.12], quat_wxyz: [1, 0, 0, 0]}

@@ -1,7 +1,9 @@
 #pragma once
-// ArmIo on the MuJoCo plant: every exchange applies the command's MIT law
-// kp (q_des - q) + kd (v_des - v) + tau_ff at the plant's current state for one step, and replies
-// with the state after the step. Faults are injected through the public knobs.
+// The arm as the torque loop sees it, in process and in simulated time: every exchange applies
+// the command's MIT law kp (q_des - q) + kd (v_des - v) + tau_ff at the MuJoCo plant's current
+// state for one step, and replies with the state after the step, as a motor that answers at
+// once would. What cosmik-bench runs the daemon's torque loop on, and the torque loop's tests;
+// faults are injected through the public knobs.
 #include <array>
 #include <cstdint>
 #include <limits>
@@ -11,11 +13,11 @@
 #include "drivers/arm/arm_io.hpp"
 #include "drivers/sim/mujoco_arm.hpp"
 
-namespace cosmik::daemon::testing {
+namespace cosmik::sim {
 
 class SimArmIo final : public arm::ArmIo {
  public:
-  explicit SimArmIo(sim::MujocoArm& arm);
+  explicit SimArmIo(MujocoArm& arm);
 
   [[nodiscard]] int dof() const override { return arm_.dof(); }
   [[nodiscard]] bool exchange(const arm::JointCommand& command, arm::JointFeedback& feedback,
@@ -27,7 +29,7 @@ class SimArmIo final : public arm::ArmIo {
   void disableAll() override { enabled = false; }
   [[nodiscard]] arm::BusHealth health() const override { return health_state; }
 
-  // ---- injection knobs (test thread only) ----------------------------------------------------
+  // ---- injection knobs (the exchanging thread only) ----------------------------------------------------
   std::array<bool, arm::kMaxJoints> drop_reply{};     ///< the command arrives, the reply is lost
   std::array<bool, arm::kMaxJoints> motor_fault{};    ///< the motor reports an error state
   std::array<bool, arm::kMaxJoints> nan_velocity{};   ///< the reply carries v = NaN
@@ -42,12 +44,12 @@ class SimArmIo final : public arm::ArmIo {
   std::uint64_t exchanges = 0;
   arm::JointCommand last_command{};
   const Eigen::VectorXd& appliedTorque() const { return arm_.appliedTorque(); }
-  sim::MujocoArm& plant() { return arm_; }
+  MujocoArm& plant() { return arm_; }
 
  private:
-  sim::MujocoArm& arm_;
+  MujocoArm& arm_;
   Eigen::VectorXd tau_;
   arm::JointFeedback held_{};  ///< what each motor reported last
 };
 
-}  // namespace cosmik::daemon::testing
+}  // namespace cosmik::sim

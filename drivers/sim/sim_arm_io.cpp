@@ -1,8 +1,8 @@
-#include "tests/daemon/torque_loop/sim_arm_io.hpp"
+#include "drivers/sim/sim_arm_io.hpp"
 
-namespace cosmik::daemon::testing {
+namespace cosmik::sim {
 
-SimArmIo::SimArmIo(sim::MujocoArm& arm) : arm_(arm), tau_(Eigen::VectorXd::Zero(arm.dof())) {}
+SimArmIo::SimArmIo(MujocoArm& arm) : arm_(arm), tau_(Eigen::VectorXd::Zero(arm.dof())) {}
 
 bool SimArmIo::exchange(const arm::JointCommand& command, arm::JointFeedback& feedback,
                         std::chrono::steady_clock::time_point) {
@@ -35,4 +35,4 @@ bool SimArmIo::exchange(const arm::JointCommand& command, arm::JointFeedback& fe
   return true;
 }
 
-}  // namespace cosmik::daemon::testing
+}  // namespace cosmik::sim

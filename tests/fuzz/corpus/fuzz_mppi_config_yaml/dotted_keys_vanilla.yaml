@@ -1,3 +1,0 @@
-scoring: vanilla
-weights.collision: 500
-cat.p_max_collision: 0.3

@@ -1,0 +1,3 @@
+scoring: vanilla
+weights: {collision: 500}
+cat: {p_max_collision: 0.3}

@@ -1,0 +1,3 @@
+cosmik_add_test(yaml_map_config_test
+  SOURCES yaml_map_test.cpp
+  LIBS cosmik_yaml_map)
