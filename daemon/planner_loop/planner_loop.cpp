@@ -196,7 +196,7 @@ void PlannerLoop::planStep() {
   // says why); starting from rest, plan from the measurement with a fresh mean.
   const bool following = publishing_ && state_.mode == LoopMode::kTracking && state_.plan_sequence != 0;
   if (following) {
-    const control::StartState start = control::chooseStartState(last_plan_, state_.t_ns, q, v, config_.replan);
+    const control::StartState start = control::chooseStartState(report_.plan, state_.t_ns, q, v, config_.replan);
     x.q_rad = start.q_rad;
     x.v_rad_s = start.v_rad_s;
   } else {
@@ -209,17 +209,17 @@ void PlannerLoop::planStep() {
   last_compute_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const int step_samples = planner_.samples();
   planner_.setActiveSamples(sample_budget_.next(step_samples, last_compute_s_));
-  last_plan_ = plan;
+  report_.plan = plan;
   // A plan heading into contact within the guard's window goes out as the fastest stop on the
   // arm's path instead, and the planner goes on from that stop; unless the person's own motion
   // makes stopping the worse of the two (a forearm sweeping into the arm where it would stand).
-  if (const mppi::ContactVerdict v = guard_.check(last_plan_, obstacles_); v.into_contact) {
+  if (const mppi::ContactVerdict v = guard_.check(report_.plan, obstacles_); v.into_contact) {
     const auto dof = static_cast<std::size_t>(dof_);
     static_cast<void>(control::brakePlan(brake_, x.t_ns, {x.q_rad.data(), dof}, {x.v_rad_s.data(), dof},
                                          brake_a_max_rad_s2_, config_.planner.dt_s, config_.planner.horizon));
     if (guard_.check(brake_, obstacles_).least_clearance_m >= v.least_clearance_m) {
-      last_plan_ = brake_;
-      planner_.adoptControls(last_plan_);
+      report_.plan = brake_;
+      planner_.adoptControls(report_.plan);
       ++report_.contact_brakes;
       report_.contact_brake_depth_m = v.least_clearance_m;
       report_.contact_brake_at_s = v.least_at_s;
@@ -227,10 +227,10 @@ void PlannerLoop::planStep() {
       ++report_.contact_brakes_worse;
     }
   }
-  last_plan_.sequence = next_sequence_++;
+  report_.plan.sequence = next_sequence_++;
   PlannerCommand& out = ports_.link.commands.writerSlot();
   out.kind = PlannerCommand::Kind::kFollow;
-  out.plan = last_plan_;
+  out.plan = report_.plan;
   injectFault(out.plan);  // into the copy: the planner's own state stays sound
   ports_.link.commands.publishFromWriter();
   publishing_ = true;
@@ -251,7 +251,6 @@ void PlannerLoop::planStep() {
   report_.rollouts = step_samples;
   report_.cat_scoring = config_.planner.scoring == mppi::Scoring::kCat;
   report_.compute_time_s = last_compute_s_;
-  report_.plan = last_plan_;
 }
 
 void PlannerLoop::injectFault(control::Plan& plan) const {

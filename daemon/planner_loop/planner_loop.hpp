@@ -101,7 +101,6 @@ class PlannerLoop {
   // Publishing.
   std::uint64_t next_sequence_ = 1;  ///< numbers plans and stops alike (PlannerCommand)
   bool publishing_ = false;     ///< plans are going out (the loop may be tracking one)
-  control::Plan last_plan_{};
   double last_compute_s_ = 0.0;
   std::atomic<bool> paused_{false};
   std::atomic<bool> abandon_{false};
@@ -113,7 +112,7 @@ class PlannerLoop {
   double goal_position_error_m_ = -1.0;
   double goal_orientation_error_rad_ = -1.0;
 
-  PlanReport report_{};
+  PlanReport report_{};  ///< its plan is the newest published one, the plan replanning starts from
   std::uint64_t iteration_ = 0;
 };
 
