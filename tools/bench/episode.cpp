@@ -156,7 +156,7 @@ EpisodeResult runEpisode(const Scenario& scenario, const EpisodeOptions& options
   bool all_reached = false;
   InFlight in_flight;
   std::int64_t next_plan_ns = kT0Ns;
-  daemon::TelemetrySample sample;
+  daemon::TelemetrySample drained;  // the LCM thread's share of the telemetry, unused here
   mppi::Scene truth = scenario.sceneAt(0.0);  // re-evaluated per step only when obstacles move
   const long steps = std::lround(scenario.episode_s * 1e9 / static_cast<double>(period_ns));
   long i = 0;
@@ -170,7 +170,7 @@ EpisodeResult runEpisode(const Scenario& scenario, const EpisodeOptions& options
     }
 
     loop.cycle(t_ns);
-    while (telemetry->tryPop(sample)) {
+    while (telemetry->tryPop(drained)) {
     }
     if (const daemon::RobotStateSample* s = loop_end->states.tryReadFromReader()) planner_end->states.writeFromWriter(*s);
 
@@ -212,9 +212,10 @@ EpisodeResult runEpisode(const Scenario& scenario, const EpisodeOptions& options
     min_self = std::min(min_self, c.self_m);
     r.smoothness += (plant.appliedTorque() - tau_prev).squaredNorm();
     tau_prev = plant.appliedTorque();
-    csv.row(t_after_s, plant, probe.X_world_tcp().translation(), c, goal_index, loop.modeFromAnyThread());
-    if (loop.faultReasonFromAnyThread() != daemon::FaultReason::kNone) {
-      r.fault = daemon::toString(loop.faultReasonFromAnyThread());
+    const daemon::TelemetrySample& cycle = loop.lastSample();
+    csv.row(t_after_s, plant, probe.X_world_tcp().translation(), c, goal_index, cycle.mode);
+    if (cycle.fault_reason != daemon::FaultReason::kNone) {
+      r.fault = daemon::toString(cycle.fault_reason);
       ++i;
       break;
     }
@@ -231,7 +232,8 @@ EpisodeResult runEpisode(const Scenario& scenario, const EpisodeOptions& options
               !r.collided && !r.self_collided && r.fault.empty();
   r.episode_s = static_cast<double>(i) * static_cast<double>(period_ns) * 1e-9;
   r.torque_clamps = static_cast<int>(plant.clampCount());
-  r.loop_stops = sample.counters.stale_plans + sample.counters.heartbeat_losses;
+  const daemon::LoopCounters& counters = loop.lastSample().counters;
+  r.loop_stops = counters.stale_plans + counters.heartbeat_losses;
   r.wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
   return r;
 }

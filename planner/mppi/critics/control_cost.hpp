@@ -5,8 +5,9 @@
 namespace cosmik::mppi::critics {
 
 struct ControlCost {
+  /// Defaults; each weight's meaning and unit is its kKeys entry's doc.
   struct Weights {
-    double control = 0.002;  ///< Q_u on a, stage. [s^4/rad^2]
+    double control = 0.002;
   };
   static constexpr WeightKey<Weights> kKeys[] = {
       {"control", &Weights::control, "Q_u on the acceleration, stage [s^4/rad^2]"},

@@ -69,11 +69,12 @@ inline void addGoalPoseCost(const PoseLanes& X_world_tcp, const GoalPoseF& g, fl
 }
 
 struct GoalPoseCost {
+  /// Defaults; each weight's meaning and unit is its kKeys entry's doc.
   struct Weights {
-    double goal_position = 200.0;            ///< Q_ee translation part, stage. [1/m^2]
-    double goal_rotation = 20.0;             ///< Q_ee rotation part, stage. [1/rad^2]
-    double terminal_goal_position = 1000.0;  ///< Q_ee translation part, terminal. [1/m^2]
-    double terminal_goal_rotation = 100.0;   ///< Q_ee rotation part, terminal. [1/rad^2]
+    double goal_position = 200.0;
+    double goal_rotation = 20.0;
+    double terminal_goal_position = 1000.0;
+    double terminal_goal_rotation = 100.0;
   };
   static constexpr WeightKey<Weights> kKeys[] = {
       {"goal_position", &Weights::goal_position, "Q_ee on the TCP's translation error rho, stage [1/m^2]"},

@@ -17,10 +17,11 @@ inline void addJointStateCost(int dof, const float (*q_rad)[kLanes], const float
 }
 
 struct JointStateCost {
+  /// Defaults; each weight's meaning and unit is its kKeys entry's doc.
   struct Weights {
-    double joint_position = 0.0;           ///< Q_x on q - q_ref, stage and terminal. [1/rad^2]
-    double joint_velocity = 0.2;           ///< Q_x on v, stage. [s^2/rad^2]
-    double terminal_joint_velocity = 2.0;  ///< Q_x on v, terminal. [s^2/rad^2]
+    double joint_position = 0.0;
+    double joint_velocity = 0.2;
+    double terminal_joint_velocity = 2.0;
   };
   static constexpr WeightKey<Weights> kKeys[] = {
       {"joint_position", &Weights::joint_position, "Q_x on q - q_ref, stage and terminal [1/rad^2]"},

@@ -7,9 +7,10 @@
 namespace cosmik::mppi {
 
 struct VanillaScorer {
+  /// Defaults; each weight's meaning and unit is its kKeys entry's doc.
   struct Weights {
-    double collision = 1000.0;    ///< w_c on the collision violation v_c. [1/m]
-    double joint_limit = 1000.0;  ///< w_lim on the joint-limit violation. [1/rad]
+    double collision = 1000.0;
+    double joint_limit = 1000.0;
   };
   static constexpr critics::WeightKey<Weights> kKeys[] = {
       {"collision", &Weights::collision, "w_c on the collision violation, vanilla scoring only [1/m]"},

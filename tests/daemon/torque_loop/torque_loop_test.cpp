@@ -43,6 +43,22 @@ struct Ramp {
   }
 };
 
+Eigen::VectorXd measuredQ(const LoopRig& rig) {
+  Eigen::VectorXd q(kDof);
+  for (int j = 0; j < kDof; ++j) q[j] = rig.last.q_rad[j];
+  return q;
+}
+
+/// From a hold, a new plan from where the arm stands is followed at once.
+void expectANewPlanResumesTracking(LoopRig& rig) {
+  const CosineShuttle shuttle{measuredQ(rig), 0.1, rig.nowS()};
+  rig.beat();
+  rig.publishPlan(shuttle);
+  rig.cycle();
+  EXPECT_EQ(rig.last.mode, LoopMode::kTracking);
+  EXPECT_EQ(rig.last.plan_sequence, rig.sequence);
+}
+
 /// Follows the shuttle with a replanning planner (a plan of 50 x 20 ms every 20 ms, heartbeat
 /// with every plan) for `seconds` and returns the largest |q_ref - q| per joint over the run.
 Eigen::VectorXd trackShuttle(LoopRig& rig, const CosineShuttle& shuttle, double seconds) {
@@ -235,13 +251,7 @@ INSTANTIATE_TEST_SUITE_P(PdLocations, StopTest, ::testing::Values(PdLocation::kH
 TEST(TorqueLoop, HeartbeatLossStopsTheArmThenANewPlanResumesTracking) {
   LoopRig rig;
   const Ramp ramp{qReady(), rig.nowS(), 5.0, 1.0};
-  for (int k = 0; k < 200; ++k) {  // 0.2 s of replanning: at 1 rad/s now
-    if (k % 20 == 0) {
-      rig.beat();
-      rig.publishPlan(ramp);
-    }
-    rig.cycle();
-  }
+  rig.replan(ramp, 200);  // 0.2 s of replanning: at 1 rad/s now
   ASSERT_EQ(rig.last.mode, LoopMode::kTracking);
   // The planner falls silent; its last plan is good for another ~1 s, the heartbeat is not.
   const StopRecord r = runStop(rig, 1000, /*keep_beating=*/false);
@@ -258,14 +268,7 @@ TEST(TorqueLoop, HeartbeatLossStopsTheArmThenANewPlanResumesTracking) {
   rig.beat();
   for (int k = 0; k < 10; ++k) rig.cycle();
   EXPECT_EQ(rig.last.mode, LoopMode::kHold);
-  Eigen::VectorXd q_now(kDof);
-  for (int j = 0; j < kDof; ++j) q_now[j] = rig.last.q_rad[j];
-  const CosineShuttle shuttle{q_now, 0.1, rig.nowS()};
-  rig.beat();
-  rig.publishPlan(shuttle);
-  rig.cycle();
-  EXPECT_EQ(rig.last.mode, LoopMode::kTracking);
-  EXPECT_EQ(rig.last.plan_sequence, rig.sequence);
+  expectANewPlanResumesTracking(rig);
 }
 
 // The planner's stop and the loop's own stops are one stop: control::brakePlan from the
@@ -307,8 +310,7 @@ TEST(TorqueLoop, APlannerStopFollowsTheBrakePlanAndOnlyANewerPlanResumes) {
   for (int j = 0; j < kDof; ++j) EXPECT_NEAR(rig.last.q_ref_rad[j], rest.q_rad[j], 1e-9) << "held where it rests, joint " << j;
 
   // The plan numbered before the stop (republished) is not followed; a newer one is.
-  Eigen::VectorXd q_now(kDof);
-  for (int j = 0; j < kDof; ++j) q_now[j] = rig.last.q_rad[j];
+  const Eigen::VectorXd q_now = measuredQ(rig);
   control::Plan old;
   old.sequence = followed;
   old.t_start_ns = rig.now();
@@ -321,12 +323,7 @@ TEST(TorqueLoop, APlannerStopFollowsTheBrakePlanAndOnlyANewerPlanResumes) {
     rig.cycle();
   }
   EXPECT_EQ(rig.last.mode, LoopMode::kHold);
-  const CosineShuttle shuttle{q_now, 0.1, rig.nowS()};
-  rig.beat();
-  rig.publishPlan(shuttle);
-  rig.cycle();
-  EXPECT_EQ(rig.last.mode, LoopMode::kTracking);
-  EXPECT_EQ(rig.last.plan_sequence, rig.sequence);
+  expectANewPlanResumesTracking(rig);
 }
 
 /// Publishes a ramp plan from `q_start` at rest whose start lies `age_s` in the past (a planner
@@ -337,12 +334,6 @@ void publishLateRamp(LoopRig& rig, const Eigen::VectorXd& q_start, double age_s)
   rig.publishPlan(Ramp{q_start, rig.nowS(), 5.0, 1.0});
   rig.t_ns = now_ns;
   rig.beat();
-}
-
-Eigen::VectorXd measuredQ(const LoopRig& rig) {
-  Eigen::VectorXd q(kDof);
-  for (int j = 0; j < kDof; ++j) q[j] = rig.last.q_rad[j];
-  return q;
 }
 
 /// Runs 0.3 s without a plan: the loop holds the arm at rest; returns the measured q.
