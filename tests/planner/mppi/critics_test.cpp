@@ -74,6 +74,26 @@ void fillOffsets(float* cost, float* offset) {
   for (int l = 0; l < kLanes; ++l) cost[l] = offset[l] = 0.25f * static_cast<float>(l);
 }
 
+/// What a critic adds to a stage's cost and to the terminal cost, per lane: it adds onto
+/// offsets (a critic adds, never assigns), which are taken off again.
+struct Added {
+  float stage[kLanes], terminal[kLanes];
+};
+template <class C>
+Added added(const typename C::Params& p, const StageLanes& s) {
+  Added a;
+  float offset[kLanes];
+  fillOffsets(a.stage, offset);
+  fillOffsets(a.terminal, offset);
+  C::addStage(p, s, a.stage);
+  C::addTerminal(p, s, a.terminal);
+  for (int l = 0; l < kLanes; ++l) {
+    a.stage[l] -= offset[l];
+    a.terminal[l] -= offset[l];
+  }
+  return a;
+}
+
 double relativeError(double got, double want) { return std::abs(got - want) / std::max(1e-3, std::abs(want)); }
 
 TEST(GoalPoseCritic, StageAndTerminalUseTheirWeightsAndMatchTheMatrixLogarithm) {
@@ -88,18 +108,13 @@ TEST(GoalPoseCritic, StageAndTerminalUseTheirWeightsAndMatchTheMatrixLogarithm) 
   for (int batch = 0; batch < 50; ++batch) {
     RandomLanes s(rng);
     const RandomPoses poses(rng, p.goal, s.X_world_tcp);
-    float stage[kLanes], terminal[kLanes], offset[kLanes];
-    fillOffsets(stage, offset);
-    fillOffsets(terminal, offset);
-    GoalPoseCost::addStage(p, s.stage(), stage);
-    GoalPoseCost::addTerminal(p, s.stage(), terminal);
+    const Added a = added<GoalPoseCost>(p, s.stage());
     for (int l = 0; l < kLanes; ++l) {
       const Eigen::Isometry3d& X = poses.X_tcp[static_cast<std::size_t>(l)];
       const double want_stage = reference::goalPoseCost(poses.X_goal, true, X, 30.0, 4.0);
       const double want_terminal = reference::goalPoseCost(poses.X_goal, true, X, 700.0, 90.0);
       ASSERT_GT(want_stage, 0.0);
-      worst = std::max({worst, relativeError(stage[l] - offset[l], want_stage),
-                        relativeError(terminal[l] - offset[l], want_terminal)});
+      worst = std::max({worst, relativeError(a.stage[l], want_stage), relativeError(a.terminal[l], want_terminal)});
     }
   }
   EXPECT_LT(worst, 2e-3);
@@ -112,18 +127,12 @@ TEST(GoalPoseCritic, PositionOnlyGoalWeighsTheSquaredDistance) {
   RandomLanes s(rng);
   const RandomPoses poses(rng, p.goal, s.X_world_tcp);
   p.goal.has_orientation = false;
-  float stage[kLanes], terminal[kLanes], offset[kLanes];
-  fillOffsets(stage, offset);
-  fillOffsets(terminal, offset);
-  GoalPoseCost::addStage(p, s.stage(), stage);
-  GoalPoseCost::addTerminal(p, s.stage(), terminal);
+  const Added a = added<GoalPoseCost>(p, s.stage());
   for (int l = 0; l < kLanes; ++l) {
     const Eigen::Isometry3d& X = poses.X_tcp[static_cast<std::size_t>(l)];
-    EXPECT_LT(relativeError(stage[l] - offset[l],
-                            reference::goalPoseCost(poses.X_goal, false, X, w.goal_position, 0.0)),
+    EXPECT_LT(relativeError(a.stage[l], reference::goalPoseCost(poses.X_goal, false, X, w.goal_position, 0.0)),
               1e-5) << "lane " << l;
-    EXPECT_LT(relativeError(terminal[l] - offset[l],
-                            reference::goalPoseCost(poses.X_goal, false, X, w.terminal_goal_position, 0.0)),
+    EXPECT_LT(relativeError(a.terminal[l], reference::goalPoseCost(poses.X_goal, false, X, w.terminal_goal_position, 0.0)),
               1e-5) << "lane " << l;
   }
 }
@@ -139,15 +148,11 @@ TEST(JointStateCritic, MatchesTheWeightedSquaredNorms) {
   for (int j = 0; j < kDof; ++j) q_ref[j] = p.q_ref_rad[j] = 0.1f * static_cast<float>(j) - 0.3f;
   for (int batch = 0; batch < 20; ++batch) {
     const RandomLanes s(rng);
-    float stage[kLanes], terminal[kLanes], offset[kLanes];
-    fillOffsets(stage, offset);
-    fillOffsets(terminal, offset);
-    JointStateCost::addStage(p, s.stage(), stage);
-    JointStateCost::addTerminal(p, s.stage(), terminal);
+    const Added a = added<JointStateCost>(p, s.stage());
     for (int l = 0; l < kLanes; ++l) {
       const Eigen::VectorXd q = s.column(s.q, l), v = s.column(s.v, l);
-      EXPECT_LT(relativeError(stage[l] - offset[l], reference::jointStateCost(q, v, q_ref, 3.0, 0.5)), 1e-5);
-      EXPECT_LT(relativeError(terminal[l] - offset[l], reference::jointStateCost(q, v, q_ref, 3.0, 8.0)), 1e-5);
+      EXPECT_LT(relativeError(a.stage[l], reference::jointStateCost(q, v, q_ref, 3.0, 0.5)), 1e-5);
+      EXPECT_LT(relativeError(a.terminal[l], reference::jointStateCost(q, v, q_ref, 3.0, 8.0)), 1e-5);
     }
   }
 }
@@ -159,14 +164,10 @@ TEST(ControlCritic, WeighsTheSquaredAccelerationAtStagesOnly) {
   const ControlCost::Params p = ControlCost::params(w);
   for (int batch = 0; batch < 20; ++batch) {
     const RandomLanes s(rng);
-    float stage[kLanes], terminal[kLanes], offset[kLanes];
-    fillOffsets(stage, offset);
-    fillOffsets(terminal, offset);
-    ControlCost::addStage(p, s.stage(), stage);
-    ControlCost::addTerminal(p, s.stage(), terminal);
+    const Added a = added<ControlCost>(p, s.stage());
     for (int l = 0; l < kLanes; ++l) {
-      EXPECT_LT(relativeError(stage[l] - offset[l], reference::controlCost(s.column(s.a, l), 0.01)), 1e-5);
-      EXPECT_EQ(terminal[l], offset[l]) << "the final state has no control";
+      EXPECT_LT(relativeError(a.stage[l], reference::controlCost(s.column(s.a, l), 0.01)), 1e-5);
+      EXPECT_EQ(a.terminal[l], 0.f) << "the final state has no control";
     }
   }
 }
