@@ -11,16 +11,22 @@ add_library(cosmik_daemon STATIC
   inputs/input_validation.cpp
   inputs/keypoint_capsules.cpp
   inputs/operator_gate.cpp
+  lcm_io/black_box.cpp
+  lcm_io/black_box_cycle.cpp
   lcm_io/latency_window.cpp
   lcm_io/lcm_bridge.cpp
   lcm_io/lcm_input_filter.cpp
   lcm_io/operator_command.cpp
+  lcm_io/status_codes.cpp
   log/log.cpp
   planner_loop/human_prediction.cpp
   planner_loop/planner_loop.cpp
   planner_loop/sample_budget.cpp
   supervisor/cosmikd.cpp
+  supervisor/last_pose.cpp
+  supervisor/last_pose_keeper.cpp
   supervisor/planner_thread.cpp
+  supervisor/pose_tap.cpp
   supervisor/systemd_notify.cpp
   supervisor/torque_thread.cpp)
 target_include_directories(cosmik_daemon PUBLIC ${CMAKE_SOURCE_DIR})

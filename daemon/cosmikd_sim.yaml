@@ -55,3 +55,38 @@ operator:
   key_file: operator.key      # beside the config: tools/demo and the tests write one per run
   accept_enable_resume: true  # the demo and the tests drive the daemon with cosmik-cli
 require_rt: false             # laptops and CI: run with a warning
+
+safety:
+  speed_separation:
+    # v_h: cosmik-human's scripted person moves a hand at up to 0.6 m/s (the shipped default,
+    # 2.0, is ISO 13855's for a real hand). The planner keeps a larger bound (human.speed_bound_m_s
+    # 1.0) for its margin: the two layers must not disagree about the nominal case, or the torque
+    # loop freezes the arm next to a person the planner was steering clear of (the arm then
+    # stands in the way; fault-matrix rows caught the person walking into it).
+    human_speed_m_s: 0.6
+    position_uncertainty_m: 0.01  # Z: the scripted estimator's noise on its capsules is below 1 cm
+    # The scripted person lays a forearm on the arm's path and sweeps it at up to 0.6 m/s; at
+    # ISO's 0.25 m/s towards them the arm could not get out of the way in time and was caught
+    # (the demo: touched while moving at 0.26 m/s). 0.5 m/s, with T_s and B at that speed:
+    # speed_separation_test measures 79 ms and 11 mm from 0.25 m/s (30 ms of it the pace's
+    # rate ramp), so about 0.13 s and 30 mm from 0.5 m/s.
+    collaborative_speed_m_s: 0.5
+    stopping_time_s: 0.15
+    stopping_distance_m: 0.04
+  contact:
+    # Through the MIT frames the measured velocity is quantised (DM8009: about 0.01 rad/s at the
+    # joint), which the observer passes on as gain x M(q) x dv, and the motors close the PD on
+    # their own samples: in the fault matrix's rows the estimate stays beyond 1.2 N m on joints
+    # 1-3 for three cycles in a row in free motion (black boxes of those rows), above the
+    # in-process plant's thresholds (1.4-1.8). 2.5x that; the wall row still feels its contact
+    # in a few milliseconds.
+    threshold_Nm: [3.0, 3.0, 3.0, 2.5, 1.5, 1.5, 1.5]
+    # A jolt in the reference (the contact guard's brake plan starts 0.2 rad/s below the reference
+    # it replaces, at full deceleration) rings in the estimate for up to 5 ms with a changing
+    # sign (a fault-matrix row's black box); a contact holds it on one side. 8 ms, not 3.
+    min_cycles_above: 8
+  plausibility:
+    # Beside the config: tools/demo and the tests start each fresh simulated arm without one.
+    last_pose_file: last_pose.yaml
+  black_box:
+    directory: black_box      # beside the config: tools/demo and the tests keep one per run

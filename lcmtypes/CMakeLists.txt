@@ -35,7 +35,8 @@ set(COSMIK_LCM_MESSAGES
   command_t
   robot_state_t
   plan_t
-  status_t)
+  status_t
+  black_box_cycle_t)
 
 set(lcm_files "")
 set(cpp_headers "")

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <cstring>
 
+#include "cosmik/black_box_cycle_t.hpp"
 #include "cosmik/command_t.hpp"
 #include "cosmik/goal_t.hpp"
 #include "cosmik/human_capsules_t.hpp"
@@ -157,7 +158,7 @@ inline WireCheck checkWire(const void* buf, int len, const robot_state_t*) {
   WireReader r(buf, len);
   int n = 0;
   (void)(r.fingerprint(M::getHash()) && r.skip(2, 8) && r.skip(1, 1) && r.count(M::MAX_JOINTS, &n) &&
-         r.skip(4 * n, 8));
+         r.skip(4 * n, 8) && r.skip(3, 8));  // joint arrays, safety layer
   return r.finish();
 }
 
@@ -180,9 +181,22 @@ inline WireCheck checkWire(const void* buf, int len, const status_t*) {
          r.skip(2 + 5, 8) &&              // CAN counters, rejection counters
          r.string(M::MAX_STRING_LENGTH) && r.skip(5, 8) &&  // ages
          r.skip(1, 8) && r.skip(1, 1) && r.skip(1 + 2 + 1, 8) && r.skip(1, 1) &&  // goal, keypoints, phase
-         r.skip(2, 8) && r.skip(1, 4) &&  // contact guard counters, predicted capsules
+         r.skip(3, 8) && r.skip(1, 4) &&  // contact guard counters, predicted capsules
          r.skip(1, 8) && r.string(M::MAX_STRING_LENGTH) && r.skip(1, 8) &&  // trust boundary
-         r.skip(2, 8));  // unexpected CAN frames
+         r.skip(2, 8) &&  // unexpected CAN frames
+         r.skip(3 + 2, 8) && r.skip(1, 1) && r.skip(1, 8) &&  // safety layer
+         r.string(M::MAX_STRING_LENGTH));  // black box
+  return r.finish();
+}
+
+/// n_joints at most robot_state_t.MAX_JOINTS, like every joint array the daemon publishes.
+inline WireCheck checkWire(const void* buf, int len, const black_box_cycle_t*) {
+  using M = black_box_cycle_t;
+  WireReader r(buf, len);
+  int n = 0;
+  (void)(r.fingerprint(M::getHash()) && r.skip(2, 8) && r.skip(1, 1) && r.skip(1, 4) && r.skip(1, 1) && r.skip(1, 4) &&
+         r.count(robot_state_t::MAX_JOINTS, &n) && r.skip(8 * n, 8) &&
+         r.skip(1 + 5, 8) && r.skip(1, 1));  // plan, safety layer
   return r.finish();
 }
 

@@ -152,6 +152,79 @@ enable_on_start: true         # enable the motors at start (false: wait for ENAB
 enable_timeout_ms: 1000
 status_period_ms: 20          # status_t at the planner rate
 
+safety:
+  # Speed and separation monitoring (ISO/TS 15066, now ISO 10218-2:2025), every torque-loop cycle:
+  # the robot's capsules at the measured pose against the newest human capsules. The loop follows
+  # the plan at the largest pace (1 .. 0, a category-2 stop on the path) that keeps the separation
+  # above S_p = v_h (T_r + T_s) + v_r T_r + B + C + Z plus a slow-down band, and every robot
+  # point within collaborative_distance_m of a person at most collaborative_speed_m_s; it speeds up
+  # again by itself. status_t / robot_state_t: separation_m, protective_separation_m, speed_scale.
+  speed_separation:
+    enabled: true
+    human_speed_m_s: 2.0          # v_h, ISO 13855's for a hand or arm within 0.5 m (1.6 walking); also x the capsules' age
+    reaction_time_s: 0.002        # T_r: feedback to reacting torque, two cycles at 1 kHz (the estimator's latency is the age)
+    stopping_time_s: 0.1          # T_s at collaborative_speed_m_s (scaled by speed / it); measured by speed_separation_test
+    stopping_distance_m: 0.0125   # B at collaborative_speed_m_s (scaled by (speed / it)^2); at least speed x T_s / 2
+    intrusion_distance_m: 0.0     # C: the capsules enclose the whole limb
+    position_uncertainty_m: 0.02  # Z = Z_d + Z_r: the estimator's error beyond its radii, plus the robot's (~1 mm)
+    slowdown_time_s: 0.2          # the approach slows over the distance it would cover in this time before S_p
+    collaborative_distance_m: 0.2
+    collaborative_speed_m_s: 0.25 # ISO 10218-1 reduced speed, towards or along a person within collaborative_distance_m
+    cap_retreat: false            # true: also motion straight away from the person (false lets the arm yield at speed)
+    zone_deceleration_m_s2: 1.25  # points heading into the zone brake along this curve to reach the cap at its edge
+    resume_time_s: 0.5            # the pace returns to 1 no faster than over this time
+  # Contact detection: a generalized momentum observer on the measured q, v and joint torque with
+  # the robot model's dynamics estimates the external joint torque r; |r| above a joint's
+  # threshold for min_cycles_above cycles in a row is a contact (status_t: contact, the joint).
+  contact:
+    enabled: true             # false: the estimate is still computed and logged, nothing reacts
+    observer_gain_per_s: 50   # r follows the external torque with time constant 1/gain (20 ms); higher
+                              # detects sooner but passes velocity noise as gain x M(q) x dv (at most the loop rate)
+    # Per joint [N m]: 1.5x the largest free-motion |r| measured on the simulated Panda (rotor
+    # inertia, damping and friction the model lacks) at half the speed limits and up to full
+    # acceleration limits. The model error of a real arm differs: measure |r| in its typical
+    # motions (status_t / the black box log it) and set these above it.
+    threshold_Nm: [1.8, 1.4, 1.5, 1.6, 1.4, 1.7, 1.7]
+    min_cycles_above: 3       # a one-cycle spike (a velocity glitch) is no contact
+    settle_ms: 100            # the observer starts this long after the loop takes the arm (brakes letting go)
+    reaction: stop_and_hold   # stop_and_hold: hold the measured position, refuse plans until an operator
+                              # clears it | yield: gravity compensation and damping only, the arm gives way
+                              # to the push (plans refused likewise)
+  # Plausibility of the motors' feedback, checked every torque-loop cycle; each ends in a fault
+  # stop naming the joint (status_t: encoder_jump, encoder_frozen, start_pose_mismatch).
+  plausibility:
+    # Encoder jump: between two fresh replies dt apart (missed replies widen dt), with measured
+    # velocities v0, v1: |q1 - q0| <= (max(|v0|, |v1|) + a_max dt)(dt + slack) + tolerance.
+    jump_tolerance_rad: 0.02    # quantisation and a reply a few cycles out of step (~1 degree); a lost turn is 100x more
+    jump_timing_slack_us: 1000  # the motors' sampling instants move with the torque thread's wake-up latency
+    # Frozen encoder: a position within frozen_band_rad for frozen_window_ms while the reference
+    # sent to the joint spanned frozen_min_reference_motion_rad (torque alone proves nothing: a
+    # holding arm applies torque at a constant position).
+    frozen_window_ms: 100       # > 3x the 10-30 ms of contact detection: a blocked joint faults as the contact it is
+    frozen_band_rad: 0.002      # a few position codes: a stuck encoder stays inside, a moving joint leaves it
+    frozen_min_reference_motion_rad: 0.05  # above what stiction holds a joint back by (stiction / kp)
+    # Start pose: the first complete feedback within this of the last known pose, joint by joint
+    # (a lost encoder turn, a re-zeroed motor, an arm moved while the daemon was down). After the
+    # fault, ENABLE goes on from where the arm is.
+    start_pose_tolerance_rad: 0.05
+    # Where the last known pose is kept (written every 0.5 s while the arm moves, and after the
+    # motors are disabled on shutdown; a file of another robot is refused at start). Needs
+    # arm.brakes: true (a disabled arm without brakes falls away from it). Empty: not kept, no
+    # start-pose check. E.g. /var/lib/cosmik/last_pose.yaml (the service's StateDirectory);
+    # relative: beside this file.
+    last_pose_file: ""
+  # The black box: every torque-loop cycle (state, reference, torque, mode, separation, speed
+  # scale) of the history_ms before a fault or a contact and the tail_ms after it, written as an
+  # LCM log file (lcm-logger's format, channel COSMIK_BLACK_BOX, one black_box_cycle_t per cycle):
+  # `lcm-logplayer FILE` replays it, tools/cosmik-spy decodes it. Each file is logged with its
+  # path, and the newest is in status_t.black_box_path.
+  black_box:
+    enabled: true
+    directory: /var/lib/cosmik/black_box  # the service's StateDirectory=cosmik; relative: beside this file
+    history_ms: 2000          # before the trigger cycle
+    tail_ms: 500              # after it, so the reaction is in the file; a trigger in the tail joins that file
+    max_files: 20             # the oldest black-box files beyond this are deleted (about 1.5 MB each at 7 joints)
+
 # Faults the daemon injects into itself, for the fault-injection tests
 # (tests/integration/cosmikd_fault_matrix_test.cpp). Refused unless every arm bus is loopback:
 # (the simulated arm): never against real motors.

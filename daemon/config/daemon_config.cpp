@@ -281,10 +281,11 @@ void readGoals(const YamlMap& m, GoalPolicy& g) {
 void readFaultInjection(const YamlMap& m, DaemonConfig& c) {
   m.rejectUnknown({"planner", "at_plan", "stall_ms"});
   FaultInjection& f = c.fault_injection;
-  const std::string kind = m.choice("planner", "none", {"none", "stall", "crash", "nan_plan"});
+  const std::string kind = m.choice("planner", "none", {"none", "stall", "crash", "nan_plan", "blind"});
   f.planner = kind == "stall" ? PlannerFault::kStall
               : kind == "crash" ? PlannerFault::kCrash
               : kind == "nan_plan" ? PlannerFault::kNanPlan
+              : kind == "blind" ? PlannerFault::kBlind
                                    : PlannerFault::kNone;
   f.at_plan = m.integer("at_plan", static_cast<int>(f.at_plan));
   if (f.at_plan < 1) m.fail("at_plan", "must be >= 1");
@@ -296,13 +297,120 @@ void readFaultInjection(const YamlMap& m, DaemonConfig& c) {
                             " is " + b.uri);
 }
 
+// ---- safety: the torque loop's safety layer and the black box --------------------------------
+
+void readSpeedSeparation(const YamlMap& m, DaemonConfig& c) {
+  m.rejectUnknown({"enabled", "human_speed_m_s", "reaction_time_s", "stopping_time_s", "stopping_distance_m",
+                   "intrusion_distance_m", "position_uncertainty_m", "slowdown_time_s", "collaborative_distance_m",
+                   "collaborative_speed_m_s", "cap_retreat", "zone_deceleration_m_s2", "resume_time_s"});
+  SpeedSeparationConfig& s = c.torque_loop.speed_separation;
+  s.enabled = m.boolean("enabled", s.enabled);
+  s.human_speed_m_s = m.positive("human_speed_m_s", s.human_speed_m_s, true);
+  s.reaction_time_s = m.positive("reaction_time_s", s.reaction_time_s, true);
+  s.stopping_time_s = m.positive("stopping_time_s", s.stopping_time_s);
+  s.stopping_distance_m = m.positive("stopping_distance_m", s.stopping_distance_m, true);
+  s.intrusion_distance_m = m.positive("intrusion_distance_m", s.intrusion_distance_m, true);
+  s.position_uncertainty_m = m.positive("position_uncertainty_m", s.position_uncertainty_m, true);
+  s.slowdown_time_s = m.positive("slowdown_time_s", s.slowdown_time_s, true);
+  s.collaborative_distance_m = m.positive("collaborative_distance_m", s.collaborative_distance_m, true);
+  s.collaborative_speed_m_s = m.positive("collaborative_speed_m_s", s.collaborative_speed_m_s);
+  s.cap_retreat = m.boolean("cap_retreat", s.cap_retreat);
+  s.zone_deceleration_m_s2 = m.positive("zone_deceleration_m_s2", s.zone_deceleration_m_s2);
+  s.resume_time_s = m.positive("resume_time_s", s.resume_time_s);
+  // The stop from the collaborative speed at constant deceleration covers v_c T_s / 2.
+  if (s.stopping_distance_m < 0.5 * s.collaborative_speed_m_s * s.stopping_time_s - 1e-9)
+    m.fail("stopping_distance_m", "must be at least collaborative_speed_m_s x stopping_time_s / 2 (a stop at "
+                                  "constant deceleration covers that much)");
+}
+
+void readContactDetection(const YamlMap& m, DaemonConfig& c, int dof) {
+  m.rejectUnknown({"enabled", "observer_gain_per_s", "threshold_Nm", "min_cycles_above", "settle_ms", "reaction"});
+  ContactDetectorConfig& d = c.torque_loop.contact;
+  d.enabled = m.boolean("enabled", d.enabled);
+  d.observer_gain_per_s = m.positive("observer_gain_per_s", d.observer_gain_per_s);
+  // The observer's filter is stable at any gain; beyond the loop rate it no longer filters.
+  const double rate_hz = 1.0 / std::chrono::duration<double>(c.arm.period).count();
+  if (d.observer_gain_per_s > rate_hz)
+    m.fail("observer_gain_per_s", "must be at most the loop rate (" + std::to_string(std::lround(rate_hz)) + " /s)");
+  if (m.has("threshold_Nm")) {
+    const std::vector<double> t = m.numbers("threshold_Nm", {});
+    if (static_cast<int>(t.size()) != dof)
+      m.fail("threshold_Nm", "expected " + std::to_string(dof) + " values (one per joint), got " + std::to_string(t.size()));
+    for (int j = 0; j < dof; ++j) {
+      const double x = t[static_cast<std::size_t>(j)];
+      if (!std::isfinite(x) || x <= 0.0) m.fail("threshold_Nm", "joint " + std::to_string(j + 1) + ": must be finite and > 0");
+      d.threshold_Nm[static_cast<std::size_t>(j)] = x;
+    }
+  }
+  d.min_cycles_above = m.integer("min_cycles_above", d.min_cycles_above);
+  if (d.min_cycles_above < 1) m.fail("min_cycles_above", "must be >= 1");
+  d.settle_ns = std::chrono::nanoseconds(readMs(m, "settle_ms", std::chrono::duration_cast<milliseconds>(std::chrono::nanoseconds(d.settle_ns)), true)).count();
+  d.reaction = m.choice("reaction", d.reaction == ContactReaction::kYield ? "yield" : "stop_and_hold",
+                        {"stop_and_hold", "yield"}) == "yield"
+                   ? ContactReaction::kYield
+                   : ContactReaction::kStopAndHold;
+}
+
+void readPlausibility(const YamlMap& m, DaemonConfig& c, int dof) {
+  static_cast<void>(dof);  // every setting applies to all joints alike
+  m.rejectUnknown({"jump_tolerance_rad", "jump_timing_slack_us", "frozen_window_ms", "frozen_band_rad",
+                   "frozen_min_reference_motion_rad", "start_pose_tolerance_rad", "last_pose_file"});
+  PlausibilityConfig& p = c.torque_loop.plausibility;
+  p.jump_tolerance_rad = m.positive("jump_tolerance_rad", p.jump_tolerance_rad);
+  p.jump_timing_slack = microseconds(std::lround(m.positive(
+      "jump_timing_slack_us", static_cast<double>(std::chrono::duration_cast<microseconds>(p.jump_timing_slack).count()), true)));
+  p.frozen_window = readMs(m, "frozen_window_ms", std::chrono::duration_cast<milliseconds>(p.frozen_window));
+  p.frozen_band_rad = m.positive("frozen_band_rad", p.frozen_band_rad);
+  p.frozen_min_reference_motion_rad = m.positive("frozen_min_reference_motion_rad", p.frozen_min_reference_motion_rad);
+  if (p.frozen_band_rad >= p.frozen_min_reference_motion_rad)
+    m.fail("frozen_band_rad", "must be below frozen_min_reference_motion_rad (" + std::to_string(p.frozen_min_reference_motion_rad) +
+                                  "): a joint following its reference would count as frozen");
+  p.start_pose_tolerance_rad = m.positive("start_pose_tolerance_rad", p.start_pose_tolerance_rad);
+  const std::string file = m.text("last_pose_file", p.last_pose_file);
+  if (file.empty()) {
+    p.last_pose_file.clear();
+    return;
+  }
+  // Written after the motors are disabled: only an arm that stays where it is then can be
+  // expected there at the next start.
+  if (!c.arm.brakes)
+    m.fail("last_pose_file", "needs arm.brakes: true: without brakes a disabled arm falls away from the pose "
+                             "written at shutdown, so every start would fault (leave it empty)");
+  const fs::path config_dir = fs::absolute(fs::path(c.source_path)).parent_path();
+  p.last_pose_file = (fs::path(file).is_absolute() ? fs::path(file) : config_dir / file).lexically_normal().string();
+}
+
+void readBlackBox(const YamlMap& m, const fs::path& config_dir, DaemonConfig& c) {
+  m.rejectUnknown({"enabled", "directory", "history_ms", "tail_ms", "max_files"});
+  BlackBoxConfig& b = c.black_box;
+  b.enabled = m.boolean("enabled", b.enabled);
+  const std::string dir = m.text("directory", b.directory);
+  if (dir.empty()) m.fail("directory", "must not be empty");
+  b.directory = fs::path(dir).is_absolute() ? dir : (config_dir / dir).lexically_normal().string();
+  b.history = readMs(m, "history_ms", b.history);
+  if (b.history < c.torque_loop.period) m.fail("history_ms", "must cover at least one torque-loop cycle (arm.period_us)");
+  b.tail = readMs(m, "tail_ms", b.tail, /*allow_zero=*/true);
+  // Three buffers of history + tail hold every cycle's sample (about 0.7 kB each), locked in RAM.
+  if (b.history + b.tail > std::chrono::seconds(10)) m.fail("history_ms", "history_ms + tail_ms must be at most 10000");
+  b.max_files = m.integer("max_files", b.max_files);
+  if (b.max_files < 1) m.fail("max_files", "must be >= 1");
+}
+
+void readSafety(const YamlMap& m, const fs::path& config_dir, DaemonConfig& c, int dof) {
+  m.rejectUnknown({"speed_separation", "contact", "plausibility", "black_box"});
+  readSpeedSeparation(m.map("speed_separation"), c);
+  readContactDetection(m.map("contact"), c, dof);
+  readPlausibility(m.map("plausibility"), c, dof);
+  readBlackBox(m.map("black_box"), config_dir, c);
+}
+
 }  // namespace
 
 DaemonConfig loadDaemonConfig(const std::string& path) {
   const YamlMap top = YamlMap::loadFile(path);
   top.rejectUnknown({"robot", "arm", "torque_loop", "planner", "lcm", "human", "goals", "scene",
                      "operator", "require_rt", "enable_on_start", "enable_timeout_ms", "status_period_ms",
-                     "fault_injection"});
+                     "safety", "fault_injection"});
 
   DaemonConfig c;
   c.source_path = path;
@@ -342,6 +450,7 @@ DaemonConfig loadDaemonConfig(const std::string& path) {
   c.enable_on_start = top.boolean("enable_on_start", c.enable_on_start);
   c.enable_timeout = readMs(top, "enable_timeout_ms", c.enable_timeout);
   c.status_period = readMs(top, "status_period_ms", c.status_period);
+  readSafety(top.map("safety"), dir, c, dof);
   readFaultInjection(top.map("fault_injection"), c);
   return c;
 }

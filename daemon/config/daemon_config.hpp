@@ -12,6 +12,7 @@
 
 #include "daemon/config/fault_injection.hpp"
 #include "daemon/human_input/body_model.hpp"
+#include "daemon/lcm_io/black_box.hpp"
 #include "daemon/planner_loop/human_prediction.hpp"
 #include "daemon/planner_loop/sample_budget.hpp"
 #include "daemon/torque_loop/torque_loop_config.hpp"
@@ -137,6 +138,7 @@ struct DaemonConfig {
   bool enable_on_start = true;         ///< enable the motors at start (else wait for ENABLE)
   std::chrono::milliseconds enable_timeout{1000};
   std::chrono::milliseconds status_period{20};  ///< status_t publication period (the planner's)
+  BlackBoxConfig black_box;            ///< safety.black_box
   FaultInjection fault_injection;      ///< tests against the simulated arm only (fault_injection.hpp)
 };
 

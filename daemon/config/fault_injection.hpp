@@ -13,6 +13,7 @@ enum class PlannerFault : std::uint8_t {
   kStall,    ///< the planner thread sleeps `stall` once, inside its planning step
   kCrash,    ///< the planner thread throws and ends
   kNanPlan,  ///< every plan from then on carries a NaN acceleration
+  kBlind,    ///< from then on the planner ignores people: it plans, and guards, as if nobody were there
 };
 
 struct FaultInjection {
@@ -27,6 +28,7 @@ struct FaultInjection {
     case PlannerFault::kStall: return "stall";
     case PlannerFault::kCrash: return "crash";
     case PlannerFault::kNanPlan: return "nan_plan";
+    case PlannerFault::kBlind: return "blind";
   }
   return "?";
 }

@@ -18,6 +18,7 @@
 #include "cosmik/status_t.hpp"
 #include "daemon/inputs/input_validation.hpp"
 #include "daemon/inputs/keypoint_capsules.hpp"
+#include "daemon/lcm_io/status_codes.hpp"
 #include "daemon/log/log.hpp"
 #include "lcmtypes/wire_check.hpp"
 
@@ -34,22 +35,9 @@ ReceiveTime receiveTime() { return {clockNs(CLOCK_MONOTONIC), clockNs(CLOCK_REAL
 
 /// LCM strings longer than the type's MAX_STRING_LENGTH are refused by every receiver.
 std::string fit(const std::string& s, std::size_t max_chars) { return s.size() <= max_chars ? s : s.substr(0, max_chars); }
-
-std::int32_t faultFlag(FaultReason r) {
-  switch (r) {
-    case FaultReason::kNone: return 0;
-    case FaultReason::kMissedReplies: return status_t::FAULT_MISSED_REPLIES;
-    case FaultReason::kBusOff: return status_t::FAULT_BUS_OFF;
-    case FaultReason::kMotorFault: return status_t::FAULT_MOTOR;
-    case FaultReason::kNonFiniteFeedback: return status_t::FAULT_NONFINITE_FEEDBACK;
-    case FaultReason::kExchangeFailed: return status_t::FAULT_EXCHANGE_FAILED;
-    case FaultReason::kPositionLimit: return status_t::FAULT_POSITION_LIMIT;
-    case FaultReason::kVelocityLimit: return status_t::FAULT_VELOCITY_LIMIT;
-    case FaultReason::kTorqueLimit: return status_t::FAULT_TORQUE_LIMIT;
-    case FaultReason::kNonFiniteCommand: return status_t::FAULT_NONFINITE_COMMAND;
-    case FaultReason::kSecondMaster: return status_t::FAULT_SECOND_MASTER;
-  }
-  return 0;
+/// A path too long for the field as its file name alone (the log line has it whole).
+std::string fitPath(const std::string& path, std::size_t max_chars) {
+  return path.size() <= max_chars ? path : fit(path.substr(path.find_last_of('/') + 1), max_chars);
 }
 
 constexpr std::size_t kPlanTimeWindow = 250;  ///< planning steps in the status percentiles (5 s at 50 Hz)
@@ -72,7 +60,8 @@ LcmBridge::LcmBridge(const DaemonConfig& config, LcmBridgePorts ports, const lcm
       body_builder_(config.human.body_model),
       human_scratch_(std::make_unique<HumanFrame>()),
       scene_scratch_(std::make_unique<SceneFrame>()),
-      latency_window_(ports.torque_periodic.wakeLatency()) {
+      latency_window_(ports.torque_periodic.wakeLatency()),
+      black_box_(config.black_box, config.torque_loop.period) {
   if (!lcm_.good()) throw std::runtime_error("LCM: cannot open " + config.lcm.url + " (check the URL and the multicast route)");
   const LcmChannels& ch = config.lcm.channels;
   // A flood must not grow LCM's queues without bound: each subscription keeps the newest few.
@@ -118,9 +107,11 @@ void LcmBridge::run() {
       if (r->contact_brakes > report_.contact_brakes)
         logRateLimited(LogLevel::kWarning, "planner", "a plan came %.1f cm inside the obstacles %.2f s ahead: braking instead (%llu so far)",
                        -100.0 * r->contact_brake_depth_m, r->contact_brake_at_s, static_cast<unsigned long long>(r->contact_brakes));
-      if (r->contact_brakes_worse > report_.contact_brakes_worse)
-        logRateLimited(LogLevel::kWarning, "planner", "a plan into contact kept: the person comes deeper where the arm would stop (%llu so far)",
-                       static_cast<unsigned long long>(r->contact_brakes_worse));
+      if (r->contact_both_touch > report_.contact_both_touch)
+        logRateLimited(LogLevel::kWarning, "planner",
+                       "a plan and its brake both touch the person: sent the %s, %.1f cm inside (%llu so far)",
+                       r->contact_brakes_worse > report_.contact_brakes_worse ? "plan" : "brake",
+                       -100.0 * r->contact_both_touch_depth_m, static_cast<unsigned long long>(r->contact_both_touch));
       report_ = *r;
       have_report_ = true;
       if (report_.plan.sequence != 0 && report_.plan.sequence != last_plan_sequence_) {
@@ -201,7 +192,7 @@ void LcmBridge::onHumanCapsules(const lcm::ReceiveBuffer* rbuf, const std::strin
   if (std::string e = admitHuman(msg, now, follow); !e.empty()) return reject(rejections_.human_capsules, channel, e);
   if (!follow) return;  // a backup estimator while an earlier one is fresh
   last_human_capture_ns_ = human_scratch_->capture_ns;
-  ports_.human_out.writeFromWriter(*human_scratch_);
+  ports_.human_out.publish(*human_scratch_);
 }
 
 void LcmBridge::onHumanKeypoints(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
@@ -222,7 +213,7 @@ void LcmBridge::onHumanKeypoints(const lcm::ReceiveBuffer* rbuf, const std::stri
   if (std::string e = admitHuman(caps, now, follow); !e.empty()) return reject(rejections_.human_keypoints, channel, e);
   if (!follow) return;
   last_human_capture_ns_ = human_scratch_->capture_ns;
-  ports_.human_out.writeFromWriter(*human_scratch_);
+  ports_.human_out.publish(*human_scratch_);
 }
 
 void LcmBridge::onScene(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
@@ -304,6 +295,7 @@ void LcmBridge::drainTelemetry() {
       logRateLimited(LogLevel::kWarning, "torque", "refused %s (%llu so far)", last_rejection_.c_str(),
                      static_cast<unsigned long long>(s.counters.rejected_plans));
     }
+    black_box_.record(s);
     latest_ = s;
     have_telemetry_ = true;
   }
@@ -320,13 +312,16 @@ void LcmBridge::publishRobotState() {
   m.v_rad_s.assign(latest_.v_rad_s.begin(), latest_.v_rad_s.begin() + static_cast<std::ptrdiff_t>(n));
   m.tau_measured_Nm.assign(latest_.tau_measured_Nm.begin(), latest_.tau_measured_Nm.begin() + static_cast<std::ptrdiff_t>(n));
   m.tau_commanded_Nm.assign(latest_.tau_cmd_Nm.begin(), latest_.tau_cmd_Nm.begin() + static_cast<std::ptrdiff_t>(n));
+  m.speed_scale = latest_.safety.speed_scale;
+  m.separation_m = lcmSeparation(latest_.safety.separation_m);
+  m.protective_separation_m = latest_.safety.protective_separation_m;
   lcm_.publish(config_.lcm.channels.robot_state, &m);
 }
 
 void LcmBridge::publishPlan(const PlanReport& r) {
   const control::Plan& p = r.plan;
   plan_t m;
-  m.utime = wallUs(p.t_start_ns);
+  m.utime = wallUs(r.plan_state_ns);
   m.sequence = static_cast<std::int64_t>(p.sequence);
   m.goal_id = r.goal_id;
   m.scoring = r.cat_scoring ? plan_t::SCORING_CAT : plan_t::SCORING_VANILLA;
@@ -370,6 +365,9 @@ void LcmBridge::publishPlan(const PlanReport& r) {
 
 void LcmBridge::publishFinal() {
   drainTelemetry();
+  // A capture still in its tail is written now, so that the last status names its file.
+  black_box_.flush();
+  black_box_.waitIdle();
   if (have_telemetry_ && latest_.pose_known) publishRobotState();
   publishStatus();
 }
@@ -419,7 +417,7 @@ void LcmBridge::publishStatus() {
   m.human_capsules_age_s = age(last_human_capture_ns_);
   m.scene_age_s = age(last_scene_ns_);
   m.goal_age_s = age(last_goal_ns_);
-  m.plan_age_s = have_report_ && report_.plan.sequence != 0 ? report_.plan.secondsInto(now) : -1.0;
+  m.plan_age_s = have_report_ && report_.plan.sequence != 0 ? static_cast<double>(now - report_.plan_state_ns) * 1e-9 : -1.0;
   m.robot_state_age_s = have_telemetry_ ? age(latest_.t_ns) : -1.0;
   m.goal_id = report_.goal_id;
   m.goal_state = static_cast<std::int8_t>(report_.goal_state);
@@ -430,12 +428,22 @@ void LcmBridge::publishStatus() {
   m.phase = static_cast<std::int8_t>(ports_.phase.load(std::memory_order_acquire));
   m.contact_brakes = static_cast<std::int64_t>(report_.contact_brakes);
   m.contact_brakes_worse = static_cast<std::int64_t>(report_.contact_brakes_worse);
+  m.contact_both_touch = static_cast<std::int64_t>(report_.contact_both_touch);
   m.human_capsules_predicted = report_.human_predicted;
   m.rejected_foreign = static_cast<std::int64_t>(rejections_.foreign);
   m.human_source = fit(human_sources_.followedName(), status_t::MAX_STRING_LENGTH);
   m.human_sequence_gaps = static_cast<std::int64_t>(human_sources_.sequenceGaps());
   m.can_unexpected_frames = static_cast<std::int64_t>(health.unexpected_frames);
   m.can_last_unexpected_id = health.last_unexpected_id;
+  const SafetySample& safety = latest_.safety;
+  m.separation_m = lcmSeparation(safety.separation_m);
+  m.protective_separation_m = safety.protective_separation_m;
+  m.speed_scale = safety.speed_scale;
+  m.speed_scaled_cycles = static_cast<std::int64_t>(latest_.counters.scaled_cycles);
+  m.contacts = static_cast<std::int64_t>(latest_.counters.contacts);
+  m.contact_joint = safety.contact_joint;
+  m.contact_torque_Nm = safety.contact_torque_Nm;
+  m.black_box_path = fitPath(black_box_.lastPath(), status_t::MAX_STRING_LENGTH);
   // The second master's bus and id, which the loop's fault reason and joint do not carry.
   if (latest_.fault_reason == FaultReason::kSecondMaster && health.second_master_bus >= 0 &&
       health.second_master_bus < static_cast<int>(config_.arm.buses.size())) {

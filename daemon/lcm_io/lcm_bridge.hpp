@@ -3,7 +3,8 @@
 // validates each (rejections counted and the reason kept; the last good value stays), feeds the
 // planner's triple buffers and the supervisor's command queue, and publishes robot_state_t from
 // the torque loop's telemetry ring at a fixed rate, plan_t after every planning step and
-// status_t at the planner rate.
+// status_t at the planner rate. Every telemetry sample also goes into the black box
+// (black_box.hpp), which writes a log file after a fault or a contact.
 #include <atomic>
 #include <cstdint>
 #include <functional>
@@ -17,9 +18,11 @@
 #include "daemon/config/daemon_config.hpp"
 #include "daemon/human_input/capsule_builder.hpp"
 #include "daemon/inputs/keypoint_capsules.hpp"
+#include "daemon/inputs/human_feed.hpp"
 #include "daemon/inputs/human_sources.hpp"
 #include "daemon/inputs/input_frames.hpp"
 #include "daemon/inputs/operator_gate.hpp"
+#include "daemon/lcm_io/black_box.hpp"
 #include "daemon/lcm_io/latency_window.hpp"
 #include "daemon/lcm_io/lcm_input_filter.hpp"
 #include "daemon/lcm_io/operator_command.hpp"
@@ -42,7 +45,7 @@ namespace cosmik::daemon {
 enum class DaemonPhase : std::int8_t { kStarting = 0, kRunning = 1, kShuttingDown = 2 };
 
 struct LcmBridgePorts {
-  rt::TripleBuffer<HumanFrame>& human_out;
+  HumanFeed& human_out;  ///< to the planner and the torque loop
   rt::TripleBuffer<SceneFrame>& scene_out;
   rt::TripleBuffer<GoalFrame>& goal_out;
   OperatorQueue& commands_out;
@@ -134,6 +137,7 @@ class LcmBridge {
   LatencyWindow latency_window_;
   LatencyWindowStats latency_{};
   std::int64_t next_latency_window_ns_ = 0;
+  BlackBox black_box_;  ///< fed every drained sample
 };
 
 }  // namespace cosmik::daemon

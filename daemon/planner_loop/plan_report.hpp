@@ -31,6 +31,9 @@ struct PlanReport {
   PlannerIdleReason idle = PlannerIdleReason::kNoState;
   bool planned = false;               ///< this iteration published `plan`
   control::Plan plan{};               ///< the newest published plan (sequence 0: none yet)
+  /// CLOCK_MONOTONIC of the robot state that plan starts from (plan.t_start_ns is the torque
+  /// loop's planned time, which lags it once a plan has been slowed). [ns]
+  std::int64_t plan_state_ns = 0;
   double compute_time_s = 0.0;        ///< wall time of the last planning step. [s]
   // Statistics of the last planning step.
   double cost_min = 0.0, cost_mean = 0.0, cost_max = 0.0, cost_plan = 0.0;
@@ -58,7 +61,10 @@ struct PlanReport {
   std::uint64_t contact_brakes = 0;         ///< plans replaced by the fastest stop since start
   double contact_brake_depth_m = 0.0;       ///< the last one's least clearance, inside the obstacles. [m]
   double contact_brake_at_s = 0.0;          ///< how far into that plan it came. [s]
-  std::uint64_t contact_brakes_worse = 0;   ///< plans into contact kept: stopping would have come deeper
+  std::uint64_t contact_brakes_worse = 0;   ///< plans into contact kept: the brake touched too, and deeper
+  /// Plans into contact whose brake touched too: the less deep of the two went out since start.
+  std::uint64_t contact_both_touch = 0;
+  double contact_both_touch_depth_m = 0.0;  ///< the last one's least clearance of the choice sent. [m]
 };
 
 static_assert(std::is_trivially_copyable_v<PlanReport>, "PlanReport crosses threads through a triple buffer");

@@ -146,13 +146,17 @@ void PlannerLoop::assembleObstacles(std::int64_t now_ns) {
   }
 
   const HumanInputConfig& h = config_.human;
-  const double age_s = have_human_ ? static_cast<double>(now_ns - human_.capture_ns) * 1e-9 : -1.0;
-  const bool stale = have_human_ ? age_s > std::chrono::duration<double>(h.max_age).count() : h.required;
+  const FaultInjection& f = config_.fault_injection;
+  // Injected: the person is not there for the planner (the torque loop still sees them).
+  const bool blind = f.planner == PlannerFault::kBlind && static_cast<std::int64_t>(iteration_) >= f.at_plan;
+  const bool seen = have_human_ && !blind;
+  const double age_s = seen ? static_cast<double>(now_ns - human_.capture_ns) * 1e-9 : -1.0;
+  const bool stale = seen ? age_s > std::chrono::duration<double>(h.max_age).count() : h.required && !blind;
   // Where the person can be by now: the capsules grown by how far a body part can have moved
   // since the capture (always with inflate_by_age, else only under the stale inflate policy).
-  human_inflation_m_ = have_human_ && (h.inflate_by_age || stale) ? std::max(0.0, age_s) * h.speed_bound_m_s : 0.0;
-  bool usable = have_human_;
-  if (stale && have_human_)
+  human_inflation_m_ = seen && (h.inflate_by_age || stale) ? std::max(0.0, age_s) * h.speed_bound_m_s : 0.0;
+  bool usable = seen;
+  if (stale && seen)
     usable = h.stale_policy == StaleHumanPolicy::kInflate && human_inflation_m_ <= h.max_inflation_m;
   human_stale_ = stale && !usable;
   report_.human_predicted = 0;
@@ -191,12 +195,13 @@ void PlannerLoop::planStep() {
     v[j] = state_.v_rad_s[static_cast<std::size_t>(j)];
   }
   mppi::JointState x;
-  x.t_ns = state_.t_ns;
+  x.t_ns = state_.plan_clock_ns;  // plans live on the torque loop's planned time
   // While the loop follows our plans, plan on from the reference it tracks (replan_start.hpp
   // says why); starting from rest, plan from the measurement with a fresh mean.
   const bool following = publishing_ && state_.mode == LoopMode::kTracking && state_.plan_sequence != 0;
   if (following) {
-    const control::StartState start = control::chooseStartState(report_.plan, state_.t_ns, q, v, config_.replan);
+    const control::StartState start =
+        control::chooseStartState(report_.plan, state_.plan_clock_ns, state_.speed_scale, q, v, config_.replan);
     x.q_rad = start.q_rad;
     x.v_rad_s = start.v_rad_s;
   } else {
@@ -210,14 +215,20 @@ void PlannerLoop::planStep() {
   const int step_samples = planner_.samples();
   planner_.setActiveSamples(sample_budget_.next(step_samples, last_compute_s_));
   report_.plan = plan;
-  // A plan heading into contact within the guard's window goes out as the fastest stop on the
-  // arm's path instead, and the planner goes on from that stop; unless the person's own motion
-  // makes stopping the worse of the two (a forearm sweeping into the arm where it would stand).
+  // A plan heading into contact within the guard's window (the person as seen or as predicted)
+  // goes out as the fastest stop on the arm's path instead, and the planner goes on from that
+  // stop. When the stop touches too (a forearm sweeping into the arm where it would stand), the
+  // one of the two that touches less deeply goes out, counted as both touching.
   if (const mppi::ContactVerdict v = guard_.check(report_.plan, obstacles_); v.into_contact) {
     const auto dof = static_cast<std::size_t>(dof_);
     static_cast<void>(control::brakePlan(brake_, x.t_ns, {x.q_rad.data(), dof}, {x.v_rad_s.data(), dof},
                                          brake_a_max_rad_s2_, config_.planner.dt_s, config_.planner.horizon));
-    if (guard_.check(brake_, obstacles_).least_clearance_m >= v.least_clearance_m) {
+    const mppi::ContactVerdict b = guard_.check(brake_, obstacles_);
+    if (b.into_contact) {
+      ++report_.contact_both_touch;
+      report_.contact_both_touch_depth_m = std::max(v.least_clearance_m, b.least_clearance_m);
+    }
+    if (!b.into_contact || b.least_clearance_m >= v.least_clearance_m) {
       report_.plan = brake_;
       planner_.adoptControls(report_.plan);
       ++report_.contact_brakes;
@@ -228,6 +239,7 @@ void PlannerLoop::planStep() {
     }
   }
   report_.plan.sequence = next_sequence_++;
+  report_.plan_state_ns = state_.t_ns;
   PlannerCommand& out = ports_.link.commands.writerSlot();
   out.kind = PlannerCommand::Kind::kFollow;
   out.plan = report_.plan;
@@ -264,6 +276,7 @@ void PlannerLoop::injectFault(control::Plan& plan) const {
       break;
     case PlannerFault::kCrash: throw std::runtime_error("injected crash (fault_injection.planner: crash)");
     case PlannerFault::kNanPlan: plan.a_rad_s2[0][0] = std::numeric_limits<double>::quiet_NaN(); break;
+    case PlannerFault::kBlind: break;  // in assembleObstacles
   }
 }
 

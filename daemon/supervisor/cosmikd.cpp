@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "daemon/log/log.hpp"
 #include "daemon/supervisor/systemd_notify.hpp"
@@ -87,9 +88,10 @@ int Cosmikd::startUp() {
     const lcmtypes::OperatorKey operator_key = lcmtypes::loadOperatorKey(config_.operator_channel.key_file, /*require_private=*/true);
     driver_ = arm::makeArmDriver(config_.arm);
     for (const std::string& w : driver_->warnings()) logWarning("arm", "%s", w.c_str());
+    setUpLastPose();
 
     planner_link_ = std::make_unique<PlannerLink>();
-    humans_ = std::make_unique<rt::TripleBuffer<HumanFrame>>();
+    humans_ = std::make_unique<HumanFeed>();
     scenes_ = std::make_unique<rt::TripleBuffer<SceneFrame>>();
     goals_ = std::make_unique<rt::TripleBuffer<GoalFrame>>();
     reports_ = std::make_unique<rt::TripleBuffer<PlanReport>>();
@@ -100,8 +102,8 @@ int Cosmikd::startUp() {
     pc.period = config_.torque_loop.period;
     pc.overrun_policy = rt::OverrunPolicy::kSkip;
     torque_periodic_ = std::make_unique<rt::PeriodicLoop>(pc);
-    loop_ = std::make_unique<TorqueLoop>(config_.robot.model, config_.gains, config_.torque_loop,
-                                         TorqueLoopPorts{*driver_, *planner_link_, *telemetry_});
+    loop_ = std::make_unique<TorqueLoop>(config_.robot, config_.gains, config_.torque_loop,
+                                         TorqueLoopPorts{*pose_tap_, *planner_link_, humans_->to_torque_loop, *telemetry_});
     lcm_ = std::make_unique<LcmBridge>(config_,
                                        LcmBridgePorts{*humans_, *scenes_, *goals_, *commands_, *telemetry_, *reports_,
                                                       *torque_periodic_, *driver_, phase_},
@@ -113,7 +115,7 @@ int Cosmikd::startUp() {
       lcm_->run();
     });
     planner_thread_ = std::make_unique<PlannerThread>(
-        config_, PlannerPorts{*planner_link_, *humans_, *scenes_, *goals_, *reports_}, rt_policy_);
+        config_, PlannerPorts{*planner_link_, humans_->to_planner, *scenes_, *goals_, *reports_}, rt_policy_);
     logWarnings("planner", planner_thread_->start());
   } catch (const std::exception& e) {
     logError("main", "start-up failed: %s", e.what());
@@ -188,7 +190,12 @@ bool Cosmikd::supervise(Clock::time_point now) {
     if (joint >= 0 && joint < config_.robot.model.dof())
       why += " on joint " + std::to_string(joint + 1) + " (" + config_.robot.model.joints[static_cast<std::size_t>(joint)].name + ")";
     disableMotors(why.c_str());
+    if (reason == FaultReason::kStartPoseMismatch)
+      logWarning("arm", "the arm did not start where it was left (%s): check the arm and its encoders; ENABLE goes on from where it is",
+                 config_.torque_loop.plausibility.last_pose_file.c_str());
   }
+
+  last_pose_->keepFromMain(now, loop_->faultReasonFromAnyThread() == FaultReason::kStartPoseMismatch);
 
   if (!ready_notified_ && torque_alive && planner_alive && cycles > 10) {
     ready_notified_ = true;
@@ -225,9 +232,26 @@ void Cosmikd::handle(const OperatorRequest& r) {
     case OperatorCommand::kStop: planner_thread_->requestPause(); break;
     case OperatorCommand::kResume:
       if (!motors_enabled_) logWarning("command", "RESUME while the motors are disabled: send ENABLE first");
+      loop_->requestClearContactFromNonRT();
       planner_thread_->requestResume();
       break;
   }
+}
+
+void Cosmikd::setUpLastPose() {
+  std::vector<std::string> joints;
+  for (const model::Joint& j : config_.robot.model.joints) joints.push_back(j.name);
+  PlausibilityConfig& p = config_.torque_loop.plausibility;
+  pose_tap_ = std::make_unique<PoseTap>(*driver_);
+  last_pose_ = std::make_unique<LastPoseKeeper>(p.last_pose_file, std::move(joints), *pose_tap_);
+  p.expected_start_q_rad = last_pose_->load();
+  if (p.last_pose_file.empty())
+    logInfo("main", "no last_pose_file: the start pose is not checked");
+  else if (p.expected_start_q_rad)
+    logInfo("main", "the start pose must be within %.3f rad of the last known pose in %s", p.start_pose_tolerance_rad,
+            p.last_pose_file.c_str());
+  else
+    logInfo("main", "no last known pose yet (%s does not exist): the start pose is not checked", p.last_pose_file.c_str());
 }
 
 void Cosmikd::enableMotors() {
@@ -287,6 +311,7 @@ void Cosmikd::shutDown() {
     if (!driver_->lastError().empty()) logError("arm", "%s: their own communication timeout must switch them off", driver_->lastError().c_str());
   }
   motors_enabled_ = false;
+  last_pose_->writeFinal(loop_->faultReasonFromAnyThread() == FaultReason::kStartPoseMismatch);
   planner_thread_->stop();
   lcm_->requestStop();
   if (lcm_thread_.joinable()) lcm_thread_.join();

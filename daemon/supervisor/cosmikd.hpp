@@ -11,7 +11,9 @@
 #include "daemon/lcm_io/lcm_bridge.hpp"
 #include "daemon/lcm_io/operator_command.hpp"
 #include "daemon/planner_loop/plan_report.hpp"
+#include "daemon/supervisor/last_pose_keeper.hpp"
 #include "daemon/supervisor/planner_thread.hpp"
+#include "daemon/supervisor/pose_tap.hpp"
 #include "daemon/supervisor/torque_thread.hpp"
 #include "daemon/torque_loop/torque_loop.hpp"
 #include "drivers/arm/arm_driver.hpp"
@@ -40,6 +42,9 @@ class Cosmikd {
   /// One supervision tick; returns false when the daemon must stop (the planner thread ended).
   [[nodiscard]] bool supervise(std::chrono::steady_clock::time_point now);
   void handle(const OperatorRequest& request);
+  /// Puts the pose tap between the driver and the torque loop and gives the loop the last known
+  /// pose to check the start pose against. Throws when the file is refused.
+  void setUpLastPose();
   void enableMotors();
   void disableMotors(const char* why);
   void shutDown();
@@ -47,10 +52,12 @@ class Cosmikd {
   DaemonConfig config_;
   rt::RealtimePolicy rt_policy_;
   std::unique_ptr<arm::ArmDriver> driver_;
+  std::unique_ptr<PoseTap> pose_tap_;  ///< the driver as the torque loop sees it, for last_pose_
+  std::unique_ptr<LastPoseKeeper> last_pose_;
 
   // Cross-thread buffers (large: on the heap, created before any thread).
   std::unique_ptr<PlannerLink> planner_link_;
-  std::unique_ptr<rt::TripleBuffer<HumanFrame>> humans_;
+  std::unique_ptr<HumanFeed> humans_;
   std::unique_ptr<rt::TripleBuffer<SceneFrame>> scenes_;
   std::unique_ptr<rt::TripleBuffer<GoalFrame>> goals_;
   std::unique_ptr<rt::TripleBuffer<PlanReport>> reports_;

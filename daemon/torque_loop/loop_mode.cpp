@@ -26,6 +26,10 @@ const char* toString(FaultReason reason) noexcept {
     case FaultReason::kTorqueLimit: return "torque_limit";
     case FaultReason::kNonFiniteCommand: return "non_finite_command";
     case FaultReason::kSecondMaster: return "second_master";
+    case FaultReason::kEncoderJump: return "encoder_jump";
+    case FaultReason::kEncoderFrozen: return "encoder_frozen";
+    case FaultReason::kStartPoseMismatch: return "start_pose_mismatch";
+    case FaultReason::kContact: return "contact";
   }
   return "unknown";
 }

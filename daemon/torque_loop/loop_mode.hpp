@@ -24,6 +24,10 @@ enum class FaultReason : std::uint8_t {
   kTorqueLimit,         ///< measured |torque| above its limit by more than the fault margin
   kNonFiniteCommand,    ///< the computed command was not finite (last-line guard, never expected)
   kSecondMaster,        ///< another master sends this arm's command ids on a bus (fault_joint: whose)
+  kEncoderJump,         ///< a position step the measured velocity cannot explain (fault_joint: whose)
+  kEncoderFrozen,       ///< a position that stays put while the loop drives the joint (fault_joint: whose)
+  kStartPoseMismatch,   ///< the first complete feedback disagrees with the last known pose (fault_joint: whose)
+  kContact,             ///< the momentum observer saw an external torque above its threshold (fault_joint: whose)
 };
 
 enum class PlanRejectReason : std::uint8_t {
@@ -46,6 +50,8 @@ enum LoopEvent : std::uint32_t {
   kEventFault = 1u << 5,
   kEventClamped = 1u << 6,
   kEventMissedReply = 1u << 7,
+  kEventContact = 1u << 8,        ///< the contact detector fired this cycle
+  kEventSpeedScaled = 1u << 9,    ///< speed and separation monitoring slowed the reference (scale < 1)
 };
 
 [[nodiscard]] const char* toString(LoopMode mode) noexcept;

@@ -44,7 +44,7 @@ class PlannerHeartbeat {
 
 /// Measured arm state as the torque loop publishes it every cycle.
 struct RobotStateSample {
-  std::int64_t t_ns = 0;   ///< cycle time, the time base of Plan::t_start_ns. [ns]
+  std::int64_t t_ns = 0;   ///< cycle time, CLOCK_MONOTONIC. [ns]
   int dof = 0;
   /// Every joint has been measured: a joint whose reply is missing this cycle carries its last
   /// measurement, at most missed_reply_limit cycles old (more is a fault). The planner plans
@@ -53,6 +53,11 @@ struct RobotStateSample {
   bool valid = false;
   LoopMode mode = LoopMode::kHold;
   std::uint64_t plan_sequence = 0;  ///< plan being followed (0: none)
+  /// Planned time at this cycle: the time base of Plan::t_start_ns and of the instant the loop
+  /// follows its plans at. It equals t_ns until speed and separation monitoring slows a plan
+  /// (daemon/torque_loop/speed_separation.hpp), then lags it by the time slowed down. [ns]
+  std::int64_t plan_clock_ns = 0;
+  double speed_scale = 1.0;  ///< the pace the plan is followed at, in [0, 1]
   std::array<double, arm::kMaxJoints> q_rad{};      ///< measured joint positions. [rad]
   std::array<double, arm::kMaxJoints> v_rad_s{};    ///< measured joint velocities. [rad/s]
   std::array<double, arm::kMaxJoints> tau_Nm{};     ///< measured joint torques. [N m]

@@ -22,6 +22,29 @@ struct LoopCounters {
   std::uint64_t missed_replies = 0;     ///< joint replies that did not arrive, summed over joints
   std::uint64_t failed_exchanges = 0;   ///< ArmIo::exchange returned false
   std::uint64_t faults = 0;
+  std::uint64_t contacts = 0;           ///< contacts the momentum observer detected
+  std::uint64_t scaled_cycles = 0;      ///< cycles in which speed and separation monitoring slowed the reference
+};
+
+/// What the safety layer saw in one cycle (daemon/torque_loop/speed_separation.hpp,
+/// contact_detector.hpp).
+struct SafetySample {
+  /// Smallest surface distance between the robot's capsules at the measured q and the newest
+  /// human capsules, less how far the person can have moved since their capture (age x v_h);
+  /// +inf when nobody is seen. [m]
+  double separation_m = 0.0;
+  /// ISO/TS 15066 protective separation S_p at this cycle's approach speed. [m]
+  double protective_separation_m = 0.0;
+  /// Measured speed of the closest robot point towards the person (negative: moving away). [m/s]
+  double approach_speed_m_s = 0.0;
+  /// Time scaling of the followed plan: 1 at planned speed, 0 at a standstill (category-2 stop).
+  double speed_scale = 1.0;
+  /// Largest speed of a robot point within collaborative_distance_m of a person, measured. [m/s]
+  double near_person_speed_m_s = 0.0;
+  /// Momentum-observer estimate of the external joint torque. [N m]
+  std::array<double, arm::kMaxJoints> external_torque_Nm{};
+  std::int8_t contact_joint = -1;   ///< joint whose threshold the estimate crossed, latched until cleared (-1: none)
+  double contact_torque_Nm = 0.0;   ///< that joint's estimate at detection. [N m]
 };
 
 struct TelemetrySample {
@@ -45,7 +68,8 @@ struct TelemetrySample {
   std::array<double, arm::kMaxJoints> v_ref_rad_s{};      ///< [rad/s]
   std::array<double, arm::kMaxJoints> a_ref_rad_s2{};     ///< [rad/s^2]
   std::uint64_t plan_sequence = 0;  ///< plan followed in this cycle (0 = none)
-  double plan_age_s = 0.0;          ///< t - plan.t_start_ns of that plan. [s]
+  double plan_age_s = 0.0;          ///< planned time - plan.t_start_ns of that plan. [s]
+  SafetySample safety;
   LoopCounters counters;
 };
 

@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
+#include <span>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "planner/control/brake_plan.hpp"
 
@@ -12,6 +15,20 @@ namespace cosmik::daemon {
 namespace {
 
 bool finite3(double a, double b, double c) { return std::isfinite(a) && std::isfinite(b) && std::isfinite(c); }
+
+/// Cycles the momentum observer may miss (skipped cycles) and still go on integrating.
+constexpr std::int64_t kObserverMaxGapPeriods = 3;
+
+/// How long the pace's rate of change takes to go from 0 to its largest value (monitorSeparation). [s]
+constexpr double kPaceRateRamp_s = 0.03;
+
+/// Each joint's a_max, checked > 0 by the constructor's body (the plausibility check's bound
+/// uses it, and is built before that body runs). [rad/s^2]
+std::vector<double> accelerationLimits(const model::RobotModel& model) {
+  std::vector<double> a;
+  for (const model::Joint& j : model.joints) a.push_back(j.limits.a_max_rad_s2 > 0 ? j.limits.a_max_rad_s2 : 1.0);
+  return a;
+}
 
 /// Clamps `x` into [lo, hi]; returns true when it had to.
 bool clampInPlace(double& x, double lo, double hi) {
@@ -28,17 +45,22 @@ bool clampInPlace(double& x, double lo, double hi) {
 
 }  // namespace
 
-TorqueLoop::TorqueLoop(const model::RobotModel& model, const control::FollowerGains& gains,
+TorqueLoop::TorqueLoop(const model::RobotDescription& robot, const control::FollowerGains& gains,
                        const TorqueLoopConfig& config, TorqueLoopPorts ports)
-    : model_(model),
-      n_(model.dof()),
+    : model_(robot.model),
+      separation_(robot, config.speed_separation),
+      n_(robot.model.dof()),
       config_(config),
       io_(ports.io),
       planner_(ports.planner),
+      humans_(ports.humans),
       telemetry_(ports.telemetry),
-      follower_(model),
+      follower_(robot.model),
       gains_(gains),
-      ws_(model.dof()) {
+      contact_(robot.model, config.contact),
+      plausibility_(config.plausibility, accelerationLimits(robot.model)),
+      ws_(robot.model.dof()) {
+  const model::RobotModel& model = robot.model;
   if (n_ <= 0 || n_ > arm::kMaxJoints || n_ > control::kPlanMaxDof)
     throw std::invalid_argument("TorqueLoop: robot has " + std::to_string(n_) + " joints, supported 1.." +
                                 std::to_string(arm::kMaxJoints));
@@ -67,18 +89,23 @@ TorqueLoop::TorqueLoop(const model::RobotModel& model, const control::FollowerGa
     tau_max_[j] = l.tau_max_Nm;
     stop_a_max_[j] = config.stop_accel_fraction * l.a_max_rad_s2;
   }
-  for (Eigen::VectorXd* x : {&q_, &v_, &tau_meas_, &hold_q_, &q_ref_, &v_ref_, &a_ref_, &tau_ff_, &tau_})
+  for (Eigen::VectorXd* x : {&q_, &v_, &tau_meas_, &hold_q_, &q_ref_, &v_ref_, &a_ref_, &tau_ff_, &tau_, &v_path_})
     x->setZero(n_);
 }
 
 void TorqueLoop::cycle(std::int64_t t_ns) noexcept {
   exchangeAndReadFeedback(t_ns);
+  advancePlanClock();
   publishState();
   readPlannerCommand();
+  readHumans();
   checkFaults();
   checkStaleness();
+  detectContact();
   updateMode();
   computeReference();
+  monitorSeparation();
+  scaleReference();
   limitReference();
   closeLaw();
   buildCommand();
@@ -123,6 +150,16 @@ void TorqueLoop::exchangeAndReadFeedback(std::int64_t t_ns) noexcept {
   if (feedback_valid_) have_feedback_ = true;
 }
 
+void TorqueLoop::advancePlanClock() noexcept {
+  if (clock_wall_ns_ == 0) {
+    plan_clock_ns_ = t_ns_;
+  } else {
+    const double pace = mode_ == LoopMode::kTracking ? speed_scale_ : 1.0;
+    plan_clock_ns_ += pace == 1.0 ? t_ns_ - clock_wall_ns_ : std::llround(pace * static_cast<double>(t_ns_ - clock_wall_ns_));
+  }
+  clock_wall_ns_ = t_ns_;
+}
+
 void TorqueLoop::publishState() noexcept {
   RobotStateSample& s = planner_.states.writerSlot();
   s.t_ns = t_ns_;
@@ -130,6 +167,8 @@ void TorqueLoop::publishState() noexcept {
   s.valid = have_feedback_;
   s.mode = mode_;
   s.plan_sequence = mode_ == LoopMode::kTracking ? plan_.sequence : 0;
+  s.plan_clock_ns = plan_clock_ns_;
+  s.speed_scale = speed_scale_;
   for (int j = 0; j < n_; ++j) {
     s.q_rad[j] = q_[j];
     s.v_rad_s[j] = v_[j];
@@ -164,6 +203,10 @@ void TorqueLoop::readPlannerCommand() noexcept {
   events_ |= kEventPlanAdopted;
 }
 
+void TorqueLoop::readHumans() noexcept {
+  if (const HumanFrame* h = humans_.tryReadFromReader(); h != nullptr && h->receive_ns != 0) separation_.setHumans(*h);
+}
+
 void TorqueLoop::checkFaults() noexcept {
   if (mode_ == LoopMode::kFault || mode_ == LoopMode::kDisabled) return;
   if (failed_exchanges_in_row_ >= config_.missed_reply_limit) return enterFault(FaultReason::kExchangeFailed, -1);
@@ -175,6 +218,13 @@ void TorqueLoop::checkFaults() noexcept {
   for (int j = 0; j < n_; ++j)
     if (std::max(missed_in_row_[j], feedback_.consecutive_missed[j]) >= config_.missed_reply_limit)
       return enterFault(FaultReason::kMissedReplies, j);
+  // Encoders that jump, freeze, or start elsewhere than the arm was left (feedback_plausibility.hpp),
+  // judged against the reference sent in the previous cycle, which this feedback answers.
+  if (exchange_ok_) {
+    const std::span<const double> sent =
+        reference_active_ ? std::span<const double>(q_ref_.data(), static_cast<std::size_t>(n_)) : std::span<const double>();
+    if (const PlausibilityFault f = plausibility_.check(t_ns_, feedback_, sent); f.any()) return enterFault(f.reason, f.joint);
+  }
   for (int j = 0; j < n_; ++j) {
     if (!(exchange_ok_ && feedback_.fresh[j])) continue;
     if (!finite3(feedback_.q_rad[j], feedback_.v_rad_s[j], feedback_.tau_Nm[j]))
@@ -202,12 +252,59 @@ void TorqueLoop::checkStaleness() noexcept {
   }
 }
 
+void TorqueLoop::detectContact() noexcept {
+  // The observer runs while the loop drives the arm; before (brakes, disabled motors) and after
+  // a fault the torque it sees is not what moves the arm.
+  const bool driving = (mode_ == LoopMode::kHold && hold_latched_) || mode_ == LoopMode::kTracking ||
+                       mode_ == LoopMode::kStopping;
+  if (!driving || !feedback_valid_) {
+    observing_ = false;
+    driving_since_ns_ = -1;
+    return;
+  }
+  if (driving_since_ns_ < 0) driving_since_ns_ = t_ns_;
+  // After cycles were skipped (the thread held off the CPU) the torque that acted in between is
+  // unknown: the observer starts over rather than integrate a guess.
+  const std::int64_t since_ns = t_ns_ - observed_at_ns_;
+  if (observing_ && since_ns > kObserverMaxGapPeriods * config_.period.count()) observing_ = false;
+  observed_at_ns_ = t_ns_;
+  if (!observing_) {
+    if (t_ns_ - driving_since_ns_ < config_.contact.settle_ns) return;
+    contact_.reset(q_, v_);
+    observing_ = true;
+    return;
+  }
+  const ContactVerdict v = contact_.update(q_, v_, tau_meas_, static_cast<double>(since_ns) * 1e-9);
+  if (!v.contact() || contact_latched_) return;
+  contact_latched_ = true;
+  contact_joint_ = v.joint;
+  contact_torque_Nm_ = v.torque_Nm;
+  fault_reason_ = FaultReason::kContact;
+  fault_joint_ = v.joint;
+  ++counters_.contacts;
+  events_ |= kEventContact;
+  // No plan from before the contact is followed again, and none at all until it is cleared.
+  stopped_on_sequence_ = std::max({stopped_on_sequence_, plan_.sequence, last_seen_sequence_});
+  plan_accepted_ = false;
+  enterHold(q_);  // stop where the arm is; the yield reaction gives up the hold (computeReference)
+}
+
 void TorqueLoop::updateMode() noexcept {
   if (disable_request_.exchange(false, std::memory_order_acq_rel)) disable_pending_ = true;
+  if (clear_contact_request_.exchange(false, std::memory_order_acq_rel) && contact_latched_) {
+    contact_latched_ = false;
+    contact_joint_ = -1;
+    if (fault_reason_ == FaultReason::kContact) {
+      fault_reason_ = FaultReason::kNone;
+      fault_joint_ = -1;
+    }
+    if (mode_ == LoopMode::kHold && feedback_valid_) enterHold(q_);
+  }
   if (hold_request_.exchange(false, std::memory_order_acq_rel) && mode_ == LoopMode::kDisabled && feedback_valid_) {
     fault_reason_ = FaultReason::kNone;
     fault_joint_ = -1;
     disable_pending_ = false;
+    plausibility_.reset();
     enterHold(q_);
   }
   switch (mode_) {
@@ -221,10 +318,11 @@ void TorqueLoop::updateMode() noexcept {
           disable_pending_ = false;
           setMode(LoopMode::kDisabled);
         }
-      } else if (plan_accepted_ && plan_.sequence > stopped_on_sequence_ && !planStale(plan_) && heartbeatFresh()) {
+      } else if (!contact_latched_ && plan_accepted_ && plan_.sequence > stopped_on_sequence_ && !planStale(plan_) &&
+                 heartbeatFresh()) {
         // A re-timed plan starts at the measured q (retimable checked it): no sample needed.
         if (retimable(plan_)) {
-          plan_.t_start_ns = t_ns_;
+          plan_.t_start_ns = plan_clock_ns_;
           ++counters_.retimed_plans;
           setMode(LoopMode::kTracking);
         } else if (nearState(plan_)) {
@@ -237,7 +335,7 @@ void TorqueLoop::updateMode() noexcept {
       break;
     case LoopMode::kStopping:
       // A pending disable waits in kHold until the measured arm has settled as well.
-      if (t_ns_ >= stop_rest_at_ns_) {
+      if (plan_clock_ns_ >= stop_rest_at_ns_) {
         const control::PlanSample rest = control::samplePlan(stop_plan_, stop_rest_at_ns_);
         for (int j = 0; j < n_; ++j) hold_q_[j] = rest.q_rad[j];
         enterHold(hold_q_);
@@ -253,12 +351,14 @@ void TorqueLoop::updateMode() noexcept {
 
 void TorqueLoop::computeReference() noexcept {
   reference_active_ = false;
+  v_path_.setZero();
   const control::Plan* followed = nullptr;
   switch (mode_) {
     case LoopMode::kTracking: followed = &plan_; break;
     case LoopMode::kStopping: followed = &stop_plan_; break;
     case LoopMode::kHold:
-      if (!hold_latched_) break;
+      // Yielding after a contact: gravity compensation and damping only (buildCommand).
+      if (!hold_latched_ || (contact_latched_ && config_.contact.reaction == ContactReaction::kYield)) break;
       q_ref_ = hold_q_;
       v_ref_.setZero();
       a_ref_.setZero();
@@ -269,13 +369,57 @@ void TorqueLoop::computeReference() noexcept {
       break;
   }
   if (followed != nullptr) {
-    const control::PlanReference& r = follower_.reference(*followed, t_ns_);
+    const control::PlanReference& r = follower_.reference(*followed, plan_clock_ns_);
     q_ref_ = r.q_ref_rad;
     v_ref_ = r.v_ref_rad_s;
     a_ref_ = r.a_ref_rad_s2;
     tau_ff_ = r.tau_ff_Nm;
     reference_active_ = true;
+    if (mode_ == LoopMode::kTracking) v_path_ = v_ref_;
   }
+}
+
+void TorqueLoop::monitorSeparation() noexcept {
+  const SeparationReading& r = separation_.evaluate(q_, v_, v_path_, t_ns_);
+  // The pace follows what the limits allow: down no faster than each joint's stopping
+  // deceleration allows along the path (ds/dt |v*_j| <= stop_a_max_j), up within resume_time_s.
+  const double dt_s = static_cast<double>(config_.period.count()) * 1e-9;
+  double down_limit = std::numeric_limits<double>::infinity();
+  for (int j = 0; j < n_; ++j)
+    if (std::abs(v_path_[j]) > 1e-9) down_limit = std::min(down_limit, stop_a_max_[j] / std::abs(v_path_[j]));
+  const double up_limit = std::min(1.0 / separation_.config().resume_time_s, down_limit);
+  const double previous = speed_scale_;
+  const double target = std::clamp(r.allowed_scale, 0.0, 1.0);
+  if (!std::isfinite(down_limit)) {
+    // Nothing moves along the path: the pace changes no reference.
+    speed_scale_ = std::clamp(target, 0.0, previous + up_limit * dt_s);
+    speed_scale_rate_ = 0.0;
+  } else {
+    // The pace's rate changes over kPaceRateRamp_s, not at once: a jump in it is a step in the
+    // reference's acceleration (a = s^2 a* + ds/dt v*), which the joints answer with a jolt.
+    const double jerk = down_limit / kPaceRateRamp_s;
+    const double error = target - previous;
+    const double reach = std::sqrt(2.0 * jerk * std::abs(error));  // the fastest rate that still ends at the target
+    const double wanted = error < 0.0 ? -std::min(reach, down_limit) : std::min(reach, up_limit);
+    speed_scale_rate_ = std::clamp(wanted, speed_scale_rate_ - jerk * dt_s, speed_scale_rate_ + jerk * dt_s);
+    speed_scale_ = std::clamp(previous + speed_scale_rate_ * dt_s, 0.0, 1.0);
+    if (speed_scale_ == 0.0 || speed_scale_ == 1.0) speed_scale_rate_ = (speed_scale_ - previous) / dt_s;
+  }
+  if (speed_scale_ < 1.0 && mode_ == LoopMode::kTracking) {
+    ++counters_.scaled_cycles;
+    events_ |= kEventSpeedScaled;
+  }
+}
+
+void TorqueLoop::scaleReference() noexcept {
+  reference_scaled_ = false;
+  if (mode_ != LoopMode::kTracking || (speed_scale_ == 1.0 && speed_scale_rate_ == 0.0)) return;
+  const double s = speed_scale_;
+  for (int j = 0; j < n_; ++j) {
+    a_ref_[j] = s * s * a_ref_[j] + speed_scale_rate_ * v_path_[j];
+    v_ref_[j] = s * v_path_[j];
+  }
+  reference_scaled_ = true;
 }
 
 void TorqueLoop::limitReference() noexcept {
@@ -299,8 +443,9 @@ void TorqueLoop::limitReference() noexcept {
     if (clampInPlace(v_ref_[j], -v_max_[j], v_max_[j])) ++clamps;
   }
   reference_clamped_ = clamps > 0;
-  // The follower's feed-forward is RNEA of the unclamped reference; a hold has none yet.
-  if (mode_ == LoopMode::kHold || reference_clamped_) model::inverseDynamics(model_, q_ref_, v_ref_, a_ref_, tau_ff_, ws_);
+  // The follower's feed-forward is RNEA of the plan's own reference; a hold has none yet.
+  if (mode_ == LoopMode::kHold || reference_clamped_ || reference_scaled_)
+    model::inverseDynamics(model_, q_ref_, v_ref_, a_ref_, tau_ff_, ws_);
   if (clamps > 0) {
     counters_.clamps += clamps;
     events_ |= kEventClamped;
@@ -369,7 +514,17 @@ void TorqueLoop::pushTelemetry() noexcept {
   }
   const bool tracking = mode_ == LoopMode::kTracking;
   s.plan_sequence = tracking ? plan_.sequence : 0;
-  s.plan_age_s = tracking ? plan_.secondsInto(t_ns_) : 0.0;
+  s.plan_age_s = tracking ? plan_.secondsInto(plan_clock_ns_) : 0.0;
+  const SeparationReading& r = separation_.reading();
+  s.safety.separation_m = r.separation_m;
+  s.safety.protective_separation_m = r.protective_separation_m;
+  s.safety.approach_speed_m_s = r.approach_speed_m_s;
+  s.safety.near_person_speed_m_s = r.near_person_speed_m_s;
+  s.safety.speed_scale = speed_scale_;
+  const Eigen::VectorXd& r_ext = contact_.externalTorque();
+  for (int j = 0; j < n_; ++j) s.safety.external_torque_Nm[j] = r_ext[j];
+  s.safety.contact_joint = static_cast<std::int8_t>(contact_joint_);
+  s.safety.contact_torque_Nm = contact_latched_ ? contact_torque_Nm_ : 0.0;
   s.counters = counters_;
   static_cast<void>(telemetry_.tryPush(s));  // a full ring counts the drop itself
   fault_mirror_.store(fault_reason_, std::memory_order_release);
@@ -400,7 +555,7 @@ PlanRejectReason TorqueLoop::validatePlan(const control::Plan& plan) const noexc
 }
 
 bool TorqueLoop::planStale(const control::Plan& plan) const noexcept {
-  const double age_s = plan.secondsInto(t_ns_);
+  const double age_s = plan.secondsInto(plan_clock_ns_);
   if (age_s > plan.duration_s()) return true;
   const double max_age_s = std::chrono::duration<double>(config_.max_plan_age).count();
   return max_age_s > 0 && age_s > max_age_s;
@@ -413,7 +568,7 @@ bool TorqueLoop::planStale(const control::Plan& plan) const noexcept {
 // stale plan is never re-timed, which would make it young again.
 bool TorqueLoop::retimable(const control::Plan& plan) const noexcept {
   if (mode_ != LoopMode::kHold || !hold_latched_ || !armAtRest() || planStale(plan)) return false;
-  if (!(plan.secondsInto(t_ns_) <= std::chrono::duration<double>(config_.max_retime).count())) return false;
+  if (!(plan.secondsInto(plan_clock_ns_) <= std::chrono::duration<double>(config_.max_retime).count())) return false;
   for (int j = 0; j < n_; ++j)
     if (!(std::abs(plan.q0_rad[j] - q_[j]) <= config_.max_plan_deviation_rad) ||
         !(std::abs(plan.v0_rad_s[j]) <= config_.rest_speed_rad_s))
@@ -422,7 +577,7 @@ bool TorqueLoop::retimable(const control::Plan& plan) const noexcept {
 }
 
 bool TorqueLoop::nearState(const control::Plan& plan) const noexcept {
-  const control::PlanSample s = control::samplePlan(plan, t_ns_);
+  const control::PlanSample s = control::samplePlan(plan, plan_clock_ns_);
   for (int j = 0; j < n_; ++j)
     if (!(std::abs(s.q_rad[j] - q_[j]) <= config_.max_plan_deviation_rad)) return false;
   return true;
@@ -453,14 +608,14 @@ void TorqueLoop::enterHold(const Eigen::VectorXd& q_hold_rad) noexcept {
 }
 
 void TorqueLoop::enterStopping() noexcept {
-  // Start the stop from the reference being followed, so the command stays continuous.
-  control::PlanSample s = control::samplePlan(plan_, t_ns_);
-  for (int j = 0; j < n_; ++j) s.v_rad_s[j] = std::clamp(s.v_rad_s[j], -v_max_[j], v_max_[j]);
+  // Start the stop from the reference being followed, at its pace, so the command stays continuous.
+  control::PlanSample s = control::samplePlan(plan_, plan_clock_ns_);
+  for (int j = 0; j < n_; ++j) s.v_rad_s[j] = std::clamp(speed_scale_ * s.v_rad_s[j], -v_max_[j], v_max_[j]);
   const auto dof = static_cast<std::size_t>(n_);
-  const int rest_after = control::brakePlan(stop_plan_, t_ns_, {s.q_rad.data(), dof}, {s.v_rad_s.data(), dof},
+  const int rest_after = control::brakePlan(stop_plan_, plan_clock_ns_, {s.q_rad.data(), dof}, {s.v_rad_s.data(), dof},
                                             {stop_a_max_.data(), dof}, plan_.dt_s, control::kPlanMaxStages);
   stop_plan_.sequence = plan_.sequence;  // with its own start time: never taken for plan_ by the follower
-  stop_rest_at_ns_ = t_ns_ + std::llround(rest_after * plan_.dt_s * 1e9);
+  stop_rest_at_ns_ = plan_clock_ns_ + std::llround(rest_after * plan_.dt_s * 1e9);
   stopped_on_sequence_ = std::max(stopped_on_sequence_, plan_.sequence);
   setMode(LoopMode::kStopping);
 }

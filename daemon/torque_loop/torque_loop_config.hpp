@@ -4,6 +4,10 @@
 #include <chrono>
 #include <cstdint>
 
+#include "daemon/torque_loop/contact_detector.hpp"
+#include "daemon/torque_loop/feedback_plausibility.hpp"
+#include "daemon/torque_loop/speed_separation.hpp"
+
 namespace cosmik::daemon {
 
 /// Where the position/velocity feedback of the law runs.
@@ -58,6 +62,11 @@ struct TorqueLoopConfig {
   std::chrono::nanoseconds disable_settle_timeout{std::chrono::milliseconds(500)};
   /// Duration of the damping stop before the loop disables.
   std::chrono::nanoseconds fault_damping_time{std::chrono::milliseconds(300)};
+
+  // ---- the safety layer (README.md, "Safety layer") ------------------------------------------
+  SpeedSeparationConfig speed_separation;
+  ContactDetectorConfig contact;
+  PlausibilityConfig plausibility;
 };
 
 }  // namespace cosmik::daemon

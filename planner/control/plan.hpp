@@ -13,7 +13,10 @@ inline constexpr int kPlanMaxStages = 128;
 
 struct Plan {
   std::uint64_t sequence = 0;   ///< numbered by whoever publishes it (daemon/torque_loop/planner_link.hpp); 0 = none
-  std::int64_t t_start_ns = 0;  ///< instant of the start state. [ns]
+  /// Instant of the start state, in the torque loop's planned time: CLOCK_MONOTONIC while the
+  /// loop follows plans at their pace, lagging it once speed and separation monitoring has slowed
+  /// one (RobotStateSample::plan_clock_ns). [ns]
+  std::int64_t t_start_ns = 0;
   double dt_s = 0.02;           ///< stage duration. [s]
   int dof = 0;
   int stages = 0;               ///< valid entries of a_rad_s2

@@ -23,8 +23,13 @@ struct StartState {
   bool from_reference = false;  ///< false when the measured state was used
 };
 
-/// Start state at `t_ns` given the plan being tracked and the measured (q, v).
-StartState chooseStartState(const Plan& active, std::int64_t t_ns, const Eigen::VectorXd& q_rad,
-                            const Eigen::VectorXd& v_rad_s, const ReplanPolicy& policy);
+/// Start state given the plan being tracked, the planned-time instant being followed
+/// `plan_clock_ns`, the pace `speed_scale` it is followed at (the torque loop's speed and
+/// separation monitoring stretches its timing) and the measured (q, v). The measured velocity is compared with the
+/// reference's at that pace; a start from the reference takes the plan's own velocity at that
+/// instant, so the next plan goes on along the path at the planned speed and the torque loop keeps
+/// slowing it, instead of planning the slowed motion as its own (which it would slow again).
+StartState chooseStartState(const Plan& active, std::int64_t plan_clock_ns, double speed_scale,
+                            const Eigen::VectorXd& q_rad, const Eigen::VectorXd& v_rad_s, const ReplanPolicy& policy);
 
 }  // namespace cosmik::control

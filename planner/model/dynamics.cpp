@@ -65,6 +65,13 @@ void rnea(const RobotModel& model, const Eigen::VectorXd& q, const Eigen::Vector
   }
 }
 
+/// [v]x: the matrix with [v]x w = v x w.
+Eigen::Matrix3d crossMatrix(const Eigen::Vector3d& v) {
+  Eigen::Matrix3d S;
+  S << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
+  return S;
+}
+
 }  // namespace
 
 void inverseDynamics(const RobotModel& model, const Eigen::VectorXd& q_rad,
@@ -76,6 +83,58 @@ void inverseDynamics(const RobotModel& model, const Eigen::VectorXd& q_rad,
 void gravityTorque(const RobotModel& model, const Eigen::VectorXd& q_rad, Eigen::VectorXd& tau_Nm,
                    RneaWorkspace& ws) {
   rnea(model, q_rad, nullptr, nullptr, tau_Nm, ws);
+}
+
+void massMatrix(const RobotModel& model, const Eigen::VectorXd& q_rad, Eigen::MatrixXd& M,
+                CrbaWorkspace& ws) {
+  const int dof = model.dof();
+  if (static_cast<int>(ws.bodies.size()) != dof + 1) ws.bodies.resize(dof + 1);
+  if (M.rows() != dof || M.cols() != dof) M.resize(dof, dof);
+
+  // Each body's own inertia about its origin, in its frame.
+  for (int i = 1; i <= dof; ++i) {
+    const Joint& joint = model.joints[i - 1];
+    const Body& inertial = model.bodies[i];
+    CrbaWorkspace::Composite& c = ws.bodies[i];
+    c.R_parent_body = joint.X_parent_child0.linear() *
+                      Eigen::AngleAxisd(q_rad[i - 1], joint.axis_child).toRotationMatrix();
+    const Eigen::Vector3d& com = inertial.p_body_com;
+    c.mass_kg = inertial.mass_kg;
+    c.h = inertial.mass_kg * com;
+    c.I_o = inertial.I_com_body +
+            inertial.mass_kg * (com.squaredNorm() * Eigen::Matrix3d::Identity() - com * com.transpose());
+  }
+  // Inward pass: add each composite into its parent's (parallel-axis theorem about the parent's
+  // origin, with the first moment: I_o' = R I_o R^T - m [p]x[p]x - [p]x[Rh]x - [Rh]x[p]x).
+  for (int i = dof; i >= 2; --i) {
+    const CrbaWorkspace::Composite& child = ws.bodies[i];
+    CrbaWorkspace::Composite& parent = ws.bodies[i - 1];
+    const Eigen::Vector3d& p = model.joints[i - 1].X_parent_child0.translation();
+    const Eigen::Vector3d h_rot = child.R_parent_body * child.h;
+    const Eigen::Matrix3d P = crossMatrix(p);
+    const Eigen::Matrix3d H = crossMatrix(h_rot);
+    parent.I_o += child.R_parent_body * child.I_o * child.R_parent_body.transpose() -
+                  child.mass_kg * P * P - P * H - H * P;
+    parent.h += h_rot + child.mass_kg * p;
+    parent.mass_kg += child.mass_kg;
+  }
+  // Column i: the force and moment joint i's unit acceleration takes on composite i (the axis
+  // passes through the body origin: moment I_o axis, force axis x h), carried inward to every
+  // joint j < i; M(j, i) is that moment's component along axis j.
+  for (int i = 1; i <= dof; ++i) {
+    const CrbaWorkspace::Composite& c = ws.bodies[i];
+    const Eigen::Vector3d& axis = model.joints[i - 1].axis_child;
+    Eigen::Vector3d f = axis.cross(c.h);
+    Eigen::Vector3d n = c.I_o * axis;
+    M(i - 1, i - 1) = n.dot(axis);
+    for (int j = i - 1; j >= 1; --j) {
+      const CrbaWorkspace::Composite& body = ws.bodies[j + 1];
+      f = body.R_parent_body * f;
+      n = body.R_parent_body * n + model.joints[j].X_parent_child0.translation().cross(f);
+      M(j - 1, i - 1) = n.dot(model.joints[j - 1].axis_child);
+      M(i - 1, j - 1) = M(j - 1, i - 1);
+    }
+  }
 }
 
 }  // namespace cosmik::model

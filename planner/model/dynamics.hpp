@@ -1,5 +1,6 @@
 #pragma once
-// Recursive Newton-Euler inverse dynamics of a RobotModel (fixed base, revolute joints).
+// Recursive Newton-Euler inverse dynamics and the joint-space inertia matrix of a RobotModel
+// (fixed base, revolute joints).
 // Runs inside the 1 kHz torque loop: with a workspace built for the model and a pre-sized
 // output vector, no call here allocates, locks or throws.
 #include <vector>
@@ -39,5 +40,26 @@ void inverseDynamics(const RobotModel& model, const Eigen::VectorXd& q_rad,
 /// (inverseDynamics with v = a = 0, without the velocity terms' cost). Same allocation rules.
 void gravityTorque(const RobotModel& model, const Eigen::VectorXd& q_rad, Eigen::VectorXd& tau_Nm,
                    RneaWorkspace& ws);
+
+/// Scratch memory for massMatrix, sized once for a model's dof: each body's composite rigid body
+/// (itself and everything outboard of it), in its own frame.
+struct CrbaWorkspace {
+  struct Composite {
+    Eigen::Matrix3d R_parent_body = Eigen::Matrix3d::Identity();  ///< rotation parent <- body
+    double mass_kg = 0.0;
+    Eigen::Vector3d h = Eigen::Vector3d::Zero();   ///< first moment of mass about the origin [kg m]
+    Eigen::Matrix3d I_o = Eigen::Matrix3d::Zero(); ///< rotational inertia about the origin [kg m^2]
+  };
+  CrbaWorkspace() = default;
+  explicit CrbaWorkspace(int dof) : bodies(static_cast<std::size_t>(dof) + 1) {}
+  std::vector<Composite> bodies;  ///< dof + 1 entries, bodies[0] is the base (unused)
+};
+
+/// M(q): the joint-space inertia matrix (dof x dof, symmetric positive definite; [kg m^2] for
+/// revolute joints) at `q_rad` [rad], by the composite-rigid-body algorithm: the same rigid
+/// bodies as inverseDynamics, so M a = inverseDynamics(q, 0, a) - g(q) up to rounding. `M` is
+/// resized only if its size differs; `ws` as for RneaWorkspace (built with CrbaWorkspace(dof)).
+void massMatrix(const RobotModel& model, const Eigen::VectorXd& q_rad, Eigen::MatrixXd& M,
+                CrbaWorkspace& ws);
 
 }  // namespace cosmik::model

@@ -25,7 +25,9 @@ ContactVerdict ContactGuard::check(const control::Plan& plan, const Scene& scene
   }
   const auto clearanceAt = [&](int s) {
     for (int j = 0; j < plan.dof; ++j) q_rad_[j] = boundaries_.q_rad[static_cast<std::size_t>(s)][static_cast<std::size_t>(j)];
-    return probe_.evaluate(q_rad_, sceneAt(scene, s * plan.dt_s)).scene_m;
+    const double predicted_m = probe_.evaluate(q_rad_, sceneAt(scene, s * plan.dt_s)).scene_m;
+    if (scene.moving.empty()) return predicted_m;
+    return std::min(predicted_m, probe_.evaluate(q_rad_, scene).scene_m);  // and as seen
   };
   v.start_clearance_m = clearanceAt(0);
   const int stages = std::min(plan.stages, static_cast<int>(std::ceil(config_.window_s / plan.dt_s - 1e-9)));

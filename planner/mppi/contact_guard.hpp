@@ -1,11 +1,12 @@
 #pragma once
 // A check of each plan before it goes out: does it carry the arm into contact with the
-// obstacles within the next moments (moving ones where they will be by then)? MPPI's
-// constraints are soft (CaT hazards on sampled rollouts): when every sample near a person
-// violates them, the weighted mean can still head into the person. The guard measures the
-// mean's path with the exact (double) geometry of ClearanceProbe, independent of the planner's
-// float kernels; the planner loop then publishes control::brakePlan instead, unless the same
-// check finds the person coming deeper into the stopped arm.
+// obstacles within the next moments, moving ones both where they will be by then and where they
+// were seen? MPPI's constraints are soft (CaT hazards on sampled rollouts): when every sample
+// near a person violates them, the weighted mean can still head into the person. The guard
+// measures the mean's path with the exact (double) geometry of ClearanceProbe, independent of the
+// planner's float kernels; the planner loop then publishes control::brakePlan instead. Only when
+// the brake touches too does it send whichever of the two touches less deeply, and says so. The
+// prediction is a constant-velocity fit; a plan is never judged on it alone.
 #include <limits>
 
 #include "planner/control/plan.hpp"
@@ -43,7 +44,8 @@ class ContactGuard {
 
   [[nodiscard]] bool enabled() const { return config_.window_s > 0.0; }
   /// The robot's clearance to `scene` at the plan's start and at each stage end within window_s,
-  /// the scene's moving capsules measured where they are at each of those times.
+  /// each the smaller of: the moving capsules where they will be at that time, and where they are
+  /// in `scene` (as seen).
   ContactVerdict check(const control::Plan& plan, const Scene& scene);
 
  private:

@@ -11,14 +11,14 @@
 
 #include "daemon/config/daemon_config.hpp"
 #include "tests/fuzz/fuzz_check.hpp"
-#include "tests/fuzz/scratch_dir.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace {
 
 using cosmik::daemon::DaemonConfig;
 
-const cosmik::fuzz::ScratchDir& scratch() {
-  static const cosmik::fuzz::ScratchDir dir;
+const cosmik::test::ScratchDir& scratch() {
+  static const cosmik::test::ScratchDir dir("cosmik-fuzz");
   return dir;
 }
 

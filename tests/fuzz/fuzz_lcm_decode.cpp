@@ -71,7 +71,14 @@ void checkCounts(const plan_t& m) {
              sized(m.a_rad_s2, m.n_stages, m.n_joints));
 }
 void checkCounts(const status_t& m) {
-  FUZZ_CHECK(shortString(m.fault_text, m.MAX_STRING_LENGTH) && shortString(m.last_rejection, m.MAX_STRING_LENGTH));
+  FUZZ_CHECK(shortString(m.fault_text, m.MAX_STRING_LENGTH) && shortString(m.last_rejection, m.MAX_STRING_LENGTH) &&
+             shortString(m.human_source, m.MAX_STRING_LENGTH) && shortString(m.black_box_path, m.MAX_STRING_LENGTH));
+}
+void checkCounts(const black_box_cycle_t& m) {
+  FUZZ_CHECK(m.n_joints >= 0 && m.n_joints <= robot_state_t::MAX_JOINTS);
+  FUZZ_CHECK(sized(m.q_rad, m.n_joints) && sized(m.v_rad_s, m.n_joints) && sized(m.tau_measured_Nm, m.n_joints) &&
+             sized(m.q_ref_rad, m.n_joints) && sized(m.v_ref_rad_s, m.n_joints) && sized(m.a_ref_rad_s2, m.n_joints) &&
+             sized(m.tau_commanded_Nm, m.n_joints) && sized(m.external_torque_Nm, m.n_joints));
 }
 
 template <class Msg>
@@ -104,5 +111,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   decodeAs<robot_state_t>(data, size);
   decodeAs<plan_t>(data, size);
   decodeAs<status_t>(data, size);
+  decodeAs<black_box_cycle_t>(data, size);
   return 0;
 }

@@ -12,14 +12,14 @@
 
 #include "planner/model/robot_description.hpp"
 #include "tests/fuzz/fuzz_check.hpp"
-#include "tests/fuzz/scratch_dir.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace {
 
 using namespace cosmik::model;
 
-const cosmik::fuzz::ScratchDir& scratch() {
-  static const cosmik::fuzz::ScratchDir dir;
+const cosmik::test::ScratchDir& scratch() {
+  static const cosmik::test::ScratchDir dir("cosmik-fuzz");
   return dir;
 }
 

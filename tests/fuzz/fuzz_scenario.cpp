@@ -11,7 +11,7 @@
 
 #include "planner/mppi/mppi_config_yaml.hpp"
 #include "tests/fuzz/fuzz_check.hpp"
-#include "tests/fuzz/scratch_dir.hpp"
+#include "tests/support/scratch_dir.hpp"
 #include "tools/bench/scenario.hpp"
 
 namespace {
@@ -23,8 +23,8 @@ const model::RobotDescription& robot() {
   return panda;
 }
 
-const fuzz::ScratchDir& scratch() {
-  static const fuzz::ScratchDir dir;
+const test::ScratchDir& scratch() {
+  static const test::ScratchDir dir("cosmik-fuzz");
   return dir;
 }
 

@@ -33,6 +33,15 @@ cosmik::plan_t maxPlan() {
   return m;
 }
 
+cosmik::black_box_cycle_t maxBlackBoxCycle() {
+  cosmik::black_box_cycle_t m = makeBlackBoxCycle();
+  m.n_joints = cosmik::robot_state_t::MAX_JOINTS;
+  for (auto* v : {&m.q_rad, &m.v_rad_s, &m.tau_measured_Nm, &m.q_ref_rad, &m.v_ref_rad_s, &m.a_ref_rad_s2,
+                  &m.tau_commanded_Nm, &m.external_torque_Nm})
+    *v = seq(m.n_joints, 0.5, 0.25);
+  return m;
+}
+
 cosmik::human_keypoints_t emptyKeypoints() {
   cosmik::human_keypoints_t m = makeKeypoints();
   m.source = "";
@@ -61,7 +70,9 @@ int main(int argc, char** argv) {
                   write(dir, "scene_t", makeScene()) && write(dir, "goal_t", makeGoal()) &&
                   write(dir, "command_t", makeCommand()) && write(dir, "robot_state_t", makeRobotState()) &&
                   write(dir, "plan_t", makePlan()) && write(dir, "plan_t_max", maxPlan()) &&
-                  write(dir, "status_t", makeStatus()) && write(dir, "status_t_longest_text", long_text);
+                  write(dir, "status_t", makeStatus()) && write(dir, "status_t_longest_text", long_text) &&
+                  write(dir, "black_box_cycle_t", makeBlackBoxCycle()) &&
+                  write(dir, "black_box_cycle_t_max", maxBlackBoxCycle());
   if (!ok) std::fprintf(stderr, "make_lcm_seeds: cannot write into %s\n", dir.c_str());
   return ok ? 0 : 1;
 }

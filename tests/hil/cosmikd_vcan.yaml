@@ -76,3 +76,15 @@ operator:
   key_file: operator.key      # written by guest-init at boot
   accept_enable_resume: true  # the VM's script drives the daemon with cosmik-cli
 require_rt: false
+
+safety:
+  contact:
+    # As daemon/cosmikd_sim.yaml: the estimate through the MIT frames' quantised velocity, and a
+    # plant that the emulated machine holds off the CPU (the observer restarts after a gap).
+    threshold_Nm: [3.0, 3.0, 3.0, 2.5, 1.5, 1.5, 1.5]
+    min_cycles_above: 3         # 30 ms at this loop's 100 Hz
+  plausibility:
+    # The emulated machine holds the simulated arm off the CPU for up to 0.9 s; the replies after
+    # such a stall step further than the 20 mrad default allows (the wrist faulted in this test).
+    # Real jumps are the fault matrix's row (0.05 rad).
+    jump_tolerance_rad: 0.1

@@ -23,7 +23,7 @@ add_dependencies(cosmikd_startup_test cosmikd)
 # The fault-injection matrix: one test per fault, each against the whole stack.
 cosmik_add_test(cosmikd_fault_matrix_test SERIAL
   SOURCES cosmikd_fault_matrix_test.cpp fault_row.cpp cosmikd_stack.cpp
-  LIBS cosmik_lcmtypes cosmik_model cosmik_test_child_process cosmik_test_cpu_staller cosmik_test_host_stall cosmik_test_operator_key cosmik_test_private_netns cosmik_test_steal_recorder nlohmann_json::nlohmann_json Threads::Threads)
+  LIBS cosmik_daemon cosmik_lcmtypes cosmik_model cosmik_test_child_process cosmik_test_cpu_staller cosmik_test_host_stall cosmik_test_operator_key cosmik_test_private_netns cosmik_test_steal_recorder nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(cosmikd_fault_matrix_test PRIVATE COSMIK_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
 add_dependencies(cosmikd_fault_matrix_test cosmikd cosmik-simarm cosmik-human cosmik-pick-place)
 

@@ -8,11 +8,14 @@
 #include <gtest/gtest.h>
 
 #include <signal.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <functional>
 #include <iterator>
 #include <limits>
@@ -21,7 +24,11 @@
 #include <sstream>
 #include <thread>
 
+#include <lcm/eventlog.h>
+
+#include "cosmik/black_box_cycle_t.hpp"
 #include "cosmik/human_capsules_t.hpp"
+#include "daemon/config/daemon_config.hpp"
 #include "tests/integration/fault_row.hpp"
 #include "tests/support/cpu_staller.hpp"
 #include "tests/support/lcm_datagrams.hpp"
@@ -273,6 +280,28 @@ TEST_F(CanFaults, MotorOverTemperatureStopsNamingIt) {
   expectInvariants(pickPlaceSummary(10s), reaction);
 }
 
+// The encoders behind the bus: a position that jumps, or one that stops while the arm moves
+// (the plant goes on; only the reported position is wrong).
+TEST_F(CanFaults, AnEncoderJumpStopsNamingTheJoint) {
+  COSMIK_RUN_IN_PRIVATE_NETNS();
+  const double t_inject =
+      startAndInject("encoder_jump", [](int) { return canRow({"--encoder-jump", "2:0:0.05"}); },
+                     status_t::FAULT_ENCODER_JUMP, 1, 500ms);
+  const std::string reaction = expectFaultStop(status_t::FAULT_ENCODER_JUMP, 1, t_inject, 500ms);
+  expectInvariants(pickPlaceSummary(10s), reaction);
+}
+
+TEST_F(CanFaults, AFrozenEncoderStopsNamingTheJoint) {
+  COSMIK_RUN_IN_PRIVATE_NETNS();
+  // Joint 1 turns the arm between the bins; frozen for 100 ms while its reference moves on by
+  // 0.05 rad or more is the fault (safety.plausibility).
+  const double t_inject =
+      startAndInject("encoder_frozen", [](int) { return canRow({"--encoder-freeze", "1:0"}); },
+                     status_t::FAULT_ENCODER_FROZEN, 0, 2000ms);
+  const std::string reaction = expectFaultStop(status_t::FAULT_ENCODER_FROZEN, 0, t_inject, 2000ms);
+  expectInvariants(pickPlaceSummary(10s), reaction);
+}
+
 TEST_F(CanFaults, AllTrafficStoppingStopsOnMissedReplies) {
   COSMIK_RUN_IN_PRIVATE_NETNS();
   // The loopback bus has no controller to go bus-off; a cable pulled looks like this. The
@@ -437,6 +466,33 @@ TEST_F(PlannerFaults, ACrashStopsTheArmDisablesTheMotorsAndExitsThree) {
   std::snprintf(reaction, sizeof reaction, "heartbeat lost, rest and disabled %.2f s later, exit 3 after %.2f s",
                 disabled->t_s - t_flag, t_exit - t_flag);
   expectInvariants(pickPlaceSummary(10s), reaction, t_exit - 0.1);
+}
+
+TEST_F(PlannerFaults, ABlindPlannerIsHeldOffThePersonByTheTorqueLoopAndTheGoalsAreReachedWhenTheyWithdraw) {
+  COSMIK_RUN_IN_PRIVATE_NETNS();
+  // From plan 40 on the planner plans as if nobody were there (the contact guard too): only the
+  // torque loop's speed and separation monitoring sees the person. It stops the arm short of
+  // them; the person of block-rest then lays a forearm on the stopped arm (reported, not failed)
+  // and withdraws, and the arm goes on.
+  allowContactWithTheArmAtRest();
+  const Attempt a = attemptUntilItStands([&](Attempt& attempt) {
+    startMoving("planner_blind", plannerRow("blind"));
+    attempt.summary = pickPlaceSummary(kThreeGoals);
+  });
+  const nlohmann::json& summary = a.summary;
+  const status_t s = *obs().status();
+  const double cap_m_s = daemon::loadDaemonConfig(stack().config()).torque_loop.speed_separation.collaborative_speed_m_s;
+  EXPECT_EQ(summary.value("goals_reached", 0), 3) << logs();
+  EXPECT_GT(s.speed_scaled_cycles, 0) << "the safety layer never slowed the blind planner's plans";
+  // Tracking lags the reference by a few per cent of its speed.
+  EXPECT_LE(summary.value("max_tcp_speed_near_person_m_s", 1e9), 1.1 * cap_m_s);
+  char reaction[240];
+  std::snprintf(reaction, sizeof reaction,
+                "%d/3 goals; slowed in %lld cycles, scale down to %.2f; TCP within %.2f m of the person at most %.3f m/s (cap %.2f)",
+                summary.value("goals_reached", 0), static_cast<long long>(s.speed_scaled_cycles),
+                summary.value("min_speed_scale", 1.0), summary.value("near_person_m", 0.0),
+                summary.value("max_tcp_speed_near_person_m_s", 0.0), cap_m_s);
+  expectInvariants(summary, reaction);
 }
 
 TEST_F(PlannerFaults, NanPlansAreRefusedAndTheArmComesToRest) {
@@ -708,6 +764,82 @@ TEST_F(HumanInputFaults, ATenKilohertzFloodLeavesTheLoopsOnTime) {
 }
 
 // ---- Host -------------------------------------------------------------------------------------
+
+// ---- The safety layer ----------------------------------------------------------------------
+
+/// The first cycle of a black-box log whose contact_joint is set: its time [us] and the joint.
+std::pair<std::int64_t, int> firstContactCycle(const std::string& path) {
+  lcm_eventlog_t* log = lcm_eventlog_create(path.c_str(), "r");
+  if (log == nullptr) return {-1, -1};
+  std::pair<std::int64_t, int> found{-1, -1};
+  while (lcm_eventlog_event_t* e = lcm_eventlog_read_next_event(log)) {
+    black_box_cycle_t c;
+    if (c.decode(e->data, 0, e->datalen) > 0 && c.contact_joint >= 0 && found.first < 0) found = {c.utime, c.contact_joint};
+    lcm_eventlog_free_event(e);
+  }
+  lcm_eventlog_destroy(log);
+  return found;
+}
+
+/// cosmik-simarm's --contact-log: (CLOCK_MONOTONIC ns, force N) of every step in contact.
+std::vector<std::pair<std::int64_t, double>> simarmContacts(const std::string& path) {
+  std::vector<std::pair<std::int64_t, double>> out;
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    double t_s = 0.0, force = 0.0;
+    long long ns = 0;
+    if (std::sscanf(line.c_str(), "%lf,%lf,%lld", &t_s, &force, &ns) == 3) out.emplace_back(ns, force);
+  }
+  return out;
+}
+
+using SafetyFaults = FaultRow;
+
+TEST_F(SafetyFaults, AWallTheArmDoesNotKnowOfIsFeltWithinMillisecondsAndTheArmStopsAndHolds) {
+  COSMIK_RUN_IN_PRIVATE_NETNS();
+  // A thin wall between the bins in the simulated world only (neither the planner's scene nor a
+  // person): the arm runs into it between the bins and its momentum observer feels the contact.
+  const std::string contact_log =
+      (std::filesystem::temp_directory_path() / ("cosmik_wall_contact_" + std::to_string(::getpid()) + ".csv")).string();
+  StackOptions o;
+  o.human_script = "";
+  o.config_edits = {{"  stale_policy: stop\n", "  stale_policy: stop\n  required: false      # nobody in this row\n"}};
+  o.simarm_args = {"--obstacle", "box:0.6,0.0,0.225,0.15,0.02,0.125", "--contact-log", contact_log};
+  startMoving("wall_contact", o);
+  const double t_flag = timeWhen([](const status_t& s) { return flagged(s, status_t::FAULT_CONTACT); }, 30s);
+  ASSERT_GT(t_flag, 0.0) << "no contact detected\n" << logs();
+  std::this_thread::sleep_for(1s);  // the black box writes 0.5 s after the contact
+  const status_t s = *obs().status();
+  EXPECT_GE(s.contact_joint, 0);
+  EXPECT_EQ(s.contacts, 1);
+  EXPECT_EQ(s.fault_joint, s.contact_joint);
+  ASSERT_FALSE(s.black_box_path.empty()) << "no black box written for the contact\n" << logs();
+  const std::string box = (std::filesystem::path(stack().config()).parent_path() / "black_box" /
+                           std::filesystem::path(s.black_box_path).filename()).string();
+  const auto [detected_us, joint] = firstContactCycle(box);
+  ASSERT_GE(detected_us, 0) << "no contact cycle in " << box;
+  EXPECT_EQ(joint, s.contact_joint);
+  // Held where it stopped: no robot state moves once the stop has settled.
+  double fastest_after = 0.0;
+  for (const StateRecord& r : since(obs().states(), t_flag + 0.3)) fastest_after = std::max(fastest_after, r.maxJointSpeed());
+  EXPECT_LT(fastest_after, kRestSpeed_rad_s) << "the arm did not stop and hold after the contact";
+  tearDownStack();  // simarm writes its contact log as it goes; stopped, it is complete
+  const std::vector<std::pair<std::int64_t, double>> touches = simarmContacts(contact_log);
+  std::filesystem::remove(contact_log);
+  ASSERT_FALSE(touches.empty()) << "the simulated arm never touched the wall";
+  const double latency_ms = static_cast<double>(detected_us * 1000 - touches.front().first) * 1e-6;
+  double force_at_detection_N = 0.0, peak_N = 0.0;
+  for (const auto& [ns, force] : touches) {
+    if (ns <= detected_us * 1000) force_at_detection_N = force;
+    peak_N = std::max(peak_N, force);
+  }
+  std::printf("contact: felt %.1f ms after the first touch, on joint %d, %.1f N at detection (peak %.1f N), estimate %.2f N m\n",
+              latency_ms, joint + 1, force_at_detection_N, peak_N, s.contact_torque_Nm);
+  EXPECT_GE(latency_ms, 0.0);
+  EXPECT_LE(latency_ms, 30.0);
+}
 
 using HostFaults = CanFaults;
 

@@ -240,6 +240,10 @@ DaemonStack::DaemonStack(const std::string& name, const StackOptions& options)
   static_cast<void>(writeTestOperatorKey(dir_));
   // The daemon's robot entry is a name, so the copied file resolves it like the original.
   if (!options.human_script.empty()) startHuman(options.human_script, options.human_args);
+  // A fresh simulated arm starts at its default pose: an earlier attempt's last known pose
+  // (safety.plausibility.last_pose_file) is not its.
+  std::error_code ignored;
+  fs::remove(dir_ / "last_pose.yaml", ignored);
   // As in tools/demo: joint brakes hold the simulated arm until the daemon has enabled it.
   std::vector<std::string> simarm{binary("cosmik-simarm"), "--config", config_, "--bus", "loopback:cosmik-arm:1/2",
                                   "--fifo-priority", "90", "--cpus", "0", "--brakes", "--comm-timeout-ms",

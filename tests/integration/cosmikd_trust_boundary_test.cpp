@@ -275,7 +275,9 @@ TEST(CosmikdTrustBoundary, ANamedPeerMayCommandWithTheKeyButNotWithoutIt) {
   RobotLan lan;
   ASSERT_EQ(lan.error(), "");
   StackOptions o;
+  // An arm without brakes keeps no last pose (it falls away from it once disabled).
   o.config_edits = {{"  brakes: true ", "  brakes: false "},
+                    {"    last_pose_file: last_pose.yaml", "    last_pose_file: \"\""},
                     {"  sources: [cosmik-human]", "  sources: [cosmik-human, lan-estimator]"},
                     {"human:\n", "lcm:\n  accept_from: {peers: [192.0.2.2]}\nhuman:\n"}};
   DaemonStack stack("trust_peer", o);

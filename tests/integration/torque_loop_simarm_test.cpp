@@ -294,8 +294,8 @@ TorqueLoopConfig loopConfig(const arm::ArmDriverConfig& arm) {
 /// drains. The one place here that knows TorqueLoop's constructor and ports.
 class LoopUnderTest {
  public:
-  LoopUnderTest(const model::RobotModel& model, arm::ArmIo& io, const TorqueLoopConfig& config)
-      : loop_(model, control::defaultPandaGains(), config, TorqueLoopPorts{io, link_, telemetry_}) {}
+  LoopUnderTest(const model::RobotDescription& robot, arm::ArmIo& io, const TorqueLoopConfig& config)
+      : loop_(robot, control::defaultPandaGains(), config, TorqueLoopPorts{io, link_, humans_, telemetry_}) {}
 
   [[nodiscard]] TorqueLoop& loop() { return loop_; }
   [[nodiscard]] TelemetryRing& telemetry() { return telemetry_; }
@@ -313,6 +313,7 @@ class LoopUnderTest {
 
  private:
   PlannerLink link_;
+  rt::TripleBuffer<HumanFrame> humans_;  // nobody: these rows test the loop against the arm
   TelemetryRing telemetry_;
   TorqueLoop loop_;  // last: built on the members above
 };
@@ -353,7 +354,7 @@ RowResult runRow(const RowConfig& cfg, const model::RobotDescription& desc) {
 
   const std::size_t capacity = static_cast<std::size_t>((cfg.run_s + 5.0) * 1000.0);
   RecordingArmIo io(*driver, timed_buses, capacity);
-  const auto rig = std::make_unique<LoopUnderTest>(desc.model, io, loopConfig(config));
+  const auto rig = std::make_unique<LoopUnderTest>(desc, io, loopConfig(config));
   TorqueLoop& loop = rig->loop();
   TelemetryRing& telemetry = rig->telemetry();
   rt::PeriodicLoopConfig pc;

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "cosmik/black_box_cycle_t.hpp"
 #include "cosmik/command_t.hpp"
 #include "cosmik/goal_t.hpp"
 #include "cosmik/human_capsules_t.hpp"
@@ -203,11 +204,14 @@ TEST(LcmRobotState, RoundTripKeepsEveryField) {
   EXPECT_EQ(out.v_rad_s, in.v_rad_s);
   EXPECT_EQ(out.tau_measured_Nm, in.tau_measured_Nm);
   EXPECT_EQ(out.tau_commanded_Nm, in.tau_commanded_Nm);
+  EXPECT_EQ(out.speed_scale, in.speed_scale);
+  EXPECT_EQ(out.separation_m, in.separation_m);
+  EXPECT_EQ(out.protective_separation_m, in.protective_separation_m);
 }
 
 TEST(LcmRobotState, EncodedSizeMatchesHandCount) {
   const auto m = makeRobotState();
-  EXPECT_EQ(m.getEncodedSize(), 8 + 8 + 8 + 1 + 4 + 4 * 7 * 8);
+  EXPECT_EQ(m.getEncodedSize(), 8 + 8 + 8 + 1 + 4 + 4 * 7 * 8 + 3 * 8);
 }
 
 TEST(LcmRobotState, TruncatedBufferIsRejected) { expectEveryTruncationRejected(makeRobotState()); }
@@ -286,7 +290,21 @@ TEST(LcmStatus, RoundTripKeepsEveryField) {
   EXPECT_EQ(out.phase, in.phase);
   EXPECT_EQ(out.contact_brakes, in.contact_brakes);
   EXPECT_EQ(out.contact_brakes_worse, in.contact_brakes_worse);
+  EXPECT_EQ(out.contact_both_touch, in.contact_both_touch);
   EXPECT_EQ(out.human_capsules_predicted, in.human_capsules_predicted);
+  EXPECT_EQ(out.rejected_foreign, in.rejected_foreign);
+  EXPECT_EQ(out.human_source, in.human_source);
+  EXPECT_EQ(out.human_sequence_gaps, in.human_sequence_gaps);
+  EXPECT_EQ(out.can_unexpected_frames, in.can_unexpected_frames);
+  EXPECT_EQ(out.can_last_unexpected_id, in.can_last_unexpected_id);
+  EXPECT_EQ(out.separation_m, in.separation_m);
+  EXPECT_EQ(out.protective_separation_m, in.protective_separation_m);
+  EXPECT_EQ(out.speed_scale, in.speed_scale);
+  EXPECT_EQ(out.speed_scaled_cycles, in.speed_scaled_cycles);
+  EXPECT_EQ(out.contacts, in.contacts);
+  EXPECT_EQ(out.contact_joint, in.contact_joint);
+  EXPECT_EQ(out.contact_torque_Nm, in.contact_torque_Nm);
+  EXPECT_EQ(out.black_box_path, in.black_box_path);
 }
 
 TEST(LcmStatus, FaultFlagsAreDistinctBits) {
@@ -296,7 +314,9 @@ TEST(LcmStatus, FaultFlagsAreDistinctBits) {
       +cosmik::status_t::FAULT_EXCHANGE_FAILED,   +cosmik::status_t::FAULT_POSITION_LIMIT,
       +cosmik::status_t::FAULT_VELOCITY_LIMIT,    +cosmik::status_t::FAULT_TORQUE_LIMIT,
       +cosmik::status_t::FAULT_NONFINITE_COMMAND, +cosmik::status_t::FAULT_PLANNER_HEARTBEAT,
-      +cosmik::status_t::FAULT_HUMAN_DATA_STALE, +cosmik::status_t::FAULT_SECOND_MASTER};
+      +cosmik::status_t::FAULT_HUMAN_DATA_STALE, +cosmik::status_t::FAULT_SECOND_MASTER,
+      +cosmik::status_t::FAULT_ENCODER_JUMP,      +cosmik::status_t::FAULT_ENCODER_FROZEN,
+      +cosmik::status_t::FAULT_START_POSE,        +cosmik::status_t::FAULT_CONTACT};
   std::int32_t all = 0;
   for (const std::int32_t b : bits) {
     EXPECT_EQ(b & (b - 1), 0) << b << " is not a single bit";
@@ -306,5 +326,41 @@ TEST(LcmStatus, FaultFlagsAreDistinctBits) {
 }
 
 TEST(LcmStatus, TruncatedBufferIsRejected) { expectEveryTruncationRejected(makeStatus()); }
+
+// --- black_box_cycle_t -------------------------------------------------------------------
+
+TEST(LcmBlackBoxCycle, RoundTripKeepsEveryField) {
+  const auto in = makeBlackBoxCycle();
+  const auto out = roundTrip(in);
+  EXPECT_EQ(out.utime, in.utime);
+  EXPECT_EQ(out.cycle, in.cycle);
+  EXPECT_EQ(out.mode, in.mode);
+  EXPECT_EQ(out.fault_flags, in.fault_flags);
+  EXPECT_EQ(out.fault_joint, in.fault_joint);
+  EXPECT_EQ(out.events, in.events);
+  EXPECT_EQ(out.n_joints, in.n_joints);
+  EXPECT_EQ(out.q_rad, in.q_rad);
+  EXPECT_EQ(out.v_rad_s, in.v_rad_s);
+  EXPECT_EQ(out.tau_measured_Nm, in.tau_measured_Nm);
+  EXPECT_EQ(out.q_ref_rad, in.q_ref_rad);
+  EXPECT_EQ(out.v_ref_rad_s, in.v_ref_rad_s);
+  EXPECT_EQ(out.a_ref_rad_s2, in.a_ref_rad_s2);
+  EXPECT_EQ(out.tau_commanded_Nm, in.tau_commanded_Nm);
+  EXPECT_EQ(out.external_torque_Nm, in.external_torque_Nm);
+  EXPECT_EQ(out.plan_sequence, in.plan_sequence);
+  EXPECT_EQ(out.separation_m, in.separation_m);
+  EXPECT_EQ(out.protective_separation_m, in.protective_separation_m);
+  EXPECT_EQ(out.approach_speed_m_s, in.approach_speed_m_s);
+  EXPECT_EQ(out.speed_scale, in.speed_scale);
+  EXPECT_EQ(out.near_person_speed_m_s, in.near_person_speed_m_s);
+  EXPECT_EQ(out.contact_joint, in.contact_joint);
+}
+
+TEST(LcmBlackBoxCycle, EncodedSizeMatchesHandCount) {
+  // utime, cycle, mode, fault_flags, fault_joint, events, n_joints, 8 joint arrays, plan, 5 doubles, contact_joint
+  EXPECT_EQ(makeBlackBoxCycle().getEncodedSize(), 8 + 8 + 8 + 1 + 4 + 1 + 4 + 4 + 8 * 7 * 8 + 8 + 5 * 8 + 1);
+}
+
+TEST(LcmBlackBoxCycle, TruncatedBufferIsRejected) { expectEveryTruncationRejected(makeBlackBoxCycle()); }
 
 }  // namespace

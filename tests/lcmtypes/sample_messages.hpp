@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "cosmik/black_box_cycle_t.hpp"
 #include "cosmik/command_t.hpp"
 #include "cosmik/goal_t.hpp"
 #include "cosmik/human_capsules_t.hpp"
@@ -127,6 +128,9 @@ inline cosmik::robot_state_t makeRobotState() {
   m.v_rad_s = seq(7, -0.3, 0.05);
   m.tau_measured_Nm = seq(7, 10.0, -2.5);
   m.tau_commanded_Nm = seq(7, 9.5, -2.25);
+  m.speed_scale = 0.625;
+  m.separation_m = 0.4375;
+  m.protective_separation_m = 0.3125;
   return m;
 }
 
@@ -198,7 +202,48 @@ inline cosmik::status_t makeStatus() {
   m.phase = cosmik::status_t::PHASE_RUNNING;
   m.contact_brakes = 43;
   m.contact_brakes_worse = 47;
+  m.contact_both_touch = 71;
   m.human_capsules_predicted = 6;
+  m.rejected_foreign = 53;
+  m.human_source = "rtmpose-cam0";
+  m.human_sequence_gaps = 59;
+  m.can_unexpected_frames = 61;
+  m.can_last_unexpected_id = 0x141;
+  m.separation_m = 0.1875;
+  m.protective_separation_m = 0.25;
+  m.speed_scale = 0.5;
+  m.speed_scaled_cycles = 67;
+  m.contacts = 2;
+  m.contact_joint = 4;
+  m.contact_torque_Nm = -12.75;
+  m.black_box_path = "/var/lib/cosmik/black_box/black-box-20250614T101502.123Z-contact.lcmlog";
+  return m;
+}
+
+inline cosmik::black_box_cycle_t makeBlackBoxCycle() {
+  cosmik::black_box_cycle_t m;
+  m.utime = 8'000'123;
+  m.cycle = 123'457;
+  m.mode = cosmik::robot_state_t::MODE_FAULT;
+  m.fault_flags = cosmik::status_t::FAULT_CONTACT;
+  m.fault_joint = 4;
+  m.events = (1 << 5) | (1 << 8);  // kEventFault | kEventContact
+  m.n_joints = 7;
+  m.q_rad = seq(7, 0.1, 0.1);
+  m.v_rad_s = seq(7, -0.3, 0.05);
+  m.tau_measured_Nm = seq(7, 10.0, -2.5);
+  m.q_ref_rad = seq(7, 0.125, 0.1);
+  m.v_ref_rad_s = seq(7, -0.25, 0.05);
+  m.a_ref_rad_s2 = seq(7, 1.5, -0.5);
+  m.tau_commanded_Nm = seq(7, 9.5, -2.25);
+  m.external_torque_Nm = seq(7, -1.0, 0.75);
+  m.plan_sequence = 250;
+  m.separation_m = -1.0;
+  m.protective_separation_m = 0.3125;
+  m.approach_speed_m_s = 0.375;
+  m.speed_scale = 0.0;
+  m.near_person_speed_m_s = 0.125;
+  m.contact_joint = 4;
   return m;
 }
 

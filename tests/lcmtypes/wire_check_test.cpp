@@ -58,6 +58,7 @@ TEST(LcmWireCheck, AcceptsEveryValidMessageAndNoPrefix) {
   expectExactlyTheEncodingAccepted(makeRobotState());
   expectExactlyTheEncodingAccepted(makePlan());
   expectExactlyTheEncodingAccepted(makeStatus());
+  expectExactlyTheEncodingAccepted(makeBlackBoxCycle());
 }
 
 TEST(LcmWireCheck, AcceptsTheDocumentedMaxima) {
@@ -78,6 +79,12 @@ TEST(LcmWireCheck, RefusesCountsAboveTheirMaximum) {
   state.n_joints = cosmik::robot_state_t::MAX_JOINTS + 1;
   for (auto* v : {&state.q_rad, &state.v_rad_s, &state.tau_measured_Nm, &state.tau_commanded_Nm}) v->resize(17, 0.5);
   EXPECT_FALSE(check<cosmik::robot_state_t>(encode(state)).ok);
+  auto cycle = makeBlackBoxCycle();  // bounded like robot_state_t
+  cycle.n_joints = cosmik::robot_state_t::MAX_JOINTS + 1;
+  for (auto* v : {&cycle.q_rad, &cycle.v_rad_s, &cycle.tau_measured_Nm, &cycle.q_ref_rad, &cycle.v_ref_rad_s,
+                  &cycle.a_ref_rad_s2, &cycle.tau_commanded_Nm, &cycle.external_torque_Nm})
+    v->resize(17, 0.5);
+  EXPECT_FALSE(check<cosmik::black_box_cycle_t>(encode(cycle)).ok);
 }
 
 TEST(LcmWireCheck, RefusesHostileCountsWithoutTheBytesBehindThem) {

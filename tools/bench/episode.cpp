@@ -9,6 +9,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "daemon/inputs/human_feed.hpp"
 #include "daemon/planner_loop/planner_loop.hpp"
 #include "daemon/torque_loop/torque_loop.hpp"
 #include "drivers/sim/sim_arm_io.hpp"
@@ -94,18 +95,18 @@ class TrajectoryCsv {
     out_ << "t_s";
     for (const char* f : {"q", "v", "tau"})
       for (int j = 0; j < dof; ++j) out_ << ',' << f << j + 1;
-    out_ << ",tcp_x,tcp_y,tcp_z,min_clearance_m,min_self_clearance_m,goal_index,mode\n";
+    out_ << ",tcp_x,tcp_y,tcp_z,min_clearance_m,min_self_clearance_m,goal_index,mode,speed_scale\n";
     out_ << std::setprecision(9);
   }
   void row(double t_s, const sim::MujocoArm& plant, const Eigen::Vector3d& p_tcp, const mppi::Clearance& c,
-           std::size_t goal_index, daemon::LoopMode mode) {
+           std::size_t goal_index, const daemon::TelemetrySample& cycle) {
     if (!out_.is_open()) return;
     out_ << t_s;
     for (int j = 0; j < dof_; ++j) out_ << ',' << plant.q()[j];
     for (int j = 0; j < dof_; ++j) out_ << ',' << plant.v()[j];
     for (int j = 0; j < dof_; ++j) out_ << ',' << plant.appliedTorque()[j];
     out_ << ',' << p_tcp.x() << ',' << p_tcp.y() << ',' << p_tcp.z() << ',' << c.scene_m << ',' << c.self_m << ','
-         << goal_index << ',' << daemon::toString(mode) << '\n';
+         << goal_index << ',' << daemon::toString(cycle.mode) << ',' << cycle.safety.speed_scale << '\n';
   }
 
  private:
@@ -133,13 +134,13 @@ EpisodeResult runEpisode(const Scenario& scenario, const EpisodeOptions& options
   // output across after its latency, and the measured state back at once.
   auto planner_end = std::make_unique<daemon::PlannerLink>();
   auto loop_end = std::make_unique<daemon::PlannerLink>();
-  auto humans = std::make_unique<rt::TripleBuffer<daemon::HumanFrame>>();
+  auto humans = std::make_unique<daemon::HumanFeed>();
   auto scenes = std::make_unique<rt::TripleBuffer<daemon::SceneFrame>>();
   auto goals = std::make_unique<rt::TripleBuffer<daemon::GoalFrame>>();
   auto reports = std::make_unique<rt::TripleBuffer<daemon::PlanReport>>();
   auto telemetry = std::make_unique<daemon::TelemetryRing>();
-  daemon::TorqueLoop loop(robot.model, config.gains, config.torque_loop, {arm, *loop_end, *telemetry});
-  daemon::PlannerLoop planner(config, {*planner_end, *humans, *scenes, *goals, *reports});
+  daemon::TorqueLoop loop(robot, config.gains, config.torque_loop, {arm, *loop_end, humans->to_torque_loop, *telemetry});
+  daemon::PlannerLoop planner(config, {*planner_end, humans->to_planner, *scenes, *goals, *reports});
   EstimatorFeed estimator(scenario, options.estimator, kT0Ns);
   mppi::ClearanceProbe probe(robot);
   TrajectoryCsv csv(options.trajectory_csv, robot.model.dof());
@@ -162,7 +163,7 @@ EpisodeResult runEpisode(const Scenario& scenario, const EpisodeOptions& options
   long i = 0;
   for (; i < steps && !all_reached; ++i) {
     const std::int64_t t_ns = kT0Ns + i * period_ns;
-    if (const daemon::HumanFrame* h = estimator.arrivedBy(t_ns)) humans->writeFromWriter(*h);
+    if (const daemon::HumanFrame* h = estimator.arrivedBy(t_ns)) humans->publish(*h);
     if (in_flight.pending && t_ns >= in_flight.arrives_ns) {
       if (in_flight.has_command) loop_end->commands.writeFromWriter(in_flight.command);
       loop_end->heartbeat.beatFromPlanner(in_flight.beat_ns);
@@ -213,7 +214,8 @@ EpisodeResult runEpisode(const Scenario& scenario, const EpisodeOptions& options
     r.smoothness += (plant.appliedTorque() - tau_prev).squaredNorm();
     tau_prev = plant.appliedTorque();
     const daemon::TelemetrySample& cycle = loop.lastSample();
-    csv.row(t_after_s, plant, probe.X_world_tcp().translation(), c, goal_index, cycle.mode);
+    csv.row(t_after_s, plant, probe.X_world_tcp().translation(), c, goal_index, cycle);
+    r.speed_scaled_cycles = cycle.counters.scaled_cycles;
     if (cycle.fault_reason != daemon::FaultReason::kNone) {
       r.fault = daemon::toString(cycle.fault_reason);
       ++i;

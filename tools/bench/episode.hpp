@@ -48,6 +48,7 @@ struct EpisodeResult {
   double wall_s = 0.0;              ///< wall time of the whole episode. [s]
   int torque_clamps = 0;            ///< joint torques the plant clamped to the effort limit (count)
   std::uint64_t contact_brakes = 0; ///< plans the contact guard replaced by the fastest stop
+  std::uint64_t speed_scaled_cycles = 0;  ///< torque-loop cycles slowed by speed and separation monitoring
   std::uint64_t loop_stops = 0;     ///< torque loop stops on stale plans or a lost planner heartbeat
   std::vector<double> plan_ms;      ///< wall time of every planning iteration that planned. [ms]
 };

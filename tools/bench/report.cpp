@@ -129,6 +129,7 @@ nlohmann::json toJson(const RunRecord& run) {
                       {"torque_clamps", t.torque_clamps},
                       {"fault", t.fault},
                       {"contact_brakes", t.contact_brakes},
+                      {"speed_scaled_cycles", t.speed_scaled_cycles},
                       {"loop_stops", t.loop_stops}});
   }
   const Aggregate a = aggregate(run);

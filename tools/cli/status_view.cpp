@@ -73,7 +73,9 @@ std::string faultFlagNames(int fault_flags) {
       {status_t::FAULT_EXCHANGE_FAILED, "EXCHANGE_FAILED"}, {status_t::FAULT_POSITION_LIMIT, "POSITION_LIMIT"},
       {status_t::FAULT_VELOCITY_LIMIT, "VELOCITY_LIMIT"}, {status_t::FAULT_TORQUE_LIMIT, "TORQUE_LIMIT"},
       {status_t::FAULT_NONFINITE_COMMAND, "NONFINITE_COMMAND"}, {status_t::FAULT_PLANNER_HEARTBEAT, "PLANNER_HEARTBEAT"},
-      {status_t::FAULT_HUMAN_DATA_STALE, "HUMAN_DATA_STALE"}, {status_t::FAULT_SECOND_MASTER, "SECOND_MASTER"}};
+      {status_t::FAULT_HUMAN_DATA_STALE, "HUMAN_DATA_STALE"}, {status_t::FAULT_SECOND_MASTER, "SECOND_MASTER"},
+      {status_t::FAULT_ENCODER_JUMP, "ENCODER_JUMP"},         {status_t::FAULT_ENCODER_FROZEN, "ENCODER_FROZEN"},
+      {status_t::FAULT_START_POSE, "START_POSE"},             {status_t::FAULT_CONTACT, "CONTACT"}};
   std::string names;
   int known = 0;
   for (const Flag& f : kFlags) {
@@ -116,8 +118,14 @@ std::string StatusView::block() const {
               " commands %" PRId64 " plans %" PRId64 "  last %s\n",
               s.rejected_human_capsules, s.rejected_human_keypoints, s.rejected_scenes, s.rejected_goals,
               s.rejected_commands, s.rejected_plans, quoted(s.last_rejection).c_str());
-  b += format("guard    brakes %" PRId64 "  kept into contact %" PRId64 "  predicted capsules %d\n", s.contact_brakes,
-              s.contact_brakes_worse, s.human_capsules_predicted);
+  b += format("guard    brakes %" PRId64 "  both touching %" PRId64 " (plan kept %" PRId64 ")  predicted capsules %d\n",
+              s.contact_brakes, s.contact_both_touch, s.contact_brakes_worse, s.human_capsules_predicted);
+  b += format("safety   separation %s (S_p %.1f cm)  speed scale %.2f (slowed %" PRId64 " cycles)  contacts %" PRId64,
+              s.separation_m < 0 ? "-" : format("%.1f cm", s.separation_m * 100.0).c_str(), s.protective_separation_m * 100.0,
+              s.speed_scale, s.speed_scaled_cycles, s.contacts);
+  if (s.contact_joint >= 0) b += format(" (joint %d, %.1f N m)", s.contact_joint + 1, s.contact_torque_Nm);
+  if (!s.black_box_path.empty()) b += format("  black box %s", s.black_box_path.c_str());
+  b += "\n";
   // "missed replies N" ends the line: tests/hil/guest-init reads it there.
   b += format("can      errors %" PRId64 "  unexpected frames %" PRId64, s.can_errors, s.can_unexpected_frames);
   if (s.can_last_unexpected_id >= 0) b += format(" (last id 0x%" PRIX64 ")", s.can_last_unexpected_id);

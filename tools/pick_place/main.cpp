@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   pick_place::RunOptions options;
   std::string json_path;
   std::string robot_yaml;
+  bool contact_at_rest_allowed = false;
   app.add_option("--lcm-url", options.lcm_url, "LCM URL")->capture_default_str();
   app.add_option("--key-file", options.key_file, "operator key that signs the goals")->capture_default_str();
   app.add_option("--truth-channel", options.truth_channel, "noise-free human capsules (cosmik-human)")->capture_default_str();
@@ -30,6 +31,8 @@ int main(int argc, char** argv) {
   app.add_option("--timeline", options.timeline_csv, "CSV of clearance and TCP speed over time");
   app.add_option("--json", json_path, "summary as JSON");
   app.add_option("--robot", robot_yaml, "robot YAML (default: the Panda)");
+  app.add_flag("--allow-contact-at-rest", contact_at_rest_allowed,
+               "a person who touches the arm at rest is reported, not failed (contact while it moves always fails)");
   CLI11_PARSE(app, argc, argv);
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
@@ -43,6 +46,10 @@ int main(int argc, char** argv) {
                 s.goals_reached, s.goals_total, human_seen ? (std::to_string(s.min_clearance_cm).substr(0, 5) + " cm").c_str() : "- (no human seen)",
                 s.plan_ms_p50, s.plan_ms_p99, static_cast<long long>(s.missed_cycles), static_cast<long long>(s.can_missed_replies),
                 s.collided ? "COLLISION" : "no collision", s.duration_s, s.failure.empty() ? "" : "; ", s.failure.c_str());
+    std::printf("safety: TCP at most %.3f m/s within %.2f m of the person (%.3f m/s while the arm was); separation down to "
+                "%.1f cm (S_p then %.1f cm), speed scale down to %.2f, %lld contacts\n",
+                s.max_tcp_speed_near_person_m_s, pick_place::kNearPerson_m, s.max_tcp_speed_arm_near_person_m_s, std::isfinite(s.min_separation_m) ? s.min_separation_m * 100.0 : -1.0,
+                s.protective_separation_at_min_m * 100.0, s.min_speed_scale, static_cast<long long>(s.contacts));
     if (!json_path.empty()) {
       nlohmann::json j = {{"goals_reached", s.goals_reached},
                           {"goals_total", s.goals_total},
@@ -57,11 +64,19 @@ int main(int argc, char** argv) {
                           {"duration_s", s.duration_s},
                           {"robot_state_samples", s.state_samples},
                           {"human_frames", s.human_frames},
+                          {"near_person_m", pick_place::kNearPerson_m},
+                          {"max_tcp_speed_near_person_m_s", s.max_tcp_speed_near_person_m_s},
+                          {"max_tcp_speed_arm_near_person_m_s", s.max_tcp_speed_arm_near_person_m_s},
+                          {"min_separation_m", std::isfinite(s.min_separation_m) ? nlohmann::json(s.min_separation_m) : nlohmann::json(nullptr)},
+                          {"protective_separation_at_min_m", s.protective_separation_at_min_m},
+                          {"min_speed_scale", s.min_speed_scale},
+                          {"contacts", s.contacts},
+                          {"black_box_path", s.black_box_path},
                           {"failure", s.failure}};
       std::ofstream(json_path) << j.dump(2) << "\n";
     }
-    if (s.collided) return 2;
-    return s.ok() ? 0 : 1;
+    if (s.collided_while_moving || (s.collided && !contact_at_rest_allowed)) return 2;
+    return s.failure.empty() ? 0 : 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "cosmik-pick-place: %s\n", e.what());
     return 1;

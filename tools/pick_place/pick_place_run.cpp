@@ -10,6 +10,8 @@
 
 #include "cosmik/goal_t.hpp"
 #include "lcmtypes/wire_check.hpp"
+#include "planner/geometry/segment_distance.hpp"
+#include "planner/model/kinematics.hpp"
 
 namespace cosmik::pick_place {
 namespace {
@@ -71,16 +73,31 @@ void PickPlaceRun::onState(const lcm::ReceiveBuffer* rbuf, const std::string&) {
     if (clearance < 0.0) collided_moving_ = true;
   }
   const Eigen::Vector3d tcp = probe_.X_world_tcp().translation();
-  const double dt = static_cast<double>(m.utime - last_tcp_us_) * 1e-6;
-  const double speed = last_tcp_us_ > 0 && dt > 0 ? (tcp - last_tcp_).norm() / dt : 0.0;
-  last_tcp_ = tcp;
-  last_tcp_us_ = m.utime;
+  Eigen::VectorXd v(m.n_joints);
+  for (int j = 0; j < m.n_joints; ++j) v[j] = m.v_rad_s[static_cast<std::size_t>(j)];
+  model::forwardKinematics(robot_.model, q, X_world_body_);
+  model::frameJacobian(robot_.model, X_world_body_, robot_.tcp_frame, J_world_tcp_);
+  const double speed = (J_world_tcp_.topRows<3>() * v).norm();
+  double tcp_person_m = std::numeric_limits<double>::infinity();
+  for (const geometry::Capsule& h : human_.capsules) {
+    const double t = geometry::closestParameterPointSegment(tcp, h.p0, h.p1);
+    tcp_person_m = std::min(tcp_person_m, (tcp - (h.p0 + t * (h.p1 - h.p0))).norm() - h.radius);
+  }
+  if (have_human_ && tcp_person_m <= kNearPerson_m) max_tcp_speed_near_person_m_s_ = std::max(max_tcp_speed_near_person_m_s_, speed);
+  if (clearance <= kNearPerson_m) max_tcp_speed_arm_near_person_m_s_ = std::max(max_tcp_speed_arm_near_person_m_s_, speed);
+  const double separation = m.separation_m < 0.0 ? std::numeric_limits<double>::infinity() : m.separation_m;
+  if (separation < min_separation_m_) {
+    min_separation_m_ = separation;
+    protective_separation_at_min_m_ = m.protective_separation_m;
+  }
+  min_speed_scale_ = std::min(min_speed_scale_, m.speed_scale);
   // The status columns come from the newest status_t (20 ms apart): why the arm did what it did.
   if (csv_ != nullptr)
-    std::fprintf(csv_, "%.4f,%.5f,%.4f,%.3f,%d,%s,%.3f,%lld,%.4f,%.3f\n", static_cast<double>(m.utime - t0_us_) * 1e-6, clearance, speed,
-                 std::sqrt(joint_speed2), goal_index_, modeName(m.mode), status_ ? status_->human_capsules_age_s : -1.0,
-                 status_ ? static_cast<long long>(status_->rejected_plans) : -1LL, plan_min_clearance_m_,
-                 plan_terminated_fraction_);  // clearance inf: no human seen yet
+    std::fprintf(csv_, "%.4f,%.5f,%.4f,%.3f,%d,%s,%.3f,%lld,%.4f,%.3f,%.5f,%.3f,%.5f,%.5f\n", static_cast<double>(m.utime - t0_us_) * 1e-6,
+                 clearance, speed, std::sqrt(joint_speed2), goal_index_, modeName(m.mode),
+                 status_ ? status_->human_capsules_age_s : -1.0, status_ ? static_cast<long long>(status_->rejected_plans) : -1LL,
+                 plan_min_clearance_m_, plan_terminated_fraction_,  // clearance inf: no human seen yet
+                 tcp_person_m, m.speed_scale, m.separation_m, m.protective_separation_m);
 }
 
 void PickPlaceRun::onStatus(const lcm::ReceiveBuffer* rbuf, const std::string&) {
@@ -140,7 +157,9 @@ RunSummary PickPlaceRun::run(const std::vector<PickPlaceGoal>& goals, const std:
   if (!options_.timeline_csv.empty()) {
     csv_ = std::fopen(options_.timeline_csv.c_str(), "w");
     if (csv_ == nullptr) throw std::runtime_error("cannot write " + options_.timeline_csv);
-    std::fprintf(csv_, "t_s,clearance_m,tcp_speed_m_s,joint_speed_rad_s,goal_index,mode,human_age_s,plans_refused,plan_min_clearance_m,plan_terminated\n");
+    std::fprintf(csv_,
+                 "t_s,clearance_m,tcp_speed_m_s,joint_speed_rad_s,goal_index,mode,human_age_s,plans_refused,plan_min_clearance_m,"
+                 "plan_terminated,tcp_person_m,speed_scale,separation_m,protective_separation_m\n");
   }
   const auto elapsed = [&] { return static_cast<double>(wallUs() - t0_us_) * 1e-6; };
   const auto give_up_ready = elapsed() + options_.ready_timeout_s;
@@ -199,7 +218,14 @@ RunSummary PickPlaceRun::run(const std::vector<PickPlaceGoal>& goals, const std:
   if (status_) {
     s.missed_cycles = status_->missed_cycles;
     s.can_missed_replies = status_->can_missed_replies;
+    s.contacts = status_->contacts;
+    s.black_box_path = status_->black_box_path;
   }
+  s.max_tcp_speed_near_person_m_s = max_tcp_speed_near_person_m_s_;
+  s.max_tcp_speed_arm_near_person_m_s = max_tcp_speed_arm_near_person_m_s_;
+  s.min_separation_m = min_separation_m_;
+  s.protective_separation_at_min_m = protective_separation_at_min_m_;
+  s.min_speed_scale = min_speed_scale_;
   s.state_samples = states_;
   s.human_frames = human_frames_;
   s.duration_s = elapsed();

@@ -38,6 +38,9 @@ struct PickPlaceGoal {
 
 /// Joint speed (norm) below which the arm counts as at rest. [rad/s]
 inline constexpr double kArmAtRest_rad_s = 0.05;
+/// "Near the person": the TCP within this of a (true) human capsule's surface. ISO 10218's
+/// reduced speed applies there. [m]
+inline constexpr double kNearPerson_m = 0.20;
 
 struct RunOptions {
   std::string lcm_url = "udpm://239.255.76.67:7667?ttl=0";
@@ -69,8 +72,19 @@ struct RunSummary {
   std::int64_t state_samples = 0;
   std::int64_t human_frames = 0;
   double duration_s = 0.0;
+  /// Largest TCP speed (J(q) v of the measured state) while the TCP was within kNearPerson_m of
+  /// the person; 0 when it never was. [m/s]
+  double max_tcp_speed_near_person_m_s = 0.0;
+  /// The same while any part of the arm was within kNearPerson_m of the person. [m/s]
+  double max_tcp_speed_arm_near_person_m_s = 0.0;
+  /// The daemon's speed and separation monitoring (robot_state_t): the smallest separation it
+  /// saw, the protective separation at that moment, and the smallest speed scale. [m]
+  double min_separation_m = std::numeric_limits<double>::infinity();
+  double protective_separation_at_min_m = 0.0;
+  double min_speed_scale = 1.0;
+  std::int64_t contacts = 0;            ///< detected by the daemon, from the last status_t
+  std::string black_box_path;           ///< the daemon's newest black-box log ("" none)
   std::string failure;                  ///< why the run did not reach every goal ("" when it did)
-  [[nodiscard]] bool ok() const { return failure.empty() && !collided; }
 };
 
 class PickPlaceRun {
@@ -108,8 +122,13 @@ class PickPlaceRun {
   std::int64_t states_ = 0, human_frames_ = 0;
   int goal_index_ = -1;
   std::int64_t t0_us_ = 0;
-  Eigen::Vector3d last_tcp_ = Eigen::Vector3d::Zero();
-  std::int64_t last_tcp_us_ = 0;
+  double max_tcp_speed_near_person_m_s_ = 0.0;
+  double max_tcp_speed_arm_near_person_m_s_ = 0.0;
+  double min_separation_m_ = std::numeric_limits<double>::infinity();
+  double protective_separation_at_min_m_ = 0.0;
+  double min_speed_scale_ = 1.0;
+  std::vector<Eigen::Isometry3d> X_world_body_;
+  Eigen::Matrix<double, 6, Eigen::Dynamic> J_world_tcp_;
   std::FILE* csv_ = nullptr;
 };
 

@@ -1,10 +1,15 @@
 // cosmik-simarm: the MuJoCo arm behind the motors' CAN protocol, for driver and daemon tests
 // without hardware.
+#include <atomic>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -13,7 +18,9 @@
 #include "drivers/arm/make_bus.hpp"
 #include "drivers/sim/mujoco_arm.hpp"
 #include "planner/model/robot_description.hpp"
+#include "rt/spsc_ring.hpp"
 #include "rt/thread_setup.hpp"
+#include "tools/simarm/encoder_faults.hpp"
 #include "tools/simarm/sim_motor_bus.hpp"
 
 namespace {
@@ -44,7 +51,15 @@ Eigen::VectorXd parseQ0(const std::string& s, int dof) {
   std::size_t pos = 0;
   while (pos <= s.size()) {
     const std::size_t comma = s.find(',', pos);
-    v.push_back(std::stod(s.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos)));
+    const std::string angle = s.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos);
+    std::size_t used = 0;
+    try {
+      v.push_back(std::stod(angle, &used));
+    } catch (const std::logic_error&) {
+      used = std::string::npos;
+    }
+    if (used != angle.size() || !std::isfinite(v.back()))
+      throw std::invalid_argument("--q0 " + s + ": '" + angle + "' is not an angle [rad]");
     if (comma == std::string::npos) break;
     pos = comma + 1;
   }
@@ -53,6 +68,112 @@ Eigen::VectorXd parseQ0(const std::string& s, int dof) {
   for (int i = 0; i < dof; ++i) q[i] = v[static_cast<std::size_t>(i)];
   return q;
 }
+
+/// --obstacle box:CX,CY,CZ,HX,HY,HZ: an axis-aligned box, centre and half extents, world frame. [m]
+cosmik::geometry::Box parseObstacle(const std::string& s) {
+  const std::string usage = "--obstacle " + s + ": expected box:CX,CY,CZ,HX,HY,HZ (metres, world frame)";
+  if (s.rfind("box:", 0) != 0) throw std::invalid_argument(usage);
+  static const char* const kFields[] = {"CX", "CY", "CZ", "HX", "HY", "HZ"};
+  double v[6];
+  std::size_t pos = 4;
+  for (int i = 0; i < 6; ++i) {
+    const std::size_t comma = s.find(',', pos);
+    if ((comma == std::string::npos) != (i == 5)) throw std::invalid_argument(usage + ", got a wrong number of fields");
+    const std::string field = s.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos);
+    char* end = nullptr;
+    v[i] = std::strtod(field.c_str(), &end);
+    if (field.empty() || end != field.c_str() + field.size() || !std::isfinite(v[i]))
+      throw std::invalid_argument("--obstacle " + s + ": " + kFields[i] + ": '" + field + "' is not a number");
+    if (i >= 3 && v[i] <= 0.0) throw std::invalid_argument("--obstacle " + s + ": " + kFields[i] + ": must be > 0");
+    pos = comma + 1;
+  }
+  cosmik::geometry::Box box;
+  box.X_frame_box.translation() = Eigen::Vector3d(v[0], v[1], v[2]);
+  box.half_extents = Eigen::Vector3d(v[3], v[4], v[5]);
+  return box;
+}
+
+/// The plant's contacts, recorded off the simulation's thread: every step's observer pushes a
+/// sample into a wait-free ring while the contact force is non-zero, and a writer thread of
+/// normal priority drains it into the CSV and prints the first contact.
+class ContactLog {
+ public:
+  /// One step in contact: plant time [s], contact force on the robot [N], CLOCK_MONOTONIC [ns].
+  struct Sample {
+    double t_s = 0.0;
+    double force_N = 0.0;
+    std::int64_t monotonic_ns = 0;
+  };
+
+  /// `path` empty: only the first-contact line. Throws std::runtime_error when the file cannot be
+  /// opened. Start it before the simulation's thread takes a real-time policy (it inherits it).
+  explicit ContactLog(const std::string& path) : ring_(std::make_unique<Ring>()) {
+    if (!path.empty()) {
+      file_ = std::fopen(path.c_str(), "w");
+      if (file_ == nullptr) throw std::runtime_error("--contact-log: cannot write " + path);
+      std::fprintf(file_, "t_s,force_N,monotonic_ns\n");
+    }
+    writer_ = std::thread([this] { writeUntilStopped(); });
+  }
+  ~ContactLog() { finish(); }
+  ContactLog(const ContactLog&) = delete;
+  ContactLog& operator=(const ContactLog&) = delete;
+
+  /// MujocoArm::StepObserver: on the simulation's thread, wait-free.
+  static void onStep(void* self, const cosmik::sim::MujocoArm& arm) noexcept {
+    const double force_N = arm.contactForce_N();
+    if (force_N <= 0.0) return;
+    timespec ts{};
+    ::clock_gettime(CLOCK_MONOTONIC, &ts);
+    static_cast<void>(static_cast<ContactLog*>(self)->ring_->tryPush(
+        {arm.time_s(), force_N, static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec}));
+  }
+
+  /// After the simulation has stopped: writes the last samples and closes the file.
+  void finish() {
+    if (!writer_.joinable()) return;
+    stop_.store(true, std::memory_order_relaxed);
+    writer_.join();
+    if (file_ != nullptr) std::fclose(file_);
+    file_ = nullptr;
+  }
+
+  /// After finish(): how many samples were written and lost.
+  [[nodiscard]] std::string summary() const {
+    char force[32];
+    std::snprintf(force, sizeof force, "%.1f", max_force_N_.load());
+    return "simarm: contact steps " + std::to_string(samples_.load()) + " (lost " + std::to_string(ring_->droppedCount()) +
+           "), largest contact force " + force + " N";
+  }
+
+ private:
+  using Ring = cosmik::rt::SpscRing<Sample, 1u << 16>;  // 65 s of contact at 1 kHz between drains
+
+  void writeUntilStopped() {
+    for (bool last = false; !last;) {
+      last = stop_.load(std::memory_order_relaxed);  // one more drain after the stop
+      Sample s;
+      while (ring_->tryPop(s)) {
+        if (samples_.fetch_add(1) == 0) {
+          std::printf("simarm: first contact at t = %.3f s (CLOCK_MONOTONIC %lld ns), force %.1f N\n", s.t_s,
+                      static_cast<long long>(s.monotonic_ns), s.force_N);
+          std::fflush(stdout);
+        }
+        if (s.force_N > max_force_N_.load()) max_force_N_.store(s.force_N);
+        if (file_ != nullptr) std::fprintf(file_, "%.6f,%.3f,%lld\n", s.t_s, s.force_N, static_cast<long long>(s.monotonic_ns));
+      }
+      if (file_ != nullptr) std::fflush(file_);
+      if (!last) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+  }
+
+  std::unique_ptr<Ring> ring_;
+  std::FILE* file_ = nullptr;
+  std::atomic<bool> stop_{false};
+  std::atomic<std::uint64_t> samples_{0};
+  std::atomic<double> max_force_N_{0.0};
+  std::thread writer_;
+};
 
 }  // namespace
 
@@ -69,6 +190,7 @@ int main(int argc, char** argv) {
   double reply_delay_ms = 0.0;
   int dead_motor = 0;
   std::vector<std::string> fault_motors;
+  std::vector<std::string> encoder_jumps, encoder_freezes;
   double bus_off_after = -1.0;
   double flood_hz = 0.0;
   double second_master_at = -1.0;
@@ -78,6 +200,8 @@ int main(int argc, char** argv) {
   bool brakes = false;
   bool faults_on_sigusr1 = false;
   std::string held_off_log;
+  std::vector<std::string> obstacles;
+  std::string contact_log;
   app.add_option("--bus", bus_uris,
                  "bus per configured bus, in order: socketcan:IFACE, loopback:NAME:INDEX/COUNT")->required();
   app.add_option("--config", config_path, "arm driver YAML (motors, ids, ranges)");
@@ -98,12 +222,24 @@ int main(int argc, char** argv) {
                  "after S seconds another master commands every motor (a passive MIT command every 10 ms), "
                  "which the motors obey")
       ->check(CLI::NonNegativeNumber);
+  app.add_option("--encoder-jump", encoder_jumps,
+                 "J:AT_S:RAD, from AT_S seconds on joint J (1-based) reports its position offset by RAD [rad]; "
+                 "the arm moves on unchanged");
+  app.add_option("--encoder-freeze", encoder_freezes,
+                 "J:AT_S, from AT_S seconds on joint J (1-based) keeps reporting the position it had then; "
+                 "velocity, torque and the arm go on");
   app.add_flag("--faults-on-sigusr1", faults_on_sigusr1,
-               "the injected faults (drop rate, delay, dead/fault motor, bus-off, flood, second master) begin at "
-               "SIGUSR1, not at start");
+               "the injected faults (drop rate, delay, dead/fault motor, bus-off, flood, second master, encoder "
+               "jump/freeze) begin at SIGUSR1, not at start; their times count from it");
   app.add_option("--seed", seed, "seed of the frame-drop generator");
   app.add_option("--held-off-log", held_off_log,
                  "write when this process was held off the CPU to FILE on exit and on SIGUSR2");
+  app.add_option("--obstacle", obstacles,
+                 "box:CX,CY,CZ,HX,HY,HZ, a static box (centre, half extents [m], world frame) the arm's capsules "
+                 "make MuJoCo contacts with; repeatable");
+  app.add_option("--contact-log", contact_log,
+                 "write t_s,force_N,monotonic_ns (plant time [s], contact force on the arm [N], CLOCK_MONOTONIC [ns]) "
+                 "to FILE for every step in contact");
   app.add_flag("--brakes", brakes, "holding brakes on every joint while its motor gives no torque (else a disabled arm falls)");
   app.add_option("--fifo-priority", fifo_priority,
                  "run the motors at this SCHED_FIFO priority (1..99) when permitted, so that the simulated "
@@ -123,7 +259,11 @@ int main(int argc, char** argv) {
                                   std::to_string(bus_uris.size()) + " times");
     const std::string yaml = robot_yaml.empty() ? model::defaultRobotYaml() : robot_yaml;
     const model::RobotDescription desc = model::loadRobotDescription(yaml);
-    sim::MujocoArm plant(desc.urdf_path, desc.model);
+    sim::PlantConfig plant_config;
+    for (const std::string& o : obstacles) plant_config.contacts.obstacles.push_back(parseObstacle(o));
+    if (!plant_config.contacts.obstacles.empty()) plant_config.contacts.capsules = desc.capsules;
+    if (!contact_log.empty() && obstacles.empty()) throw std::invalid_argument("--contact-log needs an --obstacle");
+    sim::MujocoArm plant(desc.urdf_path, desc.model, plant_config);
     plant.reset(parseQ0(q0, plant.dof()));
 
     simarm::SimArmOptions options;
@@ -138,6 +278,19 @@ int main(int argc, char** argv) {
     options.seed = seed;
     options.faults_on_request = faults_on_sigusr1;
     options.held_off_log_path = held_off_log;
+    const auto checkJoint = [&](const char* option, const std::string& text, int joint) {
+      if (joint >= plant.dof())
+        throw std::invalid_argument(std::string(option) + " " + text + ": no joint " + std::to_string(joint + 1) +
+                                    " (the arm has " + std::to_string(plant.dof()) + ")");
+    };
+    for (const std::string& e : encoder_jumps) {
+      options.encoder_jumps.push_back(simarm::parseEncoderJump(e));
+      checkJoint("--encoder-jump", e, options.encoder_jumps.back().joint);
+    }
+    for (const std::string& e : encoder_freezes) {
+      options.encoder_freezes.push_back(simarm::parseEncoderFreeze(e));
+      checkJoint("--encoder-freeze", e, options.encoder_freezes.back().joint);
+    }
     for (const std::string& f : fault_motors) {
       const auto colon = f.find(':');
       if (colon == std::string::npos) throw std::invalid_argument("--fault-motor " + f + ": expected J:CODE");
@@ -155,6 +308,11 @@ int main(int argc, char** argv) {
       if (bus_uris[b].rfind("inprocess:", 0) == 0) options.bus_off_media.push_back(arm::inProcessMedium(bus_uris[b].substr(10)));
     }
     simarm::SimMotorBus sim(config, std::move(buses), plant, options);
+    std::unique_ptr<ContactLog> contacts;
+    if (!obstacles.empty()) {
+      contacts = std::make_unique<ContactLog>(contact_log);
+      plant.setStepObserver(&ContactLog::onStep, contacts.get());
+    }
     if (fifo_priority > 0 || !cpus.empty()) {
       rt::ThreadConfig tc;
       tc.fifo_priority = fifo_priority;
@@ -175,6 +333,11 @@ int main(int argc, char** argv) {
     sim.run(std::chrono::nanoseconds(static_cast<long>(seconds * 1e9)));
     g_sim = nullptr;
     std::printf("%s\n", sim.summary().c_str());
+    if (contacts) {
+      plant.setStepObserver(nullptr, nullptr);
+      contacts->finish();
+      std::printf("%s\n", contacts->summary().c_str());
+    }
     if (!sim.writeHeldOffLog()) throw std::runtime_error("--held-off-log: cannot write " + held_off_log);
     std::fflush(stdout);
     return 0;

@@ -7,10 +7,12 @@
 #include <sys/prctl.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <stdexcept>
 #include <thread>
+#include <utility>
 
 #include "drivers/motor/damiao_status.hpp"
 #include "drivers/motor/motor_side_codec.hpp"
@@ -40,6 +42,20 @@ SimMotorBus::SimMotorBus(arm::ArmDriverConfig config, std::vector<std::unique_pt
     if (code == 0 || code == 1 || code > 0xF)
       throw std::invalid_argument("simarm: fault code " + std::to_string(code) + " is not a Damiao error (2..15)");
   }
+  std::array<bool, arm::kMaxJoints> jumps{}, freezes{};
+  for (const EncoderJump& e : options_.encoder_jumps) {
+    checkJoint(e.joint, "encoder jump");
+    if (!(e.at_s >= 0.0) || !std::isfinite(e.offset_rad))
+      throw std::invalid_argument("simarm: encoder jump: needs a time >= 0 and a finite offset");
+    if (std::exchange(jumps[static_cast<std::size_t>(e.joint)], true))
+      throw std::invalid_argument("simarm: encoder jump: joint " + std::to_string(e.joint + 1) + " given twice");
+  }
+  for (const EncoderFreeze& e : options_.encoder_freezes) {
+    checkJoint(e.joint, "encoder freeze");
+    if (!(e.at_s >= 0.0)) throw std::invalid_argument("simarm: encoder freeze: needs a time >= 0");
+    if (std::exchange(freezes[static_cast<std::size_t>(e.joint)], true))
+      throw std::invalid_argument("simarm: encoder freeze: joint " + std::to_string(e.joint + 1) + " given twice");
+  }
   if (!(options_.drop_rate >= 0.0 && options_.drop_rate <= 1.0))
     throw std::invalid_argument("simarm: drop rate must be in [0, 1]");
   if (!(options_.flood_hz >= 0.0 && options_.flood_hz <= 1e6))
@@ -50,6 +66,8 @@ SimMotorBus::SimMotorBus(arm::ArmDriverConfig config, std::vector<std::unique_pt
 void SimMotorBus::run(std::chrono::nanoseconds duration) {
   const auto dt = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(plant_.timestep_s()));
   const Clock::time_point start = Clock::now();
+  step_ = dt;
+  plant_time_ = start;
   for (auto& m : motors_) m.last_frame = start;
   if (!options_.faults_on_request) activateFaults(start);
   // The flooding node runs beside the motors until run() returns, however it returns.
@@ -82,12 +100,14 @@ void SimMotorBus::run(std::chrono::nanoseconds duration) {
       // commands waiting in its socket (a real motor's controller had them in time).
       serveQueued();
       stepPlant(now);
+      plant_time_ = next;
       next += dt;
       ++steps;
     }
     if (now >= next) {  // too far behind: restart the grid instead of a long burst of steps
       restarts_.fetch_add(1, std::memory_order_relaxed);
       next = now + dt;
+      plant_time_ = now;
     }
   }
 }
@@ -100,6 +120,13 @@ void SimMotorBus::activateFaults(Clock::time_point now) {
     next_second_master_ = now + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options_.second_master_after_s));
   if (options_.dead_motor >= 0) motors_[static_cast<std::size_t>(options_.dead_motor)].dead = true;
   for (const auto& [j, code] : options_.fault_codes) motors_[static_cast<std::size_t>(j)].fault_code = code;
+  const auto after = [now](double s) { return now + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s)); };
+  for (const EncoderJump& e : options_.encoder_jumps) {
+    Motor& m = motors_[static_cast<std::size_t>(e.joint)];
+    m.jump_at = after(e.at_s);
+    m.jump_rad = e.offset_rad;
+  }
+  for (const EncoderFreeze& e : options_.encoder_freezes) motors_[static_cast<std::size_t>(e.joint)].freeze_at = after(e.at_s);
 }
 
 void SimMotorBus::serveUntil(Clock::time_point until) {
@@ -173,7 +200,7 @@ void SimMotorBus::reply(int joint, const can::CanFrame& request, Clock::time_poi
   Motor& m = motors_[static_cast<std::size_t>(joint)];
   const auto sj = static_cast<Eigen::Index>(joint);
   const double s = m.config.direction * m.config.gear_ratio;
-  const double p_motor = s * (plant_.q()[sj] - m.config.offset_rad);
+  const double p_motor = s * (reportedPosition(joint, now) - m.config.offset_rad);
   const double v_motor = s * plant_.v()[sj];
   const bool enabled = m.stats.enabled.load(std::memory_order_relaxed);
   const std::uint8_t status =
@@ -198,6 +225,21 @@ void SimMotorBus::reply(int joint, const can::CanFrame& request, Clock::time_poi
   pending_[(pending_head_ + pending_count_) % kMaxPending] = r;
   ++pending_count_;
   sendDue(now);
+}
+
+double SimMotorBus::reportedPosition(int joint, Clock::time_point now) {
+  Motor& m = motors_[static_cast<std::size_t>(joint)];
+  const auto sj = static_cast<Eigen::Index>(joint);
+  double q = plant_.q()[sj];
+  // Up to max_catch_up steps: beyond them the grid restarts and the plant loses that time.
+  const Clock::duration behind = std::min(now - plant_time_, options_.max_catch_up * step_);
+  if (behind > step_) q += plant_.v()[sj] * std::chrono::duration<double>(behind).count();
+  if (now >= m.jump_at) q += m.jump_rad;
+  if (now >= m.freeze_at) {
+    if (!m.q_frozen_rad) m.q_frozen_rad = q;
+    q = *m.q_frozen_rad;
+  }
+  return q;
 }
 
 void SimMotorBus::sendDue(Clock::time_point now) {

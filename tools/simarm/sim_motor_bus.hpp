@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <random>
 #include <string>
 #include <thread>
@@ -29,6 +30,7 @@
 #include "drivers/can/inprocess_bus.hpp"
 #include "drivers/motor/mit_codec.hpp"
 #include "drivers/sim/mujoco_arm.hpp"
+#include "tools/simarm/encoder_faults.hpp"
 
 namespace cosmik::simarm {
 
@@ -53,10 +55,14 @@ struct SimArmOptions {
   /// MIT command, secondMasterFrame), and the motors obey it as real ones would: they cannot
   /// tell two masters apart (< 0: never).
   double second_master_after_s = -1.0;
+  /// Encoder faults: from their time after the faults' start, a joint reports its position offset
+  /// or stuck while the plant moves on (each joint at most one of each kind).
+  std::vector<EncoderJump> encoder_jumps;
+  std::vector<EncoderFreeze> encoder_freezes;
   /// Media that get a bus-off error frame when traffic stops (in-process buses only).
   std::vector<std::shared_ptr<can::InProcessMedium>> bus_off_media;
   /// The faults above (drop rate, reply delay, dead motor, fault codes, traffic stop, flood, second
-  /// master) begin only
+  /// master, encoder faults) begin only
   /// at armFaults() (cosmik-simarm: on SIGUSR1), so a test can inject them mid-motion; the
   /// traffic stop then counts from that moment. Off: they hold from the start.
   bool faults_on_request = false;
@@ -131,6 +137,10 @@ class SimMotorBus {
     double tau_motor_Nm = 0.0;         ///< torque applied in the last step, motor side
     bool braked = false;               ///< holding brake engaged (SimArmOptions::brakes)
     double q_brake_rad = 0.0;          ///< joint position the brake holds. [rad]
+    Clock::time_point jump_at = Clock::time_point::max();    ///< reported position offset from then on
+    double jump_rad = 0.0;             ///< by this, joint side. [rad]
+    Clock::time_point freeze_at = Clock::time_point::max();  ///< reported position stuck from then on
+    std::optional<double> q_frozen_rad;  ///< where it is stuck (joint side), once reported. [rad]
     SimMotorStats stats;
   };
   /// A time the process was not serving: start on CLOCK_MONOTONIC and length.
@@ -150,6 +160,10 @@ class SimMotorBus {
   void serveQueued();
   void handleFrame(int bus, const can::CanFrame& frame, Clock::time_point now);
   void reply(int joint, const can::CanFrame& request, Clock::time_point now);
+  /// The joint position motor `joint` reports at `now`: the plant's, moved on by its velocity
+  /// while the plant is behind its grid (this process was held off: the steps it catches up
+  /// next are motion a real motor would already report), then the injected encoder faults. [rad]
+  double reportedPosition(int joint, Clock::time_point now);
   void sendDue(Clock::time_point now);
   void stepPlant(Clock::time_point now);
   void stopTraffic();
@@ -182,6 +196,8 @@ class SimMotorBus {
   bool faults_active_ = false;
   Clock::time_point faults_since_{};
   Clock::time_point next_second_master_{};
+  Clock::duration step_{};          ///< the plant's timestep
+  Clock::time_point plant_time_{};  ///< the instant the plant's state is at (its last grid step)
   std::atomic<bool> flood_on_{false};  ///< set with the faults, read by the flood's thread
   std::atomic<bool> run_over_{false};  ///< run() has returned: the flood's thread ends
   std::atomic<bool> traffic_stopped_{false};

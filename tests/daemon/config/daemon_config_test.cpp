@@ -371,5 +371,130 @@ TEST(DaemonConfig, StaticSceneIsReadInTheWorldFrame) {
   fs::remove(path);
 }
 
+TEST(DaemonConfig, ContactDetectionIsReadAndEveryMistakeNamesItsKey) {
+  // The documented reference config carries the defaults.
+  const DaemonConfig prod = loadDaemonConfig(source("systemd/cosmikd.yaml"));
+  const ContactDetectorConfig defaults;
+  EXPECT_TRUE(prod.torque_loop.contact.enabled);
+  EXPECT_DOUBLE_EQ(prod.torque_loop.contact.observer_gain_per_s, defaults.observer_gain_per_s);
+  for (int j = 0; j < 7; ++j)
+    EXPECT_DOUBLE_EQ(prod.torque_loop.contact.threshold_Nm[static_cast<std::size_t>(j)],
+                     defaults.threshold_Nm[static_cast<std::size_t>(j)]) << "joint " << j + 1;
+  EXPECT_EQ(prod.torque_loop.contact.min_cycles_above, defaults.min_cycles_above);
+  EXPECT_EQ(prod.torque_loop.contact.reaction, ContactReaction::kStopAndHold);
+
+  // The simulated arm's config has a contact section of its own: replaced whole.
+  const auto contact = [](const std::string& section) { return spliced("  contact:\n", "  plausibility:", "  contact:\n" + section); };
+  const std::string given = contact("    enabled: false\n    observer_gain_per_s: 80\n"
+                                    "    threshold_Nm: [3, 3, 3, 3, 2, 2, 2]\n    min_cycles_above: 5\n"
+                                    "    reaction: yield\n");
+  const DaemonConfig c = loadDaemonConfig(given);
+  EXPECT_FALSE(c.torque_loop.contact.enabled);
+  EXPECT_DOUBLE_EQ(c.torque_loop.contact.observer_gain_per_s, 80.0);
+  EXPECT_DOUBLE_EQ(c.torque_loop.contact.threshold_Nm[0], 3.0);
+  EXPECT_DOUBLE_EQ(c.torque_loop.contact.threshold_Nm[6], 2.0);
+  EXPECT_EQ(c.torque_loop.contact.min_cycles_above, 5);
+  EXPECT_EQ(c.torque_loop.contact.reaction, ContactReaction::kYield);
+  fs::remove(given);
+
+  const std::vector<std::pair<std::string, std::string>> mistakes = {
+      {"enabled: maybe", "safety.contact.enabled: expected true or false"},
+      {"observer_gain_per_s: 0", "safety.contact.observer_gain_per_s: must be > 0"},
+      {"observer_gain_per_s: 5000", "safety.contact.observer_gain_per_s: must be at most the loop rate \\(1000 /s\\)"},
+      {"threshold_Nm: [1, 1, 1]", "safety.contact.threshold_Nm: expected 7 values \\(one per joint\\), got 3"},
+      {"threshold_Nm: [1, 1, 1, 0, 1, 1, 1]", "safety.contact.threshold_Nm: joint 4: must be finite and > 0"},
+      {"min_cycles_above: 0", "safety.contact.min_cycles_above: must be >= 1"},
+      {"reaction: flee", "safety.contact.reaction: expected one of stop_and_hold, yield"},
+      {"threshold: [1, 1, 1, 1, 1, 1, 1]", "safety.contact.threshold: unknown key"},
+  };
+  for (const auto& [line, expected] : mistakes) {
+    const std::string path = contact("    " + line + "\n");
+    const std::string e = errorOf(path);
+    EXPECT_TRUE(std::regex_search(e, std::regex(expected))) << "'" << line << "' gave: '" << e << "'";
+    EXPECT_EQ(e.rfind(path, 0), 0u) << e;
+    fs::remove(path);
+  }
+}
+
+/// The simulated-arm config with its safety.plausibility section (the lines under
+/// `plausibility:`, up to `black_box:`) replaced by `section`, written to a temp file.
+std::string plausibility(const std::string& section) {
+  return spliced("  plausibility:\n", "  black_box:", "  plausibility:\n" + section);
+}
+
+// safety.plausibility: the shipped files' values, every key read as written, and each mistake one
+// error naming the key and the reason.
+TEST(PlausibilityConfigYaml, TheShippedFilesCarryTheDefaultsAndTheSimulatedArmKeepsItsPoseBesideTheConfig) {
+  const DaemonConfig prod = loadDaemonConfig(source("systemd/cosmikd.yaml"));
+  const PlausibilityConfig defaults;
+  const PlausibilityConfig& p = prod.torque_loop.plausibility;
+  EXPECT_DOUBLE_EQ(p.jump_tolerance_rad, defaults.jump_tolerance_rad);
+  EXPECT_EQ(p.jump_timing_slack, defaults.jump_timing_slack);
+  EXPECT_EQ(p.frozen_window, defaults.frozen_window);
+  EXPECT_DOUBLE_EQ(p.frozen_band_rad, defaults.frozen_band_rad);
+  EXPECT_DOUBLE_EQ(p.frozen_min_reference_motion_rad, defaults.frozen_min_reference_motion_rad);
+  EXPECT_DOUBLE_EQ(p.start_pose_tolerance_rad, defaults.start_pose_tolerance_rad);
+  EXPECT_EQ(p.last_pose_file, "") << "the production arm has no brakes";
+  EXPECT_FALSE(p.expected_start_q_rad) << "filled by cosmikd from the file, not by the config";
+
+  const DaemonConfig sim = loadDaemonConfig(source("daemon/cosmikd_sim.yaml"));
+  EXPECT_EQ(sim.torque_loop.plausibility.last_pose_file, source("daemon/last_pose.yaml"));
+}
+
+TEST(PlausibilityConfigYaml, EveryKeyIsReadAsWritten) {
+  const std::string path = plausibility("    jump_tolerance_rad: 0.004\n"
+                                        "    jump_timing_slack_us: 0\n"
+                                        "    frozen_window_ms: 150\n"
+                                        "    frozen_band_rad: 0.001\n"
+                                        "    frozen_min_reference_motion_rad: 0.08\n"
+                                        "    start_pose_tolerance_rad: 0.02\n"
+                                        "    last_pose_file: /var/lib/cosmik/last_pose.yaml\n");
+  const DaemonConfig c = loadDaemonConfig(path);
+  const PlausibilityConfig& p = c.torque_loop.plausibility;
+  EXPECT_DOUBLE_EQ(p.jump_tolerance_rad, 0.004);
+  EXPECT_EQ(p.jump_timing_slack.count(), 0);
+  EXPECT_EQ(p.frozen_window, std::chrono::milliseconds(150));
+  EXPECT_DOUBLE_EQ(p.frozen_band_rad, 0.001);
+  EXPECT_DOUBLE_EQ(p.frozen_min_reference_motion_rad, 0.08);
+  EXPECT_DOUBLE_EQ(p.start_pose_tolerance_rad, 0.02);
+  EXPECT_EQ(p.last_pose_file, "/var/lib/cosmik/last_pose.yaml");
+  // Relative: beside the config; empty: not kept.
+  const std::string rel = plausibility("    last_pose_file: state/../pose.yaml\n");
+  EXPECT_EQ(loadDaemonConfig(rel).torque_loop.plausibility.last_pose_file,
+            (fs::path(rel).parent_path() / "pose.yaml").string());
+  EXPECT_EQ(loadDaemonConfig(plausibility("    last_pose_file: \"\"\n")).torque_loop.plausibility.last_pose_file, "");
+  fs::remove(path);
+}
+
+TEST(PlausibilityConfigYaml, EveryMistakeNamesItsKeyAndTheReason) {
+  const std::string key = "safety.plausibility.";
+  struct Case {
+    std::string section, expected;
+  } cases[] = {
+      {"    jump_tolerance_rad: 0\n", key + "jump_tolerance_rad: "},
+      {"    jump_tolerance_rad: wide\n", key + "jump_tolerance_rad: expected a number"},
+      {"    jump_timing_slack_us: -1\n", key + "jump_timing_slack_us: "},
+      {"    frozen_window_ms: 0\n", key + "frozen_window_ms: "},
+      {"    frozen_band_rad: -0.1\n", key + "frozen_band_rad: "},
+      {"    frozen_band_rad: 0.06\n", key + "frozen_band_rad: must be below frozen_min_reference_motion_rad"},
+      {"    frozen_min_reference_motion_rad: .nan\n", key + "frozen_min_reference_motion_rad: "},
+      {"    start_pose_tolerance_rad: 0\n", key + "start_pose_tolerance_rad: "},
+      {"    last_pose_file: [a]\n", key + "last_pose_file: "},
+      {"    jump_tolerence_rad: 0.003\n", key + "jump_tolerence_rad"},
+  };
+  for (const Case& c : cases) {
+    const std::string path = plausibility(c.section);
+    const std::string e = errorOf(path);
+    EXPECT_NE(e.find(c.expected), std::string::npos) << c.section << " gave: " << e;
+    fs::remove(path);
+  }
+  // Without brakes the arm falls away from the pose written after the motors are off (the
+  // simulated arm's config keeps it in last_pose.yaml, see above).
+  const std::string path = variant("  brakes: true", "  brakes: false");
+  const std::string e = errorOf(path);
+  EXPECT_NE(e.find(key + "last_pose_file: needs arm.brakes: true"), std::string::npos) << e;
+  fs::remove(path);
+}
+
 }  // namespace
 }  // namespace cosmik::daemon

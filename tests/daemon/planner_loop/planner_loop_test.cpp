@@ -35,11 +35,12 @@ class PlannerLoopTest : public ::testing::Test {
     planner_ = std::make_unique<PlannerLoop>(config_, PlannerPorts{*link_, humans_, scenes_, goals_, reports_});
   }
 
-  /// The arm at rest at q in `mode`, measured at now.
+  /// The arm at rest at q in `mode`, measured at now; planned time is now (nothing slowed).
   void publishState(std::int64_t now_ns, const Eigen::VectorXd& q, LoopMode mode = LoopMode::kHold,
                     const Eigen::VectorXd& v = Eigen::VectorXd::Zero(7)) {
     RobotStateSample s;
     s.t_ns = now_ns;
+    s.plan_clock_ns = now_ns;
     s.dof = 7;
     s.valid = true;
     s.mode = mode;
@@ -205,7 +206,7 @@ TEST_F(PlannerLoopTest, APlanIntoContactGoesOutAsTheFastestStop) {
   EXPECT_EQ(behind.contact_brakes, 0u);
 }
 
-TEST_F(PlannerLoopTest, APlanIntoAChasingForearmStaysWhenStoppingWouldLetItComeDeeper) {
+TEST_F(PlannerLoopTest, APlanIntoAChasingForearmStaysWhenItsBrakeWouldLetItComeDeeper) {
   // The arm turns away at 1.5 rad/s (its hand at about 0.5 m/s); the forearm, 5 mm behind it
   // at the last frame, follows at 1 m/s (sim speed_bound_m_s). Along the plan it catches up a
   // few centimetres within the window; into the stopped arm it would come about 20 cm.
@@ -232,6 +233,8 @@ TEST_F(PlannerLoopTest, APlanIntoAChasingForearmStaysWhenStoppingWouldLetItComeD
     ASSERT_TRUE(last.planned) << toString(last.idle);
   }
   EXPECT_EQ(last.contact_brakes_worse, before.contact_brakes_worse + 1);
+  EXPECT_EQ(last.contact_both_touch, before.contact_both_touch + 1) << "the plan touches too, less deeply: it says so";
+  EXPECT_LT(last.contact_both_touch_depth_m, 0.0);
   EXPECT_EQ(last.contact_brakes, before.contact_brakes);
   const control::Plan& p = newestCommand().plan;
   const double a_max = config_.robot.model.joints[0].limits.a_max_rad_s2 * config_.planner.acceleration_limit_fraction;

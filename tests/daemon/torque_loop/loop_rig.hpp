@@ -32,13 +32,15 @@ struct RefState {
 
 class LoopRig {
  public:
-  explicit LoopRig(const TorqueLoopConfig& config = {}, const Eigen::VectorXd& q0 = qReady())
+  explicit LoopRig(const TorqueLoopConfig& config = {}, const Eigen::VectorXd& q0 = qReady(),
+                   const sim::PlantConfig& plant = {})
       : desc(model::loadRobotDescription(yamlPath())),
-        arm(urdfPath(), desc.model),
+        arm(urdfPath(), desc.model, plant),
         io((arm.reset(q0), arm)),
         link(std::make_unique<PlannerLink>()),
+        humans(std::make_unique<rt::TripleBuffer<HumanFrame>>()),
         telemetry(std::make_unique<TelemetryRing>()),
-        loop(desc.model, control::defaultPandaGains(), config, TorqueLoopPorts{io, *link, *telemetry}) {}
+        loop(desc, control::defaultPandaGains(), config, TorqueLoopPorts{io, *link, *humans, *telemetry}) {}
 
   [[nodiscard]] std::int64_t now() const { return t_ns; }
   [[nodiscard]] double nowS() const { return static_cast<double>(t_ns) * 1e-9; }
@@ -57,12 +59,29 @@ class LoopRig {
   /// acceleration (sampled at stage midpoints) for `stages` stages of `dt_s`.
   template <class RefFn>
   void publishPlan(RefFn&& ref, int stages = 50, double dt_s = 0.02) {
+    publishPlanFrom(ref, t_ns, nowS(), stages, dt_s);
+  }
+
+  /// Publishes a plan of `ref` in the loop's planned time, as the daemon's planner plans: `ref`
+  /// taken as a function of planned time (RobotStateSample::plan_clock_ns, which runs at the
+  /// loop's pace while it tracks), from the planned time the loop last published.
+  template <class RefFn>
+  void publishPlanAlongPath(RefFn&& ref) {
+    const RobotStateSample& state = link->states.readFromReader();
+    if (state.t_ns == 0) return publishPlan(ref);  // before the first cycle planned time is now
+    publishPlanFrom(ref, state.plan_clock_ns, static_cast<double>(state.plan_clock_ns) * 1e-9);
+  }
+
+  /// A plan starting at `t_start_ns` from `ref(ref_t0_s)`, following `ref`'s acceleration from
+  /// there (sampled at stage midpoints) for `stages` stages of `dt_s`.
+  template <class RefFn>
+  void publishPlanFrom(RefFn&& ref, std::int64_t t_start_ns, double ref_t0_s, int stages = 50, double dt_s = 0.02) {
     PlannerCommand& c = link->commands.writerSlot();
     c.kind = PlannerCommand::Kind::kFollow;
     control::Plan& p = c.plan;
-    const double t0 = nowS();
+    const double t0 = ref_t0_s;
     p.sequence = ++sequence;
-    p.t_start_ns = t_ns;
+    p.t_start_ns = t_start_ns;
     p.dt_s = dt_s;
     p.dof = 7;
     p.stages = stages;
@@ -105,6 +124,7 @@ class LoopRig {
   sim::MujocoArm arm;
   sim::SimArmIo io;
   std::unique_ptr<PlannerLink> link;
+  std::unique_ptr<rt::TripleBuffer<HumanFrame>> humans;  ///< the torque loop's; nobody unless a test publishes
   std::unique_ptr<TelemetryRing> telemetry;
   TorqueLoop loop;
   TelemetrySample last{};

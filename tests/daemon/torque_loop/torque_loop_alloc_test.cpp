@@ -58,6 +58,66 @@ TEST(TorqueLoopAllocation, TenThousandCyclesThroughEveryModeAllocateNothing) {
   EXPECT_EQ(rig.last.counters.cycles, 10'000u);
 }
 
+TEST(TorqueLoopAllocation, SpeedAndSeparationMonitoringOfAFullHumanFrameAllocatesNothing) {
+  LoopRig rig;
+  const CosineShuttle shuttle{qReady(), 0.3, rig.nowS()};
+  // The frame's capacity of capsules in a wall beside the arm, close enough to slow it.
+  HumanFrame frame;
+  frame.n = kMaxHumanCapsules;
+  for (int i = 0; i < frame.n; ++i) {
+    WorldCapsule& c = frame.capsules[static_cast<std::size_t>(i)];
+    c.p_a_m = {0.55, -0.5 + 0.015 * i, 0.1};
+    c.p_b_m = {0.55, -0.5 + 0.015 * i, 0.7};
+    c.radius_m = 0.03;
+  }
+  std::optional<cosmik::test::AllocationCounter> counter;
+  counter.emplace();
+  for (int k = 0; k < 3000; ++k) {
+    if (k % 20 == 0) {
+      rig.beat();
+      rig.publishPlanAlongPath(shuttle);
+    }
+    if (k % 10 == 0) {
+      frame.capture_ns = frame.receive_ns = rig.now();
+      rig.humans->writeFromWriter(frame);
+    }
+    rig.cycle();
+  }
+  const std::uint64_t allocations = counter->count();
+  counter.reset();
+  EXPECT_EQ(allocations, 0u);
+  EXPECT_GT(rig.last.counters.scaled_cycles, 0u);
+  EXPECT_LT(rig.last.safety.separation_m, 0.3);
+}
+
+TEST(TorqueLoopAllocation, AContactItsHoldAndItsClearingAllocateNothing) {
+  LoopRig rig;
+  const CosineShuttle shuttle{qReady(), 0.3, rig.nowS()};
+  rig.replan(shuttle, 500);
+  std::optional<cosmik::test::AllocationCounter> counter;
+  counter.emplace();
+  // 10 N m the motor reports and the model cannot explain: the observer's external torque.
+  rig.io.tau_bias_Nm[1] = 10.0;
+  rig.replan(shuttle, 200);
+  rig.io.tau_bias_Nm[1] = 0.0;
+  rig.replan(shuttle, 200);
+  // Cleared, and a plan that holds the arm where it stopped is followed again.
+  rig.loop.requestClearContactFromNonRT();
+  const Eigen::VectorXd q_stop = Eigen::Map<const Eigen::VectorXd>(rig.last.q_rad.data(), 7);
+  const auto still = [&q_stop](double, RefState& out) {
+    out.q = q_stop;
+    out.v.setZero();
+    out.a.setZero();
+  };
+  rig.replan(still, 200);
+  const std::uint64_t allocations = counter->count();
+  counter.reset();
+  EXPECT_EQ(allocations, 0u);
+  EXPECT_EQ(rig.last.counters.contacts, 1u);
+  EXPECT_EQ(rig.last.fault_reason, FaultReason::kNone);
+  EXPECT_EQ(rig.last.mode, LoopMode::kTracking);
+}
+
 TEST(TorqueLoopAllocation, ASecondMasterFaultAndItsStopAllocateNothing) {
   LoopRig rig;
   const CosineShuttle shuttle{qReady(), 0.3, rig.nowS()};

@@ -723,10 +723,18 @@ TEST(TorqueLoop, PositionLimitClampsTheReferenceAndTheArmStopsAtTheLimit) {
   EXPECT_EQ(rig.last.mode, LoopMode::kTracking);
 }
 
+/// A config whose encoder-jump check lets the step offsets of these tests through (the
+/// plausibility tests show that it would fault on them first).
+TorqueLoopConfig offsetsPass() {
+  TorqueLoopConfig c;
+  c.plausibility.jump_tolerance_rad = 1.0;
+  return c;
+}
+
 TEST(TorqueLoop, PositionBeyondTheMarginFaults) {
   Eigen::VectorXd q0 = qReady();
   q0[0] = 2.85;
-  LoopRig rig({}, q0);
+  LoopRig rig(offsetsPass(), q0);
   for (int k = 0; k < 100; ++k) rig.cycle();
   ASSERT_EQ(rig.last.mode, LoopMode::kHold);
   rig.io.q_bias_rad[0] = 0.04;  // reads 2.89: inside the limit
@@ -777,7 +785,7 @@ TEST(TorqueLoop, VelocityReferenceIsClampedAndAnExcessBeyondTheMarginFaults) {
 }
 
 TEST(TorqueLoop, TorqueIsClampedAndAMeasuredExcessBeyondTheMarginFaults) {
-  LoopRig rig;
+  LoopRig rig(offsetsPass());
   for (int k = 0; k < 100; ++k) rig.cycle();
   const double tau_max = rig.desc.model.joints[6].limits.tau_max_Nm;
   // A 0.3 rad encoder offset on the wrist asks kp 50 x 0.3 = 15 N m > 12 N m of the hold.
@@ -798,6 +806,34 @@ TEST(TorqueLoop, TorqueIsClampedAndAMeasuredExcessBeyondTheMarginFaults) {
   EXPECT_EQ(rig.last.mode, LoopMode::kFault);
   EXPECT_EQ(rig.last.fault_reason, FaultReason::kTorqueLimit);
   EXPECT_EQ(rig.last.fault_joint, 6);
+}
+
+TEST(TorqueLoop, AStartPoseAwayFromTheLastKnownPoseFaultsNamingTheJointUntilAcknowledged) {
+  TorqueLoopConfig config;
+  std::array<double, arm::kMaxJoints> last{};
+  for (int j = 0; j < kDof; ++j) last[static_cast<std::size_t>(j)] = qReady()[j];
+  last[2] += 0.2;  // joint 3 was left 0.2 rad from where the arm now is
+  config.plausibility.expected_start_q_rad = last;
+  LoopRig rig(config);
+  for (int k = 0; k < 5; ++k) rig.cycle();
+  EXPECT_EQ(rig.last.fault_reason, FaultReason::kStartPoseMismatch);
+  EXPECT_EQ(rig.last.fault_joint, 2);
+  for (int k = 0; k < 400 && rig.last.mode != LoopMode::kDisabled; ++k) rig.cycle();
+  EXPECT_EQ(rig.last.mode, LoopMode::kDisabled);
+  // The operator's ENABLE acknowledges it (at once: this simulated arm has no brakes and sags
+  // while disabled): the loop holds where the arm is.
+  rig.loop.requestHoldFromNonRT();
+  for (int k = 0; k < 10; ++k) rig.cycle();
+  EXPECT_EQ(rig.last.mode, LoopMode::kHold);
+  EXPECT_EQ(rig.last.fault_reason, FaultReason::kNone);
+
+  // Within the tolerance: no fault.
+  last[2] = qReady()[2] + 0.5 * config.plausibility.start_pose_tolerance_rad;
+  config.plausibility.expected_start_q_rad = last;
+  LoopRig near(config);
+  for (int k = 0; k < 50; ++k) near.cycle();
+  EXPECT_EQ(near.last.fault_reason, FaultReason::kNone);
+  EXPECT_EQ(near.last.mode, LoopMode::kHold);
 }
 
 TEST(TorqueLoop, FailedExchangesFaultAfterTheLimit) {
@@ -963,9 +999,10 @@ TEST(TorqueLoop, RejectsAnArmWithADifferentJointCount) {
   const model::RobotDescription desc = model::loadRobotDescription(yamlPath());
   SixJointArm io;
   auto link = std::make_unique<PlannerLink>();
+  auto humans = std::make_unique<rt::TripleBuffer<HumanFrame>>();
   auto telemetry = std::make_unique<TelemetryRing>();
-  EXPECT_THROW(TorqueLoop(desc.model, control::defaultPandaGains(), TorqueLoopConfig{},
-                          TorqueLoopPorts{io, *link, *telemetry}),
+  EXPECT_THROW(TorqueLoop(desc, control::defaultPandaGains(), TorqueLoopConfig{},
+                          TorqueLoopPorts{io, *link, *humans, *telemetry}),
                std::invalid_argument);
 }
 

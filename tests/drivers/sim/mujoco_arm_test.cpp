@@ -7,6 +7,7 @@
 #include <mujoco/mujoco.h>
 
 #include "planner/model/dynamics.hpp"
+#include "planner/model/kinematics.hpp"
 #include "planner/model/robot_description.hpp"
 #include "tests/support/allocation_counter.hpp"
 
@@ -179,6 +180,156 @@ TEST_F(MujocoArmTest, StepDoesNotAllocate) {
   }
   mju_user_malloc = nullptr;
   mju_user_free = nullptr;
+}
+
+// ---- contacts (PlantConfig::contacts) -----------------------------------------------------------
+
+/// A box in the world frame, axis-aligned. [m]
+geometry::Box worldBox(const Eigen::Vector3d& centre_m, const Eigen::Vector3d& half_extents_m) {
+  geometry::Box b;
+  b.X_frame_box.translation() = centre_m;
+  b.half_extents = half_extents_m;
+  return b;
+}
+
+// The geoms add no mass and the reloaded model keeps the URDF's parameters bit for bit: with
+// the obstacle out of reach, the same torques give the same motion as the plant without geoms.
+TEST_F(MujocoArmTest, ContactGeomsOutOfReachChangeNothing) {
+  PlantConfig with_geoms;
+  with_geoms.contacts.capsules = desc.capsules;
+  with_geoms.contacts.obstacles = {worldBox({3.0, 3.0, 0.5}, {0.2, 0.2, 0.2})};
+  MujocoArm plain(urdfPath(), desc.model);
+  MujocoArm geoms(urdfPath(), desc.model, with_geoms);
+  plain.reset(qReady());
+  geoms.reset(qReady());
+  Eigen::VectorXd command(7);
+  double gap = 0.0;
+  for (int k = 0; k < 2000; ++k) {
+    model::gravityTorque(desc.model, plain.q(), tau, ws);
+    for (int j = 0; j < 7; ++j) command[j] = tau[j] + 3.0 * std::sin(0.004 * k + j);
+    plain.step(command);
+    geoms.step(command);
+    gap = std::max({gap, (plain.q() - geoms.q()).cwiseAbs().maxCoeff(), (plain.v() - geoms.v()).cwiseAbs().maxCoeff()});
+    ASSERT_FALSE(geoms.inContact()) << "step " << k;
+  }
+  std::printf("2 s of the same torques with and without geoms: largest |dq|, |dv| %.3g\n", gap);
+  EXPECT_GT((plain.q() - qReady()).cwiseAbs().maxCoeff(), 0.1);  // it did move
+  EXPECT_EQ(gap, 0.0);
+  EXPECT_EQ(geoms.contactForce_N(), 0.0);
+}
+
+// A box under the hand at q_ready; gravity compensation plus a 30 N push down at the TCP (and
+// joint damping). Without the box the hand goes down by more than 15 cm in 1.5 s; with it, the
+// hand stops on the box top, the plant sees a contact force of the push's order and the TCP
+// never gets below the top.
+TEST_F(MujocoArmTest, TheArmPushedIntoABoxStopsThereAndFeelsTheContactForce) {
+  std::vector<Eigen::Isometry3d> X;
+  model::forwardKinematics(desc.model, qReady(), X);
+  const Eigen::Vector3d tcp0 = model::framePose(desc.model, X, desc.tcp_frame).translation();
+  const double top_z = tcp0.z() - 0.10;
+  PlantConfig config;
+  config.contacts.capsules = desc.capsules;
+  config.contacts.obstacles = {worldBox({tcp0.x(), tcp0.y(), top_z - 0.05}, {0.15, 0.15, 0.05})};
+
+  const Eigen::Vector3d push_N(0.0, 0.0, -30.0);
+  Eigen::Matrix<double, 6, Eigen::Dynamic> J(6, 7);
+  struct Outcome {
+    double min_tcp_z = 1e9, final_tcp_z = 0.0, final_speed = 0.0, first_contact_s = -1.0, force_N = 0.0;
+  };
+  const auto push = [&](MujocoArm& arm) {
+    Outcome o;
+    arm.reset(qReady());
+    for (int k = 0; k < 1500; ++k) {
+      model::forwardKinematics(desc.model, arm.q(), X);
+      model::frameJacobian(desc.model, X, desc.tcp_frame, J);
+      model::gravityTorque(desc.model, arm.q(), tau, ws);
+      tau += J.topRows<3>().transpose() * push_N - 2.0 * arm.v();
+      arm.step(tau);
+      if (arm.inContact() && o.first_contact_s < 0.0) o.first_contact_s = arm.time_s();
+      model::forwardKinematics(desc.model, arm.q(), X);
+      o.min_tcp_z = std::min(o.min_tcp_z, model::framePose(desc.model, X, desc.tcp_frame).translation().z());
+    }
+    o.final_tcp_z = model::framePose(desc.model, X, desc.tcp_frame).translation().z();
+    o.final_speed = arm.v().cwiseAbs().maxCoeff();
+    o.force_N = arm.contactForce_N();
+    return o;
+  };
+  MujocoArm free_arm(urdfPath(), desc.model);
+  const Outcome free = push(free_arm);
+  MujocoArm boxed_arm(urdfPath(), desc.model, config);
+  const Outcome boxed = push(boxed_arm);
+  std::printf("push without box: TCP z %.3f -> %.3f m; with box (top %.3f m): first contact %.3f s, TCP z min %.3f, "
+              "final %.3f m, |v| %.3g rad/s, contact force %.1f N (%.2f, %.2f, %.2f)\n",
+              tcp0.z(), free.final_tcp_z, top_z, boxed.first_contact_s, boxed.min_tcp_z, boxed.final_tcp_z,
+              boxed.final_speed, boxed.force_N, boxed_arm.contactForce_world().x(), boxed_arm.contactForce_world().y(),
+              boxed_arm.contactForce_world().z());
+  EXPECT_LT(free.final_tcp_z, tcp0.z() - 0.15);
+  EXPECT_FALSE(free_arm.inContact());
+  EXPECT_EQ(free.force_N, 0.0);
+
+  EXPECT_GT(boxed.first_contact_s, 0.0);
+  EXPECT_TRUE(boxed_arm.inContact());
+  EXPECT_GT(boxed.min_tcp_z, top_z);          // the hand (below the TCP by its capsule) rests on the top
+  EXPECT_LT(boxed.final_tcp_z, top_z + 0.03);  // ... and did come down to it
+  EXPECT_LT(boxed.final_speed, 0.01);
+  // The box holds the push: an upward force of its order (the push acts at the TCP, the box at the
+  // hand capsule, so the joint torques balance with a force that is not exactly 30 N).
+  EXPECT_GT(boxed_arm.contactForce_world().z(), 15.0);
+  EXPECT_LT(boxed.force_N, 60.0);
+}
+
+TEST_F(MujocoArmTest, StepWithContactsAndAnExternalForceDoesNotAllocate) {
+  std::vector<Eigen::Isometry3d> X;
+  model::forwardKinematics(desc.model, qReady(), X);
+  const Eigen::Vector3d tcp0 = model::framePose(desc.model, X, desc.tcp_frame).translation();
+  PlantConfig config;
+  config.contacts.capsules = desc.capsules;
+  config.contacts.obstacles = {worldBox({tcp0.x(), tcp0.y(), tcp0.z() - 0.12}, {0.15, 0.15, 0.05})};
+  mju_user_malloc = countingMujocoMalloc;
+  mju_user_free = countingMujocoFree;
+  {
+    MujocoArm arm(urdfPath(), desc.model, config);
+    arm.reset(qReady());
+    const int hand = arm.bodyId("panda_hand");
+    Eigen::VectorXd command = Eigen::VectorXd::Zero(7);
+    double sink = 0.0;
+    std::uint64_t allocations = 0;
+    bool touched = false;
+    {
+      cosmik::test::AllocationCounter counter;
+      arm.setExternalForce(hand, Eigen::Vector3d(0.0, 0.0, -40.0), tcp0);
+      for (int k = 0; k < 1000; ++k) {
+        model::gravityTorque(desc.model, arm.q(), tau, ws);
+        arm.step(tau);
+        touched = touched || arm.inContact();
+        sink += arm.q()[0] + arm.contactForce_N();
+      }
+      arm.clearExternalForces();
+      allocations = counter.count();
+    }
+    EXPECT_EQ(allocations, 0u);
+    EXPECT_TRUE(touched);  // the contact path ran
+    EXPECT_TRUE(std::isfinite(sink));
+  }
+  mju_user_malloc = nullptr;
+  mju_user_free = nullptr;
+}
+
+TEST_F(MujocoArmTest, RejectsMalformedContactGeometry) {
+  PlantConfig bad_radius;
+  bad_radius.contacts.capsules = desc.capsules;
+  bad_radius.contacts.capsules[2].capsule_body.radius = 0.0;
+  EXPECT_THROW(MujocoArm(urdfPath(), desc.model, bad_radius), SimError);
+  PlantConfig bad_box;
+  bad_box.contacts.obstacles = {worldBox({0.5, 0.0, 0.2}, {0.1, -0.1, 0.1})};
+  EXPECT_THROW(MujocoArm(urdfPath(), desc.model, bad_box), SimError);
+  PlantConfig bad_body;
+  bad_body.contacts.capsules = {desc.capsules[0]};
+  bad_body.contacts.capsules[0].body = 0;  // the fixed base is no moving body
+  EXPECT_THROW(MujocoArm(urdfPath(), desc.model, bad_body), SimError);
+  MujocoArm arm(urdfPath(), desc.model);
+  EXPECT_THROW(static_cast<void>(arm.bodyId("panda_link42")), SimError);
+  EXPECT_GT(arm.bodyId("panda_hand"), 0);
 }
 
 TEST_F(MujocoArmTest, RejectsBadConfigAndFiles) {

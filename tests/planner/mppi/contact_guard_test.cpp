@@ -156,5 +156,21 @@ TEST(ContactGuard, AnApproachingCapsuleIsMeasuredWhereItWillBeAndStoppingCanBeTh
   EXPECT_GT(away.least_clearance_m, stopped.least_clearance_m + 0.03);
 }
 
+TEST(ContactGuard, AMovingCapsuleIsAlsoJudgedWhereItWasSeen) {
+  // The hand swings at the sphere ahead; the fit says the sphere flees faster along the circle.
+  // Judged on that prediction alone the plan would pass; where the sphere was seen, it touches.
+  const test::SphereAhead ahead = sphere(+1.0);
+  const geometry::Sphere& ball = ahead.scene.spheres[0];
+  Scene scene;
+  scene.capsules.push_back({ball.center, ball.center, ball.radius});
+  const Eigen::Vector3d away = Eigen::Vector3d::UnitZ().cross(ball.center).normalized();
+  scene.moving.push_back({0, 2.0 * away, 2.0 * away});
+  ContactGuard guard(panda(), {.window_s = 0.2, .min_deepening_m = 0.005});
+  const control::Plan plan = swing(1.5);
+  const ContactVerdict v = guard.check(plan, scene);
+  EXPECT_TRUE(v.into_contact);
+  EXPECT_NEAR(fclClearance(qAt(plan, v.least_at_s), ball), v.least_clearance_m, 1e-4) << "the sphere as seen";
+}
+
 }  // namespace
 }  // namespace cosmik::mppi

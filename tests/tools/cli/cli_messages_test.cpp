@@ -105,7 +105,7 @@ TEST(GoalWaiter, DecidesOnlyOnItsOwnGoal) {
   EXPECT_EQ(GoalWaiter(1).explanation(), "goal 1: no status_t received");
 }
 
-TEST(StatusView, ShowsPhaseModeGoalClearanceLatenciesRejectionsGuardAndFault) {
+TEST(StatusView, ShowsPhaseModeGoalClearanceLatenciesRejectionsGuardSafetyAndFault) {
   StatusView v;
   EXPECT_FALSE(v.hasStatus());
   status_t s = statusFor(7, status_t::GOAL_ACTIVE);
@@ -120,7 +120,16 @@ TEST(StatusView, ShowsPhaseModeGoalClearanceLatenciesRejectionsGuardAndFault) {
   s.scene_age_s = -1;
   s.contact_brakes = 4;
   s.contact_brakes_worse = 1;
+  s.contact_both_touch = 3;
   s.human_capsules_predicted = 2;
+  s.separation_m = 0.123;
+  s.protective_separation_m = 0.051;
+  s.speed_scale = 0.4;
+  s.speed_scaled_cycles = 900;
+  s.contacts = 1;
+  s.contact_joint = 3;
+  s.contact_torque_Nm = 4.25;
+  s.black_box_path = "/var/lib/cosmik/black_box/b.lcmlog";
   v.onStatus(s);
   plan_t p{};
   p.min_clearance_m = 0.084;
@@ -130,7 +139,9 @@ TEST(StatusView, ShowsPhaseModeGoalClearanceLatenciesRejectionsGuardAndFault) {
   for (const char* expected : {"phase RUNNING", "mode TRACKING", "goal     7 ACTIVE err 0.012m", "clearance 0.084m",
                                "p99 45us", "p99 22.0ms", "goals 2", "\"goal outside workspace\"", "BUS_OFF|HUMAN_DATA_STALE",
                                "\"can1 bus-off\"", "human 0.04s scene -",
-                               "guard    brakes 4  kept into contact 1  predicted capsules 2"})
+                               "guard    brakes 4  both touching 3 (plan kept 1)  predicted capsules 2",
+                               "safety   separation 12.3 cm (S_p 5.1 cm)  speed scale 0.40 (slowed 900 cycles)  contacts 1 "
+                               "(joint 4, 4.2 N m)  black box /var/lib/cosmik/black_box/b.lcmlog"})
     EXPECT_NE(b.find(expected), std::string::npos) << "missing '" << expected << "' in\n" << b;
   EXPECT_EQ(v.line(),
             "RUNNING TRACKING goal 7 ACTIVE err 0.012m | clear 0.084m | loop p99 45us plan p99 22.0ms | human 0.04s | "

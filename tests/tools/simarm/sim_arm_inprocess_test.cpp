@@ -6,6 +6,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <optional>
+#include <vector>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -256,6 +258,97 @@ TEST_F(SimArmInProcess, DelayedRepliesMissTheDeadlineAndArriveLate) {
     EXPECT_EQ(fb.consecutive_missed[static_cast<std::size_t>(j)], 5u) << j;
     EXPECT_GE(driver->counters(j).late_replies, 4u) << j;
   }
+}
+
+/// One exchange of an encoder-fault test, with when its command left and its replies were in.
+struct Exchanged {
+  Clock::time_point sent, received;
+  arm::JointFeedback fb;
+};
+
+/// Exchanges zero commands (the motors stay disabled) for `span`, every millisecond.
+std::vector<Exchanged> exchangeFor(arm::ArmDriver& driver, std::chrono::milliseconds span) {
+  std::vector<Exchanged> out;
+  const arm::JointCommand cmd;
+  const auto until = Clock::now() + span;
+  while (Clock::now() < until) {
+    Exchanged e;
+    e.sent = Clock::now();
+    (void)driver.exchange(cmd, e.fb, e.sent + 20ms);
+    e.received = Clock::now();
+    if (e.fb.fresh[0]) out.push_back(e);
+    std::this_thread::sleep_for(1ms);
+  }
+  return out;
+}
+
+TEST_F(SimArmInProcess, AnEncoderJumpOffsetsTheReportedPositionFromItsTimeOn) {
+  SimArmOptions o;
+  o.brakes = true;  // the arm stands still: only the jump moves the reported position
+  o.encoder_jumps = {{2, 0.4, 0.05}};
+  const Clock::time_point t0 = Clock::now();  // before the motors' clock starts
+  start(o);
+  const std::vector<Exchanged> seen = exchangeFor(*driver, 800ms);
+  ASSERT_FALSE(seen.empty());
+  // The motors started before the first reply came in: a command sent 0.4 s after that is
+  // answered after the jump; a reply in before t0 + 0.4 s was made before it.
+  const Clock::time_point started_by = seen.front().received;
+  int before = 0, after = 0;
+  for (const Exchanged& e : seen) {
+    const double q = e.fb.q_rad[2];
+    if (e.received < t0 + 400ms) {
+      EXPECT_NEAR(q, testing::qReady()[2], 0.01);
+      ++before;
+    } else if (e.sent >= started_by + 400ms) {
+      EXPECT_NEAR(q, testing::qReady()[2] + 0.05, 0.01);
+      ++after;
+    }
+    EXPECT_NEAR(e.fb.q_rad[3], testing::qReady()[3], 0.05) << "the other joints report as before";
+  }
+  EXPECT_GT(before, 0);
+  EXPECT_GT(after, 0);
+}
+
+TEST_F(SimArmInProcess, AFrozenEncoderKeepsReportingItsPositionWhileTheArmMovesOn) {
+  SimArmOptions o;  // no brakes: the disabled arm falls, the shoulder with it
+  o.encoder_freezes = {{1, 0.2}};
+  start(o);
+  const std::vector<Exchanged> seen = exchangeFor(*driver, 600ms);
+  ASSERT_FALSE(seen.empty());
+  const Clock::time_point started_by = seen.front().received;
+  std::optional<double> frozen;
+  int after = 0;
+  for (const Exchanged& e : seen) {
+    if (e.sent < started_by + 200ms) continue;
+    if (!frozen) frozen = e.fb.q_rad[1];
+    EXPECT_EQ(e.fb.q_rad[1], *frozen);
+    ++after;
+  }
+  ASSERT_GT(after, 10);
+  // Velocity goes on as measured: the shoulder is falling.
+  EXPECT_GT(std::abs(seen.back().fb.v_rad_s[1]), 0.05);
+}
+
+TEST_F(SimArmInProcess, EncoderFaultsWaitForTheFaultsToBeArmed) {
+  SimArmOptions o;
+  o.brakes = true;
+  o.faults_on_request = true;
+  o.encoder_jumps = {{4, 0.0, -0.1}};
+  start(o);
+  for (const Exchanged& e : exchangeFor(*driver, 100ms)) EXPECT_NEAR(e.fb.q_rad[4], testing::qReady()[4], 0.01);
+  sim->armFaults();
+  const std::vector<Exchanged> seen = exchangeFor(*driver, 100ms);
+  ASSERT_FALSE(seen.empty());
+  EXPECT_NEAR(seen.back().fb.q_rad[4], testing::qReady()[4] - 0.1, 0.01);
+}
+
+TEST_F(SimArmInProcess, EncoderFaultsOnJointsThatDoNotExistAreRefused) {
+  SimArmOptions o;
+  o.encoder_freezes = {{7, 1.0}};
+  EXPECT_THROW(start(o), std::invalid_argument);
+  SimArmOptions twice;
+  twice.encoder_jumps = {{1, 1.0, 0.1}, {1, 2.0, 0.1}};
+  EXPECT_THROW(start(twice), std::invalid_argument);
 }
 
 }  // namespace

@@ -1,7 +1,9 @@
 #pragma once
-// A private temporary folder for fuzz targets whose loader reads a file path: each input is
-// written to a file there. Removed when the process exits normally (libFuzzer's -max_total_time
-// end is a normal exit); a crashed run leaves /tmp/cosmik-fuzz-* behind.
+// A private temporary folder, <temp>/<prefix>-XXXXXX, removed with everything in it when the
+// object is destroyed. The fuzz targets whose loader reads a file path write each input there (a
+// static one: removed when the process exits normally, libFuzzer's -max_total_time end being a
+// normal exit; a crashed run leaves /tmp/cosmik-fuzz-* behind); the black-box tests give it to
+// the black box as its directory.
 #include <unistd.h>
 
 #include <cstddef>
@@ -11,14 +13,15 @@
 #include <fstream>
 #include <stdexcept>
 #include <string>
+#include <system_error>
 
-namespace cosmik::fuzz {
+namespace cosmik::test {
 
 class ScratchDir {
  public:
-  ScratchDir() {
-    const std::filesystem::path base = std::filesystem::temp_directory_path() / "cosmik-fuzz-XXXXXX";
-    std::string templ = base.string();
+  /// `prefix`: the folder's name before its random suffix, e.g. "cosmik-fuzz".
+  explicit ScratchDir(const std::string& prefix) {
+    std::string templ = (std::filesystem::temp_directory_path() / (prefix + "-XXXXXX")).string();
     if (::mkdtemp(templ.data()) == nullptr) throw std::runtime_error("mkdtemp(" + templ + ") failed");
     path_ = templ;
   }
@@ -44,4 +47,4 @@ class ScratchDir {
   std::filesystem::path path_;
 };
 
-}  // namespace cosmik::fuzz
+}  // namespace cosmik::test
