@@ -264,9 +264,13 @@ void TorqueLoop::detectContact() noexcept {
   }
   if (driving_since_ns_ < 0) driving_since_ns_ = t_ns_;
   // After cycles were skipped (the thread held off the CPU) the torque that acted in between is
-  // unknown: the observer starts over rather than integrate a guess.
+  // unknown, and the arm's controllers catch up for a while: the observer starts over after the
+  // settle time rather than integrate a guess.
   const std::int64_t since_ns = t_ns_ - observed_at_ns_;
-  if (observing_ && since_ns > kObserverMaxGapPeriods * config_.period.count()) observing_ = false;
+  if (observing_ && since_ns > kObserverMaxGapPeriods * config_.period.count()) {
+    observing_ = false;
+    driving_since_ns_ = t_ns_;
+  }
   observed_at_ns_ = t_ns_;
   if (!observing_) {
     if (t_ns_ - driving_since_ns_ < config_.contact.settle_ns) return;
