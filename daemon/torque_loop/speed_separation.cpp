@@ -49,6 +49,7 @@ SpeedSeparationMonitor::SpeedSeparationMonitor(const model::RobotDescription& ro
   X_world_body_.resize(bodies);
   X_moved_.resize(bodies);
   capsules_world_.resize(capsules);
+  capsules_moved_.resize(capsules);
   q_moved_.setZero(robot.model.dof());
   for (RobotMotion* m : {&measured_, &path_}) {
     m->v_p0.assign(capsules, Eigen::Vector3d::Zero());
@@ -111,11 +112,7 @@ double SpeedSeparationMonitor::zoneScale(double separation_m, double speed_m_s) 
 
 void SpeedSeparationMonitor::placeRobot(const Eigen::VectorXd& q_rad) noexcept {
   model::forwardKinematics(robot_.model, q_rad, X_world_body_);
-  for (std::size_t i = 0; i < robot_.capsules.size(); ++i) {
-    const model::LinkCapsule& c = robot_.capsules[i];
-    const Eigen::Isometry3d& X = X_world_body_[static_cast<std::size_t>(c.body)];
-    capsules_world_[i] = {X * c.capsule_body.p0, X * c.capsule_body.p1, c.capsule_body.radius};
-  }
+  model::placeCapsules(robot_, X_world_body_, capsules_world_);
   p_tcp_ = model::framePose(robot_.model, X_world_body_, robot_.tcp_frame).translation();
 }
 
@@ -123,11 +120,11 @@ void SpeedSeparationMonitor::robotMotion(const Eigen::VectorXd& q_rad, const Eig
                                          RobotMotion& out) noexcept {
   q_moved_ = q_rad + kVelocityStep_s * v_rad_s;
   model::forwardKinematics(robot_.model, q_moved_, X_moved_);
+  model::placeCapsules(robot_, X_moved_, capsules_moved_);
   for (std::size_t i = 0; i < robot_.capsules.size(); ++i) {
-    const model::LinkCapsule& c = robot_.capsules[i];
-    const auto body = static_cast<std::size_t>(c.body);
-    out.v_p0[i] = (X_moved_[body] * c.capsule_body.p0 - capsules_world_[i].p0) / kVelocityStep_s;
-    out.v_p1[i] = (X_moved_[body] * c.capsule_body.p1 - capsules_world_[i].p1) / kVelocityStep_s;
+    const auto body = static_cast<std::size_t>(robot_.capsules[i].body);
+    out.v_p0[i] = (capsules_moved_[i].p0 - capsules_world_[i].p0) / kVelocityStep_s;
+    out.v_p1[i] = (capsules_moved_[i].p1 - capsules_world_[i].p1) / kVelocityStep_s;
     const Eigen::AngleAxisd turn(X_moved_[body].linear() * X_world_body_[body].linear().transpose());
     out.omega[i] = std::abs(turn.angle()) / kVelocityStep_s;
   }

@@ -140,7 +140,7 @@ class SpeedSeparationMonitor {
 
   // Scratch, sized once.
   std::vector<Eigen::Isometry3d> X_world_body_, X_moved_;
-  std::vector<geometry::Capsule> capsules_world_;
+  std::vector<geometry::Capsule> capsules_world_, capsules_moved_;  ///< at q and at q + h v
   Eigen::Vector3d p_tcp_ = Eigen::Vector3d::Zero();
   Eigen::VectorXd q_moved_;
   RobotMotion measured_, path_;

@@ -114,4 +114,14 @@ std::string defaultRobotYaml() {
   return path;
 }
 
+void placeCapsules(const RobotDescription& robot, const std::vector<Eigen::Isometry3d>& X_world_body,
+                   std::vector<geometry::Capsule>& capsules_world) {
+  if (capsules_world.size() != robot.capsules.size()) capsules_world.resize(robot.capsules.size());
+  for (std::size_t i = 0; i < robot.capsules.size(); ++i) {
+    const LinkCapsule& c = robot.capsules[i];
+    const Eigen::Isometry3d& X = X_world_body[static_cast<std::size_t>(c.body)];
+    capsules_world[i] = {X * c.capsule_body.p0, X * c.capsule_body.p1, c.capsule_body.radius};
+  }
+}
+
 }  // namespace cosmik::model

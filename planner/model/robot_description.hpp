@@ -6,6 +6,8 @@
 #include <utility>
 #include <vector>
 
+#include <Eigen/Geometry>
+
 #include "planner/geometry/primitives.hpp"
 #include "planner/model/model_error.hpp"
 #include "planner/model/robot_model.hpp"
@@ -33,6 +35,12 @@ struct RobotDescription {
 /// Throws ModelError "<yaml_path>: <key>: <reason>", e.g.
 /// "panda.yaml: capsules[3].radius: must be > 0, got -0.1"; URDF errors come from loadUrdf.
 RobotDescription loadRobotDescription(const std::string& yaml_path);
+
+/// The robot's capsules in the world, in robot.capsules order, from a forwardKinematics result
+/// (kinematics.hpp). `capsules_world` is resized only if its size differs: once sized, no
+/// allocation (the torque loop calls it every cycle).
+void placeCapsules(const RobotDescription& robot, const std::vector<Eigen::Isometry3d>& X_world_body,
+                   std::vector<geometry::Capsule>& capsules_world);
 
 /// Path of the default robot YAML (planner/robots/panda/panda.yaml) under dataDir() (data_dir.hpp).
 /// Throws ModelError when it is not there.

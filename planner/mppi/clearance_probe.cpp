@@ -12,12 +12,7 @@ namespace cosmik::mppi {
 Clearance ClearanceProbe::evaluate(const Eigen::VectorXd& q_rad, const mppi::Scene& scene) {
   model::forwardKinematics(robot_.model, q_rad, X_world_body_);
   X_world_tcp_ = model::framePose(robot_.model, X_world_body_, robot_.tcp_frame);
-  capsules_world_.resize(robot_.capsules.size());
-  for (std::size_t i = 0; i < robot_.capsules.size(); ++i) {
-    const auto& c = robot_.capsules[i];
-    const Eigen::Isometry3d& X = X_world_body_[static_cast<std::size_t>(c.body)];
-    capsules_world_[i] = {X * c.capsule_body.p0, X * c.capsule_body.p1, c.capsule_body.radius};
-  }
+  model::placeCapsules(robot_, X_world_body_, capsules_world_);
   Clearance out;
   for (const auto& c : capsules_world_) {
     for (const auto& o : scene.capsules) out.scene_m = std::min(out.scene_m, geometry::capsuleCapsule(c, o).clearance());
