@@ -65,11 +65,12 @@ safety:
     # stands in the way; fault-matrix rows caught the person walking into it).
     human_speed_m_s: 0.6
     position_uncertainty_m: 0.01  # Z: the scripted estimator's noise on its capsules is below 1 cm
-    # The scripted person lays a forearm on the arm's path and sweeps it at up to 0.6 m/s; at
-    # ISO's 0.25 m/s towards them the arm could not get out of the way in time and was caught
-    # (the demo: touched while moving at 0.26 m/s). 0.5 m/s, with T_s and B at that speed:
-    # speed_separation_test measures 79 ms and 11 mm from 0.25 m/s (30 ms of it the pace's
-    # rate ramp), so about 0.13 s and 30 mm from 0.5 m/s.
+    # ISO's 0.25 m/s counts motion along a person as well as towards them, and getting out of
+    # the way of a limb that comes at the arm is mostly motion along it: with 0.25 the benchmark's
+    # forearm that comes down onto the arm at 0.9 m/s (s9_forearm_comes_down) lands on it in 10
+    # of 10 trials, against 0 of 10 with 0.5 (cosmik-bench --trials 10 --seed 1 --latency-ms 10).
+    # T_s and B at 0.5 m/s: speed_separation_test measures 79 ms and 11 mm from 0.25 m/s (30 ms
+    # of it the pace's rate ramp), so about 0.13 s and 30 mm from 0.5 m/s.
     collaborative_speed_m_s: 0.5
     stopping_time_s: 0.15
     stopping_distance_m: 0.04

@@ -61,6 +61,13 @@ planner:
     dt_s: 0.02                # stage length = planning period
     threads: 2
     scoring: cat              # cat (COSMIK-MPPI) | vanilla
+    # The rollouts keep to the torque loop's collaborative speed limit near people
+    # (safety.speed_separation: collaborative_distance_m, collaborative_speed_m_s,
+    # zone_deceleration_m_s2, cap_retreat), as a constraint like the joint limits: the planner
+    # plans the speeds the loop lets the arm move at, instead of passing a person at a speed the
+    # loop takes away (the slowed arm then lingers in their way). Checked out to this far beyond
+    # the zone; farther, the loop's braking curve alone slows the arm.
+    speed_cap_reach_m: 0.15
   # A planning step that takes longer than this share of the planning period lowers K for the
   # next steps (down to min_samples; plan_t.n_rollouts shows it), and K grows back when steps
   # are quick again: the planner keeps its rate on a slower or busier machine. min_samples equal
@@ -159,6 +166,7 @@ safety:
   # above S_p = v_h (T_r + T_s) + v_r T_r + B + C + Z plus a slow-down band, and every robot
   # point within collaborative_distance_m of a person at most collaborative_speed_m_s; it speeds up
   # again by itself. status_t / robot_state_t: separation_m, protective_separation_m, speed_scale.
+  # The planner plans with the same collaborative limit (planner.mppi.speed_cap_reach_m).
   speed_separation:
     enabled: true
     human_speed_m_s: 2.0          # v_h, ISO 13855's for a hand or arm within 0.5 m (1.6 walking); also x the capsules' age

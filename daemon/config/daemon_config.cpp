@@ -451,6 +451,14 @@ DaemonConfig loadDaemonConfig(const std::string& path) {
   c.enable_timeout = readMs(top, "enable_timeout_ms", c.enable_timeout);
   c.status_period = readMs(top, "status_period_ms", c.status_period);
   readSafety(top.map("safety"), dir, c, dof);
+  // The planner plans with the torque loop's collaborative speed limit, so that the loop seldom
+  // has to slow a plan near a person (and the slowed arm linger in their way).
+  const SpeedSeparationConfig& ssm = c.torque_loop.speed_separation;
+  mppi::PeopleSpeedCap& cap = c.planner.people_speed_cap;
+  cap.distance_m = ssm.enabled ? ssm.collaborative_distance_m : 0.0;
+  cap.speed_m_s = ssm.collaborative_speed_m_s;
+  cap.deceleration_m_s2 = ssm.zone_deceleration_m_s2;
+  cap.cap_retreat = ssm.cap_retreat;
   readFaultInjection(top.map("fault_injection"), c);
   return c;
 }

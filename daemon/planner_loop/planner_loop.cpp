@@ -161,6 +161,7 @@ void PlannerLoop::assembleObstacles(std::int64_t now_ns) {
   human_stale_ = stale && !usable;
   report_.human_predicted = 0;
   const int first_human = static_cast<int>(obstacles_.capsules.size());
+  obstacles_.first_person_capsule = first_human;
   if (usable) {
     for (int i = 0; i < human_.n; ++i)
       obstacles_.capsules.push_back(capsule(human_.capsules[static_cast<std::size_t>(i)], human_inflation_m_));

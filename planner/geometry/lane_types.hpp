@@ -41,13 +41,14 @@ inline float diffOfProducts(float a, float b, float c, float d) {
   return std::fma(a, b, -cd) + err;
 }
 
-/// Squared distance between segments [a0, a0 + d1] and [b0, b0 + d2] for one lane.
+/// Squared distance between segments [a0, a0 + d1] and [b0, b0 + d2] for one lane, and the
+/// closest points' parameters: a0 + s_out d1 and b0 + t_out d2 (s_out, t_out in [0, 1]).
 /// Interior solution from n = d1 x d2 (accurate even when nearly parallel: the distance error stays
 /// at a few float roundings of the coordinates instead of growing like eps / angle), then the
 /// clamped parameters are re-projected (Ericson's clamping order). Parallel (sin^2 < 1e-12) and
 /// zero-length segments take s = 0 and need no division by a vanishing quantity, so no NaN.
-inline float segmentSegmentDistanceSq(float a0x, float a0y, float a0z, float d1x, float d1y, float d1z,
-                                      float b0x, float b0y, float b0z, float d2x, float d2y, float d2z) {
+inline float segmentSegmentClosest(float a0x, float a0y, float a0z, float d1x, float d1y, float d1z, float b0x,
+                                   float b0y, float b0z, float d2x, float d2y, float d2z, float& s_out, float& t_out) {
   const float rx = a0x - b0x;
   const float ry = a0y - b0y;
   const float rz = a0z - b0z;
@@ -80,7 +81,16 @@ inline float segmentSegmentDistanceSq(float a0x, float a0y, float a0z, float d1x
   const float dx = rx + s * d1x - t * d2x;
   const float dy = ry + s * d1y - t * d2y;
   const float dz = rz + s * d1z - t * d2z;
+  s_out = s;
+  t_out = t;
   return dx * dx + dy * dy + dz * dz;
+}
+
+/// Squared distance between segments [a0, a0 + d1] and [b0, b0 + d2] for one lane.
+inline float segmentSegmentDistanceSq(float a0x, float a0y, float a0z, float d1x, float d1y, float d1z,
+                                      float b0x, float b0y, float b0z, float d2x, float d2y, float d2z) {
+  float s, t;
+  return segmentSegmentClosest(a0x, a0y, a0z, d1x, d1y, d1z, b0x, b0y, b0z, d2x, d2y, d2z, s, t);
 }
 
 /// Squared distance from point c to segment [a0, a0 + d] for one lane (d may be zero).

@@ -93,6 +93,31 @@ inline float laneMax(const float* x) {
   }
 }
 
+/// The largest speed of either endpoint over the lanes, from its motion over one stage. [m/s]
+[[gnu::always_inline]] inline float fastestEndpoint(const Vec3Lanes& a0, const Vec3Lanes& a1, const Vec3Lanes& a0_before,
+                                                    const Vec3Lanes& a1_before, float dt_s) {
+  alignas(64) float moved_sq[kLanes];
+#pragma GCC ivdep
+  for (int l = 0; l < kLanes; ++l) {
+    const float ax = a0.x[l] - a0_before.x[l], ay = a0.y[l] - a0_before.y[l], az = a0.z[l] - a0_before.z[l];
+    const float bx = a1.x[l] - a1_before.x[l], by = a1.y[l] - a1_before.y[l], bz = a1.z[l] - a1_before.z[l];
+    moved_sq[l] = std::max(ax * ax + ay * ay + az * az, bx * bx + by * by + bz * bz);
+  }
+  return std::sqrt(laneMax(moved_sq)) / dt_s;
+}
+
+/// Whether no lane of a robot capsule can exceed the collaborative limit near a person: beyond
+/// reach, or no endpoint faster than what the limit allows at the enclosure's bound (the
+/// allowance grows with distance, and a lane's counted speed is at most its endpoint's speed).
+/// The 1e-5 keeps the float rounding of the counted speed from mattering.
+[[gnu::always_inline]] inline bool skipsSpeedCheck(const PeopleSpeedCapF& cap, float bound_m, float fastest_m_s) {
+  if (bound_m > cap.check_to_m + CollisionSet::kCullSlackM) return true;
+  const float beyond_m = std::max(0.f, bound_m - CollisionSet::kCullSlackM - cap.zone_m);
+  const float allowed_sq = cap.speed_sq + cap.two_deceleration * beyond_m;
+  const float fastest = fastest_m_s * (1.f + 1e-5f);
+  return fastest * fastest < allowed_sq;
+}
+
 void setLane(CollisionSet::CapsuleLanes& block, int lane, Vec3f p0, Vec3f p1, float radius_m) {
   block.p0.x[lane] = p0.x, block.p0.y[lane] = p0.y, block.p0.z[lane] = p0.z;
   block.p1.x[lane] = p1.x, block.p1.y[lane] = p1.y, block.p1.z[lane] = p1.z;
@@ -179,6 +204,7 @@ std::string CollisionSet::setScene(const Scene& scene) {
   n_spheres_ = static_cast<int>(scene.spheres.size());
   n_boxes_ = static_cast<int>(scene.boxes.size());
   n_moving_ = static_cast<int>(scene.moving.size());
+  first_person_ = std::clamp(scene.first_person_capsule, 0, n_capsules_);
   for (int t = 0; t < stages_; ++t) {
     CapsuleLanes* at = stage_capsules_.data() + static_cast<std::size_t>(t) * capsuleBlocks();
     for (int i = 0; i < n_capsules_; ++i) {
@@ -206,16 +232,21 @@ std::string CollisionSet::setScene(const Scene& scene) {
 
 COSMIK_KERNEL_TARGETS
 void CollisionSet::evaluate(int stage, const PoseLanes* X_world_body, float margin, Mode mode, Workspace& ws,
-                            float* violation, float* min_clearance, float* min_self_clearance) const {
+                            float* violation, float* min_clearance, float* min_self_clearance,
+                            float* speed_excess) const {
   const int n_robot = robotCapsuleCount();
   const int robot_blocks = (n_robot + kLanes - 1) / kLanes;
   const bool cull = mode == Mode::kBroadPhase;
+  const Vec3Lanes* const p0_before = ws.p0_world[(stage + 1) % 2];
+  const Vec3Lanes* const p1_before = ws.p1_world[(stage + 1) % 2];
+  Vec3Lanes* const p0_world = ws.p0_world[stage % 2];
+  Vec3Lanes* const p1_world = ws.p1_world[stage % 2];
   for (int i = 0; i < n_robot; ++i) {
     const RobotCapsuleF& c = robot_[i];
-    transformPoint(X_world_body[c.body], c.p0_body, ws.p0_world[i]);
-    transformPoint(X_world_body[c.body], c.p1_body, ws.p1_world[i]);
+    transformPoint(X_world_body[c.body], c.p0_body, p0_world[i]);
+    transformPoint(X_world_body[c.body], c.p1_body, p1_world[i]);
     if (cull) {
-      const CapsuleF e = enclose(ws.p0_world[i], ws.p1_world[i], c.radius_m);
+      const CapsuleF e = enclose(p0_world[i], p1_world[i], c.radius_m);
       setLane(ws.enclosing[i / kLanes], i % kLanes, e.p0, e.p1, e.radius_m);
     }
   }
@@ -236,15 +267,27 @@ void CollisionSet::evaluate(int stage, const PoseLanes* X_world_body, float marg
     if (cull)
       for (int k = 0; k < robot_blocks; ++k) capsuleBounds(ws.enclosing[k], b0, b1, rb, ws.bound + k * kLanes);
   };
+  // The capsules' motion needs the stage before, which stage 0 does not have: its speed is the
+  // start state's, which no rollout can change.
+  const bool check_speed = speed_excess != nullptr && speed_cap_.check_to_m >= 0.f && stage > 0 &&
+                           first_person_ < n_capsules_;
+  if (check_speed && cull)
+    for (int i = 0; i < n_robot; ++i)
+      ws.fastest_m_s[i] = fastestEndpoint(p0_world[i], p1_world[i], p0_before[i], p1_before[i], speed_cap_.stage_dt_s);
   const CapsuleLanes* capsules = capsulesAt(stage < stages_ ? stage : stages_ - 1);
   for (int o = 0; o < n_capsules_; ++o) {
     const CapsuleLanes& block = capsules[o / kLanes];
     const Vec3f b0 = laneP0(block, o % kLanes), b1 = laneP1(block, o % kLanes);
     const float rb = block.radius_m[o % kLanes];
     boundAll(b0, b1, rb);
+    if (check_speed && o >= first_person_)
+      for (int i = 0; i < n_robot; ++i)
+        if (!cull || !skipsSpeedCheck(speed_cap_, ws.bound[i], ws.fastest_m_s[i]))
+          addSpeedExcessNearPerson(p0_world[i], p1_world[i], p0_before[i], p1_before[i], robot_[i].radius_m, b0, b1,
+                                   rb, speed_cap_, speed_excess);
     for (int i = 0; i < n_robot; ++i) {
       if (culls(ws.bound[i], culled_scene)) continue;
-      gl::capsuleCapsuleDepth(ws.p0_world[i], ws.p1_world[i], robot_[i].radius_m, b0, b1, rb, ws.depth);
+      gl::capsuleCapsuleDepth(p0_world[i], p1_world[i], robot_[i].radius_m, b0, b1, rb, ws.depth);
       accumulate(ws.depth, margin, violation, min_clearance);
       ++exact;
     }
@@ -254,7 +297,7 @@ void CollisionSet::evaluate(int stage, const PoseLanes* X_world_body, float marg
     boundAll(s.center, s.center, s.radius_m);
     for (int i = 0; i < n_robot; ++i) {
       if (culls(ws.bound[i], culled_scene)) continue;
-      gl::capsuleSphereDepth(ws.p0_world[i], ws.p1_world[i], robot_[i].radius_m, s.center, s.radius_m, ws.depth);
+      gl::capsuleSphereDepth(p0_world[i], p1_world[i], robot_[i].radius_m, s.center, s.radius_m, ws.depth);
       accumulate(ws.depth, margin, violation, min_clearance);
       ++exact;
     }
@@ -265,7 +308,7 @@ void CollisionSet::evaluate(int stage, const PoseLanes* X_world_body, float marg
       const int l = i % kLanes;
       const float bound = cull ? boxDistance({laneP0(e, l), laneP1(e, l), e.radius_m[l]}, boxes_[o]) : 0.f;
       if (culls(bound, culled_scene)) continue;
-      gl::capsuleBoxDepth(ws.p0_world[i], ws.p1_world[i], robot_[i].radius_m, boxes_[o], ws.depth);
+      gl::capsuleBoxDepth(p0_world[i], p1_world[i], robot_[i].radius_m, boxes_[o], ws.depth);
       accumulate(ws.depth, margin, violation, min_clearance);
       ++exact;
     }
@@ -286,7 +329,7 @@ void CollisionSet::evaluate(int stage, const PoseLanes* X_world_body, float marg
     for (int k = 0; k < n; ++k) {
       if (culls(ws.bound[k], culled_self)) continue;
       const auto& [a, b] = self_pairs_[static_cast<std::size_t>(first + k)];
-      gl::capsuleCapsuleDepth(ws.p0_world[a], ws.p1_world[a], robot_[a].radius_m, ws.p0_world[b], ws.p1_world[b],
+      gl::capsuleCapsuleDepth(p0_world[a], p1_world[a], robot_[a].radius_m, p0_world[b], p1_world[b],
                               robot_[b].radius_m, ws.depth);
       accumulate(ws.depth, margin, violation, min_self_clearance);
       ++exact;

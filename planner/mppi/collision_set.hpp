@@ -11,12 +11,17 @@
 // exact kernels' own. The clearances reported for a culled pair are the enclosing shapes'
 // distance less kCullSlackM: a proven lower bound of every lane's clearance, and above the
 // margin; where any lane comes within the margin the pair is evaluated and reported exactly.
+//
+// Near people the stage is also checked against the collaborative speed limit
+// (people_speed_cap.hpp): the robot capsules' motion since the stage before, against the
+// capsules that are people.
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "planner/model/robot_description.hpp"
 #include "planner/mppi/lanes.hpp"
+#include "planner/mppi/people_speed_cap.hpp"
 #include "planner/mppi/scene.hpp"
 
 namespace cosmik::mppi {
@@ -52,17 +57,20 @@ class CollisionSet {
     float radius_m[kLanes];
   };
 
-  /// Scratch space of one thread: robot capsule endpoints in world for one stage, their
-  /// enclosing capsules, and how many pairs the last evaluations ran exactly or culled.
+  /// Scratch space of one thread: robot capsule endpoints in world for a stage and the one
+  /// before (their difference is the capsules' motion), their enclosing capsules, and how many
+  /// pairs the last evaluations ran exactly or culled.
   struct Workspace {
-    Vec3Lanes p0_world[kMaxRobotCapsules];
-    Vec3Lanes p1_world[kMaxRobotCapsules];
+    Vec3Lanes p0_world[2][kMaxRobotCapsules];  ///< [stage % 2][robot capsule]
+    Vec3Lanes p1_world[2][kMaxRobotCapsules];
     /// Robot capsule i's enclosure in lane i % 16 of block i / 16; unused lanes stay zero.
     CapsuleLanes enclosing[kRobotBlocks] = {};
     CapsuleLanes self_a = {}, self_b = {};  ///< enclosures of 16 self pairs' two sides
     /// The broad phase's bounds: one obstacle against every robot capsule, or 16 self pairs.
     alignas(64) float bound[kRobotBlocks * kLanes] = {};
     alignas(64) float depth[kLanes];
+    /// Per robot capsule, its fastest endpoint over the lanes since the stage before. [m/s]
+    float fastest_m_s[kMaxRobotCapsules] = {};
     long exact_pairs = 0;
     long culled_pairs = 0;
   };
@@ -78,6 +86,10 @@ class CollisionSet {
                  const std::vector<std::pair<int, int>>& self_pairs, int max_capsules, int max_spheres,
                  int max_boxes, int stages, double stage_dt_s);
 
+  /// Robot points near the scene's people (Scene::first_person_capsule on) keep to this limit
+  /// from the second stage on; off until set.
+  void setPeopleSpeedCap(const PeopleSpeedCap& cap) { speed_cap_ = toFloat(cap, stage_dt_s_); }
+
   /// Copies the scene in. Returns an empty string, or why it was refused (over capacity, a
   /// moving capsule out of range or not finite); the old scene is kept then.
   [[nodiscard]] std::string setScene(const Scene& scene);
@@ -85,9 +97,13 @@ class CollisionSet {
   /// Stage `stage` of kLanes rollouts with bodies posed at X_world_body:
   /// violation[l] += sum over pairs of max(d_sgn + margin, 0); min_clearance[l] = min(
   /// min_clearance[l], smallest clearance -d_sgn over robot-scene pairs); self pairs count in the
-  /// violation and in min_self_clearance.
+  /// violation and in min_self_clearance. With speed_excess, stages after 0 add the collaborative
+  /// speed limit's excess (addSpeedExcessNearPerson) of every robot capsule and person pair
+  /// (kBroadPhase skips the pairs whose bounds prove it zero: beyond reach, or no endpoint as fast
+  /// as the limit allows there); stages must then come in order.
   void evaluate(int stage, const PoseLanes* X_world_body, float margin_m, Mode mode, Workspace& ws,
-                float* violation, float* min_clearance, float* min_self_clearance) const;
+                float* violation, float* min_clearance, float* min_self_clearance,
+                float* speed_excess = nullptr) const;
 
   [[nodiscard]] int robotCapsuleCount() const { return static_cast<int>(robot_.size()); }
   [[nodiscard]] int scenePairCount() const {
@@ -114,6 +130,8 @@ class CollisionSet {
   double stage_dt_s_ = 0.0;
   int capsule_capacity_ = 0;
   int n_capsules_ = 0, n_spheres_ = 0, n_boxes_ = 0, n_moving_ = 0;
+  int first_person_ = 0;  ///< scene capsules [first_person_, n_capsules_) are people
+  PeopleSpeedCapF speed_cap_;
 };
 
 }  // namespace cosmik::mppi

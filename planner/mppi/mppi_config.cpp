@@ -43,6 +43,14 @@ std::string MppiConfig::validate(int dof) const {
     return reason("velocity_limit_fraction", "must be in (0, 1]", velocity_limit_fraction);
   if (!(acceleration_limit_fraction > 0.0 && acceleration_limit_fraction <= 1.0))
     return reason("acceleration_limit_fraction", "must be in (0, 1]", acceleration_limit_fraction);
+  const PeopleSpeedCap& cap = people_speed_cap;
+  if (!finiteNonNegative(cap.distance_m))
+    return reason("people_speed_cap.distance_m", "must be >= 0", cap.distance_m);
+  if (cap.enabled() && !finitePositive(cap.speed_m_s))
+    return reason("people_speed_cap.speed_m_s", "must be > 0", cap.speed_m_s);
+  if (cap.enabled() && !finitePositive(cap.deceleration_m_s2))
+    return reason("people_speed_cap.deceleration_m_s2", "must be > 0", cap.deceleration_m_s2);
+  if (!finiteNonNegative(cap.reach_m)) return reason("speed_cap_reach_m", "must be >= 0", cap.reach_m);
   for (const auto& k : kCostWeightKeys)
     if (!finiteNonNegative(weights.*k.member))
       return reason((std::string("weights.") + k.key).c_str(), "must be >= 0", weights.*k.member);

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "planner/mppi/critics/task_critics.hpp"
+#include "planner/mppi/people_speed_cap.hpp"
 #include "planner/mppi/scoring/vanilla_scorer.hpp"
 
 namespace cosmik::mppi {
@@ -54,6 +55,9 @@ struct MppiConfig {
   double velocity_limit_fraction = 0.9;
   /// Sampled accelerations are clipped to this fraction of the robot's limits. [-]
   double acceleration_limit_fraction = 1.0;
+  /// The torque loop's collaborative speed limit near people, a constraint like the joint limits
+  /// (cosmikd copies it from safety.speed_separation; off by default). Key: speed_cap_reach_m.
+  PeopleSpeedCap people_speed_cap;
   Scoring scoring = Scoring::kCat;
   CostWeights weights;
   CatParameters cat;

@@ -36,6 +36,9 @@ void setScoring(const YamlMap& m, const char* key, MppiConfig& c) {
 }
 void setSeed(const YamlMap& m, const char* key, MppiConfig& c) { c.seed = m.unsigned64(key, c.seed); }
 void setNoise(const YamlMap& m, const char* key, MppiConfig& c) { c.noise_std_rad_s2 = m.numbers(key, c.noise_std_rad_s2); }
+void setSpeedCapReach(const YamlMap& m, const char* key, MppiConfig& c) {
+  c.people_speed_cap.reach_m = m.number(key, c.people_speed_cap.reach_m);
+}
 
 /// `table` plus a `weights.<key>` setter for each key of the critics and the vanilla scorer.
 std::map<std::string, Setter> withWeights(std::map<std::string, Setter> table) {
@@ -61,6 +64,7 @@ const std::map<std::string, Setter>& setters() {
       {"joint_limit_margin_rad", field(&MppiConfig::joint_limit_margin_rad)},
       {"velocity_limit_fraction", field(&MppiConfig::velocity_limit_fraction)},
       {"acceleration_limit_fraction", field(&MppiConfig::acceleration_limit_fraction)},
+      {"speed_cap_reach_m", setSpeedCapReach},
       {"max_scene_capsules", field(&MppiConfig::max_scene_capsules)},
       {"max_scene_spheres", field(&MppiConfig::max_scene_spheres)},
       {"max_scene_boxes", field(&MppiConfig::max_scene_boxes)},

@@ -20,6 +20,7 @@ MppiPlanner::MppiPlanner(const model::RobotDescription& robot, const MppiConfig&
   kinematics_ = LaneKinematics(model_);
   collisions_.configure(robot.capsules, robot.self_pairs, config_.max_scene_capsules, config_.max_scene_spheres,
                         config_.max_scene_boxes, config_.horizon, config_.dt_s);
+  collisions_.setPeopleSpeedCap(config_.people_speed_cap);
   rollouts_.reset(blocks, config_.horizon, dof_);
   prediction_.reset(1, config_.horizon, dof_);
   workspaces_.resize(static_cast<std::size_t>(config_.threads));

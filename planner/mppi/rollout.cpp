@@ -51,8 +51,9 @@ template <class ControlSource>
 #pragma GCC ivdep
     for (int l = 0; l < kLanes; ++l) task[l] = coll[l] = lim[l] = 0.f;
     critics::TaskCritics::addStage(p.costs, {n, ws.q, ws.v, a_out, &ws.X_world_tcp}, task);
+    // The collaborative speed limit near people is a bound on the motion, like the joint limits.
     p.collisions->evaluate(t, ws.X_world_body, p.safety_margin_m, collision_mode, ws.collision, coll, min_clear,
-                           min_self);
+                           min_self, lim);
     critics::addJointLimitViolation(n, ws.q, ws.v, p.limits, lim);
   }
   float* term = out.terminal_cost.data() + static_cast<std::size_t>(block) * kLanes;

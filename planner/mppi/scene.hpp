@@ -26,6 +26,9 @@ struct Scene {
   std::vector<geometry::Box> boxes;
   /// Capsules that move; the others stand still.
   std::vector<MovingCapsule> moving;
+  /// capsules[first_person_capsule, end) are people (body capsules), the ones before objects;
+  /// robot points near people keep to the collaborative speed limit.
+  int first_person_capsule = std::numeric_limits<int>::max();
   /// How long before the plan's start the moving capsules were where `capsules` shows them (the
   /// age of the data they came from). [s]
   double lead_s = 0.0;

@@ -85,6 +85,8 @@ geometry::Capsule MovingCapsule::at(double t_s) const {
 
 mppi::Scene Scenario::sceneAt(double t_s) const {
   mppi::Scene s = static_scene;
+  // The moving capsules are the person (the episode feeds them to the daemon as human capsules).
+  s.first_person_capsule = static_cast<int>(s.capsules.size());
   for (const auto& m : moving_capsules) s.capsules.push_back(m.at(t_s));
   return s;
 }

@@ -10,6 +10,7 @@ cosmik_add_test(mppi_test
     lane_math_test.cpp
     mppi_config_yaml_test.cpp
     mppi_planner_test.cpp
+    people_speed_cap_test.cpp
     quadratic_convergence_test.cpp
     rollout_test.cpp
     sampling_noise_test.cpp

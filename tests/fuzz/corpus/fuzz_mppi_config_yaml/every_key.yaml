@@ -13,6 +13,7 @@ safety_margin_m: 0.05
 joint_limit_margin_rad: 0.05
 velocity_limit_fraction: 0.9
 acceleration_limit_fraction: 1.0
+speed_cap_reach_m: 0.15
 scoring: cosmik
 seed: 1
 max_scene_capsules: 64
