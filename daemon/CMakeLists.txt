@@ -20,6 +20,7 @@ add_library(cosmik_daemon STATIC
   lcm_io/status_codes.cpp
   log/log.cpp
   planner_loop/human_prediction.cpp
+  planner_loop/mppi_joint_planner.cpp
   planner_loop/planner_loop.cpp
   planner_loop/sample_budget.cpp
   supervisor/cosmikd.cpp

@@ -4,11 +4,10 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <numeric>
-#include <span>
 #include <stdexcept>
 #include <thread>
 
+#include "daemon/planner_loop/mppi_joint_planner.hpp"
 #include "planner/control/brake_plan.hpp"
 #include "planner/control/replan_start.hpp"
 #include "planner/model/kinematics.hpp"
@@ -41,10 +40,12 @@ const char* toString(PlannerIdleReason reason) noexcept {
 }
 
 PlannerLoop::PlannerLoop(const DaemonConfig& config, PlannerPorts ports)
+    : PlannerLoop(config, ports, std::make_unique<MppiJointPlanner>(config)) {}
+
+PlannerLoop::PlannerLoop(const DaemonConfig& config, PlannerPorts ports, std::unique_ptr<JointPlanner> planner)
     : config_(config),
       ports_(ports),
-      planner_(config.robot, config.planner),
-      sample_budget_(config.sample_budget, config.planner.samples, config.planner.dt_s),
+      planner_(std::move(planner)),
       probe_(config.robot),
       guard_(config.robot, config.contact_guard),
       dof_(config.robot.model.dof()),
@@ -111,11 +112,11 @@ void PlannerLoop::adoptGoal(const GoalFrame& goal) {
     model::forwardKinematics(config_.robot.model, q, X_world_body);
     const Eigen::Isometry3d X = model::framePose(config_.robot.model, X_world_body, config_.robot.tcp_frame);
     planner_goal_ = {X.translation(), Eigen::Quaterniond(X.linear())};
-    planner_.setJointReference(q);
+    planner_->setJointReference(q);
   } else {
     planner_goal_ = {vec(goal.p_world_tcp_m), quat(goal.quat_world_tcp_wxyz)};
   }
-  planner_.setGoal(planner_goal_);
+  planner_->setGoal(planner_goal_);
   goal_state_ = GoalState::kActive;
   settled_since_ns_ = -1;
 }
@@ -173,7 +174,7 @@ void PlannerLoop::assembleObstacles(std::int64_t now_ns) {
   report_.human_age_s = age_s;
   report_.human_inflation_m = usable ? human_inflation_m_ : 0.0;
 
-  const std::string refused = planner_.setScene(obstacles_);
+  const std::string refused = planner_->setScene(obstacles_);
   scene_refused_ = !refused.empty();
   if (scene_refused_) ++report_.scene_refusals;
 }
@@ -206,15 +207,14 @@ void PlannerLoop::planStep() {
     x.q_rad = start.q_rad;
     x.v_rad_s = start.v_rad_s;
   } else {
-    if (!publishing_) planner_.reset();
+    if (!publishing_) planner_->reset();
     x.q_rad = q;
     x.v_rad_s = v;
   }
   const auto t0 = std::chrono::steady_clock::now();
-  const control::Plan& plan = planner_.optimize(x);
+  const control::Plan& plan = planner_->optimize(x);
   last_compute_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const int step_samples = planner_.samples();
-  planner_.setActiveSamples(sample_budget_.next(step_samples, last_compute_s_));
+  planner_->budgetNextStep(last_compute_s_);
   report_.plan = plan;
   // A plan heading into contact within the guard's window (the person as seen or as predicted)
   // goes out as the fastest stop on the arm's path instead, and the planner goes on from that
@@ -231,7 +231,7 @@ void PlannerLoop::planStep() {
     }
     if (!b.into_contact || b.least_clearance_m >= v.least_clearance_m) {
       report_.plan = brake_;
-      planner_.adoptControls(report_.plan);
+      planner_->adoptControls(report_.plan);
       ++report_.contact_brakes;
       report_.contact_brake_depth_m = v.least_clearance_m;
       report_.contact_brake_at_s = v.least_at_s;
@@ -248,21 +248,7 @@ void PlannerLoop::planStep() {
   ports_.link.commands.publishFromWriter();
   publishing_ = true;
 
-  const std::span<const double> costs = planner_.costs();
-  const std::span<const float> survival = planner_.survivals();
-  const mppi::StepStats& st = planner_.stats();
-  report_.cost_min = *std::min_element(costs.begin(), costs.end());
-  report_.cost_max = *std::max_element(costs.begin(), costs.end());
-  report_.cost_mean = std::accumulate(costs.begin(), costs.end(), 0.0) / static_cast<double>(costs.size());
-  report_.cost_plan = st.min_cost;
-  report_.effective_samples = st.effective_samples;
-  report_.survival_min = *std::min_element(survival.begin(), survival.end());
-  report_.survival_max = *std::max_element(survival.begin(), survival.end());
-  report_.survival_mean = std::accumulate(survival.begin(), survival.end(), 0.0) / static_cast<double>(survival.size());
-  report_.terminated_fraction = st.colliding_fraction;
-  report_.predicted_min_clearance_m = st.predicted_min_clearance_m;
-  report_.rollouts = step_samples;
-  report_.cat_scoring = config_.planner.scoring == mppi::Scoring::kCat;
+  planner_->reportStep(report_);
   report_.compute_time_s = last_compute_s_;
 }
 

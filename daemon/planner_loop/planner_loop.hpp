@@ -1,10 +1,11 @@
 #pragma once
 // The daemon's planner thread: every planning period it takes the newest robot state, human
-// capsules, scene and goal, judges the age of the human data, runs one MPPI step and publishes
-// the plan to the torque loop; it also decides when a goal is reached and when the arm must
-// rest (operator STOP/HOLD, goal reached, stale human data under the stop policy), and then
-// sends the torque loop a stop. It beats the planner heartbeat after every iteration, planning
-// or not, so the torque loop can tell a silent planner from an idle one.
+// capsules, scene and goal, judges the age of the human data, runs one planning step (MPPI, or
+// any other JointPlanner) and publishes the plan to the torque loop; it also decides when a
+// goal is reached and when the arm must rest (operator STOP/HOLD, goal reached, stale human
+// data under the stop policy), and then sends the torque loop a stop. It beats the planner
+// heartbeat after every iteration, planning or not, so the torque loop can tell a silent
+// planner from an idle one.
 #include <atomic>
 #include <cstdint>
 #include <memory>
@@ -15,13 +16,12 @@
 #include "daemon/config/daemon_config.hpp"
 #include "daemon/inputs/input_frames.hpp"
 #include "daemon/planner_loop/human_prediction.hpp"
+#include "daemon/planner_loop/joint_planner.hpp"
 #include "daemon/planner_loop/plan_report.hpp"
-#include "daemon/planner_loop/sample_budget.hpp"
 #include "daemon/torque_loop/planner_link.hpp"
 #include "planner/control/plan.hpp"
 #include "planner/mppi/clearance_probe.hpp"
 #include "planner/mppi/contact_guard.hpp"
-#include "planner/mppi/mppi_planner.hpp"
 #include "rt/triple_buffer.hpp"
 
 namespace cosmik::daemon {
@@ -41,6 +41,8 @@ class PlannerLoop {
   /// Builds the MPPI planner (its worker threads inherit the calling thread's scheduling, so
   /// construct it on the planner thread after that thread's setup).
   PlannerLoop(const DaemonConfig& config, PlannerPorts ports);
+  /// Plans with `planner` instead (the benchmark's other methods); the daemon runs MPPI.
+  PlannerLoop(const DaemonConfig& config, PlannerPorts ports, std::unique_ptr<JointPlanner> planner);
 
   /// One iteration at time `now` (CLOCK_MONOTONIC). Planner thread only.
   void iterate(std::int64_t now_ns);
@@ -71,8 +73,7 @@ class PlannerLoop {
 
   const DaemonConfig& config_;
   PlannerPorts ports_;
-  mppi::MppiPlanner planner_;
-  SampleBudget sample_budget_;
+  std::unique_ptr<JointPlanner> planner_;
   mppi::ClearanceProbe probe_;
   mppi::ContactGuard guard_;
   std::vector<double> brake_a_max_rad_s2_;  ///< the rollouts' acceleration limits

@@ -33,3 +33,11 @@ cosmik_add_test(cosmikd_trust_boundary_test SERIAL
   LIBS cosmik_lcmtypes cosmik_test_child_process cosmik_test_operator_key cosmik_test_private_netns cosmik_test_steal_recorder nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(cosmikd_trust_boundary_test PRIVATE COSMIK_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
 add_dependencies(cosmikd_trust_boundary_test cosmikd cosmik-simarm cosmik-human cosmik-cli)
+
+# cosmik-viz beside the stack in a private network namespace; the page checked in headless chromium.
+cosmik_add_test(viewer_netns_test SERIAL
+  SOURCES viewer_netns_test.cpp cosmikd_stack.cpp
+  LIBS cosmik_daemon cosmik_lcmtypes cosmik_test_child_process cosmik_test_operator_key cosmik_test_private_netns cosmik_test_steal_recorder nlohmann_json::nlohmann_json Threads::Threads)
+target_compile_definitions(viewer_netns_test PRIVATE COSMIK_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+  COSMIK_VIZ_NODE_MODULES="${COSMIK_VIZ_NODE_MODULES}" COSMIK_VIEWER_DEFAULT_OUT="${CMAKE_BINARY_DIR}/viewer-check")
+add_dependencies(viewer_netns_test cosmikd cosmik-simarm cosmik-human cosmik-viz)

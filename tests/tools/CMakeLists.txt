@@ -4,6 +4,7 @@ cosmik_add_test(bench_test
 add_subdirectory(simarm)
 add_subdirectory(human)
 add_subdirectory(cli)
+add_subdirectory(viz)
 
 # cosmik-bench --sweep and --planner-only as a process (the sweep's plot needs python3-matplotlib).
 # Not SERIAL: it asserts no timing, and the timing-sensitive tests (SERIAL) run alone anyway.

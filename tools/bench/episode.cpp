@@ -1,5 +1,6 @@
 #include "tools/bench/episode.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -10,6 +11,7 @@
 #include <stdexcept>
 
 #include "daemon/inputs/human_feed.hpp"
+#include "daemon/planner_loop/mppi_joint_planner.hpp"
 #include "daemon/planner_loop/planner_loop.hpp"
 #include "daemon/torque_loop/torque_loop.hpp"
 #include "drivers/sim/sim_arm_io.hpp"
@@ -120,6 +122,18 @@ EpisodeResult runEpisode(const Scenario& scenario, const EpisodeOptions& options
   const auto wall_start = Clock::now();
   daemon::DaemonConfig config = options.daemon;  // the planner loop keeps a reference to it
   if (options.fixed_latency_s) config.sample_budget.min_samples = config.planner.samples;
+  if (options.gbmpc) {
+    // The torque loop takes a planner silent for heartbeat_timeout (100 ms) for a lost one, and
+    // a plan older than max_plan_age (250 ms) for a stale one, and stops the arm. GB-MPC's solves
+    // take longer, and a plan is followed until the next one is out, up to two solves later: the
+    // watchdogs wait for two of the longest solves (a cold one overruns its cap by Ipopt's set-up)
+    // plus a planning period each instead. MPPI keeps the daemon's settings.
+    const auto longest_ns = std::chrono::nanoseconds(
+        std::llround(2.0 * (options.gbmpc->max_solve_time_s + config.planner.dt_s) * 1e9));
+    config.torque_loop.heartbeat_timeout = std::max(config.torque_loop.heartbeat_timeout, longest_ns);
+    if (config.torque_loop.max_plan_age.count() > 0)
+      config.torque_loop.max_plan_age = std::max(config.torque_loop.max_plan_age, longest_ns);
+  }
   const model::RobotDescription& robot = config.robot;
   const std::int64_t period_ns = config.torque_loop.period.count();
   const auto plan_period_ns = static_cast<std::int64_t>(std::llround(config.planner.dt_s * 1e9));
@@ -140,7 +154,17 @@ EpisodeResult runEpisode(const Scenario& scenario, const EpisodeOptions& options
   auto reports = std::make_unique<rt::TripleBuffer<daemon::PlanReport>>();
   auto telemetry = std::make_unique<daemon::TelemetryRing>();
   daemon::TorqueLoop loop(robot, config.gains, config.torque_loop, {arm, *loop_end, humans->to_torque_loop, *telemetry});
-  daemon::PlannerLoop planner(config, {*planner_end, humans->to_planner, *scenes, *goals, *reports});
+  std::unique_ptr<daemon::JointPlanner> joint_planner;
+  const GbmpcJointPlanner* gbmpc = nullptr;
+  if (options.gbmpc) {
+    auto g = std::make_unique<GbmpcJointPlanner>(config, *options.gbmpc);
+    gbmpc = g.get();
+    joint_planner = std::move(g);
+  } else {
+    joint_planner = std::make_unique<daemon::MppiJointPlanner>(config);
+  }
+  daemon::PlannerLoop planner(config, {*planner_end, humans->to_planner, *scenes, *goals, *reports},
+                              std::move(joint_planner));
   EstimatorFeed estimator(scenario, options.estimator, kT0Ns);
   mppi::ClearanceProbe probe(robot);
   TrajectoryCsv csv(options.trajectory_csv, robot.model.dof());
@@ -236,6 +260,7 @@ EpisodeResult runEpisode(const Scenario& scenario, const EpisodeOptions& options
   r.torque_clamps = static_cast<int>(plant.clampCount());
   const daemon::LoopCounters& counters = loop.lastSample().counters;
   r.loop_stops = counters.stale_plans + counters.heartbeat_losses;
+  if (gbmpc != nullptr) r.gbmpc = gbmpc->tally();
   r.wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
   return r;
 }

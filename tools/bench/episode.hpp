@@ -12,7 +12,9 @@
 
 #include "daemon/config/daemon_config.hpp"
 #include "drivers/sim/mujoco_arm.hpp"
+#include "planner/gbmpc/gbmpc_options.hpp"
 #include "tools/bench/estimator_feed.hpp"
+#include "tools/bench/gbmpc_joint_planner.hpp"
 #include "tools/bench/scenario.hpp"
 
 namespace cosmik::bench {
@@ -28,6 +30,9 @@ struct EpisodeOptions {
   /// then reproducible, on a loaded machine and at any thread count. [s]
   std::optional<double> fixed_latency_s;
   EstimatorModel estimator;
+  /// When set, the planner loop plans with GB-MPC (Ipopt, these options) instead of MPPI; the
+  /// problem's costs, limits and horizon are still daemon.planner's.
+  std::optional<gbmpc::GbmpcOptions> gbmpc;
   /// Where to write the plant-rate CSV (empty: none).
   std::string trajectory_csv;
 };
@@ -51,6 +56,7 @@ struct EpisodeResult {
   std::uint64_t speed_scaled_cycles = 0;  ///< torque-loop cycles slowed by speed and separation monitoring
   std::uint64_t loop_stops = 0;     ///< torque loop stops on stale plans or a lost planner heartbeat
   std::vector<double> plan_ms;      ///< wall time of every planning iteration that planned. [ms]
+  GbmpcTally gbmpc;                 ///< how GB-MPC's solves ended (EpisodeOptions::gbmpc only)
 };
 
 /// Runs `scenario` once. The plant loads the daemon's robot URDF.

@@ -23,6 +23,8 @@
 #include "tools/bench/scenario.hpp"
 #include "tools/bench/straight_line.hpp"
 #include "tools/bench/sweep.hpp"
+#include "tools/bench/trajectory_html.hpp"
+#include "tools/viz/web_root.hpp"
 
 namespace fs = std::filesystem;
 using namespace cosmik;
@@ -41,6 +43,7 @@ struct Options {
   std::uint64_t seed = 1;
   std::string json_out;
   std::string trajectory_dir;
+  bool html = false;  ///< with trajectory_dir: a self-contained HTML replay per trial
   std::string robot_yaml;
   std::string daemon_config;          ///< empty: the shipped daemon/cosmikd_sim.yaml
   bool planner_only = false;
@@ -73,11 +76,29 @@ mppi::MppiConfig configFor(const bench::Scenario& s, const Options& o, const mpp
   return c;
 }
 
+/// The MPPI scorings of --method (planner-only timing and the sweep time MPPI alone).
 std::vector<mppi::Scoring> methods(const std::string& m) {
   if (m == "cosmik") return {mppi::Scoring::kCat};
   if (m == "vanilla") return {mppi::Scoring::kVanilla};
   if (m == "both") return {mppi::Scoring::kCat, mppi::Scoring::kVanilla};
-  throw std::invalid_argument("--method: must be cosmik, vanilla or both, got '" + m + "'");
+  if (m == "gbmpc" || m == "all")
+    throw std::invalid_argument("--method " + m + ": GB-MPC runs in the closed loop only (not --planner-only or --sweep)");
+  throw std::invalid_argument("--method: must be cosmik, vanilla, both, gbmpc or all, got '" + m + "'");
+}
+
+/// A method of the closed loop: MPPI with a scoring, or GB-MPC on the same planner settings.
+struct Method {
+  mppi::Scoring scoring = mppi::Scoring::kCat;
+  bool gbmpc = false;
+  [[nodiscard]] std::string name() const { return gbmpc ? "gbmpc" : mppi::toString(scoring); }
+};
+
+std::vector<Method> closedLoopMethods(const std::string& m) {
+  if (m == "gbmpc") return {{mppi::Scoring::kCat, true}};
+  if (m == "all") return {{mppi::Scoring::kCat}, {mppi::Scoring::kVanilla}, {mppi::Scoring::kCat, true}};
+  std::vector<Method> out;
+  for (const mppi::Scoring s : methods(m)) out.push_back({s});
+  return out;
 }
 
 void writeSceneJson(const bench::Scenario& s, const model::RobotDescription& robot, double episode_s,
@@ -219,6 +240,23 @@ int runSweep(const Options& o, const daemon::DaemonConfig& daemon) {
   return 0;
 }
 
+/// The trial's trajectory CSV as a self-contained replay beside it (tools/bench/trajectory_html.hpp).
+void writeHtml(const bench::Scenario& s, const bench::EpisodeOptions& eo, const std::string& method, std::uint64_t seed,
+               const bench::EpisodeResult& r) {
+  bench::TrajectoryHtml html;
+  html.csv_path = eo.trajectory_csv;
+  html.html_path = fs::path(eo.trajectory_csv).replace_extension(".html").string();
+  char title[256];
+  std::snprintf(title, sizeof title, "%s %s seed %llu: %s, min clearance %.1f cm, final distance %.1f cm", s.name.c_str(),
+                method.c_str(), static_cast<unsigned long long>(seed),
+                r.success ? "success" : (r.collided || r.self_collided ? "COLLIDED" : "missed"), r.min_dist_cm,
+                r.dist_to_target_cm);
+  html.title = title;
+  html.web_root = viz::defaultWebRoot();
+  bench::writeTrajectoryHtml(s, eo.daemon, html);
+  std::fprintf(stderr, "  replay: %s\n", html.html_path.c_str());
+}
+
 int runClosedLoop(const Options& o, const daemon::DaemonConfig& daemon) {
   const model::RobotDescription& robot = daemon.robot;
   std::vector<std::string> names = o.scenarios;
@@ -232,17 +270,18 @@ int runClosedLoop(const Options& o, const daemon::DaemonConfig& daemon) {
     if (!o.quiet)
       std::fprintf(stderr, "[%s] %s\n  straight-line clearance: joint space %.1f cm, Cartesian %.1f cm\n", s.name.c_str(),
                    s.description.c_str(), sl.joint_space_m * 100, sl.cartesian_m * 100);
-    for (const mppi::Scoring scoring : methods(o.method)) {
+    for (const Method& method : closedLoopMethods(o.method)) {
       bench::RunRecord run;
       run.scenario = s.name;
-      run.method = mppi::toString(scoring);
+      run.method = method.name();
       run.expect_infeasible = s.expect_infeasible;
       run.straight_line = sl;
       for (int k = 0; k < o.trials; ++k) {
         const std::uint64_t seed = o.seed + static_cast<std::uint64_t>(k);
         bench::EpisodeOptions eo;
         eo.daemon = daemon;
-        eo.daemon.planner = configFor(s, o, daemon.planner, scoring, seed);
+        eo.daemon.planner = configFor(s, o, daemon.planner, method.scoring, seed);
+        if (method.gbmpc) eo.gbmpc = run.gbmpc = gbmpc::GbmpcOptions{};
         if (o.prediction == "off") eo.daemon.human.prediction.lookahead_s = 0.0;
         run.config = eo.daemon.planner;
         if (o.latency_ms >= 0.0) eo.fixed_latency_s = o.latency_ms * 1e-3;
@@ -254,6 +293,7 @@ int runClosedLoop(const Options& o, const daemon::DaemonConfig& daemon) {
           writeSceneJson(s, robot, s.episode_s, eo.daemon.planner.dt_s, fs::path(o.trajectory_dir) / (stem + "_scene.json"));
         }
         const bench::EpisodeResult r = bench::runEpisode(s, eo);
+        if (o.html) writeHtml(s, eo, run.method, seed, r);
         if (!o.quiet)
           std::fprintf(stderr, "  %-7s seed %-3llu %s  dist %.2f cm  rot %.3f rad  min clearance %.2f cm  %.2f s sim  plan p50 %.2f ms%s%s\n",
                        run.method.c_str(), static_cast<unsigned long long>(seed),
@@ -284,12 +324,15 @@ int main(int argc, char** argv) {
   app.add_option("--scenario", o.scenarios,
                  "Shipped scenario name, a scenario YAML path, or 'all' (repeatable; default s1_free, with --sweep" +
                      sweep_scenarios + ")");
-  app.add_option("--method", o.method, "cosmik | vanilla | both")->capture_default_str();
+  app.add_option("--method", o.method, "cosmik | vanilla | both | gbmpc | all (all: cosmik, vanilla, gbmpc)")->capture_default_str();
   app.add_option("--trials", o.trials, "Trials per scenario and method (seeds seed..seed+N-1)")
       ->check(CLI::Range(1, 100000))->capture_default_str();
   app.add_option("--seed", o.seed, "First seed")->capture_default_str();
   app.add_option("--json", o.json_out, "Write the results as JSON to this file");
-  app.add_option("--trajectory", o.trajectory_dir, "Write per-trial CSV (plant rate) and resolved scene JSON here");
+  auto* trajectory =
+      app.add_option("--trajectory", o.trajectory_dir, "Write per-trial CSV (plant rate) and resolved scene JSON here");
+  app.add_flag("--html", o.html, "With --trajectory: per trial also NAME_METHOD_seedS.html, a self-contained 3D replay")
+      ->needs(trajectory);
   app.add_option("--config", o.daemon_config,
                  "cosmikd config whose control path runs (robot, torque loop, gains, planner, human and goal "
                  "policies; default: the shipped daemon/cosmikd_sim.yaml)");

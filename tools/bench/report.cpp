@@ -23,6 +23,32 @@ double mean(const std::vector<double>& v) {
 
 nlohmann::json finiteOrNull(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
 
+nlohmann::json toJson(const GbmpcTally& t) {
+  return {{"solves", t.solves},
+          {"converged", t.converged},
+          {"iteration_limit", t.iteration_limit},
+          {"time_limit", t.time_limit},
+          {"infeasible", t.infeasible},
+          {"failed", t.failed},
+          {"iterations_mean", t.solves > 0 ? static_cast<double>(t.iterations) / t.solves : 0.0}};
+}
+
+/// The solves of all trials of a GB-MPC row.
+GbmpcTally total(const RunRecord& run) {
+  GbmpcTally sum;
+  for (const EpisodeResult& t : run.trials) {
+    const GbmpcTally& g = t.gbmpc;
+    sum.solves += g.solves;
+    sum.converged += g.converged;
+    sum.iteration_limit += g.iteration_limit;
+    sum.time_limit += g.time_limit;
+    sum.infeasible += g.infeasible;
+    sum.failed += g.failed;
+    sum.iterations += g.iterations;
+  }
+  return sum;
+}
+
 struct Aggregate {
   double success_rate = 0, dist_cm = 0, min_dist_mean_cm = 0, min_dist_worst_cm = 0, smoothness = 0, episode_s = 0;
   int collisions = 0;
@@ -131,29 +157,43 @@ nlohmann::json toJson(const RunRecord& run) {
                       {"contact_brakes", t.contact_brakes},
                       {"speed_scaled_cycles", t.speed_scaled_cycles},
                       {"loop_stops", t.loop_stops}});
+    if (run.gbmpc) trials.back()["gbmpc_solves"] = toJson(t.gbmpc);
   }
   const Aggregate a = aggregate(run);
-  return {{"scenario", run.scenario},
-          {"method", run.method},
-          {"expect_infeasible", run.expect_infeasible},
-          {"config", toJson(run.config)},
-          {"straight_line",
-           {{"joint_space_clearance_cm", finiteOrNull(run.straight_line.joint_space_m * 100.0)},
-            {"cartesian_clearance_cm", finiteOrNull(run.straight_line.cartesian_m * 100.0)},
-            {"cartesian_complete", run.straight_line.cartesian_complete}}},
-          {"trials", trials},
-          {"aggregate",
-           {{"trials", run.trials.size()},
-            {"success", a.success_rate},
-            {"dist_to_target_cm", a.dist_cm},
-            {"min_dist_cm", finiteOrNull(a.min_dist_mean_cm)},
-            {"min_dist_worst_cm", finiteOrNull(a.min_dist_worst_cm)},
-            {"collided", a.collisions},
-            {"smoothness", a.smoothness},
-            {"plan_ms_mean", a.plan_ms.mean},
-            {"plan_ms_p50", a.plan_ms.p50},
-            {"plan_ms_p99", a.plan_ms.p99},
-            {"episode_s", a.episode_s}}}};
+  nlohmann::json j = {{"scenario", run.scenario},
+                      {"method", run.method},
+                      {"expect_infeasible", run.expect_infeasible},
+                      {"config", toJson(run.config)},
+                      {"straight_line",
+                       {{"joint_space_clearance_cm", finiteOrNull(run.straight_line.joint_space_m * 100.0)},
+                        {"cartesian_clearance_cm", finiteOrNull(run.straight_line.cartesian_m * 100.0)},
+                        {"cartesian_complete", run.straight_line.cartesian_complete}}},
+                      {"trials", trials},
+                      {"aggregate",
+                       {{"trials", run.trials.size()},
+                        {"success", a.success_rate},
+                        {"dist_to_target_cm", a.dist_cm},
+                        {"min_dist_cm", finiteOrNull(a.min_dist_mean_cm)},
+                        {"min_dist_worst_cm", finiteOrNull(a.min_dist_worst_cm)},
+                        {"collided", a.collisions},
+                        {"smoothness", a.smoothness},
+                        {"plan_ms_mean", a.plan_ms.mean},
+                        {"plan_ms_p50", a.plan_ms.p50},
+                        {"plan_ms_p99", a.plan_ms.p99},
+                        {"episode_s", a.episode_s}}}};
+  if (run.gbmpc) {
+    const gbmpc::GbmpcOptions& g = *run.gbmpc;
+    j["gbmpc"] = {{"max_iterations", g.max_iterations},
+                  {"max_solve_time_s", g.max_solve_time_s},
+                  {"tolerance", g.tolerance},
+                  {"constraint_tolerance", g.constraint_tolerance},
+                  {"control_rate_weight", g.control_rate_weight},
+                  {"compensate_latency", g.compensate_latency},
+                  {"solves", toJson(total(run))}};
+    j["aggregate"]["plan_ms_p90"] = a.plan_ms.p90;
+    j["aggregate"]["plan_ms_max"] = a.plan_ms.max;
+  }
+  return j;
 }
 
 std::string formatTable(const std::vector<RunRecord>& runs) {
@@ -167,6 +207,19 @@ std::string formatTable(const std::vector<RunRecord>& runs) {
     std::snprintf(line, sizeof line, "%-22s %-8s %7.2f %5d/%-3zu %12.2f %12.2f %7.2f %11.1f %8.2f %8.2f\n",
                   r.scenario.c_str(), r.method.c_str(), a.success_rate, a.collisions, r.trials.size(), a.dist_cm,
                   a.min_dist_mean_cm, a.min_dist_worst_cm, a.smoothness, a.plan_ms.p50, a.plan_ms.p99);
+    os << line;
+  }
+  for (const auto& r : runs) {
+    if (!r.gbmpc) continue;
+    const GbmpcTally t = total(r);
+    const Aggregate a = aggregate(r);
+    const double n = std::max(1, t.solves);
+    std::snprintf(line, sizeof line,
+                  "gbmpc %s: %d solves, %.0f %% converged, %.0f %% iteration limit, %.0f %% time limit, %.0f %% "
+                  "infeasible or failed, %.1f iterations per solve; plan p90 %.1f ms, max %.1f ms\n",
+                  r.scenario.c_str(), t.solves, 100.0 * t.converged / n, 100.0 * t.iteration_limit / n,
+                  100.0 * t.time_limit / n, 100.0 * (t.infeasible + t.failed) / n,
+                  static_cast<double>(t.iterations) / n, a.plan_ms.p90, a.plan_ms.max);
     os << line;
   }
   os << "success: every goal within tolerance (2.5 cm, 0.1 rad) at the end, no collision; min_dist: mean over\n"

@@ -1,10 +1,12 @@
 #pragma once
 // Aggregation of episodes into the Table-I metrics, the JSON record and the printed table.
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "planner/gbmpc/gbmpc_options.hpp"
 #include "planner/mppi/mppi_config.hpp"
 #include "tools/bench/episode.hpp"
 #include "tools/bench/straight_line.hpp"
@@ -24,7 +26,8 @@ struct RunRecord {
   std::vector<std::uint64_t> seeds;
   std::vector<EpisodeResult> trials;
   StraightLineClearance straight_line;
-  mppi::MppiConfig config;
+  mppi::MppiConfig config;                 ///< the planner settings (GB-MPC: its costs, limits, horizon)
+  std::optional<gbmpc::GbmpcOptions> gbmpc;  ///< set for GB-MPC rows: its solver settings
 };
 
 nlohmann::json toJson(const mppi::MppiConfig& c);
