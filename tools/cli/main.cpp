@@ -1,9 +1,7 @@
 // cosmik-cli: operator commands to cosmikd over LCM (goals, mode commands) and its status.
 #include <unistd.h>
 
-#include <atomic>
 #include <chrono>
-#include <csignal>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -16,6 +14,8 @@
 #include "tools/cli/cli_messages.hpp"
 #include "tools/cli/goal_waiter.hpp"
 #include "tools/cli/status_view.hpp"
+#include "tools/common/stop_signal.hpp"
+#include "tools/common/wall_clock.hpp"
 
 namespace {
 
@@ -27,22 +27,6 @@ constexpr const char* kCommandChannel = "COSMIK_COMMAND";
 constexpr const char* kStatusChannel = "COSMIK_STATUS";
 constexpr const char* kRobotStateChannel = "COSMIK_ROBOT_STATE";
 constexpr const char* kPlanChannel = "COSMIK_PLAN";
-
-std::atomic<bool> g_stop{false};
-extern "C" void onSignal(int) { g_stop.store(true); }
-
-void installSignalHandlers() {
-  struct sigaction sa {};
-  sa.sa_handler = onSignal;
-  sigemptyset(&sa.sa_mask);
-  sigaction(SIGTERM, &sa, nullptr);
-  sigaction(SIGINT, &sa, nullptr);
-}
-
-std::int64_t wallClockUs() {
-  return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch())
-      .count();
-}
 
 /// Received messages, decoded only after the wire check; rejected datagrams are counted.
 struct Inbox {
@@ -100,7 +84,7 @@ int publishGoal(const std::string& url, const std::string& key_file, goal_t goal
 int publishCommand(const std::string& url, const std::string& key_file, const std::string& name) {
   const std::optional<std::int8_t> command = cli::commandFromName(name);
   if (!command) throw std::invalid_argument("command: unknown '" + name + "'");
-  command_t msg = cli::makeCommand(*command, wallClockUs());
+  command_t msg = cli::makeCommand(*command, tools::wallClockUs());
   publishSigned(url, key_file, msg, kCommandChannel);
   std::printf("published command_t %s as %s (counter %lld) on %s\n", name.c_str(), msg.auth.client.c_str(),
               static_cast<long long>(msg.auth.counter), kCommandChannel);
@@ -113,11 +97,11 @@ int showStatus(const std::string& url, bool follow, bool once, double timeout_s)
   lcm.subscribe(kStatusChannel, &Inbox::onStatus, &inbox);
   lcm.subscribe(kRobotStateChannel, &Inbox::onRobotState, &inbox);
   lcm.subscribe(kPlanChannel, &Inbox::onPlan, &inbox);
-  installSignalHandlers();
+  tools::installStopSignalHandlers();
   const bool tty = isatty(STDOUT_FILENO) == 1;
   const auto start = Clock::now();
   auto next_draw = start + std::chrono::seconds(1);
-  while (!g_stop.load()) {
+  while (!tools::stopRequested()) {
     lcm.handleTimeout(100);
     if (once && inbox.view.hasStatus()) {
       std::fputs(inbox.view.block().c_str(), stdout);
@@ -145,16 +129,16 @@ int waitGoal(const std::string& url, std::int64_t goal_id, double timeout_s) {
   Inbox inbox;
   inbox.waiter.emplace(goal_id);
   lcm.subscribe(kStatusChannel, &Inbox::onStatus, &inbox);
-  installSignalHandlers();
+  tools::installStopSignalHandlers();
   const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));
-  while (!g_stop.load() && inbox.waiter->outcome() == cli::GoalOutcome::kPending && Clock::now() < deadline)
+  while (!tools::stopRequested() && inbox.waiter->outcome() == cli::GoalOutcome::kPending && Clock::now() < deadline)
     lcm.handleTimeout(100);
   const cli::GoalOutcome outcome = inbox.waiter->outcome();
   if (outcome == cli::GoalOutcome::kReached) {
     std::printf("%s\n", inbox.waiter->explanation().c_str());
     return 0;
   }
-  const char* why = outcome == cli::GoalOutcome::kAbandoned ? "" : g_stop.load() ? "interrupted: " : "timeout: ";
+  const char* why = outcome == cli::GoalOutcome::kAbandoned ? "" : tools::stopRequested() ? "interrupted: " : "timeout: ";
   std::fprintf(stderr, "cosmik-cli: %s%s\n", why, inbox.waiter->explanation().c_str());
   return 1;
 }
@@ -208,17 +192,17 @@ int main(int argc, char** argv) {
 
   CLI11_PARSE(app, argc, argv);
   try {
-    const std::int64_t id = goal_id >= 0 ? goal_id : wallClockUs() / 1000;
+    const std::int64_t id = goal_id >= 0 ? goal_id : tools::wallClockUs() / 1000;
     if (pose->parsed()) {
       for (std::size_t i = 0; i < 3; ++i) pose_args.p_world_ee_m[i] = xyz[i];
       if (quat.size() == 4)
         for (std::size_t i = 0; i < 4; ++i) pose_args.quat_world_ee_wxyz[i] = quat[i];
       pose_args.goal_id = id;
-      return publishGoal(url, key_file, cli::makePoseGoal(pose_args, wallClockUs()));
+      return publishGoal(url, key_file, cli::makePoseGoal(pose_args, tools::wallClockUs()));
     }
     if (joints->parsed()) {
       joint_args.goal_id = id;
-      return publishGoal(url, key_file, cli::makeJointGoal(joint_args, wallClockUs()));
+      return publishGoal(url, key_file, cli::makeJointGoal(joint_args, tools::wallClockUs()));
     }
     if (command->parsed()) return publishCommand(url, key_file, command_name);
     if (status->parsed()) return showStatus(url, follow, once, status_timeout_s);

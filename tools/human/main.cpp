@@ -1,7 +1,5 @@
 // cosmik-human: scripted human motion over LCM, as a markerless pose estimator would publish it.
-#include <atomic>
-#include <chrono>
-#include <csignal>
+#include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -10,19 +8,9 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include "tools/human/frame_source.hpp"
+#include "tools/common/stop_signal.hpp"
+#include "tools/common/wall_clock.hpp"
 #include "tools/human/publisher.hpp"
-
-namespace {
-
-std::atomic<bool> g_stop{false};
-
-extern "C" void onSignal(int) { g_stop.store(true); }
-
-std::int64_t wallClockUs() {
-  return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   using namespace cosmik::human;
@@ -65,7 +53,7 @@ int main(int argc, char** argv) {
 
   try {
     // utime is the capture time on the wall clock, as an estimator stamps its images.
-    const std::int64_t origin_us = wallClockUs() + std::llround(publish.start_delay_s * 1e6);
+    const std::int64_t origin_us = cosmik::tools::wallClockUs() + std::llround(publish.start_delay_s * 1e6);
     std::unique_ptr<FrameSource> source;
     if (script[0] == "replay") {
       if (script.size() != 2) throw std::invalid_argument("--script replay needs a FILE");
@@ -80,12 +68,8 @@ int main(int argc, char** argv) {
     lcm::LCM lcm(lcm_url);
     if (!lcm.good()) throw std::runtime_error("LCM could not open " + lcm_url);
 
-    struct sigaction sa {};
-    sa.sa_handler = onSignal;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGTERM, &sa, nullptr);
-    sigaction(SIGINT, &sa, nullptr);
-    const PublishSummary summary = runPublisher(*source, lcm, publish, g_stop);
+    cosmik::tools::installStopSignalHandlers();
+    const PublishSummary summary = runPublisher(*source, lcm, publish, cosmik::tools::stopFlag());
     std::fprintf(stderr, "%s\n", summary.text().c_str());
     return summary.failed == 0 ? 0 : 1;
   } catch (const std::exception& e) {

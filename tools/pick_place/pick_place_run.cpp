@@ -12,13 +12,10 @@
 #include "lcmtypes/wire_check.hpp"
 #include "planner/geometry/segment_distance.hpp"
 #include "planner/model/kinematics.hpp"
+#include "tools/common/wall_clock.hpp"
 
 namespace cosmik::pick_place {
 namespace {
-
-std::int64_t wallUs() {
-  return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
 
 double percentile(std::vector<double> v, double fraction) {
   if (v.empty()) return 0.0;
@@ -128,7 +125,7 @@ void PickPlaceRun::onTruth(const lcm::ReceiveBuffer* rbuf, const std::string&) {
 
 void PickPlaceRun::sendGoal(const PickPlaceGoal& g, std::int64_t id) {
   goal_t m;
-  m.utime = wallUs();
+  m.utime = tools::wallClockUs();
   m.goal_id = id;
   m.type = goal_t::TYPE_EE_POSE;
   m.frame_id = "world";
@@ -153,7 +150,7 @@ void PickPlaceRun::pump(double seconds) {
 RunSummary PickPlaceRun::run(const std::vector<PickPlaceGoal>& goals, const std::atomic<bool>& stop) {
   RunSummary s;
   s.goals_total = static_cast<int>(goals.size());
-  t0_us_ = wallUs();
+  t0_us_ = tools::wallClockUs();
   if (!options_.timeline_csv.empty()) {
     csv_ = std::fopen(options_.timeline_csv.c_str(), "w");
     if (csv_ == nullptr) throw std::runtime_error("cannot write " + options_.timeline_csv);
@@ -161,7 +158,7 @@ RunSummary PickPlaceRun::run(const std::vector<PickPlaceGoal>& goals, const std:
                  "t_s,clearance_m,tcp_speed_m_s,joint_speed_rad_s,goal_index,mode,human_age_s,plans_refused,plan_min_clearance_m,"
                  "plan_terminated,tcp_person_m,speed_scale,separation_m,protective_separation_m\n");
   }
-  const auto elapsed = [&] { return static_cast<double>(wallUs() - t0_us_) * 1e-6; };
+  const auto elapsed = [&] { return static_cast<double>(tools::wallClockUs() - t0_us_) * 1e-6; };
   const auto give_up_ready = elapsed() + options_.ready_timeout_s;
   while (!(status_ && status_->phase == status_t::PHASE_RUNNING) && elapsed() < give_up_ready && !stop) pump(0.05);
   if (!(status_ && status_->phase == status_t::PHASE_RUNNING)) s.failure = "cosmikd did not report PHASE_RUNNING";
