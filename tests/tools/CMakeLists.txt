@@ -13,3 +13,10 @@ cosmik_add_test(bench_sweep_test
   LIBS cosmik_test_child_process nlohmann_json::nlohmann_json)
 target_compile_definitions(bench_sweep_test PRIVATE COSMIK_BENCH_BIN="$<TARGET_FILE:cosmik-bench>")
 add_dependencies(bench_sweep_test cosmik-bench)
+
+# cosmik-bench --report as a process (its figures need python3-matplotlib).
+cosmik_add_test(bench_report_test
+  SOURCES bench_report_test.cpp
+  LIBS cosmik_test_child_process nlohmann_json::nlohmann_json)
+target_compile_definitions(bench_report_test PRIVATE COSMIK_BENCH_BIN="$<TARGET_FILE:cosmik-bench>")
+add_dependencies(bench_report_test cosmik-bench)

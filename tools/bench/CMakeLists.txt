@@ -3,6 +3,7 @@ add_library(cosmik_bench_lib STATIC
   estimator_feed.cpp
   gbmpc_joint_planner.cpp
   inverse_kinematics.cpp
+  paper_report.cpp
   planner_timing.cpp
   report.cpp
   scenario.cpp

@@ -23,6 +23,7 @@
 #include "tools/bench/scenario.hpp"
 #include "tools/bench/straight_line.hpp"
 #include "tools/bench/sweep.hpp"
+#include "tools/bench/paper_report.hpp"
 #include "tools/bench/trajectory_html.hpp"
 #include "tools/viz/web_root.hpp"
 
@@ -44,6 +45,7 @@ struct Options {
   std::string json_out;
   std::string trajectory_dir;
   bool html = false;  ///< with trajectory_dir: a self-contained HTML replay per trial
+  std::string report_dir;  ///< Table I in the paper's layout and its figures (tools/bench/paper_report.hpp)
   std::string robot_yaml;
   std::string daemon_config;          ///< empty: the shipped daemon/cosmikd_sim.yaml
   bool planner_only = false;
@@ -190,12 +192,12 @@ int runPlannerOnly(const Options& o, const daemon::DaemonConfig& daemon) {
   return 0;
 }
 
-/// Runs tools/plot_sweep.py JSON PNG; returns its exit status (127: no interpreter).
-int plotSweep(const fs::path& json, const fs::path& png) {
+/// Runs the plotting script tools/SCRIPT IN OUT; returns its exit status (127: no interpreter).
+int runPlotScript(const char* script_name, const fs::path& in, const fs::path& out) {
   // Debian's interpreter first: python3-matplotlib lives there, not in a user's virtualenv.
   const std::string python = ::access("/usr/bin/python3", X_OK) == 0 ? "/usr/bin/python3" : "python3";
-  const std::string script = model::dataPath("tools/plot_sweep.py");
-  std::vector<std::string> args{python, script, json.string(), png.string()};
+  const std::string script = model::dataPath(std::string("tools/") + script_name);
+  std::vector<std::string> args{python, script, in.string(), out.string()};
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -228,7 +230,7 @@ int runSweep(const Options& o, const daemon::DaemonConfig& daemon) {
   const fs::path dir(o.sweep_out);
   std::ofstream(dir / "sweep.json") << json;
   std::ofstream(dir / "sweep.txt") << table;
-  if (const int rc = plotSweep(dir / "sweep.json", dir / "sweep.png"); rc != 0) {
+  if (const int rc = runPlotScript("plot_sweep.py", dir / "sweep.json", dir / "sweep.png"); rc != 0) {
     std::fprintf(stderr,
                  "cosmik-bench: plotting failed (exit %d; is python3-matplotlib installed?); the results are in %s, "
                  "plot them with tools/plot_sweep.py %s %s\n",
@@ -257,13 +259,35 @@ void writeHtml(const bench::Scenario& s, const bench::EpisodeOptions& eo, const 
   std::fprintf(stderr, "  replay: %s\n", html.html_path.c_str());
 }
 
+/// --report DIR: the table in the paper's layout (markdown, LaTeX), every run's JSON record, and
+/// the figures (tools/plot_report.py). Returns the exit code: 3 when plotting failed.
+int writeReport(const std::vector<bench::RunRecord>& runs, const nlohmann::json& records, const fs::path& dir) {
+  fs::create_directories(dir);
+  std::ofstream(dir / "table1.md") << bench::paperTableMarkdown(runs);
+  std::ofstream(dir / "table1.tex") << bench::paperTableLatex(runs);
+  std::ofstream(dir / "runs.json") << records.dump(2) << '\n';
+  std::ofstream(dir / "figures.json") << bench::reportFigureData(runs).dump() << '\n';
+  if (const int rc = runPlotScript("plot_report.py", dir / "figures.json", dir); rc != 0) {
+    std::fprintf(stderr,
+                 "cosmik-bench: plotting failed (exit %d; is python3-matplotlib installed?); the tables are in %s, "
+                 "plot them with tools/plot_report.py %s %s\n",
+                 rc, dir.c_str(), (dir / "figures.json").c_str(), dir.c_str());
+    return 3;
+  }
+  std::printf("report: %s (table1.md, table1.tex, runs.json, distance_*.png, planning_time_cdf.png)\n", dir.c_str());
+  return 0;
+}
+
 int runClosedLoop(const Options& o, const daemon::DaemonConfig& daemon) {
   const model::RobotDescription& robot = daemon.robot;
   std::vector<std::string> names = o.scenarios;
   if (names.size() == 1 && names.front() == "all") names = bench::shippedScenarioNames();
   std::vector<bench::RunRecord> runs;
   nlohmann::json all = nlohmann::json::array();
-  if (!o.trajectory_dir.empty()) fs::create_directories(o.trajectory_dir);
+  // The report's figures are drawn from the trials' trajectories.
+  const std::string trajectory_dir =
+      o.trajectory_dir.empty() && !o.report_dir.empty() ? (fs::path(o.report_dir) / "trajectories").string() : o.trajectory_dir;
+  if (!trajectory_dir.empty()) fs::create_directories(trajectory_dir);
   for (const auto& name : names) {
     const bench::Scenario s = bench::loadScenario(name, robot);
     const bench::StraightLineClearance sl = bench::straightLineClearance(s, robot);
@@ -287,10 +311,11 @@ int runClosedLoop(const Options& o, const daemon::DaemonConfig& daemon) {
         if (o.latency_ms >= 0.0) eo.fixed_latency_s = o.latency_ms * 1e-3;
         eo.estimator = o.estimator;
         eo.estimator.latency_s = o.estimator_latency_ms * 1e-3;
-        if (!o.trajectory_dir.empty()) {
+        if (!trajectory_dir.empty()) {
           const std::string stem = s.name + "_" + run.method + "_seed" + std::to_string(seed);
-          eo.trajectory_csv = (fs::path(o.trajectory_dir) / (stem + ".csv")).string();
-          writeSceneJson(s, robot, s.episode_s, eo.daemon.planner.dt_s, fs::path(o.trajectory_dir) / (stem + "_scene.json"));
+          eo.trajectory_csv = (fs::path(trajectory_dir) / (stem + ".csv")).string();
+          writeSceneJson(s, robot, s.episode_s, eo.daemon.planner.dt_s, fs::path(trajectory_dir) / (stem + "_scene.json"));
+          run.trajectory_csvs.push_back(eo.trajectory_csv);
         }
         const bench::EpisodeResult r = bench::runEpisode(s, eo);
         if (o.html) writeHtml(s, eo, run.method, seed, r);
@@ -311,7 +336,7 @@ int runClosedLoop(const Options& o, const daemon::DaemonConfig& daemon) {
   if (!o.json_out.empty()) {
     std::ofstream(o.json_out) << (all.size() == 1 ? all.front() : all).dump(2) << '\n';
   }
-  return 0;
+  return o.report_dir.empty() ? 0 : writeReport(runs, all, o.report_dir);
 }
 
 }  // namespace
@@ -352,6 +377,12 @@ int main(int argc, char** argv) {
                              "Planner-only scaling sweep over the scenarios x --sweep-samples x --sweep-horizons x "
                              "--sweep-threads: progress, a table with the speed-up over 1 thread, --json/--sweep-out")
                     ->excludes(planner_only, samples, horizon, threads);
+  app.add_option("--report", o.report_dir,
+                 "Closed loop: write Table I in the paper's layout beside the paper's numbers (table1.md, "
+                 "table1.tex), runs.json and the figures (distance to the obstacles over time per scenario, the CDF "
+                 "of planning time; tools/plot_report.py) into this directory; trajectories go to DIR/trajectories "
+                 "unless --trajectory says where")
+      ->excludes(planner_only, sweep);
   app.add_option("--sweep-samples", o.grid.samples, "Sweep: K values, comma-separated")
       ->delimiter(',')->check(CLI::Range(2, 100000))->needs(sweep)->capture_default_str();
   app.add_option("--sweep-horizons", o.grid.horizons, "Sweep: T values, comma-separated")

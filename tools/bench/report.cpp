@@ -49,11 +49,7 @@ GbmpcTally total(const RunRecord& run) {
   return sum;
 }
 
-struct Aggregate {
-  double success_rate = 0, dist_cm = 0, min_dist_mean_cm = 0, min_dist_worst_cm = 0, smoothness = 0, episode_s = 0;
-  int collisions = 0;
-  Percentiles plan_ms;
-};
+}  // namespace
 
 Aggregate aggregate(const RunRecord& run) {
   Aggregate a;
@@ -77,8 +73,6 @@ Aggregate aggregate(const RunRecord& run) {
   a.plan_ms = percentiles(all_ms);
   return a;
 }
-
-}  // namespace
 
 Percentiles percentiles(std::vector<double> s) {
   Percentiles p;

@@ -1,0 +1,100 @@
+// cosmik-bench --report DIR as a process: Table I in the paper's layout with the paper's numbers
+// beside ours (markdown and LaTeX), the run records, and the figures drawn from the trials.
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "tests/support/child_process.hpp"
+
+namespace cosmik::bench {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream f(p);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+class BenchReport : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() / ("cosmik_bench_report_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override {
+    if (!HasFailure()) fs::remove_all(dir_);
+  }
+  int bench(std::vector<std::string> args) {
+    args.insert(args.begin(), COSMIK_BENCH_BIN);
+    test::ChildProcess p(args, (dir_ / "bench.log").string());
+    const auto code = p.waitFor(300s);
+    log_ = p.log();
+    return code ? *code : p.stop(SIGKILL, 1s);
+  }
+  fs::path dir_;
+  std::string log_;
+};
+
+TEST_F(BenchReport, WritesThePapersTableBesideOursAndTheFigures) {
+  const fs::path out = dir_ / "report";
+  ASSERT_EQ(bench({"--scenario", "s1_free", "--scenario", "s2_capsule", "--method", "cosmik", "--trials", "1",
+                   "--latency-ms", "10", "--quiet", "--report", out.string()}),
+            0)
+      << log_;
+
+  // Our s2 clearance as runs.json records it, then as the table prints it, beside the paper's.
+  std::ifstream runs_file(out / "runs.json");
+  const nlohmann::json runs = nlohmann::json::parse(runs_file);
+  ASSERT_EQ(runs.size(), 2u);
+  EXPECT_EQ(runs[1]["scenario"], "s2_capsule");
+  char cell[64];
+  std::snprintf(cell, sizeof cell, "%.2f (10.65)", runs[1]["aggregate"]["min_dist_cm"].get<double>());
+  const std::string md = slurp(out / "table1.md");
+  EXPECT_NE(md.find("| s2_capsule | COSMIK-MPPI | 1.00 (1.00) |"), std::string::npos) << md;
+  EXPECT_NE(md.find(cell), std::string::npos) << "expected '" << cell << "' in\n" << md;
+  EXPECT_NE(md.find("| s1_free | COSMIK-MPPI |"), std::string::npos) << md;
+  EXPECT_NE(md.find("– (–)"), std::string::npos) << "s1 has no obstacle, in the paper and here:\n" << md;
+  const std::string tex = slurp(out / "table1.tex");
+  for (const char* part : {"\\begin{tabular}", "\\toprule", "s2\\_capsule & COSMIK-MPPI", "(10.65)", "\\bottomrule"})
+    EXPECT_NE(tex.find(part), std::string::npos) << part << " in\n" << tex;
+
+  // The figures: s2's distance over time (s1 has no obstacle to draw) and the planning-time CDF.
+  for (const char* png : {"distance_s2_capsule.png", "planning_time_cdf.png"}) {
+    const fs::path p = out / png;
+    ASSERT_TRUE(fs::exists(p)) << p << "\n" << log_;
+    EXPECT_GT(fs::file_size(p), 5000u) << p;
+    EXPECT_EQ(slurp(p).substr(1, 3), "PNG") << p;
+  }
+  EXPECT_FALSE(fs::exists(out / "distance_s1_free.png"));
+  std::ifstream figures_file(out / "figures.json");
+  const nlohmann::json figures = nlohmann::json::parse(figures_file);
+  ASSERT_EQ(figures.size(), 2u);
+  EXPECT_GT(figures[1]["plan_ms"].size(), 50u);
+  ASSERT_EQ(figures[1]["trajectories"].size(), 1u);
+  EXPECT_TRUE(fs::exists(figures[1]["trajectories"][0].get<std::string>()));
+}
+
+TEST_F(BenchReport, IsRefusedWithPlannerOnlyTiming) {
+  EXPECT_NE(bench({"--scenario", "s1_free", "--planner-only", "--report", (dir_ / "r").string()}), 0);
+  EXPECT_NE(log_.find("--report"), std::string::npos) << log_;
+}
+
+}  // namespace
+}  // namespace cosmik::bench
