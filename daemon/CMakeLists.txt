@@ -22,6 +22,7 @@ add_library(cosmik_daemon STATIC
   planner_loop/human_prediction.cpp
   planner_loop/mppi_joint_planner.cpp
   planner_loop/planner_loop.cpp
+  planner_loop/rollout_sampler.cpp
   planner_loop/sample_budget.cpp
   supervisor/cosmikd.cpp
   supervisor/last_pose.cpp

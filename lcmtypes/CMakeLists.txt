@@ -35,6 +35,7 @@ set(COSMIK_LCM_MESSAGES
   command_t
   robot_state_t
   plan_t
+  rollouts_t
   status_t
   black_box_cycle_t)
 

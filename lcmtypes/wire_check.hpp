@@ -16,6 +16,7 @@
 #include "cosmik/operator_auth_t.hpp"
 #include "cosmik/plan_t.hpp"
 #include "cosmik/robot_state_t.hpp"
+#include "cosmik/rollouts_t.hpp"
 #include "cosmik/scene_t.hpp"
 #include "cosmik/status_t.hpp"
 
@@ -169,6 +170,16 @@ inline WireCheck checkWire(const void* buf, int len, const plan_t*) {
   (void)(r.fingerprint(M::getHash()) && r.skip(3, 8) && r.skip(1, 1) && r.skip(1, 4) && r.skip(1, 8) &&
          r.count(M::MAX_STAGES, &stages) && r.count(M::MAX_JOINTS, &joints) &&
          r.skip(3 * std::int64_t{stages} * joints, 8) && r.skip(5 + 4 + 2, 8));
+  return r.finish();
+}
+
+inline WireCheck checkWire(const void* buf, int len, const rollouts_t*) {
+  using M = rollouts_t;
+  WireReader r(buf, len);
+  int rollouts = 0, stages = 0;
+  (void)(r.fingerprint(M::getHash()) && r.skip(3, 8) && r.count(M::MAX_ROLLOUTS, &rollouts) &&
+         r.count(M::MAX_STAGES, &stages) && r.skip(std::int64_t{rollouts} * stages * 3, 8) &&
+         r.skip(2 * std::int64_t{rollouts}, 8));
   return r.finish();
 }
 

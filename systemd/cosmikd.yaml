@@ -92,6 +92,10 @@ planner:
 lcm:
   url: "udpm://239.255.76.67:7667?ttl=0"   # ttl=0: no datagram leaves this machine
   robot_state_rate_hz: 200
+  # A handful of each planning step's rollouts (rollouts_t on channels.rollouts: the TCP paths of
+  # the highest-weight and the lowest-survival ones) for cosmik-viz, at most this often. A debug
+  # aid: 0 (off) publishes nothing and plans exactly as without it; at most 10.
+  rollouts_rate_hz: 0
   # Who may send to cosmikd. Datagrams from this host's own processes are always taken; any
   # other is refused (counted in status_t.rejected_foreign, reason in last_rejection) unless it
   # arrives on a listed interface or from a listed peer. README.md, "Security model".
@@ -107,6 +111,7 @@ lcm:
     robot_state: COSMIK_ROBOT_STATE
     plan: COSMIK_PLAN
     status: COSMIK_STATUS
+    rollouts: COSMIK_ROLLOUTS   # rollouts_t, only when rollouts_rate_hz > 0
 
 human:
   # The estimators whose frames are taken (human_*_t.source), in order of preference: the

@@ -209,19 +209,22 @@ void readOperator(const YamlMap& m, const fs::path& config_dir, OperatorConfig& 
 }
 
 void readLcm(const YamlMap& m, LcmConfig& l) {
-  m.rejectUnknown({"url", "robot_state_rate_hz", "channels", "accept_from"});
+  m.rejectUnknown({"url", "robot_state_rate_hz", "rollouts_rate_hz", "channels", "accept_from"});
   l.url = m.text("url", l.url);
   if (l.url.empty()) m.fail("url", "must not be empty");
   l.robot_state_rate_hz = m.positive("robot_state_rate_hz", l.robot_state_rate_hz);
   if (l.robot_state_rate_hz < 100.0 || l.robot_state_rate_hz > 1000.0)
     m.fail("robot_state_rate_hz", "must be in [100, 1000] (the torque loop runs at 1 kHz)");
+  l.rollouts_rate_hz = m.number("rollouts_rate_hz", l.rollouts_rate_hz);
+  if (!(l.rollouts_rate_hz >= 0.0 && l.rollouts_rate_hz <= 10.0))
+    m.fail("rollouts_rate_hz", "must be in [0, 10] (0: off; a debug channel for viewers)");
   const YamlMap ch = m.map("channels");
-  ch.rejectUnknown({"human_capsules", "human_keypoints", "scene", "goal", "command", "robot_state", "plan", "status"});
+  ch.rejectUnknown({"human_capsules", "human_keypoints", "scene", "goal", "command", "robot_state", "plan", "status", "rollouts"});
   LcmChannels& c = l.channels;
   for (auto [key, value] : {std::pair{"human_capsules", &c.human_capsules}, std::pair{"human_keypoints", &c.human_keypoints},
                             std::pair{"scene", &c.scene}, std::pair{"goal", &c.goal}, std::pair{"command", &c.command},
                             std::pair{"robot_state", &c.robot_state}, std::pair{"plan", &c.plan},
-                            std::pair{"status", &c.status}}) {
+                            std::pair{"status", &c.status}, std::pair{"rollouts", &c.rollouts}}) {
     *value = ch.text(key, *value);
     if (value->empty()) ch.fail(key, "channel name must not be empty");
   }  readAcceptFrom(m.map("accept_from"), l);

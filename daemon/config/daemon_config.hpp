@@ -90,6 +90,7 @@ struct LcmChannels {
   std::string robot_state = "COSMIK_ROBOT_STATE";
   std::string plan = "COSMIK_PLAN";
   std::string status = "COSMIK_STATUS";
+  std::string rollouts = "COSMIK_ROLLOUTS";
 };
 
 /// An IPv4 address or network.
@@ -103,6 +104,7 @@ struct LcmConfig {
   std::string url = "udpm://239.255.76.67:7667?ttl=0";
   LcmChannels channels;
   double robot_state_rate_hz = 200.0;  ///< robot_state_t publication rate (>= 100). [Hz]
+  double rollouts_rate_hz = 0.0;       ///< rollouts_t publication rate for viewers (0: off, <= 10). [Hz]
   /// Besides processes on this host, who may send to cosmikd (daemon/lcm_io/lcm_input_filter.hpp).
   std::vector<std::string> accept_interfaces;  ///< every datagram that arrives on these interfaces
   std::vector<Ipv4Network> accept_peers;       ///< datagrams from these addresses or networks

@@ -14,6 +14,7 @@
 #include "cosmik/human_keypoints_t.hpp"
 #include "cosmik/plan_t.hpp"
 #include "cosmik/robot_state_t.hpp"
+#include "cosmik/rollouts_t.hpp"
 #include "cosmik/scene_t.hpp"
 #include "cosmik/status_t.hpp"
 #include "daemon/inputs/input_validation.hpp"
@@ -119,6 +120,8 @@ void LcmBridge::run() {
         publishPlan(report_);
       }
     }
+    if (const RolloutSample* s = ports_.rollouts_in.tryReadFromReader(); s != nullptr && s->plan_sequence != 0)
+      publishRollouts(*s);
     if (now >= next_latency_window_ns_) {  // loop latency statistics over 1 s windows
       latency_ = latency_window_.sample();
       next_latency_window_ns_ = now + 1'000'000'000;
@@ -361,6 +364,25 @@ void LcmBridge::publishPlan(const PlanReport& r) {
     plan_times_s_[plan_times_next_] = r.compute_time_s;
     plan_times_next_ = (plan_times_next_ + 1) % kPlanTimeWindow;
   }
+}
+
+void LcmBridge::publishRollouts(const RolloutSample& s) {
+  rollouts_t m;
+  m.utime = wallUs(s.state_ns);
+  m.plan_sequence = static_cast<std::int64_t>(s.plan_sequence);
+  m.dt_s = s.dt_s;
+  m.n_rollouts = std::min<std::int32_t>(s.rollouts, rollouts_t::MAX_ROLLOUTS);
+  m.n_stages = std::min<std::int32_t>(s.stages, rollouts_t::MAX_STAGES);
+  const auto rollouts = static_cast<std::size_t>(m.n_rollouts);
+  const auto stages = static_cast<std::size_t>(m.n_stages);
+  m.p_world_tcp_m.assign(rollouts, std::vector<std::vector<double>>(stages, std::vector<double>(3)));
+  for (std::size_t r = 0; r < rollouts; ++r) {
+    for (std::size_t i = 0; i < stages; ++i)
+      for (std::size_t c = 0; c < 3; ++c) m.p_world_tcp_m[r][i][c] = s.p_world_tcp_m[r][i][c];
+  }
+  m.weight.assign(s.weight.begin(), s.weight.begin() + static_cast<std::ptrdiff_t>(rollouts));
+  m.survival.assign(s.survival.begin(), s.survival.begin() + static_cast<std::ptrdiff_t>(rollouts));
+  lcm_.publish(config_.lcm.channels.rollouts, &m);
 }
 
 void LcmBridge::publishFinal() {

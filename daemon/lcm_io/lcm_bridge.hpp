@@ -2,9 +2,10 @@
 // The daemon's LCM thread: receives human capsules or keypoints, scenes, goals and commands,
 // validates each (rejections counted and the reason kept; the last good value stays), feeds the
 // planner's triple buffers and the supervisor's command queue, and publishes robot_state_t from
-// the torque loop's telemetry ring at a fixed rate, plan_t after every planning step and
-// status_t at the planner rate. Every telemetry sample also goes into the black box
-// (black_box.hpp), which writes a log file after a fault or a contact.
+// the torque loop's telemetry ring at a fixed rate, plan_t after every planning step, status_t
+// at the planner rate and, when lcm.rollouts_rate_hz asks for them, rollouts_t. Every telemetry
+// sample also goes into the black box (black_box.hpp), which writes a log file after a fault or
+// a contact.
 #include <atomic>
 #include <cstdint>
 #include <functional>
@@ -27,6 +28,7 @@
 #include "daemon/lcm_io/lcm_input_filter.hpp"
 #include "daemon/lcm_io/operator_command.hpp"
 #include "daemon/planner_loop/plan_report.hpp"
+#include "daemon/planner_loop/rollout_sample.hpp"
 #include "daemon/torque_loop/telemetry_sample.hpp"
 #include "drivers/arm/arm_io.hpp"
 #include "lcmtypes/operator_mac.hpp"
@@ -51,6 +53,7 @@ struct LcmBridgePorts {
   OperatorQueue& commands_out;
   TelemetryRing& telemetry_in;
   rt::TripleBuffer<PlanReport>& reports_in;
+  rt::TripleBuffer<RolloutSample>& rollouts_in;  ///< published as rollouts_t (lcm.rollouts_rate_hz)
   const rt::PeriodicLoop& torque_periodic;       ///< its statistics are readable from any thread
   const arm::ArmIo& arm;                         ///< health() only (thread-safe counters)
   const std::atomic<DaemonPhase>& phase;
@@ -105,6 +108,7 @@ class LcmBridge {
   void drainTelemetry();
   void publishRobotState();
   void publishPlan(const PlanReport& report);
+  void publishRollouts(const RolloutSample& sample);
   [[nodiscard]] std::int64_t wallUs(std::int64_t monotonic_ns) const;
 
   const DaemonConfig& config_;

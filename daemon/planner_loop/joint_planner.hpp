@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include "daemon/planner_loop/plan_report.hpp"
+#include "daemon/planner_loop/rollout_sample.hpp"
 #include "planner/control/plan.hpp"
 #include "planner/mppi/mppi_planner.hpp"
 #include "planner/mppi/scene.hpp"
@@ -34,6 +35,9 @@ class JointPlanner {
   virtual void adoptControls(const control::Plan& plan) = 0;
   /// The last step's statistics (costs, samples, survival, predicted clearance) into `report`.
   virtual void reportStep(PlanReport& report) const = 0;
+  /// A handful of the last step's rollouts, which started from `x0`, into `out` (all but
+  /// plan_sequence and state_ns) for the optional rollouts_t; false when the planner samples none.
+  virtual bool sampleRollouts(const mppi::JointState& /*x0*/, RolloutSample& /*out*/) { return false; }
 };
 
 }  // namespace cosmik::daemon

@@ -9,6 +9,7 @@ namespace cosmik::daemon {
 MppiJointPlanner::MppiJointPlanner(const DaemonConfig& config)
     : planner_(config.robot, config.planner),
       sample_budget_(config.sample_budget, config.planner.samples, config.planner.dt_s),
+      rollout_sampler_(config.robot, config.planner.samples),
       cat_scoring_(config.planner.scoring == mppi::Scoring::kCat) {}
 
 void MppiJointPlanner::budgetNextStep(double compute_s) {
@@ -32,6 +33,11 @@ void MppiJointPlanner::reportStep(PlanReport& report) const {
   report.predicted_min_clearance_m = st.predicted_min_clearance_m;
   report.rollouts = step_samples_;
   report.cat_scoring = cat_scoring_;
+}
+
+bool MppiJointPlanner::sampleRollouts(const mppi::JointState& x0, RolloutSample& out) {
+  rollout_sampler_.sample(planner_, x0, out);
+  return true;
 }
 
 }  // namespace cosmik::daemon

@@ -3,6 +3,7 @@
 // scoring, planner.mppi) with the sample budget that keeps its steps within the period.
 #include "daemon/config/daemon_config.hpp"
 #include "daemon/planner_loop/joint_planner.hpp"
+#include "daemon/planner_loop/rollout_sampler.hpp"
 #include "daemon/planner_loop/sample_budget.hpp"
 #include "planner/mppi/mppi_planner.hpp"
 
@@ -21,10 +22,12 @@ class MppiJointPlanner final : public JointPlanner {
   void budgetNextStep(double compute_s) override;
   void adoptControls(const control::Plan& plan) override { planner_.adoptControls(plan); }
   void reportStep(PlanReport& report) const override;
+  bool sampleRollouts(const mppi::JointState& x0, RolloutSample& out) override;
 
  private:
   mppi::MppiPlanner planner_;
   SampleBudget sample_budget_;
+  RolloutSampler rollout_sampler_;
   bool cat_scoring_;
   int step_samples_ = 0;  ///< rollouts of the last step
 };

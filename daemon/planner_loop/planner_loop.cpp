@@ -66,7 +66,7 @@ void PlannerLoop::iterate(std::int64_t now_ns) {
   updateGoalProgress(now_ns);
   const PlannerIdleReason idle = whyIdle();
   if (idle == PlannerIdleReason::kNone) {
-    planStep();
+    planStep(now_ns);
   } else {
     stopPublishing();
   }
@@ -190,7 +190,7 @@ PlannerIdleReason PlannerLoop::whyIdle() const {
   return PlannerIdleReason::kNone;
 }
 
-void PlannerLoop::planStep() {
+void PlannerLoop::planStep(std::int64_t now_ns) {
   Eigen::VectorXd q(dof_), v(dof_);
   for (int j = 0; j < dof_; ++j) {
     q[j] = state_.q_rad[static_cast<std::size_t>(j)];
@@ -250,6 +250,19 @@ void PlannerLoop::planStep() {
 
   planner_->reportStep(report_);
   report_.compute_time_s = last_compute_s_;
+  sampleRollouts(now_ns, x);
+}
+
+void PlannerLoop::sampleRollouts(std::int64_t now_ns, const mppi::JointState& x0) {
+  const double rate_hz = config_.lcm.rollouts_rate_hz;
+  if (ports_.rollouts_out == nullptr || rate_hz <= 0.0 || now_ns < next_rollouts_ns_) return;
+  next_rollouts_ns_ = now_ns + static_cast<std::int64_t>(1e9 / rate_hz);
+  // Filled in place: the sample is large, and the planner reads its own buffers only.
+  RolloutSample& out = ports_.rollouts_out->writerSlot();
+  if (!planner_->sampleRollouts(x0, out)) return;
+  out.plan_sequence = report_.plan.sequence;
+  out.state_ns = state_.t_ns;
+  ports_.rollouts_out->publishFromWriter();
 }
 
 void PlannerLoop::injectFault(control::Plan& plan) const {

@@ -18,6 +18,7 @@
 #include "daemon/planner_loop/human_prediction.hpp"
 #include "daemon/planner_loop/joint_planner.hpp"
 #include "daemon/planner_loop/plan_report.hpp"
+#include "daemon/planner_loop/rollout_sample.hpp"
 #include "daemon/torque_loop/planner_link.hpp"
 #include "planner/control/plan.hpp"
 #include "planner/mppi/clearance_probe.hpp"
@@ -34,6 +35,8 @@ struct PlannerPorts {
   rt::TripleBuffer<SceneFrame>& scene_in;
   rt::TripleBuffer<GoalFrame>& goal_in;
   rt::TripleBuffer<PlanReport>& reports_out;
+  /// A handful of rollouts at lcm.rollouts_rate_hz (rollouts_t); null or rate 0: none.
+  rt::TripleBuffer<RolloutSample>* rollouts_out = nullptr;
 };
 
 class PlannerLoop {
@@ -62,7 +65,9 @@ class PlannerLoop {
   void adoptGoal(const GoalFrame& goal);
   void assembleObstacles(std::int64_t now_ns);
   [[nodiscard]] PlannerIdleReason whyIdle() const;
-  void planStep();
+  void planStep(std::int64_t now_ns);
+  /// The step just planned from `x0`, when rollouts_t is due.
+  void sampleRollouts(std::int64_t now_ns, const mppi::JointState& x0);
   /// fault_injection (tests against the simulated arm): stall, throw or spoil `plan`.
   void injectFault(control::Plan& plan) const;
   void stopPublishing();
@@ -103,6 +108,7 @@ class PlannerLoop {
   std::uint64_t next_sequence_ = 1;  ///< numbers plans and stops alike (PlannerCommand)
   bool publishing_ = false;     ///< plans are going out (the loop may be tracking one)
   double last_compute_s_ = 0.0;
+  std::int64_t next_rollouts_ns_ = 0;  ///< when the next rollouts_t is due. [ns]
   std::atomic<bool> paused_{false};
   std::atomic<bool> abandon_{false};
 

@@ -95,6 +95,7 @@ int Cosmikd::startUp() {
     scenes_ = std::make_unique<rt::TripleBuffer<SceneFrame>>();
     goals_ = std::make_unique<rt::TripleBuffer<GoalFrame>>();
     reports_ = std::make_unique<rt::TripleBuffer<PlanReport>>();
+    rollouts_ = std::make_unique<rt::TripleBuffer<RolloutSample>>();
     telemetry_ = std::make_unique<TelemetryRing>();
     commands_ = std::make_unique<OperatorQueue>();
 
@@ -106,7 +107,7 @@ int Cosmikd::startUp() {
                                          TorqueLoopPorts{*pose_tap_, *planner_link_, humans_->to_torque_loop, *telemetry_});
     lcm_ = std::make_unique<LcmBridge>(config_,
                                        LcmBridgePorts{*humans_, *scenes_, *goals_, *commands_, *telemetry_, *reports_,
-                                                      *torque_periodic_, *driver_, phase_},
+                                                      *rollouts_, *torque_periodic_, *driver_, phase_},
                                        operator_key);
     lcm_thread_ = std::thread([this] {
       rt::ThreadConfig tc;
@@ -115,7 +116,7 @@ int Cosmikd::startUp() {
       lcm_->run();
     });
     planner_thread_ = std::make_unique<PlannerThread>(
-        config_, PlannerPorts{*planner_link_, humans_->to_planner, *scenes_, *goals_, *reports_}, rt_policy_);
+        config_, PlannerPorts{*planner_link_, humans_->to_planner, *scenes_, *goals_, *reports_, rollouts_.get()}, rt_policy_);
     logWarnings("planner", planner_thread_->start());
   } catch (const std::exception& e) {
     logError("main", "start-up failed: %s", e.what());

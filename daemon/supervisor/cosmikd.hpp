@@ -11,6 +11,7 @@
 #include "daemon/lcm_io/lcm_bridge.hpp"
 #include "daemon/lcm_io/operator_command.hpp"
 #include "daemon/planner_loop/plan_report.hpp"
+#include "daemon/planner_loop/rollout_sample.hpp"
 #include "daemon/supervisor/last_pose_keeper.hpp"
 #include "daemon/supervisor/planner_thread.hpp"
 #include "daemon/supervisor/pose_tap.hpp"
@@ -61,6 +62,7 @@ class Cosmikd {
   std::unique_ptr<rt::TripleBuffer<SceneFrame>> scenes_;
   std::unique_ptr<rt::TripleBuffer<GoalFrame>> goals_;
   std::unique_ptr<rt::TripleBuffer<PlanReport>> reports_;
+  std::unique_ptr<rt::TripleBuffer<RolloutSample>> rollouts_;
   std::unique_ptr<TelemetryRing> telemetry_;
   std::unique_ptr<OperatorQueue> commands_;
   std::atomic<DaemonPhase> phase_{DaemonPhase::kStarting};

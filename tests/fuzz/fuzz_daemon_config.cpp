@@ -63,6 +63,7 @@ void checkAccepted(const DaemonConfig& c) {
   FUZZ_CHECK(torque == 0 || planner < torque);
   FUZZ_CHECK(!c.require_rt || torque > 0);
   FUZZ_CHECK(c.lcm.robot_state_rate_hz >= 100.0 && c.lcm.robot_state_rate_hz <= 1000.0);
+  FUZZ_CHECK(c.lcm.rollouts_rate_hz >= 0.0 && c.lcm.rollouts_rate_hz <= 10.0);
 }
 
 }  // namespace

@@ -1,8 +1,9 @@
 // cosmik-viz against the whole stack: cosmikd, cosmik-simarm and cosmik-human in a private
 // network namespace, the viewer subscribed beside them, and Debian's chromium (headless, driven by
 // puppeteer-core: tools/viz/web/viewer_check.cjs) loading the page while the arm moves to a goal.
-// The page must have received robot states, plans and human capsules, drawn them (object counts
-// in its scene graph), lit its canvas and thrown no JavaScript error. The screenshot and
+// The daemon publishes its optional rollouts_t (lcm.rollouts_rate_hz). The page must have
+// received robot states, plans, rollouts and human capsules, drawn them (object counts in its
+// scene graph), lit its canvas and thrown no JavaScript error. The screenshot and
 // result.json stay in COSMIK_VIEWER_OUT (default <build>/viewer-check); tools/viewer-check runs
 // this test outside ctest.
 #include <gtest/gtest.h>
@@ -15,6 +16,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cosmik/rollouts_t.hpp"
 #include "daemon/config/daemon_config.hpp"
 #include "tests/integration/cosmikd_stack.hpp"
 #include "tests/support/private_netns.hpp"
@@ -40,7 +42,9 @@ TEST(ViewerNetns, PageDrawsTheArmThePersonAndThePlanFromTheLiveStack) {
   fs::remove(out / "result.json");
   fs::remove(out / "screenshot.png");
 
-  DaemonStack stack("viewer", {});
+  StackOptions options;
+  options.config_edits.emplace_back("require_rt: false", "lcm: {rollouts_rate_hz: 5}\nrequire_rt: false");
+  DaemonStack stack("viewer", options);
   DaemonObserver obs;
   ChildProcess viewer({binary("cosmik-viz"), "--config", stack.config(), "--listen", kViewerListen},
                       (stack.dir() / "viewer.log").string());
@@ -51,7 +55,7 @@ TEST(ViewerNetns, PageDrawsTheArmThePersonAndThePlanFromTheLiveStack) {
 
   ChildProcess check({"/usr/bin/env", std::string("NODE_PATH=") + COSMIK_VIZ_NODE_MODULES, "node",
                       std::string(COSMIK_SOURCE_DIR) + "/tools/viz/web/viewer_check.cjs", "--url",
-                      std::string("http://") + kViewerListen + "/", "--out", out.string(), "--min-frames", "40",
+                      std::string("http://") + kViewerListen + "/", "--out", out.string(), "--expect", "robot,human,plan,rollouts", "--min-frames", "40",
                       "--timeout-s", "40"},
                      (stack.dir() / "viewer_check.log").string());
   const std::optional<int> rc = check.waitFor(60s);
@@ -66,6 +70,7 @@ TEST(ViewerNetns, PageDrawsTheArmThePersonAndThePlanFromTheLiveStack) {
   EXPECT_GT(r["frames_with"]["robot"].get<int>(), 0);
   EXPECT_GT(r["frames_with"]["plan"].get<int>(), 0);
   EXPECT_GT(r["frames_with"]["human"].get<int>(), 0);
+  EXPECT_GT(r["frames_with"]["rollouts"].get<int>(), 0);
   // What it drew: every robot capsule of the daemon's robot, the person's capsules, the plan's
   // TCP path and the goal, counted in the page's scene graph.
   const daemon::DaemonConfig config = daemon::loadDaemonConfig(stack.config());
@@ -75,6 +80,10 @@ TEST(ViewerNetns, PageDrawsTheArmThePersonAndThePlanFromTheLiveStack) {
   ASSERT_TRUE(person.has_value());
   EXPECT_EQ(r["human_capsules_drawn"].get<int>(), person->n_capsules);
   EXPECT_GT(r["plan_points_drawn"].get<int>(), 2);
+  // A handful of the planner's rollouts, one line each.
+  EXPECT_GT(r["rollouts_drawn"].get<int>(), 0);
+  EXPECT_LE(r["rollouts_drawn"].get<int>(), rollouts_t::MAX_ROLLOUTS);
+  std::printf("viewer: %d rollouts drawn\n", r["rollouts_drawn"].get<int>());
   EXPECT_EQ(r["scene_counts"]["goal"].get<int>(), 1);
   // Not blank: a fair part of the canvas lit, in many colours (the arm's clearance scale, the person).
   EXPECT_GE(r["canvas"]["lit_fraction"].get<double>(), 0.05);

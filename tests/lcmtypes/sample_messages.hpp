@@ -12,6 +12,7 @@
 #include "cosmik/human_keypoints_t.hpp"
 #include "cosmik/plan_t.hpp"
 #include "cosmik/robot_state_t.hpp"
+#include "cosmik/rollouts_t.hpp"
 #include "cosmik/scene_t.hpp"
 #include "cosmik/status_t.hpp"
 
@@ -158,6 +159,19 @@ inline cosmik::plan_t makePlan() {
   m.terminated_fraction = 0.375;
   m.min_clearance_m = -0.0125;
   m.compute_time_s = 0.0215;
+  return m;
+}
+
+inline cosmik::rollouts_t makeRollouts(int n_rollouts, int n_stages) {
+  cosmik::rollouts_t m;
+  m.utime = 5'000'000;
+  m.plan_sequence = 250;
+  m.dt_s = 0.02;
+  m.n_rollouts = n_rollouts;
+  m.n_stages = n_stages;
+  for (int r = 0; r < n_rollouts; ++r) m.p_world_tcp_m.push_back(rows(n_stages, 3, 0.1 * r));
+  m.weight = seq(n_rollouts, 0.5, -0.01);
+  m.survival = seq(n_rollouts, 1.0, -0.05);
   return m;
 }
 

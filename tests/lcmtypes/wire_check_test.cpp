@@ -57,6 +57,8 @@ TEST(LcmWireCheck, AcceptsEveryValidMessageAndNoPrefix) {
   expectExactlyTheEncodingAccepted(makeCommand());
   expectExactlyTheEncodingAccepted(makeRobotState());
   expectExactlyTheEncodingAccepted(makePlan());
+  expectExactlyTheEncodingAccepted(makeRollouts(3, 4));
+  expectExactlyTheEncodingAccepted(makeRollouts(0, 4));
   expectExactlyTheEncodingAccepted(makeStatus());
   expectExactlyTheEncodingAccepted(makeBlackBoxCycle());
 }
@@ -70,9 +72,14 @@ TEST(LcmWireCheck, AcceptsTheDocumentedMaxima) {
   plan.v_rad_s = plan.q_rad;
   plan.a_rad_s2 = plan.q_rad;
   EXPECT_TRUE(check<cosmik::plan_t>(encode(plan)).ok);
+  EXPECT_TRUE(check<cosmik::rollouts_t>(
+                  encode(makeRollouts(cosmik::rollouts_t::MAX_ROLLOUTS, cosmik::rollouts_t::MAX_STAGES)))
+                  .ok);
 }
 
 TEST(LcmWireCheck, RefusesCountsAboveTheirMaximum) {
+  EXPECT_FALSE(check<cosmik::rollouts_t>(encode(makeRollouts(cosmik::rollouts_t::MAX_ROLLOUTS + 1, 2))).ok);
+  EXPECT_FALSE(check<cosmik::rollouts_t>(encode(makeRollouts(1, cosmik::rollouts_t::MAX_STAGES + 1))).ok);
   EXPECT_FALSE(
       check<cosmik::human_capsules_t>(encode(makeCapsules(cosmik::human_capsules_t::MAX_CAPSULES + 1, false))).ok);
   auto state = makeRobotState();

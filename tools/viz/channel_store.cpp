@@ -24,6 +24,7 @@ bool ChannelStore::accept(const std::string& channel, std::int64_t t_us, const v
   if (channel == channels_.human_capsules) return decodeInto(human, t_us, data, size);
   if (channel == channels_.scene) return decodeInto(scene, t_us, data, size);
   if (channel == channels_.goal) return decodeInto(goal, t_us, data, size);
+  if (channel == channels_.rollouts) return decodeInto(rollouts, t_us, data, size);
   return false;
 }
 
@@ -34,11 +35,12 @@ void ChannelStore::dropBefore(std::int64_t t_us) {
   human.dropBefore(t_us);
   scene.dropBefore(t_us);
   goal.dropBefore(t_us);
+  rollouts.dropBefore(t_us);
 }
 
 std::vector<std::string> ChannelStore::channels() const {
   return {channels_.robot_state, channels_.plan, channels_.status, channels_.human_capsules, channels_.scene,
-          channels_.goal};
+          channels_.goal,       channels_.rollouts};
 }
 
 std::pair<std::int64_t, std::int64_t> ChannelStore::timeSpan() const {
@@ -56,6 +58,7 @@ std::pair<std::int64_t, std::int64_t> ChannelStore::timeSpan() const {
   widen(human);
   widen(scene);
   widen(goal);
+  widen(rollouts);
   return {first, last};
 }
 

@@ -11,6 +11,7 @@
 #include "cosmik/human_capsules_t.hpp"
 #include "cosmik/plan_t.hpp"
 #include "cosmik/robot_state_t.hpp"
+#include "cosmik/rollouts_t.hpp"
 #include "cosmik/scene_t.hpp"
 #include "cosmik/status_t.hpp"
 #include "daemon/config/daemon_config.hpp"
@@ -41,6 +42,7 @@ class ChannelStore {
   TimedHistory<human_capsules_t> human;
   TimedHistory<scene_t> scene;
   TimedHistory<goal_t> goal;
+  TimedHistory<rollouts_t> rollouts;  ///< only while the daemon publishes them (lcm.rollouts_rate_hz)
 
  private:
   template <class Msg>

@@ -65,6 +65,7 @@ json ViewFrameBuilder::build(const ChannelStore& store, std::int64_t t_us) {
   out["counts"] = {{"robot_state", store.robot_state.received()}, {"plan", store.plan.received()},
                    {"status", store.status.received()},           {"human", store.human.received()},
                    {"scene", store.scene.received()},             {"goal", store.goal.received()},
+                   {"rollouts", store.rollouts.received()},
                    {"rejected", store.rejected()}};
   out["margin_m"] = config_.planner.safety_margin_m;
   std::string scene_source;
@@ -73,6 +74,7 @@ json ViewFrameBuilder::build(const ChannelStore& store, std::int64_t t_us) {
   out["human"] = human(store, t_us, obstacles);
   out["robot"] = robot(store, t_us, obstacles);
   out["plan"] = plan(store, t_us);
+  out["rollouts"] = rollouts(store, t_us);
   out["goal"] = goal(store, t_us);
   const auto* st = store.status.newestAt(t_us);
   if (st == nullptr) {
@@ -182,6 +184,23 @@ json ViewFrameBuilder::plan(const ChannelStore& store, std::int64_t t_us) {
           {"n_rollouts", p.n_rollouts},
           {"scoring", p.scoring == plan_t::SCORING_CAT ? "cat" : "vanilla"},
           {"age_s", rounded(secondsBetween(pl->t_us, t_us))}};
+}
+
+json ViewFrameBuilder::rollouts(const ChannelStore& store, std::int64_t t_us) const {
+  const auto* ro = store.rollouts.newestAt(t_us);
+  if (ro == nullptr) return nullptr;
+  const rollouts_t& m = ro->msg;
+  json paths = json::array(), weight = json::array(), survival = json::array();
+  for (int r = 0; r < m.n_rollouts; ++r) {
+    json path = json::array();
+    for (const std::vector<double>& p : m.p_world_tcp_m[static_cast<std::size_t>(r)])
+      path.push_back(point(Eigen::Vector3d(p[0], p[1], p[2])));
+    paths.push_back(std::move(path));
+    weight.push_back(rounded(m.weight[static_cast<std::size_t>(r)]));
+    survival.push_back(rounded(m.survival[static_cast<std::size_t>(r)]));
+  }
+  return {{"plan_sequence", m.plan_sequence}, {"paths", paths},   {"weight", weight},
+          {"survival", survival},           {"age_s", rounded(secondsBetween(ro->t_us, t_us))}};
 }
 
 json ViewFrameBuilder::goal(const ChannelStore& store, std::int64_t t_us) {

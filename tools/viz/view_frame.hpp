@@ -4,12 +4,15 @@
 // frame [m], computed here with the project's kinematics and the daemon's own settings (its
 // robot, static scene, human inflation and motion prediction, planner margin).
 //
-//   {"t_us", "counts": {robot_state, plan, status, human, scene, goal, rejected} (messages so far),
+//   {"t_us", "counts": {robot_state, plan, status, human, scene, goal, rollouts, rejected} (messages so far),
 //    "robot": {"capsules": [[ax, ay, az, bx, by, bz, radius, clearance]], "tcp": [x, y, z], "mode"} | null,
 //    "human": {"age_s", "inflation_m", "max_age_s", "source", "capsules": [[ax .. bz, radius, body_part]],
 //              "predicted": [[ax .. bz, radius]], "refused": the daemon's check's reason or ""} | null,
 //    "scene": {"source", "capsules": [[...]], "spheres": [[cx, cy, cz, r]], "boxes": [[cx, cy, cz, qw, qx, qy, qz, hx, hy, hz]]},
 //    "plan": {"tcp_path": [[x, y, z]], "min_clearance_m", "compute_ms", "sequence", "goal_id", "n_rollouts"} | null,
+//    "rollouts": {"plan_sequence", "paths": [[[x, y, z]] per stage] per rollout, "weight": [...],
+//                 "survival": [...], "age_s"} | null (none received: the daemon's
+//                 lcm.rollouts_rate_hz is 0); like the plan, the newest stays until replaced,
 //    "goal": {"id", "p_world_tcp": [x, y, z], "quat_wxyz": [w, x, y, z], "joint_goal"} | null,
 //    "status": {"phase", "mode", "goal_state", "goal_id", "fault", "fault_text", ...} | null,
 //    "margin_m", "chart": {"t_s": [...] (before t_us), "clearance_m", "plan_clearance_m", "separation_m",
@@ -56,6 +59,7 @@ class ViewFrameBuilder {
   [[nodiscard]] nlohmann::json robot(const ChannelStore& store, std::int64_t t_us, const mppi::Scene& obstacles);
   [[nodiscard]] nlohmann::json plan(const ChannelStore& store, std::int64_t t_us);
   [[nodiscard]] nlohmann::json goal(const ChannelStore& store, std::int64_t t_us);
+  [[nodiscard]] nlohmann::json rollouts(const ChannelStore& store, std::int64_t t_us) const;
   [[nodiscard]] nlohmann::json chart(const ChannelStore& store, std::int64_t t_us);
   [[nodiscard]] const KinematicRow& kinematicRow(const ChannelStore& store, std::int64_t row_us);
   /// Capture time of a human frame on this host's wall clock (the source's configured offset

@@ -73,6 +73,8 @@ TEST(DaemonConfig, ShippedFilesLoadWithTheirDocumentedValues) {
   EXPECT_EQ(prod.torque_thread.fifo_priority, 80);
   EXPECT_EQ(prod.torque_loop.missed_reply_limit, 5u);
   EXPECT_EQ(prod.lcm.url, "udpm://239.255.76.67:7667?ttl=0");
+  EXPECT_EQ(prod.lcm.rollouts_rate_hz, 0.0);  // the debug channel is off unless asked for
+  EXPECT_EQ(prod.lcm.channels.rollouts, "COSMIK_ROLLOUTS");
   EXPECT_EQ(prod.planner.samples, 1000);
   EXPECT_EQ(prod.sample_budget.min_samples, 64);
   EXPECT_DOUBLE_EQ(prod.sample_budget.step_fraction, 0.75);
@@ -198,6 +200,9 @@ TEST(DaemonConfig, EveryMistakeNamesItsKey) {
       {"human:\n", "planner:\n  priority: 0\nhuman:\n", "planner: given twice"},
       {"human:\n", "human:\n  body_model: {min_confidence: 2}\n", "human.body_model.min_confidence"},
       {"human:\n", "lcm:\n  robot_state_rate_hz: 50\nhuman:\n", "lcm.robot_state_rate_hz: must be in \\[100, 1000\\]"},
+      {"human:\n", "lcm:\n  rollouts_rate_hz: 50\nhuman:\n", "lcm.rollouts_rate_hz: must be in \\[0, 10\\]"},
+      {"human:\n", "lcm:\n  rollouts_rate_hz: -1\nhuman:\n", "lcm.rollouts_rate_hz: must be in \\[0, 10\\]"},
+      {"human:\n", "lcm:\n  channels: {rollouts: \"\"}\nhuman:\n", "lcm.channels.rollouts: channel name must not be empty"},
       {"human:\n", "scene:\n  capsules: [{p0_m: [0, 0, 0], p1_m: [1, 0], radius_m: 0.1}]\nhuman:\n",
        "scene.capsules\\[0\\].p1_m: expected a list of 3 numbers"},
       {"human:\n", "scene:\n  boxes: [{center_m: [0, 0, 0], half_extents_m: [1, 1, 1], quat_wxyz: [2, 0, 0, 0]}]\nhuman:\n",

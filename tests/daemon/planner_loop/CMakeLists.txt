@@ -9,3 +9,7 @@ cosmik_add_test(sample_budget_test
 cosmik_add_test(human_prediction_test
   SOURCES human_prediction_test.cpp
   LIBS cosmik_daemon)
+
+cosmik_add_test(rollout_sampler_test
+  SOURCES rollout_sampler_test.cpp
+  LIBS cosmik_daemon)

@@ -210,6 +210,47 @@ TEST(ViewFrame, PlanPathGoalAndChart) {
   EXPECT_TRUE(chart["plan_ms"].front().is_null());      // 30 s ago: nothing yet
 }
 
+TEST(ViewFrame, RolloutsLandInTheFrameOnlyWhenPublished) {
+  const auto& config = simConfig();
+  ChannelStore store(config.lcm.channels);
+  ViewFrameBuilder builder(config, ChartSettings{});
+  EXPECT_TRUE(builder.build(store, kNowUs)["rollouts"].is_null());  // the daemon's default: off
+
+  rollouts_t m{};
+  m.plan_sequence = 42;
+  m.dt_s = 0.02;
+  m.n_rollouts = 2;
+  m.n_stages = 3;
+  m.p_world_tcp_m = {{{0.3, 0.0, 0.5}, {0.31, 0.0, 0.5}, {0.32, 0.01, 0.49}},
+                     {{0.3, 0.0, 0.5}, {0.3, -0.01, 0.5}, {0.29, -0.02, 0.5}}};
+  m.weight = {0.7, 0.01};
+  m.survival = {1.0, 0.25};
+  push(store, config.lcm.channels.rollouts, kNowUs - 5000, m);
+  EXPECT_EQ(store.rollouts.received(), 1);
+  const nlohmann::json f = builder.build(store, kNowUs);
+  const nlohmann::json& r = f["rollouts"];
+  ASSERT_FALSE(r.is_null());
+  EXPECT_EQ(f["counts"]["rollouts"], 1);
+  EXPECT_EQ(r["plan_sequence"], 42);
+  ASSERT_EQ(r["paths"].size(), 2u);
+  ASSERT_EQ(r["paths"][1].size(), 3u);
+  EXPECT_NEAR(r["paths"][0][2][0].get<double>(), 0.32, 1e-9);
+  EXPECT_NEAR(r["paths"][1][2][1].get<double>(), -0.02, 1e-9);
+  EXPECT_NEAR(r["weight"][0].get<double>(), 0.7, 1e-9);
+  EXPECT_NEAR(r["survival"][1].get<double>(), 0.25, 1e-9);
+  EXPECT_NEAR(r["age_s"].get<double>(), 0.005, 1e-9);
+
+  // A datagram claiming more rollouts than rollouts_t allows is refused by the wire check.
+  m.n_rollouts = rollouts_t::MAX_ROLLOUTS + 1;
+  m.p_world_tcp_m.assign(static_cast<std::size_t>(m.n_rollouts), m.p_world_tcp_m[0]);
+  m.weight.assign(static_cast<std::size_t>(m.n_rollouts), 0.0);
+  m.survival = m.weight;
+  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(m.getEncodedSize()));
+  m.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+  EXPECT_FALSE(store.accept(config.lcm.channels.rollouts, kNowUs, bytes.data(), static_cast<int>(bytes.size())));
+  EXPECT_EQ(store.rejected(), 1);
+}
+
 TEST(ViewFrame, RefusedDatagramsAreCountedNotDrawn) {
   const auto& config = simConfig();
   ChannelStore store(config.lcm.channels);

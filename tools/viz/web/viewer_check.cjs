@@ -1,7 +1,7 @@
 // Loads the cosmik-viz page in headless chromium (puppeteer-core, Debian's browser) and checks it
 // drew what it received. Writes OUT/screenshot.png and OUT/result.json; exits 1 when the page
 // stays blank, throws a JavaScript error or misses what --expect asks for, 2 on bad arguments.
-//   node viewer_check.cjs --url http://127.0.0.1:8765/ --out DIR [--expect robot,human,plan]
+//   node viewer_check.cjs --url http://127.0.0.1:8765/ --out DIR [--expect robot,human,plan[,rollouts]]
 //        [--min-frames 20] [--timeout-s 30] [--chromium /usr/bin/chromium] [--seek-s S] [--viewport 1400x800]
 // --seek-s (a viewer playing a log): pauses, moves the time slider to S and waits for frames from there.
 // CommonJS so that NODE_PATH finds the build tree's node_modules.
@@ -10,6 +10,9 @@ const fs = require('fs');
 const path = require('path');
 const os = require('os');
 const puppeteer = require('puppeteer-core');
+
+// The page's counter each --expect item must find above 0.
+const kDrawnKey = { robot: 'robot_capsules_drawn', human: 'human_capsules_drawn', plan: 'plan_points_drawn', rollouts: 'rollouts_drawn' };
 
 function parseArgs(argv) {
   const args = { url: '', out: '', expect: ['robot', 'human', 'plan'], minFrames: 20, timeoutS: 30, chromium: '/usr/bin/chromium', seekS: null, viewport: '1400x800' };
@@ -22,7 +25,7 @@ function parseArgs(argv) {
   if (!args.url) throw new Error('--url: required');
   if (!args.out) throw new Error('--out: required');
   args.expect = typeof args.expect === 'string' ? args.expect.split(',').filter(Boolean) : args.expect;
-  for (const e of args.expect) if (!['robot', 'human', 'plan'].includes(e)) throw new Error(`--expect: '${e}' is not robot, human or plan`);
+  for (const e of args.expect) if (!(e in kDrawnKey)) throw new Error(`--expect: '${e}' is not robot, human, plan or rollouts`);
   args.minFrames = Number(args.minFrames);
   args.timeoutS = Number(args.timeoutS);
   if (!(args.minFrames >= 1)) throw new Error('--min-frames: must be a number >= 1');
@@ -48,6 +51,7 @@ async function snapshot(page, withCanvas) {
       frames_received: s.frames_received, robot_frames: s.robot_frames, plan_frames: s.plan_frames, human_frames: s.human_frames,
       robot_capsules_drawn: s.robot_capsules_drawn, human_capsules_drawn: s.human_capsules_drawn,
       plan_points_drawn: s.plan_points_drawn, scene_objects_drawn: s.scene_objects_drawn,
+      rollout_frames: s.rollout_frames, rollouts_drawn: s.rollouts_drawn,
       frames_drawn: s.frames_drawn, page_errors_in_page: s.page_errors, scene_counts: v.sceneCounts(),
       canvas: canvas ? v.canvasStats() : null,
     };
@@ -56,8 +60,7 @@ async function snapshot(page, withCanvas) {
 
 function drawnEnough(snap, args) {
   if (!snap || snap.frames_received < args.minFrames) return false;
-  const need = { robot: snap.robot_capsules_drawn, human: snap.human_capsules_drawn, plan: snap.plan_points_drawn };
-  return args.expect.every((e) => need[e] > 0);
+  return args.expect.every((e) => snap[kDrawnKey[e]] > 0);
 }
 
 const kSeekBudgetMs = 10000;
@@ -131,9 +134,10 @@ async function main() {
     robot_capsules_drawn: snap ? snap.robot_capsules_drawn : 0,
     human_capsules_drawn: snap ? snap.human_capsules_drawn : 0,
     plan_points_drawn: snap ? snap.plan_points_drawn : 0,
+    rollouts_drawn: snap ? snap.rollouts_drawn : 0,
     scene_objects_drawn: snap ? snap.scene_objects_drawn : 0,
     page_errors: errors.concat(snap ? snap.page_errors_in_page : []),
-    frames_with: snap ? { robot: snap.robot_frames, human: snap.human_frames, plan: snap.plan_frames } : {},
+    frames_with: snap ? { robot: snap.robot_frames, human: snap.human_frames, plan: snap.plan_frames, rollouts: snap.rollout_frames } : {},
     scene_counts: snap ? snap.scene_counts : {},
     canvas: snap ? snap.canvas : {},
     seek,
@@ -141,7 +145,7 @@ async function main() {
   if (snap) {
     if (snap.frames_received < args.minFrames) failures.push(`${snap.frames_received} frames received, fewer than --min-frames ${args.minFrames}`);
     for (const e of args.expect) {
-      const key = e === 'plan' ? 'plan_points_drawn' : `${e}_capsules_drawn`;
+      const key = kDrawnKey[e];
       if (!(result[key] > 0)) failures.push(`nothing drawn for ${e} (${key} = ${result[key]})`);
     }
     if (!(snap.canvas.lit_fraction >= 0.02 && snap.canvas.distinct_colors >= 8))
@@ -154,7 +158,7 @@ async function main() {
   result.ok = failures.length === 0;
   fs.writeFileSync(path.join(args.out, 'result.json'), JSON.stringify(result, null, 2) + '\n');
   console.log(`viewer_check: ${result.ok ? 'ok' : 'FAILED'}: ${result.frames_received} frames, robot ${result.robot_capsules_drawn}, ` +
-    `human ${result.human_capsules_drawn}, plan points ${result.plan_points_drawn}, scene ${result.scene_objects_drawn}, ` +
+    `human ${result.human_capsules_drawn}, plan points ${result.plan_points_drawn}, rollouts ${result.rollouts_drawn}, scene ${result.scene_objects_drawn}, ` +
     `canvas ${(100 * (result.canvas.lit_fraction || 0)).toFixed(1)} % lit / ${result.canvas.distinct_colors} colours, ` +
     `${result.page_errors.length} page errors (${args.out}/result.json)`);
   for (const f of failures) console.log(`viewer_check: ${f}`);

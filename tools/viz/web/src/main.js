@@ -17,6 +17,8 @@ const state = {
   robot_capsules_drawn: 0,
   human_capsules_drawn: 0,
   plan_points_drawn: 0,
+  rollout_frames: 0,
+  rollouts_drawn: 0,
   scene_objects_drawn: 0,
   page_errors: [],
   last_frame: null,
@@ -35,7 +37,8 @@ document.getElementById('legend').innerHTML =
   'robot clearance <span style="background:#dc2626"></span>contact <span style="background:#f97316"></span>inside margin ' +
   '<span style="background:#22c55e"></span>clear &middot; person age <span style="background:#22d3ee"></span>fresh ' +
   '<span style="background:#6b7280"></span>stale <span style="background:#d946ef"></span>predicted &middot; ' +
-  '<span style="background:#60a5fa"></span>plan TCP path';
+  '<span style="background:#60a5fa"></span>plan TCP path &middot; rollouts <span style="background:#fde047"></span>heavy ' +
+  '<span style="background:#6366f1"></span>light <span style="background:#dc2626"></span>terminated';
 
 // Frames are counted as they arrive and drawn once per display frame, the newest only: a slow
 // renderer (software WebGL, a busy laptop) skips frames instead of falling behind.
@@ -45,6 +48,7 @@ function onFrame(frame) {
   if (frame.robot) state.robot_frames += 1;
   if (frame.plan) state.plan_frames += 1;
   if (frame.human) state.human_frames += 1;
+  if (frame.rollouts) state.rollout_frames += 1;
   state.last_frame = frame;
   if (pending === null) requestAnimationFrame(drawPending);
   pending = frame;
@@ -61,6 +65,7 @@ function drawPending() {
   state.robot_capsules_drawn = counts.robot;
   state.human_capsules_drawn = counts.human;
   state.plan_points_drawn = counts.plan;
+  state.rollouts_drawn = counts.rollouts;
   state.scene_objects_drawn = counts.scene_capsules + counts.scene_primitives;
   state.frames_drawn += 1;
 }

@@ -7,10 +7,12 @@ import {
 } from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { CapsulePool } from './capsule_pool.js';
-import { ageColor, clearanceColor } from './colors.js';
+import { ageColor, clearanceColor, rolloutColor } from './colors.js';
 
 const kBackground = 0x111418;
 const kMaxPlanPoints = 64;  // plan_t.MAX_STAGES
+const kMaxRollouts = 16;  // rollouts_t.MAX_ROLLOUTS
+const kMaxRolloutStages = 64;  // rollouts_t.MAX_STAGES
 
 // Camera positions of the view presets, looking at the arm's workspace.
 const kTarget = new Vector3(0.35, 0, 0.3);
@@ -72,6 +74,21 @@ export class SceneView {
     this.scene.add(this.planGroup);
     this.planPoints = 0;
 
+    // A handful of the planner's rollouts (only while the daemon publishes them): one line each,
+    // coloured by weight and survival, fainter the less they survive.
+    this.rolloutGroup = new Group();
+    this.rolloutGroup.name = 'rollouts';
+    this.rolloutLines = [];
+    for (let i = 0; i < kMaxRollouts; ++i) {
+      const geometry = new BufferGeometry();
+      geometry.setAttribute('position', new BufferAttribute(new Float32Array(3 * kMaxRolloutStages), 3));
+      const line = new Line(geometry, new LineBasicMaterial({ transparent: true }));
+      line.visible = false;
+      this.rolloutLines.push(line);
+      this.rolloutGroup.add(line);
+    }
+    this.scene.add(this.rolloutGroup);
+
     // A recording's whole TCP path, drawn once.
     this.trail = new Line(new BufferGeometry(), new LineBasicMaterial({ color: 0xfb923c }));
     this.trail.name = 'trail';
@@ -120,6 +137,7 @@ export class SceneView {
 
     this.drawScene(frame.scene);
     this.drawPlan(frame.plan);
+    this.drawRollouts(frame.rollouts);
     this.drawGoal(frame.goal);
     this.render();
   }
@@ -161,6 +179,24 @@ export class SceneView {
     this.planPoints = path.length;
   }
 
+  drawRollouts(rollouts) {
+    const paths = rollouts ? rollouts.paths.slice(0, kMaxRollouts) : [];
+    const maxWeight = rollouts ? Math.max(0, ...rollouts.weight) : 0;
+    this.rolloutLines.forEach((line, r) => {
+      const path = r < paths.length ? paths[r].slice(0, kMaxRolloutStages) : [];
+      line.visible = path.length > 1;
+      if (!line.visible) return;
+      const positions = line.geometry.attributes.position;
+      path.forEach((p, i) => positions.setXYZ(i, p[0], p[1], p[2]));
+      positions.needsUpdate = true;
+      line.geometry.setDrawRange(0, path.length);
+      line.geometry.computeBoundingSphere();
+      const survival = rollouts.survival[r];
+      rolloutColor(rollouts.weight[r], maxWeight, survival, line.material.color);
+      line.material.opacity = 0.3 + 0.7 * Math.min(1, Math.max(0, survival));
+    });
+  }
+
   drawTrail(points) {
     this.trail.geometry.setAttribute('position', new BufferAttribute(new Float32Array(points.flat()), 3));
     this.trail.geometry.computeBoundingSphere();
@@ -192,6 +228,7 @@ export class SceneView {
       counts[group.name] = n;
     }
     counts.plan = this.planGeometry.drawRange.count === Infinity ? 0 : this.planGeometry.drawRange.count;
+    counts.rollouts = this.rolloutLines.filter((line) => line.visible).length;
     counts.goal = this.goal.visible ? 1 : 0;
     return counts;
   }
