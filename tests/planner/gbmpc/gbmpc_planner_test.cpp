@@ -141,18 +141,21 @@ TEST(GbmpcPlanner, LatencyCompensationKeepsTheCommittedStagesAsTheArmExecutesThe
   const Problem p;
   GbmpcOptions o = generousOptions();
   o.compensate_latency = true;
-  o.max_solve_time_s = 0.1;  // before the first solve the latency is taken as this: 5 stages
+  // Before the first solve the latency is taken as this: 25 stages. The solve must end within
+  // them, so they also leave a sanitizer build time for a few Ipopt iterations.
+  o.max_solve_time_s = 0.5;
   GbmpcPlanner planner(panda(), mppi::MppiConfig{}, o);
   planner.setGoal(p.goal);
   ASSERT_EQ(planner.setScene(p.scene), "");
   const control::Plan plan = planner.optimize({1'000'000'000, p.q0, Eigen::VectorXd::Zero(7)});
-  ASSERT_EQ(planner.stats().committed_stages, 5);
+  constexpr int kCommitted = 25;
+  ASSERT_EQ(planner.stats().committed_stages, kCommitted);
   // After a reset the arm rests while the solve runs.
-  for (int t = 0; t < 5; ++t)
+  for (int t = 0; t < kCommitted; ++t)
     for (int j = 0; j < 7; ++j)
       EXPECT_NEAR(plan.a_rad_s2[static_cast<std::size_t>(t)][static_cast<std::size_t>(j)], 0.0, 1e-7);
   double moved = 0.0;
-  for (int j = 0; j < 7; ++j) moved += std::abs(plan.a_rad_s2[5][static_cast<std::size_t>(j)]);
+  for (int j = 0; j < 7; ++j) moved += std::abs(plan.a_rad_s2[kCommitted][static_cast<std::size_t>(j)]);
   EXPECT_GT(moved, 0.1);
 }
 
