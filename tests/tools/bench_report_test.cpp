@@ -1,10 +1,7 @@
 // cosmik-bench --report DIR as a process: Table I in the paper's layout with the paper's numbers
 // beside ours (markdown and LaTeX), the run records, and the figures drawn from the trials.
-#include <unistd.h>
 
-#include <chrono>
 #include <cmath>
-#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -15,13 +12,12 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "tests/support/child_process.hpp"
+#include "tests/tools/bench_process.hpp"
 
 namespace cosmik::bench {
 namespace {
 
 namespace fs = std::filesystem;
-using namespace std::chrono_literals;
 
 std::string slurp(const fs::path& p) {
   std::ifstream f(p);
@@ -30,27 +26,7 @@ std::string slurp(const fs::path& p) {
   return s.str();
 }
 
-class BenchReport : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / ("cosmik_bench_report_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    if (!HasFailure()) fs::remove_all(dir_);
-  }
-  int bench(std::vector<std::string> args) {
-    args.insert(args.begin(), COSMIK_BENCH_BIN);
-    test::ChildProcess p(args, (dir_ / "bench.log").string());
-    const auto code = p.waitFor(300s);
-    log_ = p.log();
-    return code ? *code : p.stop(SIGKILL, 1s);
-  }
-  fs::path dir_;
-  std::string log_;
-};
+using BenchReport = BenchProcess;
 
 TEST_F(BenchReport, WritesThePapersTableBesideOursAndTheFigures) {
   const fs::path out = dir_ / "report";
@@ -60,8 +36,7 @@ TEST_F(BenchReport, WritesThePapersTableBesideOursAndTheFigures) {
       << log_;
 
   // Our s2 clearance as runs.json records it, then as the table prints it, beside the paper's.
-  std::ifstream runs_file(out / "runs.json");
-  const nlohmann::json runs = nlohmann::json::parse(runs_file);
+  const nlohmann::json runs = load(out / "runs.json");
   ASSERT_EQ(runs.size(), 2u);
   EXPECT_EQ(runs[1]["scenario"], "s2_capsule");
   char cell[64];
@@ -83,8 +58,7 @@ TEST_F(BenchReport, WritesThePapersTableBesideOursAndTheFigures) {
     EXPECT_EQ(slurp(p).substr(1, 3), "PNG") << p;
   }
   EXPECT_FALSE(fs::exists(out / "distance_s1_free.png"));
-  std::ifstream figures_file(out / "figures.json");
-  const nlohmann::json figures = nlohmann::json::parse(figures_file);
+  const nlohmann::json figures = load(out / "figures.json");
   ASSERT_EQ(figures.size(), 2u);
   EXPECT_GT(figures[1]["plan_ms"].size(), 50u);
   ASSERT_EQ(figures[1]["trajectories"].size(), 1u);

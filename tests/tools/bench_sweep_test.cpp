@@ -1,11 +1,8 @@
 // cosmik-bench as a process: a tiny --sweep writes every configuration, its speed-up and the
 // machine to sweep.json and plots a PNG; --planner-only (same timing code) keeps its JSON;
 // options that contradict the sweep are refused. Nothing here judges the times themselves.
-#include <unistd.h>
 
-#include <chrono>
 #include <cmath>
-#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -14,44 +11,14 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "tests/support/child_process.hpp"
+#include "tests/tools/bench_process.hpp"
 
 namespace cosmik::bench {
 namespace {
 
 namespace fs = std::filesystem;
-using namespace std::chrono_literals;
 
-class BenchSweep : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / ("cosmik_bench_sweep_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    if (!HasFailure()) fs::remove_all(dir_);
-  }
-
-  /// Runs cosmik-bench with `args`; returns its exit code, the output in `log_`.
-  int bench(std::vector<std::string> args) {
-    args.insert(args.begin(), COSMIK_BENCH_BIN);
-    test::ChildProcess p(args, (dir_ / "bench.log").string());
-    const auto code = p.waitFor(300s);
-    log_ = p.log();
-    return code ? *code : p.stop(SIGKILL, 1s);
-  }
-
-  static nlohmann::json load(const fs::path& p) {
-    std::ifstream f(p);
-    EXPECT_TRUE(f.good()) << p;
-    return nlohmann::json::parse(f);
-  }
-
-  fs::path dir_;
-  std::string log_;
-};
+using BenchSweep = BenchProcess;
 
 void expectTimes(const nlohmann::json& c) {
   for (const char* key : {"plan_ms_mean", "plan_ms_p50", "plan_ms_p90", "plan_ms_p99", "plan_ms_max"}) {
