@@ -14,10 +14,14 @@ Clearance ClearanceProbe::evaluate(const Eigen::VectorXd& q_rad, const mppi::Sce
   X_world_tcp_ = model::framePose(robot_.model, X_world_body_, robot_.tcp_frame);
   model::placeCapsules(robot_, X_world_body_, capsules_world_);
   Clearance out;
-  for (const auto& c : capsules_world_) {
-    for (const auto& o : scene.capsules) out.scene_m = std::min(out.scene_m, geometry::capsuleCapsule(c, o).clearance());
-    for (const auto& o : scene.spheres) out.scene_m = std::min(out.scene_m, geometry::capsuleSphere(c, o).clearance());
-    for (const auto& o : scene.boxes) out.scene_m = std::min(out.scene_m, geometry::capsuleBox(c, o).clearance());
+  capsule_scene_m_.assign(capsules_world_.size(), std::numeric_limits<double>::infinity());
+  for (std::size_t i = 0; i < capsules_world_.size(); ++i) {
+    const geometry::Capsule& c = capsules_world_[i];
+    double& least = capsule_scene_m_[i];
+    for (const auto& o : scene.capsules) least = std::min(least, geometry::capsuleCapsule(c, o).clearance());
+    for (const auto& o : scene.spheres) least = std::min(least, geometry::capsuleSphere(c, o).clearance());
+    for (const auto& o : scene.boxes) least = std::min(least, geometry::capsuleBox(c, o).clearance());
+    out.scene_m = std::min(out.scene_m, least);
   }
   for (const auto& [a, b] : robot_.self_pairs)
     out.self_m = std::min(out.self_m, geometry::capsuleCapsule(capsules_world_[a], capsules_world_[b]).clearance());

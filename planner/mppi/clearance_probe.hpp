@@ -27,11 +27,15 @@ class ClearanceProbe {
   [[nodiscard]] const Eigen::Isometry3d& X_world_tcp() const { return X_world_tcp_; }
   /// Robot capsules in world of the last evaluate(), in robot.capsules order.
   [[nodiscard]] const std::vector<geometry::Capsule>& robotCapsulesWorld() const { return capsules_world_; }
+  /// Each robot capsule's smallest clearance to the scene in the last evaluate(), in
+  /// robot.capsules order (+inf: no obstacle). [m]
+  [[nodiscard]] const std::vector<double>& robotCapsuleClearances() const { return capsule_scene_m_; }
 
  private:
   const model::RobotDescription& robot_;
   std::vector<Eigen::Isometry3d> X_world_body_;
   std::vector<geometry::Capsule> capsules_world_;
+  std::vector<double> capsule_scene_m_;
   Eigen::Isometry3d X_world_tcp_ = Eigen::Isometry3d::Identity();
 };
 

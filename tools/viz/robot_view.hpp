@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 
 #include "planner/model/robot_description.hpp"
+#include "planner/mppi/clearance_probe.hpp"
 #include "planner/mppi/scene.hpp"
 
 namespace cosmik::viz {
@@ -19,7 +20,7 @@ struct PlacedCapsule {
 
 class RobotView {
  public:
-  explicit RobotView(const model::RobotDescription& robot) : robot_(robot) {}
+  explicit RobotView(const model::RobotDescription& robot) : robot_(robot), probe_(robot) {}
 
   /// Robot capsules at `q_rad`, in robot.capsules order, each with its clearance to `obstacles`
   /// (capsules as they are now, spheres and boxes).
@@ -38,8 +39,8 @@ class RobotView {
 
  private:
   const model::RobotDescription& robot_;
+  mppi::ClearanceProbe probe_;  ///< the capsules and their clearances, as the daemon measures them
   std::vector<Eigen::Isometry3d> X_world_body_;
-  std::vector<geometry::Capsule> capsules_world_;
   std::vector<PlacedCapsule> placed_;
   Eigen::Matrix<double, 6, Eigen::Dynamic> J_world_tcp_;
 };
