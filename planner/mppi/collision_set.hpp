@@ -12,9 +12,18 @@
 // distance less kCullSlackM: a proven lower bound of every lane's clearance, and above the
 // margin; where any lane comes within the margin the pair is evaluated and reported exactly.
 //
+// Carried bounds: a pair's lower bound (from its enclosures, or its exact clearances) stays a
+// lower bound at the next stage less how far the two shapes can have moved in between (the
+// robot capsule's fastest endpoint over the lanes, the obstacle's placed motion): no point of a
+// segment moves farther than its farther endpoint. While the carried bound clears the margin
+// the pair is culled without computing anything; an obstacle's bounds are computed only when
+// one of its pairs' carried bound no longer clears it. The pairs that run exactly are the same
+// as without carrying, so violation sums are unchanged.
+//
 // Near people the stage is also checked against the collaborative speed limit
 // (people_speed_cap.hpp): the robot capsules' motion since the stage before, against the
 // capsules that are people.
+#include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
@@ -63,16 +72,25 @@ class CollisionSet {
   struct Workspace {
     Vec3Lanes p0_world[2][kMaxRobotCapsules];  ///< [stage % 2][robot capsule]
     Vec3Lanes p1_world[2][kMaxRobotCapsules];
-    /// Robot capsule i's enclosure in lane i % 16 of block i / 16; unused lanes stay zero.
+    /// Robot capsule i's enclosure in lane i % 16 of block i / 16, made when a stage first needs
+    /// a bound; unused lanes stay zero.
     CapsuleLanes enclosing[kRobotBlocks] = {};
     CapsuleLanes self_a = {}, self_b = {};  ///< enclosures of 16 self pairs' two sides
     /// The broad phase's bounds: one obstacle against every robot capsule, or 16 self pairs.
     alignas(64) float bound[kRobotBlocks * kLanes] = {};
     alignas(64) float depth[kLanes];
-    /// Per robot capsule, its fastest endpoint over the lanes since the stage before. [m/s]
-    float fastest_m_s[kMaxRobotCapsules] = {};
+    /// Per robot capsule, how far its fastest endpoint over the lanes moved since the stage
+    /// before, rounded up. [m]
+    alignas(64) float moved_m[kRobotBlocks * kLanes] = {};
+    /// Per pair, a lower bound of every lane's clearance at the last stage evaluated: [obstacle
+    /// (capsules, spheres, boxes)][robot capsule, padded to whole blocks of 16], then the self
+    /// pairs. Sized by prepare(); empty, nothing is carried. [m]
+    std::vector<float> carried_bound_m;
+    int last_stage = -1;              ///< the stage the carried bounds belong to; -1: none
+    std::uint64_t scene_version = 0;  ///< the scene they belong to
     long exact_pairs = 0;
     long culled_pairs = 0;
+    long carried_pairs = 0;  ///< of the culled ones, those culled by their carried bound alone
   };
 
   enum class Mode {
@@ -85,6 +103,10 @@ class CollisionSet {
   void configure(const std::vector<model::LinkCapsule>& robot_capsules,
                  const std::vector<std::pair<int, int>>& self_pairs, int max_capsules, int max_spheres,
                  int max_boxes, int stages, double stage_dt_s);
+
+  /// Sizes a workspace's carried bounds for this set's capacities (allocates: call it outside
+  /// the hot path). Without it, kBroadPhase computes every bound at every stage.
+  void prepare(Workspace& ws) const;
 
   /// Robot points near the scene's people (Scene::first_person_capsule on) keep to this limit
   /// from the second stage on; off until set.
@@ -100,7 +122,8 @@ class CollisionSet {
   /// violation and in min_self_clearance. With speed_excess, stages after 0 add the collaborative
   /// speed limit's excess (addSpeedExcessNearPerson) of every robot capsule and person pair
   /// (kBroadPhase skips the pairs whose bounds prove it zero: beyond reach, or no endpoint as fast
-  /// as the limit allows there); stages must then come in order.
+  /// as the limit allows there); stages must then come in order. kBroadPhase carries bounds from
+  /// the workspace's previous evaluation when that was stage - 1 of the same scene.
   void evaluate(int stage, const PoseLanes* X_world_body, float margin_m, Mode mode, Workspace& ws,
                 float* violation, float* min_clearance, float* min_self_clearance,
                 float* speed_excess = nullptr) const;
@@ -114,6 +137,7 @@ class CollisionSet {
   [[nodiscard]] int movingCapsuleCount() const { return n_moving_; }
 
  private:
+  [[nodiscard]] int robotLanes() const { return (robotCapsuleCount() + kLanes - 1) / kLanes * kLanes; }
   [[nodiscard]] int capsuleBlocks() const { return (capsule_capacity_ + kLanes - 1) / kLanes; }
   [[nodiscard]] const CapsuleLanes* capsulesAt(int stage) const {
     return stage_capsules_.data() + static_cast<std::size_t>(stage) * capsuleBlocks();
@@ -124,6 +148,9 @@ class CollisionSet {
   /// [stage][block]: every stage's copy of the scene capsules, 16 to a block, moving ones where
   /// they are then; lanes past the last capsule are never read.
   std::vector<CapsuleLanes> stage_capsules_;
+  /// [stage][capsule]: how far the capsule moved since the stage before, radius growth included,
+  /// rounded up; zero for the ones that stand still and at stage 0. [m]
+  std::vector<float> capsule_moved_m_;
   std::vector<SphereF> spheres_;
   std::vector<geometry::lanes::BoxF> boxes_;
   int stages_ = 1;
@@ -131,6 +158,7 @@ class CollisionSet {
   int capsule_capacity_ = 0;
   int n_capsules_ = 0, n_spheres_ = 0, n_boxes_ = 0, n_moving_ = 0;
   int first_person_ = 0;  ///< scene capsules [first_person_, n_capsules_) are people
+  std::uint64_t scene_version_ = 0;  ///< counts accepted scenes: bounds carried from another are void
   PeopleSpeedCapF speed_cap_;
 };
 

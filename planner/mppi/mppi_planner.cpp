@@ -24,6 +24,7 @@ MppiPlanner::MppiPlanner(const model::RobotDescription& robot, const MppiConfig&
   rollouts_.reset(blocks, config_.horizon, dof_);
   prediction_.reset(1, config_.horizon, dof_);
   workspaces_.resize(static_cast<std::size_t>(config_.threads));
+  for (RolloutWorkspace& ws : workspaces_) collisions_.prepare(ws.collision);
   pool_ = std::make_unique<WorkerPool>(config_.threads);
   mean_.assign(static_cast<std::size_t>(config_.horizon) * dof_, 0.f);
   accum_.assign(mean_.size(), 0.0);

@@ -108,10 +108,53 @@ Scene randomScene(std::mt19937& rng) {
   return s;
 }
 
-// The broad phase against every pair run exactly, on 10^6 configurations in blocks of 16 that lie
-// as close together as a rollout block's do (the lanes spread by 0.001 to 0.5 rad around a random
-// configuration): the violation sums agree to the bit; where a lane comes within the margin its
-// clearance is the exact one, elsewhere a lower bound that still clears the margin.
+/// One stage of a block evaluated both ways, the broad phase against every pair run exactly: the
+/// violation sums agree to the bit; where a lane comes within the margin its clearance is the
+/// exact one, elsewhere a lower bound that still clears the margin.
+struct BroadAgainstExact {
+  static constexpr float kMargin = 0.05f;
+  CollisionSet::Workspace broad, exact;
+  long violation_mismatch = 0, clearance_mismatch = 0, bound_above_exact = 0, bound_inside_margin = 0;
+  long within_margin = 0;
+
+  void evaluate(const CollisionSet& set, int stage, const PoseLanes* X) {
+    alignas(64) float v_broad[kLanes] = {}, v_exact[kLanes] = {};
+    alignas(64) float c_broad[kLanes], c_exact[kLanes], s_broad[kLanes], s_exact[kLanes];
+    for (int l = 0; l < kLanes; ++l)
+      c_broad[l] = c_exact[l] = s_broad[l] = s_exact[l] = std::numeric_limits<float>::infinity();
+    set.evaluate(stage, X, kMargin, CollisionSet::Mode::kBroadPhase, broad, v_broad, c_broad, s_broad);
+    set.evaluate(stage, X, kMargin, CollisionSet::Mode::kExact, exact, v_exact, c_exact, s_exact);
+    for (int l = 0; l < kLanes; ++l) {
+      violation_mismatch += v_broad[l] != v_exact[l];
+      for (const auto& [b, e] : {std::pair{c_broad[l], c_exact[l]}, std::pair{s_broad[l], s_exact[l]}}) {
+        if (e < kMargin) {
+          ++within_margin;
+          clearance_mismatch += b != e;
+        } else {
+          bound_above_exact += b > e;
+          bound_inside_margin += b < kMargin;
+        }
+      }
+    }
+  }
+
+  [[nodiscard]] double culledFraction() const {
+    return static_cast<double>(broad.culled_pairs) / static_cast<double>(broad.culled_pairs + broad.exact_pairs);
+  }
+
+  void expectAgreement() const {
+    EXPECT_EQ(exact.culled_pairs, 0);
+    EXPECT_EQ(violation_mismatch, 0);
+    EXPECT_EQ(clearance_mismatch, 0);
+    EXPECT_EQ(bound_above_exact, 0);
+    EXPECT_EQ(bound_inside_margin, 0);
+    EXPECT_GT(within_margin, 100'000) << "the scenes must bring lanes within the margin";
+    EXPECT_GT(culledFraction(), 0.3) << "the broad phase must cull the far pairs";
+  }
+};
+
+// 10^6 configurations in blocks of 16 that lie as close together as a rollout block's do (the
+// lanes spread by 0.001 to 0.5 rad around a random configuration), each block a stage of its own.
 TEST(CollisionSet, BroadPhaseKeepsEveryViolationAndBoundsClearanceFromBelow) {
   const model::RobotDescription robot = model::loadRobotDescription(model::defaultRobotYaml());
   const model::RobotModel& m = robot.model;
@@ -123,11 +166,8 @@ TEST(CollisionSet, BroadPhaseKeepsEveryViolationAndBoundsClearanceFromBelow) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   alignas(64) float q[kMaxDof][kLanes];
   std::vector<PoseLanes> X(static_cast<std::size_t>(m.dof()) + 1);
-  CollisionSet::Workspace ws_broad, ws_exact;
-  const float margin = 0.05f;
+  BroadAgainstExact check;
   constexpr int kBlocks = 62'500;  // 10^6 configurations
-  long violation_mismatch = 0, clearance_mismatch = 0, bound_above_exact = 0, bound_inside_margin = 0;
-  long within_margin = 0;
   for (int block = 0; block < kBlocks; ++block) {
     if (block % 500 == 0) {
       ASSERT_EQ(set.setScene(randomScene(rng)), "");
@@ -140,37 +180,57 @@ TEST(CollisionSet, BroadPhaseKeepsEveryViolationAndBoundsClearanceFromBelow) {
       for (int l = 0; l < kLanes; ++l) q[j][l] = static_cast<float>(base + lane_noise(rng));
     }
     kin.forward(q, X.data());
-    const int stage = block % kStages;
-    alignas(64) float v_broad[kLanes] = {}, v_exact[kLanes] = {};
-    alignas(64) float c_broad[kLanes], c_exact[kLanes], s_broad[kLanes], s_exact[kLanes];
-    for (int l = 0; l < kLanes; ++l)
-      c_broad[l] = c_exact[l] = s_broad[l] = s_exact[l] = std::numeric_limits<float>::infinity();
-    set.evaluate(stage, X.data(), margin, CollisionSet::Mode::kBroadPhase, ws_broad, v_broad, c_broad, s_broad);
-    set.evaluate(stage, X.data(), margin, CollisionSet::Mode::kExact, ws_exact, v_exact, c_exact, s_exact);
-    for (int l = 0; l < kLanes; ++l) {
-      violation_mismatch += v_broad[l] != v_exact[l];
-      for (const auto& [broad, exact] : {std::pair{c_broad[l], c_exact[l]}, std::pair{s_broad[l], s_exact[l]}}) {
-        if (exact < margin) {
-          ++within_margin;
-          clearance_mismatch += broad != exact;
-        } else {
-          bound_above_exact += broad > exact;
-          bound_inside_margin += broad < margin;
-        }
-      }
+    check.evaluate(set, block % kStages, X.data());
+  }
+  std::printf("broad phase: %.1f %% of pairs culled; %ld lane clearances within the margin\n",
+              100.0 * check.culledFraction(), check.within_margin);
+  check.expectAgreement();
+}
+
+// The same on 10^6 configurations along rollouts: blocks of 16 lanes that start spread around a
+// random configuration and move on for 50 stages at their own joint speeds (0.05 to 2 rad/s), a
+// capsule of the scene moving too, so that each stage carries the bounds of the one before.
+TEST(CollisionSet, CarriedBoundsKeepEveryViolationAlongRollouts) {
+  const model::RobotDescription robot = model::loadRobotDescription(model::defaultRobotYaml());
+  const model::RobotModel& m = robot.model;
+  constexpr int kStages = 50;
+  constexpr double kDt = 0.02;
+  CollisionSet set;
+  set.configure(robot.capsules, robot.self_pairs, 4, 2, 2, kStages, kDt);
+  const LaneKinematics kin(m);
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  alignas(64) float q[kMaxDof][kLanes];
+  std::vector<PoseLanes> X(static_cast<std::size_t>(m.dof()) + 1);
+  BroadAgainstExact check;
+  set.prepare(check.broad);
+  constexpr int kBlocks = 1'250;  // x 50 stages x 16 lanes: 10^6 configurations
+  for (int block = 0; block < kBlocks; ++block) {
+    if (block % 25 == 0) {
+      ASSERT_EQ(set.setScene(randomScene(rng)), "");
+    }
+    const auto logUniform = [&](double lo, double hi) { return std::exp(std::log(lo) + unit(rng) * std::log(hi / lo)); };
+    std::normal_distribution<double> lane_noise(0.0, logUniform(1e-3, 0.2));
+    std::normal_distribution<double> lane_speed(0.0, logUniform(0.05, 2.0));
+    double q0[kMaxDof][kLanes], v[kMaxDof][kLanes];
+    for (int j = 0; j < m.dof(); ++j) {
+      const auto& lim = m.joints[j].limits;
+      const double base = lim.q_min_rad + unit(rng) * (lim.q_max_rad - lim.q_min_rad);
+      for (int l = 0; l < kLanes; ++l) q0[j][l] = base + lane_noise(rng), v[j][l] = lane_speed(rng);
+    }
+    for (int stage = 0; stage < kStages; ++stage) {
+      for (int j = 0; j < m.dof(); ++j)
+        for (int l = 0; l < kLanes; ++l) q[j][l] = static_cast<float>(q0[j][l] + v[j][l] * kDt * (stage + 1));
+      kin.forward(q, X.data());
+      check.evaluate(set, stage, X.data());
     }
   }
-  const double culled = static_cast<double>(ws_broad.culled_pairs) /
-                        static_cast<double>(ws_broad.culled_pairs + ws_broad.exact_pairs);
-  std::printf("broad phase: %.1f %% of pairs culled; %ld lane clearances within the margin\n", 100.0 * culled,
-              within_margin);
-  EXPECT_EQ(ws_exact.culled_pairs, 0);
-  EXPECT_EQ(violation_mismatch, 0);
-  EXPECT_EQ(clearance_mismatch, 0);
-  EXPECT_EQ(bound_above_exact, 0);
-  EXPECT_EQ(bound_inside_margin, 0);
-  EXPECT_GT(within_margin, 100'000) << "the scenes must bring lanes within the margin";
-  EXPECT_GT(culled, 0.3) << "the broad phase must cull the far pairs";
+  const double carried = static_cast<double>(check.broad.carried_pairs) / static_cast<double>(check.broad.culled_pairs);
+  std::printf("carried bounds: %.1f %% of pairs culled, %.1f %% of those by their carried bound alone; %ld lane "
+              "clearances within the margin\n",
+              100.0 * check.culledFraction(), 100.0 * carried, check.within_margin);
+  check.expectAgreement();
+  EXPECT_GT(carried, 0.5) << "most far pairs must be culled by the bound carried from the stage before";
 }
 
 TEST(CollisionSet, MovingCapsulesArePlacedAtEachStageAndBadMotionIsRefused) {
