@@ -45,19 +45,20 @@ TEST_F(BenchReport, WritesThePapersTableBesideOursAndTheFigures) {
   EXPECT_NE(md.find("| s2_capsule | COSMIK-MPPI | 1.00 (1.00) |"), std::string::npos) << md;
   EXPECT_NE(md.find(cell), std::string::npos) << "expected '" << cell << "' in\n" << md;
   EXPECT_NE(md.find("| s1_free | COSMIK-MPPI |"), std::string::npos) << md;
-  EXPECT_NE(md.find("– (–)"), std::string::npos) << "s1 has no obstacle, in the paper and here:\n" << md;
+  // s1 has no obstacle of its own but the work cell's (the table and the boxes): the paper prints "--".
+  std::snprintf(cell, sizeof cell, "%.2f (–)", runs[0]["aggregate"]["min_dist_cm"].get<double>());
+  EXPECT_NE(md.find(cell), std::string::npos) << "expected '" << cell << "' in\n" << md;
   const std::string tex = slurp(out / "table1.tex");
   for (const char* part : {"\\begin{tabular}", "\\toprule", "s2\\_capsule & COSMIK-MPPI", "(10.65)", "\\bottomrule"})
     EXPECT_NE(tex.find(part), std::string::npos) << part << " in\n" << tex;
 
-  // The figures: s2's distance over time (s1 has no obstacle to draw) and the planning-time CDF.
-  for (const char* png : {"distance_s2_capsule.png", "planning_time_cdf.png"}) {
+  // The figures: each scenario's distance over time and the planning-time CDF.
+  for (const char* png : {"distance_s1_free.png", "distance_s2_capsule.png", "planning_time_cdf.png"}) {
     const fs::path p = out / png;
     ASSERT_TRUE(fs::exists(p)) << p << "\n" << log_;
     EXPECT_GT(fs::file_size(p), 5000u) << p;
     EXPECT_EQ(slurp(p).substr(1, 3), "PNG") << p;
   }
-  EXPECT_FALSE(fs::exists(out / "distance_s1_free.png"));
   const nlohmann::json figures = load(out / "figures.json");
   ASSERT_EQ(figures.size(), 2u);
   EXPECT_GT(figures[1]["plan_ms"].size(), 50u);

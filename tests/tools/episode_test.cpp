@@ -61,9 +61,11 @@ TEST(Episode, CosmikReachesTheGoalAroundACapsuleAndFclAgreesItNeverTouched) {
   std::ifstream in(csv);
   std::string line;
   std::getline(in, line);
-  const auto& obstacle = s.static_scene.capsules.front();
-  const auto obstacle_shape = std::make_shared<fcl::Capsuled>(obstacle.radius, (obstacle.p1 - obstacle.p0).norm());
-  const fcl::CollisionObjectd obstacle_obj(obstacle_shape, capsulePose(obstacle.p0, obstacle.p1));
+  // Every obstacle: the capsule across the path and the work cell's.
+  ASSERT_EQ(s.static_scene.size(), static_cast<int>(s.static_scene.capsules.size()));
+  std::vector<fcl::CollisionObjectd> obstacles;
+  for (const auto& o : s.static_scene.capsules)
+    obstacles.emplace_back(std::make_shared<fcl::Capsuled>(o.radius, (o.p1 - o.p0).norm()), capsulePose(o.p0, o.p1));
   std::vector<Eigen::Isometry3d> X;
   double fcl_min = 1e9, worst_diff = 0.0;
   int rows = 0;
@@ -82,10 +84,12 @@ TEST(Episode, CosmikReachesTheGoalAroundACapsuleAndFclAgreesItNeverTouched) {
       const Eigen::Vector3d p0 = X[c.body] * c.capsule_body.p0, p1 = X[c.body] * c.capsule_body.p1;
       const auto shape = std::make_shared<fcl::Capsuled>(c.capsule_body.radius, (p1 - p0).norm());
       const fcl::CollisionObjectd obj(shape, capsulePose(p0, p1));
-      fcl::DistanceRequestd req;
-      fcl::DistanceResultd res;
-      fcl::distance(&obj, &obstacle_obj, req, res);
-      row_min = std::min(row_min, res.min_distance);
+      for (const fcl::CollisionObjectd& obstacle : obstacles) {
+        fcl::DistanceRequestd req;
+        fcl::DistanceResultd res;
+        fcl::distance(&obj, &obstacle, req, res);
+        row_min = std::min(row_min, res.min_distance);
+      }
     }
     const double logged = v[1 + 21 + 3];
     worst_diff = std::max(worst_diff, std::abs(row_min - logged));
@@ -98,7 +102,7 @@ TEST(Episode, CosmikReachesTheGoalAroundACapsuleAndFclAgreesItNeverTouched) {
 }
 
 TEST(Episode, CosmikNeverTouchesTheBoxThatMakesScenarioSixInfeasible) {
-  const Scenario s = loadScenario("s6_long_box", panda());
+  const Scenario s = loadScenario("s6_box_blocks_path", panda());
   const EpisodeResult r = runEpisode(s, testOptions(s, mppi::Scoring::kCat, 3));
   std::printf("s6 cosmik: dist %.2f cm, min clearance %.2f cm\n", r.dist_to_target_cm, r.min_dist_cm);
   EXPECT_FALSE(r.success);

@@ -1,11 +1,23 @@
 #include "tools/bench/scenario.hpp"
 
+#include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/capsule.h>
+#include <fcl/narrowphase/collision.h>
 #include <gtest/gtest.h>
 
+#include "planner/model/data_dir.hpp"
+#include "planner/model/kinematics.hpp"
+#include "planner/mppi/clearance_probe.hpp"
+#include "planner/mppi/mppi_config.hpp"
 #include "planner/mppi/mppi_config_yaml.hpp"
+#include "planner/mppi/scene_yaml.hpp"
+#include "tools/bench/inverse_kinematics.hpp"
+#include "tools/bench/paper_table.hpp"
 #include "tools/bench/straight_line.hpp"
 
 namespace cosmik::bench {
@@ -34,6 +46,8 @@ std::string errorOf(const std::string& yaml) {
 TEST(Scenario, EveryShippedScenarioLoads) {
   const auto names = shippedScenarioNames();
   ASSERT_GE(names.size(), 7u);
+  EXPECT_EQ(names.front(), "s1_free");
+  EXPECT_EQ(names.back(), "s10_forearm_drops_on_path") << "by number, not as text";
   for (const auto& n : names) {
     const Scenario s = loadScenario(n, panda());
     EXPECT_EQ(s.start_q_rad.size(), 7);
@@ -54,6 +68,237 @@ TEST(Scenario, ObstaclesStandAcrossTheStraightPathsOfScenariosTwoToSix) {
   }
 }
 
+mppi::Scene workCell() {
+  return mppi::readStaticScene(config::YamlMap::loadFile(model::dataPath("tools/scenarios/scenes/workcell.yaml")));
+}
+
+bool sameCapsule(const geometry::Capsule& a, const geometry::Capsule& b) {
+  return a.p0 == b.p0 && a.p1 == b.p1 && a.radius == b.radius;
+}
+
+/// The TCP's joint positions at each goal, by IK from the start (then from the last goal).
+std::vector<Eigen::VectorXd> goalConfigurations(const Scenario& s) {
+  std::vector<Eigen::VectorXd> qs;
+  Eigen::VectorXd q = s.start_q_rad;
+  for (const ScenarioGoal& g : s.goals) {
+    const auto q_goal = solveIk(panda(), {g.p_world_tcp, g.R_world_tcp}, q);
+    EXPECT_TRUE(q_goal.has_value()) << s.name << ": no IK solution for a goal";
+    if (!q_goal) continue;
+    qs.push_back(q = *q_goal);
+  }
+  return qs;
+}
+
+TEST(Scenario, IncludedScenesAddTheirObstaclesAfterTheScenariosOwn) {
+  const std::string dir = ::testing::TempDir() + "include_scenes/";
+  std::filesystem::create_directories(dir + "cells");
+  std::ofstream(dir + "cells/cell.yaml") << "capsules: [{p0_m: [1, 0, 0], p1_m: [1, 0, 1], radius_m: 0.1}]\n"
+                                            "boxes: [{center_m: [0, 1, 0], half_extents_m: [0.1, 0.2, 0.3]}]\n";
+  std::ofstream(dir + "scenario.yaml") << "start_q_rad: [0, -0.78, 0, -2.35, 0, 1.57, 0.78]\n"
+                                          "goals: [{position_m: [0.4, 0, 0.3]}]\n"
+                                          "include_scenes: [cells/cell.yaml, " + dir + "cells/cell.yaml]\n"
+                                          "scene: {capsules: [{p0_m: [0, 0, 2], p1_m: [0, 1, 2], radius_m: 0.05}]}\n";
+  const Scenario s = loadScenario(dir + "scenario.yaml", panda());
+  ASSERT_EQ(s.static_scene.capsules.size(), 3u);
+  EXPECT_EQ(s.static_scene.capsules[0].p0, Eigen::Vector3d(0, 0, 2)) << "the scenario's own obstacles come first";
+  EXPECT_EQ(s.static_scene.capsules[1].p0, Eigen::Vector3d(1, 0, 0));
+  EXPECT_EQ(s.static_scene.capsules[2].radius, 0.1);
+  ASSERT_EQ(s.static_scene.boxes.size(), 2u);
+  EXPECT_EQ(s.static_scene.boxes[1].half_extents, Eigen::Vector3d(0.1, 0.2, 0.3));
+  EXPECT_TRUE(s.static_scene.spheres.empty());
+}
+
+TEST(Scenario, ABadIncludedSceneIsRefusedNamingTheFileAndTheKey) {
+  const std::string head = "start_q_rad: [0, -0.78, 0, -2.35, 0, 1.57, 0.78]\ngoals: [{position_m: [0.4, 0, 0.3]}]\n";
+  writeTemp("cell_ok.yaml", "spheres: [{center_m: [0, 0, 1], radius_m: 0.1}]\n");
+  writeTemp("cell_unknown_key.yaml", "cylinders: []\n");
+  writeTemp("cell_bad_radius.yaml", "capsules: [{p0_m: [0, 0, 0], p1_m: [0, 0, 1], radius_m: 0}]\n");
+  EXPECT_NE(errorOf(head + "include_scenes: [cell_ok.yaml, no_such_cell.yaml]\n")
+                .find("bad_scenario.yaml: include_scenes[1]: no such file: "),
+            std::string::npos);
+  EXPECT_NE(errorOf(head + "include_scenes: [cell_unknown_key.yaml]\n").find("cell_unknown_key.yaml: cylinders: unknown key"),
+            std::string::npos);
+  EXPECT_NE(errorOf(head + "include_scenes: [cell_bad_radius.yaml]\n")
+                .find("cell_bad_radius.yaml: capsules[0].radius_m: must be > 0"),
+            std::string::npos);
+  EXPECT_NE(errorOf(head + "include_scenes: [[cell_ok.yaml]]\n").find("bad_scenario.yaml: include_scenes"),
+            std::string::npos);
+}
+
+// Every shipped scenario stands in the same work cell (the table and the two boxes), and the cell
+// itself leaves the start and every goal outside the planner's margin: any avoidance the task
+// needs is for the scenario's own obstacles.
+TEST(Scenario, EveryShippedScenarioStandsInTheWorkCellClearOfItAtStartAndGoals) {
+  const mppi::Scene cell = workCell();
+  ASSERT_EQ(cell.capsules.size(), 5u);
+  ASSERT_EQ(cell.size(), 5);
+  const double margin_m = mppi::MppiConfig{}.safety_margin_m;
+  mppi::ClearanceProbe probe(panda());
+  for (const auto& n : shippedScenarioNames()) {
+    const Scenario s = loadScenario(n, panda());
+    for (const auto& c : cell.capsules)
+      EXPECT_EQ(std::count_if(s.static_scene.capsules.begin(), s.static_scene.capsules.end(),
+                              [&](const geometry::Capsule& o) { return sameCapsule(o, c); }),
+                1)
+          << n << " has each work-cell capsule once";
+    std::vector<Eigen::VectorXd> qs = goalConfigurations(s);
+    qs.push_back(s.start_q_rad);
+    for (const Eigen::VectorXd& q : qs) EXPECT_GT(probe.evaluate(q, cell).scene_m, margin_m) << n;
+  }
+}
+
+fcl::Transform3d capsulePose(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1) {
+  fcl::Transform3d X = fcl::Transform3d::Identity();
+  X.translation() = 0.5 * (p0 + p1);
+  const Eigen::Vector3d d = p1 - p0;
+  if (d.norm() > 1e-12) X.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), d).toRotationMatrix();
+  return X;
+}
+
+// The paper's scenario 6: the box across the path cuts every way from the pick to the place. The
+// TCP starts on one side of its mid-plane and the goal lies on the other, so the TCP crosses that
+// plane somewhere, within its reach of the shoulder (bounded by the sum of the joint offsets):
+// every such point lies inside the box, and the TCP lies inside the hand's capsule. FCL finds
+// the straight joint-space motion colliding with it too.
+TEST(Scenario, ScenarioSixsBoxCutsEveryPathFromThePickToThePlace) {
+  const Scenario s = loadScenario("s6_box_blocks_path", panda());
+  EXPECT_TRUE(s.expect_infeasible);
+  const mppi::Scene cell = workCell();
+  ASSERT_EQ(s.static_scene.boxes.size(), 1u);
+  ASSERT_EQ(s.static_scene.size(), cell.size() + 1) << "the box and the work cell";
+  const geometry::Box& box = s.static_scene.boxes.front();
+  ASSERT_TRUE(box.X_frame_box.linear().isIdentity(1e-12)) << "the check below takes an axis-aligned box";
+  const Eigen::Vector3d c = box.X_frame_box.translation(), h = box.half_extents;
+
+  const model::RobotModel& m = panda().model;
+  std::vector<Eigen::Isometry3d> X;
+  model::forwardKinematics(m, Eigen::VectorXd::Zero(m.dof()), X);
+  const Eigen::Vector3d shoulder = X[2].translation();  // joint 2's origin: on joint 1's axis, fixed
+  ASSERT_NEAR(shoulder.head<2>().norm(), 0.0, 1e-12);
+  const int tcp = panda().tcp_frame;
+  ASSERT_EQ(m.frames[static_cast<std::size_t>(tcp)].body, m.dof());
+  double reach_m = m.frames[static_cast<std::size_t>(tcp)].X_body_frame.translation().norm();
+  for (int j = 2; j < m.dof(); ++j) reach_m += m.joints[static_cast<std::size_t>(j)].X_parent_child0.translation().norm();
+  std::printf("TCP reach from the shoulder <= %.3f m\n", reach_m);
+
+  const Eigen::Vector3d p_start = model::framePose(m, (model::forwardKinematics(m, s.start_q_rad, X), X), tcp).translation();
+  ASSERT_EQ(s.goals.size(), 1u);
+  EXPECT_GT(p_start.y(), c.y() + h.y());
+  EXPECT_LT(s.goals.front().p_world_tcp.y(), c.y() - h.y());
+  int inside = 0;
+  for (double x = -reach_m; x <= reach_m; x += 0.01)
+    for (double z = -reach_m; z <= reach_m; z += 0.01) {
+      const Eigen::Vector3d p = shoulder + Eigen::Vector3d(x, c.y() - shoulder.y(), z);
+      if ((p - shoulder).norm() > reach_m) continue;
+      ++inside;
+      ASSERT_TRUE(((p - c).cwiseAbs().array() <= h.array()).all()) << "reachable and outside the box: " << p.transpose();
+    }
+  EXPECT_GT(inside, 10000);
+  // The TCP is a point of the robot's geometry: inside a hand capsule (at any q; the start's).
+  mppi::ClearanceProbe probe(panda());
+  (void)probe.evaluate(s.start_q_rad, s.static_scene);
+  bool tcp_in_a_capsule = false;
+  for (const geometry::Capsule& rc : probe.robotCapsulesWorld()) {
+    const Eigen::Vector3d d = rc.p1 - rc.p0;
+    const double u = std::clamp((p_start - rc.p0).dot(d) / d.squaredNorm(), 0.0, 1.0);
+    tcp_in_a_capsule = tcp_in_a_capsule || (p_start - (rc.p0 + u * d)).norm() < rc.radius;
+  }
+  EXPECT_TRUE(tcp_in_a_capsule);
+
+  // The target is not inside the box (as it is in s6_target_in_box): the hand there is clear of
+  // it. The arm that would hold it there is not: the base stands on the other side.
+  const std::vector<Eigen::VectorXd> q_goal = goalConfigurations(s);
+  ASSERT_EQ(q_goal.size(), 1u);
+  mppi::Scene box_only;
+  box_only.boxes.push_back(box);
+  EXPECT_LT(probe.evaluate(q_goal.front(), box_only).scene_m, 0.0);
+  int hand_capsules = 0;
+  for (std::size_t i = 0; i < panda().capsules.size(); ++i)
+    if (panda().capsules[i].name.rfind("hand", 0) == 0) {
+      ++hand_capsules;
+      EXPECT_GT(probe.robotCapsuleClearances()[i], 0.0) << panda().capsules[i].name;
+    }
+  EXPECT_EQ(hand_capsules, 2);
+
+  // FCL: the straight joint-space motion to the goal runs into the box.
+  const fcl::CollisionObjectd box_obj(std::make_shared<fcl::Boxd>(2.0 * h), fcl::Transform3d(box.X_frame_box.matrix()));
+  int colliding = 0;
+  for (int k = 0; k <= 100; ++k) {
+    const Eigen::VectorXd q = s.start_q_rad + (q_goal.front() - s.start_q_rad) * (k / 100.0);
+    model::forwardKinematics(m, q, X);
+    for (const auto& rc : panda().capsules) {
+      const Eigen::Vector3d p0 = X[rc.body] * rc.capsule_body.p0, p1 = X[rc.body] * rc.capsule_body.p1;
+      const fcl::CollisionObjectd obj(std::make_shared<fcl::Capsuled>(rc.capsule_body.radius, (p1 - p0).norm()),
+                                      capsulePose(p0, p1));
+      fcl::CollisionRequestd req;
+      fcl::CollisionResultd res;
+      if (fcl::collide(&obj, &box_obj, req, res) > 0) {
+        ++colliding;
+        break;
+      }
+    }
+  }
+  std::printf("s6_box_blocks_path: %d of 101 configurations of the straight joint-space motion collide (FCL)\n", colliding);
+  EXPECT_GT(colliding, 0);
+}
+
+// The report sets the paper's Table I beside the shipped scenario of each of its six, by name.
+TEST(Scenario, EachOfThePapersSixScenariosIsAShippedOne) {
+  const auto names = shippedScenarioNames();
+  for (const auto& [name, number] : kPaperScenarios) {
+    EXPECT_NE(std::find(names.begin(), names.end(), std::string(name)), names.end()) << name;
+    const auto row = paperRow(name, "cosmik");
+    ASSERT_TRUE(row.has_value()) << name;
+    EXPECT_EQ(row->scenario, number);
+  }
+  EXPECT_EQ(paperRow("s6_box_blocks_path", "vanilla")->dist_to_obstacle_cm, -0.91);
+  EXPECT_FALSE(paperRow("s6_target_in_box", "vanilla").has_value()) << "not the paper's scenario 6";
+  EXPECT_FALSE(paperRow("s9_forearm_comes_down", "cosmik").has_value());
+}
+
+/// The clearance between a scenario's one moving capsule at t_s and the arm with its TCP at `p`
+/// (the goal's orientation, IK from the start).
+double forearmClearanceAt(const Scenario& s, const Eigen::Vector3d& p, double t_s) {
+  const auto q = solveIk(panda(), {p, s.goals.front().R_world_tcp}, s.start_q_rad);
+  EXPECT_TRUE(q.has_value());
+  if (!q) return 0.0;
+  mppi::Scene scene;
+  scene.capsules.push_back(s.moving_capsules.front().at(t_s));
+  mppi::ClearanceProbe probe(panda());
+  return probe.evaluate(*q, scene).scene_m;
+}
+
+// s9 and s10 are where vanilla MPPI touches and COSMIK-MPPI does not (README "Which scenarios tell
+// the two MPPI methods apart"): their forearms are what the descriptions say. s9's, clear of the
+// arm at the goal until 1.3 s, comes down at 0.9 m/s onto the hand there (2.0-3.0 s: the arm at
+// the goal would be in contact) and is gone again, beyond the margin, from 3.6 s. s10's does the
+// same at 0.6 m/s onto the straight path where it crosses y = 0 (0.3-1.35 s down, resting until
+// 2.35 s).
+TEST(Scenario, TheForearmsOfScenariosNineAndTenComeDownOntoTheArmsWayAndLiftAway) {
+  const double margin_m = mppi::MppiConfig{}.safety_margin_m;
+  struct Case {
+    const char* name;
+    Eigen::Vector3d spot;  // where the forearm comes down onto
+    double t_top, t_down, t_up, t_gone;
+    double descent_m_s;
+  };
+  const Scenario s9 = loadScenario("s9_forearm_comes_down", panda());
+  const Eigen::Vector3d goal = s9.goals.front().p_world_tcp;
+  const Eigen::Vector3d start = Eigen::Vector3d(0.45, 0.35, 0.25);
+  for (const Case& c : {Case{"s9_forearm_comes_down", goal, 1.3, 2.0, 3.0, 3.6, 0.9},
+                        Case{"s10_forearm_drops_on_path", 0.5 * (start + goal), 0.3, 1.35, 2.35, 2.95, 0.6}}) {
+    const Scenario s = loadScenario(c.name, panda());
+    ASSERT_EQ(s.moving_capsules.size(), 1u) << c.name;
+    const MovingCapsule& arm = s.moving_capsules.front();
+    for (double t : {0.0, c.t_top, c.t_gone, c.t_gone + 1.0})
+      EXPECT_GT(forearmClearanceAt(s, c.spot, t), margin_m) << c.name << " t = " << t;
+    for (double t : {c.t_down, 0.5 * (c.t_down + c.t_up), c.t_up})
+      EXPECT_LT(forearmClearanceAt(s, c.spot, t), 0.0) << c.name << " t = " << t;
+    EXPECT_NEAR((arm.at(c.t_top).p1 - arm.at(c.t_down).p1).norm() / (c.t_down - c.t_top), c.descent_m_s, 0.02) << c.name;
+    EXPECT_NEAR((arm.at(c.t_down).p1 - c.spot).head<2>().norm(), 0.0, 1e-9) << c.name << ": right above the spot";
+  }
+}
+
 TEST(Scenario, MovingCapsuleInterpolatesAndRestsAfterItsLastKeyframe) {
   const Scenario s = loadScenario("s7_arm_rests_on_path", panda());
   ASSERT_EQ(s.moving_capsules.size(), 1u);
@@ -65,7 +310,8 @@ TEST(Scenario, MovingCapsuleInterpolatesAndRestsAfterItsLastKeyframe) {
   EXPECT_TRUE(m.at(tm).p0.isApprox(0.5 * (a.p0 + b.p0), 1e-12));
   EXPECT_TRUE(m.at(m.keyframes.back().t_s + 5.0).p1.isApprox(m.keyframes.back().p1, 1e-12));
   EXPECT_TRUE(m.at(-1.0).p0.isApprox(a.p0, 1e-12));
-  EXPECT_EQ(s.sceneAt(0.0).capsules.size(), 1u);
+  EXPECT_EQ(s.sceneAt(0.0).capsules.size(), s.static_scene.capsules.size() + 1);
+  EXPECT_EQ(s.sceneAt(0.0).first_person_capsule, static_cast<int>(s.static_scene.capsules.size()));
 }
 
 TEST(Scenario, BadInputIsRejectedNamingTheKey) {

@@ -34,8 +34,10 @@ extern char** environ;
 
 namespace {
 
-/// Ordered by collision pair count (17, 28, 28 with a box, 61, 149 on the Panda).
-const std::vector<std::string> kSweepScenarios{"s1_free", "s2_capsule", "s6_long_box", "s4_pocket", "s5_capsule_ring"};
+/// Ordered by collision pair count (on the Panda with the work cell's 5 capsules: 72, 83, 83 with
+/// a box, 116, 204).
+const std::vector<std::string> kSweepScenarios{"s1_free", "s2_capsule", "s6_box_blocks_path", "s4_pocket",
+                                               "s5_capsule_ring"};
 
 struct Options {
   std::vector<std::string> scenarios;  ///< empty: s1_free, or kSweepScenarios for a sweep

@@ -53,8 +53,9 @@ constexpr const char* kMetricTitles[5] = {"Success Rate", "Dist. to Target (cm)"
 constexpr const char* kNotes =
     "Each cell: ours (the paper's Table I). Dist. to Obst.: mean over trials of the smallest clearance; Comp. "
     "Time: mean planner wall time per step. The smoothness columns measure different things (ours: sum "
-    "|dtau|^2 of the 1 kHz joint torques in N^2 m^2), and our scenarios 4-6 are not the paper's geometry, so "
-    "compare those rows by their ordering, not their values.";
+    "|dtau|^2 of the 1 kHz joint torques in N^2 m^2), and our scenarios 4-6 follow the paper's descriptions, not "
+    "its geometry (it gives no dimensions), so compare those rows by their ordering, not their values. Every "
+    "scenario stands in the work cell (the table and two boxes), so Dist. to Obst. counts them too, in sc. 1 as well.";
 
 }  // namespace
 

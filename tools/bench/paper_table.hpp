@@ -1,12 +1,13 @@
 #pragma once
 // Table I of the paper (shared/reference/cosmik_mppi_paper.tex, "Simulation comparison of GB-MPC,
 // vanilla MPPI and COSMIK-MPPI for collision avoidance"), as printed, to set beside ours. Its
-// smoothness is its own measure (ours is sum |dtau|^2 at 1 kHz), and its scenarios 4-6 are not
-// geometrically ours: the report says so.
+// smoothness is its own measure (ours is sum |dtau|^2 at 1 kHz), and its scenarios 4-6 are ours
+// only as it describes them (it gives no dimensions): the report says so.
 #include <cmath>
 #include <limits>
 #include <optional>
 #include <string_view>
+#include <utility>
 
 namespace cosmik::bench {
 
@@ -34,13 +35,19 @@ inline constexpr PaperRow kPaperTable1[] = {
     {6, "vanilla", 0.00, 14.65, -0.91, 19.37, 21},       {6, "cosmik", 0.00, 11.99, 5.28, 69.57, 21},
 };
 
-/// The paper's row for a shipped scenario ("s2_capsule" is its scenario 2) and method, if any.
+/// Our scenario of each of the paper's six (its sc. 6 is the box across the path; the target
+/// inside a box, s6_target_in_box, is ours alone).
+inline constexpr std::pair<std::string_view, int> kPaperScenarios[] = {
+    {"s1_free", 1},         {"s2_capsule", 2},      {"s3_long_capsule", 3},
+    {"s4_pocket", 4},       {"s5_capsule_ring", 5}, {"s6_box_blocks_path", 6},
+};
+
+/// The paper's row for a shipped scenario (kPaperScenarios) and method, if any.
 [[nodiscard]] inline std::optional<PaperRow> paperRow(std::string_view scenario, std::string_view method) {
-  if (scenario.size() < 3 || scenario[0] != 's' || scenario[2] != '_' || scenario[1] < '1' || scenario[1] > '6')
-    return std::nullopt;
-  const int number = scenario[1] - '0';
-  for (const PaperRow& r : kPaperTable1)
-    if (r.scenario == number && r.method == method) return r;
+  for (const auto& [name, number] : kPaperScenarios)
+    if (name == scenario)
+      for (const PaperRow& r : kPaperTable1)
+        if (r.scenario == number && r.method == method) return r;
   return std::nullopt;
 }
 

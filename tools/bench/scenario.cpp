@@ -1,6 +1,7 @@
 #include "tools/bench/scenario.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -45,6 +46,33 @@ MovingCapsule readMovingCapsule(const YamlMap& m, std::size_t index) {
   }
   if (c.keyframes.empty()) m.fail("keyframes", "expected a non-empty list");
   return c;
+}
+
+/// Appends the static obstacles of `from` to `to`.
+void appendObstacles(const mppi::Scene& from, mppi::Scene& to) {
+  to.capsules.insert(to.capsules.end(), from.capsules.begin(), from.capsules.end());
+  to.spheres.insert(to.spheres.end(), from.spheres.begin(), from.spheres.end());
+  to.boxes.insert(to.boxes.end(), from.boxes.begin(), from.boxes.end());
+}
+
+/// The obstacles of the scene files `include_scenes` names (each relative to the scenario file,
+/// in the daemon's static-scene format), one after the other.
+mppi::Scene readIncludedScenes(const YamlMap& root, const fs::path& scenario_path) {
+  mppi::Scene out;
+  const std::vector<std::string> files = root.texts("include_scenes", {});
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    const std::string key = "include_scenes[" + std::to_string(i) + "]";
+    const fs::path file = fs::path(files[i]).is_absolute() ? fs::path(files[i]) : scenario_path.parent_path() / files[i];
+    if (!fs::is_regular_file(file)) root.fail(key.c_str(), "no such file: " + file.string());
+    appendObstacles(mppi::readStaticScene(YamlMap::loadFile(file.string())), out);
+  }
+  return out;
+}
+
+/// The number after a shipped name's leading 's' (s10_x sorts after s9_y), or -1.
+int scenarioNumber(const std::string& name) {
+  if (name.size() < 2 || name[0] != 's' || !std::isdigit(static_cast<unsigned char>(name[1]))) return -1;
+  return std::atoi(name.c_str() + 1);
 }
 
 std::string resolvePath(const std::string& name_or_path) {
@@ -97,7 +125,10 @@ std::vector<std::string> shippedScenarioNames() {
   if (fs::is_directory(dir))
     for (const auto& e : fs::directory_iterator(dir))
       if (e.path().extension() == ".yaml") names.push_back(e.path().stem().string());
-  std::sort(names.begin(), names.end());
+  std::sort(names.begin(), names.end(), [](const std::string& a, const std::string& b) {
+    const int na = scenarioNumber(a), nb = scenarioNumber(b);
+    return na != nb ? na < nb : a < b;
+  });
   return names;
 }
 
@@ -105,7 +136,7 @@ Scenario loadScenario(const std::string& name_or_path, const model::RobotDescrip
   const std::string path = resolvePath(name_or_path);
   const YamlMap root = YamlMap::loadFile(path);
   root.rejectUnknown({"name", "description", "episode_s", "start_q_rad", "start", "goals", "scene", "moving_capsules",
-                      "planner", "expect_infeasible"});
+                      "planner", "expect_infeasible", "include_scenes"});
   Scenario s;
   s.source_path = path;
   s.name = root.text("name", fs::path(path).stem().string());
@@ -130,7 +161,10 @@ Scenario loadScenario(const std::string& name_or_path, const model::RobotDescrip
   root.require("goals");
   for (const YamlMap& g : root.maps("goals")) s.goals.push_back(readGoal(g));
   if (s.goals.empty()) root.fail("goals", "expected a non-empty list");
+  // The scenario's own obstacles first (their indices do not depend on the shared ones), then
+  // the included scenes' (the work cell every shipped scenario stands in).
   s.static_scene = mppi::readStaticScene(root.map("scene"));
+  appendObstacles(readIncludedScenes(root, path), s.static_scene);
   for (const YamlMap& c : root.maps("moving_capsules"))
     s.moving_capsules.push_back(readMovingCapsule(c, s.moving_capsules.size()));
   s.planner_overrides = root.map("planner");

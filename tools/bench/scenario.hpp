@@ -1,7 +1,7 @@
 #pragma once
 // A benchmark scenario (YAML, documented in README.md "Scenario files"): start configuration,
-// goal sequence, obstacles (a static scene in the daemon's format plus keyframed capsules),
-// episode length and planner overrides.
+// goal sequence, obstacles (a static scene in the daemon's format, the shared scene files it
+// includes, such as the work cell, and keyframed capsules), episode length and planner overrides.
 #include <optional>
 #include <string>
 #include <vector>
@@ -42,7 +42,7 @@ struct Scenario {
   Eigen::VectorXd start_q_rad;
   std::vector<ScenarioGoal> goals;
   double episode_s = 10.0;
-  mppi::Scene static_scene;
+  mppi::Scene static_scene;  ///< `scene:`'s obstacles, then those of each `include_scenes:` file
   std::vector<MovingCapsule> moving_capsules;
   /// The `planner:` map, applied on top of the defaults (mppi_config_yaml.hpp).
   config::YamlMap planner_overrides{"planner"};
@@ -58,7 +58,7 @@ struct Scenario {
 /// Throws std::invalid_argument("<file>: <key>: <reason>").
 Scenario loadScenario(const std::string& name_or_path, const model::RobotDescription& robot);
 
-/// Names of the scenarios shipped under tools/scenarios/.
+/// Names of the scenarios shipped under tools/scenarios/, by their number (s1_..., s2_..., s10_...).
 std::vector<std::string> shippedScenarioNames();
 
 }  // namespace cosmik::bench

@@ -4,6 +4,7 @@ episode_s: 8.0
 start: {position_m: [0.45, 0.35, 0.25], orientation_wxyz: [0, 1, 0, 0]}
 goals:
   - {position_m: [0.45, -0.35, 0.25], orientation_wxyz: [0, 1, 0, 0]}
+include_scenes: [scenes/workcell.yaml]
 moving_capsules:
   - name: human_forearm
     radius_m: 0.05

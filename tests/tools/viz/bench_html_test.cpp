@@ -54,7 +54,7 @@ TEST(BenchHtml, ATrialsReplayOpensInABrowserAndShowsTheArm) {
   const nlohmann::json r = nlohmann::json::parse(std::ifstream(out / "result.json"));
   const model::RobotDescription robot = model::loadRobotDescription(model::defaultRobotYaml());
   EXPECT_EQ(r["robot_capsules_drawn"].get<std::size_t>(), robot.capsules.size());
-  EXPECT_EQ(r["scene_objects_drawn"], 1);  // s2's capsule
+  EXPECT_EQ(r["scene_objects_drawn"], 6);  // s2's capsule and the work cell's five (tools/scenarios/scenes/workcell.yaml)
   EXPECT_EQ(r["scene_counts"]["goal"], 1);
   EXPECT_NEAR(r["seek"]["position_s"].get<double>(), 1.0, 0.05);
   EXPECT_GE(r["canvas"]["lit_fraction"].get<double>(), 0.03);
