@@ -306,6 +306,15 @@ void MujocoArm::setExternalForce(int body, const Eigen::Vector3d& f_world_N, con
   any_external_ = true;
 }
 
+void MujocoArm::setExternalForceAtOrigin(int body, const Eigen::Vector3d& f_world_N) noexcept {
+  if (body <= 0 || body >= m_->nbody || !f_world_N.allFinite()) return;
+  const auto b = static_cast<std::size_t>(body);
+  external_on_[b] = 1;
+  external_f_world_N_[b] = f_world_N;
+  external_p_body_m_[b].setZero();
+  any_external_ = true;
+}
+
 void MujocoArm::clearExternalForces() noexcept {
   std::fill(external_on_.begin(), external_on_.end(), 0);
   any_external_ = false;

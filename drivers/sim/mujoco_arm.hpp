@@ -67,7 +67,7 @@ struct PlantConfig {
 /// velocity-dependent forces implicitly and stays stable for any damping.
 ///
 /// Thread use: one thread owns an instance. step(), q(), v(), time_s(), the counters, the contact
-/// accessors and setExternalForce() do not allocate, lock or throw.
+/// accessors and the external forces do not allocate, lock or throw.
 class MujocoArm {
  public:
   /// Loads `urdf_path` (which must have `<mujoco><compiler fusestatic="false"/></mujoco>` or
@@ -106,6 +106,8 @@ class MujocoArm {
   /// that body's previous force; reset() and clearExternalForces() remove all. An unknown body
   /// or non-finite entries are ignored.
   void setExternalForce(int body, const Eigen::Vector3d& f_world_N, const Eigen::Vector3d& p_world_m) noexcept;
+  /// The same at the origin of `body`'s frame (cosmik-simarm's --push).
+  void setExternalForceAtOrigin(int body, const Eigen::Vector3d& f_world_N) noexcept;
   void clearExternalForces() noexcept;
 
   /// Called at the end of every step() on the stepping thread, with the arm after the step, to

@@ -41,3 +41,12 @@ cosmik_add_test(viewer_netns_test SERIAL
 target_compile_definitions(viewer_netns_test PRIVATE COSMIK_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
   COSMIK_VIZ_NODE_MODULES="${COSMIK_VIZ_NODE_MODULES}" COSMIK_VIEWER_DEFAULT_OUT="${CMAKE_BINARY_DIR}/viewer-check")
 add_dependencies(viewer_netns_test cosmikd cosmik-simarm cosmik-human cosmik-viz)
+
+# The paper's experiment (b) as tools/experiments runs it (about 15 s): the stack in a private
+# network namespace, a 40 N push on the arm mid-transfer; it must give way, go on and reach its
+# goal without touching the person (exit 77, skipped: no network namespace).
+add_test(NAME experiment_push_and_recover
+  COMMAND ${CMAKE_SOURCE_DIR}/tools/experiments --only b --out ${CMAKE_CURRENT_BINARY_DIR}/experiments)
+set_tests_properties(experiment_push_and_recover PROPERTIES RUN_SERIAL TRUE TIMEOUT 120 SKIP_RETURN_CODE 77
+  ENVIRONMENT "COSMIK_BUILD_DIR=${CMAKE_BINARY_DIR};COSMIK_DEMO_BUILT=1")
+cosmik_test_needs(cosmikd cosmik-simarm cosmik-human cosmik-pick-place)

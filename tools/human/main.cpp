@@ -1,5 +1,7 @@
 // cosmik-human: scripted human motion over LCM, as a markerless pose estimator would publish it.
+#include <atomic>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -11,6 +13,12 @@
 #include "tools/common/stop_signal.hpp"
 #include "tools/common/wall_clock.hpp"
 #include "tools/human/publisher.hpp"
+#include "tools/human/start_on_signal.hpp"
+
+namespace {
+std::atomic<bool> g_script_started{false};
+extern "C" void onStartSignal(int) { g_script_started.store(true); }
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace cosmik::human;
@@ -24,7 +32,8 @@ int main(int argc, char** argv) {
   PublishOptions publish;
   std::vector<double> latency_ms{30.0, 50.0};
   bool print = false;
-  app.add_option("--script", script, "block-rest | bins | ring | replay FILE (.csv or .json)")->expected(1, 2);
+  bool start_on_sigusr1 = false;
+  app.add_option("--script", script, "stand | block-rest | bins | ring | ring-gap | replay FILE (.csv or .json)")->expected(1, 2);
   app.add_option("--output", output, "capsules (default body model) or keypoints")
       ->check(CLI::IsMember({"capsules", "keypoints"}));
   app.add_option("--seconds", source_options.seconds, "capture this long, 0 = until SIGINT/SIGTERM (replay: to its end)")
@@ -44,6 +53,8 @@ int main(int argc, char** argv) {
   app.add_option("--truth-channel", publish.truth_channel,
                  "channel of the noise-free capsules at capture time, for observers (\"\": none)")
       ->capture_default_str();
+  app.add_flag("--start-on-sigusr1", start_on_sigusr1,
+               "keep the script's first pose until SIGUSR1, then play it from its beginning (frames go out throughout)");
   app.add_flag("--print", print, "write every published frame to stdout, one line each");
   CLI11_PARSE(app, argc, argv);
   noise.latency_min_s = latency_ms[0] / 1000.0;
@@ -57,13 +68,22 @@ int main(int argc, char** argv) {
     std::unique_ptr<FrameSource> source;
     if (script[0] == "replay") {
       if (script.size() != 2) throw std::invalid_argument("--script replay needs a FILE");
+      if (start_on_sigusr1) throw std::invalid_argument("--start-on-sigusr1: a replay keeps its recorded times");
       if (source_options.output != OutputKind::kCapsules)
         throw std::invalid_argument("--script replay publishes the recorded capsules; --output keypoints does not apply");
       source = std::make_unique<ReplayFrameSource>(loadRecording(script[1]), origin_us, source_options.seconds);
     } else {
       if (script.size() != 1) throw std::invalid_argument("--script " + script[0] + " takes no FILE");
       source_options.utime_origin_us = origin_us;
-      source = std::make_unique<ScriptedFrameSource>(makeMotionScript(script[0], script_options), source_options, noise);
+      std::unique_ptr<MotionScript> motion = makeMotionScript(script[0], script_options);
+      if (start_on_sigusr1) {
+        motion = std::make_unique<StartOnSignal>(std::move(motion), g_script_started);
+        struct sigaction sa {};
+        sa.sa_handler = onStartSignal;
+        sigemptyset(&sa.sa_mask);
+        sigaction(SIGUSR1, &sa, nullptr);
+      }
+      source = std::make_unique<ScriptedFrameSource>(std::move(motion), source_options, noise);
     }
     lcm::LCM lcm(lcm_url);
     if (!lcm.good()) throw std::runtime_error("LCM could not open " + lcm_url);

@@ -23,6 +23,11 @@ BodyPose standing(double x, double y) {
   return armsDown(p);
 }
 
+// stand: the person stands at the table, arms down, and does not move (the arm's path is clear).
+std::unique_ptr<MotionScript> stand() {
+  return std::make_unique<PoseTrack>(std::vector<PoseKey>{{0.0, standing(1.05, 0.0)}}, 0.0);
+}
+
 // block-rest: the right forearm swings in across the arm's A-B path, blocks it, is lowered to rest
 // on it, and is withdrawn; the torso leans 10 degrees but keeps the head beyond 0.85 m of the base.
 std::unique_ptr<MotionScript> blockRest(double period_s) {
@@ -87,14 +92,15 @@ std::unique_ptr<MotionScript> bins(double period_s) {
 }
 
 // ring: the arms close a loop in front of the body at path height (elbows out, hands together),
-// formed over 2 s and then held still: the inside of the loop is a dead end for the arm.
-std::unique_ptr<MotionScript> ring() {
-  const BodyPose stand = standing(1.05, 0.0);
+// formed over 2 s and then held still: the inside of the loop is a dead end for the arm. The
+// person's pelvis at x = pelvis_x, the wrists at (wrist_x, +-wrist_y, 0.36).
+std::unique_ptr<MotionScript> ring(double pelvis_x, double wrist_x, double wrist_y) {
+  const BodyPose stand = standing(pelvis_x, 0.0);
   BodyPose r = stand;
   r.lean_rad = 0.10;
   r.crouch_m = 0.08;
-  r.wrist_left_m = {0.58, -0.15, 0.36};
-  r.wrist_right_m = {0.58, 0.15, 0.36};
+  r.wrist_left_m = {wrist_x, -wrist_y, 0.36};
+  r.wrist_right_m = {wrist_x, wrist_y, 0.36};
   r.elbow_hint_left = {0.0, -1.0, -0.2};
   return std::make_unique<PoseTrack>(std::vector<PoseKey>{{0.0, stand}, {0.5, stand}, {2.5, r}}, 0.0);
 }
@@ -102,15 +108,20 @@ std::unique_ptr<MotionScript> ring() {
 }  // namespace
 
 const std::vector<std::string>& motionScriptNames() {
-  static const std::vector<std::string> names = {"block-rest", "bins", "ring"};
+  static const std::vector<std::string> names = {"stand", "block-rest", "bins", "ring", "ring-gap"};
   return names;
 }
 
 std::unique_ptr<MotionScript> makeMotionScript(const std::string& name, const ScriptOptions& options) {
+  if (name == "stand") return stand();
   if (name == "block-rest") return blockRest(options.period_s);
   if (name == "bins") return bins(options.period_s);
-  if (name == "ring") return ring();
-  throw std::invalid_argument("--script: unknown script '" + name + "' (block-rest, bins, ring, replay FILE)");
+  if (name == "ring") return ring(1.05, 0.58, 0.15);
+  // ring-gap: the same loop 15 cm further from the robot, the hands together in the middle, more
+  // than 0.45 m from bin A and bin B: the bins are reachable, and the way between them is the gap
+  // between the hands and the robot's base.
+  if (name == "ring-gap") return ring(1.20, 0.80, 0.05);
+  throw std::invalid_argument("--script: unknown script '" + name + "' (stand, block-rest, bins, ring, ring-gap, replay FILE)");
 }
 
 }  // namespace cosmik::human

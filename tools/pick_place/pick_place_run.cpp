@@ -7,7 +7,9 @@
 #include <limits>
 #include <stdexcept>
 #include <thread>
+#include <utility>
 
+#include "cosmik/command_t.hpp"
 #include "cosmik/goal_t.hpp"
 #include "lcmtypes/wire_check.hpp"
 #include "planner/geometry/segment_distance.hpp"
@@ -99,7 +101,12 @@ void PickPlaceRun::onState(const lcm::ReceiveBuffer* rbuf, const std::string&) {
 
 void PickPlaceRun::onStatus(const lcm::ReceiveBuffer* rbuf, const std::string&) {
   status_t m;
-  if (lcmtypes::decodeChecked(rbuf->data, static_cast<int>(rbuf->data_size), m).ok) status_ = m;
+  if (!lcmtypes::decodeChecked(rbuf->data, static_cast<int>(rbuf->data_size), m).ok) return;
+  if (!m.fault_text.empty() && std::find(faults_.begin(), faults_.end(), m.fault_text) == faults_.end()) {
+    faults_.push_back(m.fault_text);
+    if (options_.progress) std::printf("[%6.1f s] cosmikd fault: %s\n", static_cast<double>(tools::wallClockUs() - t0_us_) * 1e-6, m.fault_text.c_str());
+  }
+  status_ = m;
 }
 
 void PickPlaceRun::onPlan(const lcm::ReceiveBuffer* rbuf, const std::string&) {
@@ -142,6 +149,28 @@ void PickPlaceRun::sendGoal(const PickPlaceGoal& g, std::int64_t id) {
   lcm_.publish(options_.goal_channel, bytes.data(), static_cast<unsigned>(bytes.size()));
 }
 
+void PickPlaceRun::sendCommand(std::int8_t command) {
+  command_t m;
+  m.utime = tools::wallClockUs();
+  m.command = command;
+  const std::vector<std::uint8_t> bytes = signer_.sign(m, options_.command_channel);
+  lcm_.publish(options_.command_channel, bytes.data(), static_cast<unsigned>(bytes.size()));
+}
+
+void PickPlaceRun::resumeAfterContact(double now_s, RunSummary& s) {
+  if (options_.resume_after_contact_s < 0.0 || !status_) return;
+  if (status_->contact_joint < 0) {
+    contact_since_s_ = -1.0;
+    return;
+  }
+  if (contact_since_s_ < 0.0) contact_since_s_ = now_s;
+  if (now_s - contact_since_s_ < options_.resume_after_contact_s) return;
+  sendCommand(command_t::COMMAND_RESUME);
+  ++s.resumes_sent;
+  contact_since_s_ = now_s;  // still latched after another wait: resume again
+  if (options_.progress) std::printf("[%6.1f s] contact on joint %d: RESUME sent\n", now_s, status_->contact_joint + 1);
+}
+
 void PickPlaceRun::pump(double seconds) {
   const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
   while (std::chrono::steady_clock::now() < until) lcm_.handleTimeout(5);
@@ -168,6 +197,7 @@ RunSummary PickPlaceRun::run(const std::vector<PickPlaceGoal>& goals, const std:
     const std::int64_t id = options_.first_goal_id + static_cast<std::int64_t>(i);
     const double t_sent = elapsed();
     double next_send = t_sent, next_progress = t_sent + 1.0;
+    bool sent = false;
     if (options_.progress)
       std::printf("[%6.1f s] goal %zu/%zu (id %lld): TCP to (%.2f, %.2f, %.2f) m\n", t_sent, i + 1, goals.size(),
                   static_cast<long long>(id), goals[i].p_world_tcp_m.x(), goals[i].p_world_tcp_m.y(), goals[i].p_world_tcp_m.z());
@@ -175,11 +205,14 @@ RunSummary PickPlaceRun::run(const std::vector<PickPlaceGoal>& goals, const std:
       const bool acknowledged = status_ && status_->goal_id == id;
       if (!acknowledged && elapsed() >= next_send) {  // datagrams can be lost: repeat until acknowledged
         sendGoal(goals[i], id);
+        if (!std::exchange(sent, true) && options_.on_goal_sent) options_.on_goal_sent(i);
         next_send = elapsed() + 0.5;
       }
       pump(0.02);
+      resumeAfterContact(elapsed(), s);
       if (acknowledged && status_->goal_state == status_t::GOAL_REACHED) {
         ++s.goals_reached;
+        s.goal_times_s.push_back(elapsed() - t_sent);
         if (options_.progress)
           std::printf("[%6.1f s] goal %zu reached in %.1f s (error %.1f mm), min clearance so far %.1f cm\n", elapsed(), i + 1,
                       elapsed() - t_sent, status_->goal_position_error_m * 1e3, min_clearance_m_ * 100.0);
@@ -203,6 +236,13 @@ RunSummary PickPlaceRun::run(const std::vector<PickPlaceGoal>& goals, const std:
       }
     }
     std::fflush(stdout);
+    if (s.failure.empty() && i + 1 < goals.size()) {
+      const double until = elapsed() + options_.dwell_s;
+      while (elapsed() < until && !stop) {
+        pump(0.02);
+        resumeAfterContact(elapsed(), s);
+      }
+    }
   }
   if (stop && s.failure.empty() && s.goals_reached < s.goals_total) s.failure = "interrupted";
   pump(0.1);
@@ -223,6 +263,7 @@ RunSummary PickPlaceRun::run(const std::vector<PickPlaceGoal>& goals, const std:
   s.min_separation_m = min_separation_m_;
   s.protective_separation_at_min_m = protective_separation_at_min_m_;
   s.min_speed_scale = min_speed_scale_;
+  s.faults = faults_;
   s.state_samples = states_;
   s.human_frames = human_frames_;
   s.duration_s = elapsed();

@@ -45,6 +45,7 @@ inline constexpr double kNearPerson_m = 0.20;
 struct RunOptions {
   std::string lcm_url = "udpm://239.255.76.67:7667?ttl=0";
   std::string goal_channel = "COSMIK_GOAL";
+  std::string command_channel = "COSMIK_COMMAND";
   std::string status_channel = "COSMIK_STATUS";
   std::string state_channel = "COSMIK_ROBOT_STATE";
   std::string plan_channel = "COSMIK_PLAN";
@@ -55,6 +56,13 @@ struct RunOptions {
   std::int64_t first_goal_id = 1;
   std::string timeline_csv;       ///< t, clearance, TCP and joint speed, goal, mode, human age, refused plans, plan clearance (empty: none)
   bool progress = true;           ///< one line per event and a line per second on stdout
+  /// An operator who clears a contact (sends RESUME) this long after cosmikd reports it latched,
+  /// and again each time as long as it stays or comes back (< 0: never; the contact waits). [s]
+  double resume_after_contact_s = -1.0;
+  /// After a goal is reached, the next one is sent this much later (the grasp or the release). [s]
+  double dwell_s = 0.0;
+  /// Called with the goal's index (0-based) when a goal is sent for the first time.
+  std::function<void(std::size_t)> on_goal_sent;
 };
 
 struct RunSummary {
@@ -83,6 +91,11 @@ struct RunSummary {
   double protective_separation_at_min_m = 0.0;
   double min_speed_scale = 1.0;
   std::int64_t contacts = 0;            ///< detected by the daemon, from the last status_t
+  /// Per goal reached, in order: from its first sending to cosmikd's GOAL_REACHED. [s]
+  std::vector<double> goal_times_s;
+  std::int64_t resumes_sent = 0;        ///< RESUMEs sent to clear a contact (RunOptions::resume_after_contact_s)
+  /// Every latched fault cosmikd reported (status_t.fault_text), each once, in order of appearance.
+  std::vector<std::string> faults;
   std::string black_box_path;           ///< the daemon's newest black-box log ("" none)
   std::string failure;                  ///< why the run did not reach every goal ("" when it did)
 };
@@ -100,6 +113,9 @@ class PickPlaceRun {
   void onPlan(const lcm::ReceiveBuffer*, const std::string&);
   void onTruth(const lcm::ReceiveBuffer*, const std::string&);
   void sendGoal(const PickPlaceGoal& goal, std::int64_t id);
+  void sendCommand(std::int8_t command);
+  /// Sends RESUME when a contact has been latched for RunOptions::resume_after_contact_s.
+  void resumeAfterContact(double now_s, RunSummary& s);
   void pump(double seconds);
 
   const model::RobotDescription& robot_;
@@ -111,6 +127,8 @@ class PickPlaceRun {
   bool have_human_ = false;
   std::optional<status_t> status_;
   std::vector<double> plan_ms_;
+  std::vector<std::string> faults_;
+  double contact_since_s_ = -1.0;  ///< when the latched contact was first seen or last resumed (< 0: none)
   /// Of the newest plan_t: its least predicted clearance to the (inflated) obstacles and the
   /// fraction of its rollouts that violated a constraint, for the timeline.
   double plan_min_clearance_m_ = std::numeric_limits<double>::quiet_NaN();

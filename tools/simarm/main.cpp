@@ -110,7 +110,7 @@ int main(int argc, char** argv) {
   double reply_delay_ms = 0.0;
   int dead_motor = 0;
   std::vector<std::string> fault_motors;
-  std::vector<std::string> encoder_jumps, encoder_freezes;
+  std::vector<std::string> encoder_jumps, encoder_freezes, pushes;
   double bus_off_after = -1.0;
   double flood_hz = 0.0;
   double second_master_at = -1.0;
@@ -148,9 +148,12 @@ int main(int argc, char** argv) {
   app.add_option("--encoder-freeze", encoder_freezes,
                  "J:AT_S, from AT_S seconds on joint J (1-based) keeps reporting the position it had then; "
                  "velocity, torque and the arm go on");
+  app.add_option("--push", pushes,
+                 "BODY:FX,FY,FZ:AT_S:DURATION_S, from AT_S seconds on a force (world frame [N]) pushes the link "
+                 "BODY at its frame's origin for DURATION_S seconds, as a person with a stick; repeatable");
   app.add_flag("--faults-on-sigusr1", faults_on_sigusr1,
                "the injected faults (drop rate, delay, dead/fault motor, bus-off, flood, second master, encoder "
-               "jump/freeze) begin at SIGUSR1, not at start; their times count from it");
+               "jump/freeze, pushes) begin at SIGUSR1, not at start; their times count from it");
   app.add_option("--seed", seed, "seed of the frame-drop generator");
   app.add_option("--held-off-log", held_off_log,
                  "write when this process was held off the CPU to FILE on exit and on SIGUSR2");
@@ -211,6 +214,7 @@ int main(int argc, char** argv) {
       options.encoder_freezes.push_back(simarm::parseEncoderFreeze(e));
       checkJoint("--encoder-freeze", e, options.encoder_freezes.back().joint);
     }
+    for (const std::string& p : pushes) options.pushes.push_back(simarm::parsePush(p));
     for (const std::string& f : fault_motors) {
       const auto colon = f.find(':');
       if (colon == std::string::npos) throw std::invalid_argument("--fault-motor " + f + ": expected J:CODE");

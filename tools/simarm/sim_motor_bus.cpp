@@ -56,6 +56,22 @@ SimMotorBus::SimMotorBus(arm::ArmDriverConfig config, std::vector<std::unique_pt
     if (std::exchange(freezes[static_cast<std::size_t>(e.joint)], true))
       throw std::invalid_argument("simarm: encoder freeze: joint " + std::to_string(e.joint + 1) + " given twice");
   }
+  const auto since = [](double s) { return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s)); };
+  for (const Push& p : options_.pushes) {
+    if (!(p.at_s >= 0.0 && p.duration_s > 0.0 && p.f_world_N.allFinite()))
+      throw std::invalid_argument("simarm: push on " + p.body + ": needs a time >= 0, a duration > 0 and a finite force");
+    int body = 0;
+    try {
+      body = plant_.bodyId(p.body);
+    } catch (const sim::SimError& e) {
+      throw std::invalid_argument(std::string("simarm: push: ") + e.what());
+    }
+    const PushWindow w{body, p.f_world_N, since(p.at_s), since(p.at_s + p.duration_s)};
+    for (const PushWindow& o : pushes_)
+      if (o.body == w.body && w.from < o.to && o.from < w.to)
+        throw std::invalid_argument("simarm: pushes on " + p.body + " overlap in time");
+    pushes_.push_back(w);
+  }
   if (!(options_.drop_rate >= 0.0 && options_.drop_rate <= 1.0))
     throw std::invalid_argument("simarm: drop rate must be in [0, 1]");
   if (!(options_.flood_hz >= 0.0 && options_.flood_hz <= 1e6))
@@ -336,8 +352,20 @@ void SimMotorBus::stepPlant(Clock::time_point now) {
       m.braked = false;
     }
   }
+  if (faults_active_ && !pushes_.empty()) applyPushes(now);
   plant_.step(tau_joint_Nm_);
   steps_.fetch_add(1, std::memory_order_relaxed);
+}
+
+void SimMotorBus::applyPushes(Clock::time_point now) {
+  const Clock::duration t = now - faults_since_;
+  for (PushWindow& p : pushes_) {
+    const bool due = t >= p.from && t < p.to;
+    if (due == p.on) continue;
+    p.on = due;
+    plant_.setExternalForceAtOrigin(p.body, due ? p.f_world_N : Eigen::Vector3d::Zero());
+    if (due) pushes_begun_.fetch_add(1, std::memory_order_relaxed);
+  }
 }
 
 void SimMotorBus::stopTraffic() {
@@ -374,6 +402,7 @@ std::string SimMotorBus::summary() const {
                   (trafficStopped() ? ", traffic stopped" : "") +
                   (floodFrames() > 0 ? ", flood frames " + std::to_string(floodFrames()) : "") +
                   (secondMasterFrames() > 0 ? ", second-master frames " + std::to_string(secondMasterFrames()) : "") +
+                  (pushesBegun() > 0 ? ", pushes " + std::to_string(pushesBegun()) : "") +
                   ", motors:";
   for (int j = 0; j < plant_.dof(); ++j) {
     const Motor& m = motors_[static_cast<std::size_t>(j)];

@@ -31,6 +31,7 @@
 #include "drivers/motor/mit_codec.hpp"
 #include "drivers/sim/mujoco_arm.hpp"
 #include "tools/simarm/encoder_faults.hpp"
+#include "tools/simarm/push.hpp"
 
 namespace cosmik::simarm {
 
@@ -59,10 +60,13 @@ struct SimArmOptions {
   /// or stuck while the plant moves on (each joint at most one of each kind).
   std::vector<EncoderJump> encoder_jumps;
   std::vector<EncoderFreeze> encoder_freezes;
+  /// Pushes on the arm's links, from their time after the faults' start (push.hpp). Windows on
+  /// the same link must not overlap.
+  std::vector<Push> pushes;
   /// Media that get a bus-off error frame when traffic stops (in-process buses only).
   std::vector<std::shared_ptr<can::InProcessMedium>> bus_off_media;
   /// The faults above (drop rate, reply delay, dead motor, fault codes, traffic stop, flood, second
-  /// master, encoder faults) begin only
+  /// master, encoder faults, pushes) begin only
   /// at armFaults() (cosmik-simarm: on SIGUSR1), so a test can inject them mid-motion; the
   /// traffic stop then counts from that moment. Off: they hold from the start.
   bool faults_on_request = false;
@@ -113,6 +117,8 @@ class SimMotorBus {
   /// Frames the flood and the second master put on the buses.
   [[nodiscard]] std::uint64_t floodFrames() const { return flood_frames_.load(std::memory_order_relaxed); }
   [[nodiscard]] std::uint64_t secondMasterFrames() const { return second_master_frames_.load(std::memory_order_relaxed); }
+  /// Pushes (SimArmOptions::pushes) begun so far.
+  [[nodiscard]] std::uint64_t pushesBegun() const { return pushes_begun_.load(std::memory_order_relaxed); }
   static constexpr std::chrono::milliseconds kSecondMasterPeriod{10};
   /// One line: frames in/out/dropped, plant steps, per-motor enable state, how often (and at
   /// most how long) the process was held off the CPU. After run() only.
@@ -166,6 +172,8 @@ class SimMotorBus {
   double reportedPosition(int joint, Clock::time_point now);
   void sendDue(Clock::time_point now);
   void stepPlant(Clock::time_point now);
+  /// Starts and ends the pushes due at `now` on the plant.
+  void applyPushes(Clock::time_point now);
   void stopTraffic();
   /// Sends the second master's frames when due; returns when the next are (max(): never).
   Clock::time_point sendSecondMaster(Clock::time_point now);
@@ -204,6 +212,15 @@ class SimMotorBus {
   std::atomic<std::uint64_t> frames_in_{0}, frames_out_{0}, dropped_{0}, steps_{0}, restarts_{0}, held_off_{0};
   std::atomic<std::uint64_t> flood_frames_{0}, second_master_frames_{0};
   std::array<HeldOff, kMaxHeldOffLog> held_off_log_{};
+  /// SimArmOptions::pushes with the plant's body ids and windows after the faults' start.
+  struct PushWindow {
+    int body = 0;
+    Eigen::Vector3d f_world_N = Eigen::Vector3d::Zero();
+    Clock::duration from{}, to{};
+    bool on = false;
+  };
+  std::vector<PushWindow> pushes_;
+  std::atomic<std::uint64_t> pushes_begun_{0};
 };
 
 }  // namespace cosmik::simarm

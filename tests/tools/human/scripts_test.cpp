@@ -2,10 +2,12 @@
 // default body model.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 
 #include "cosmik/human_capsules_t.hpp"
 #include "tests/tools/human/script_geometry.hpp"
+#include "tools/human/start_on_signal.hpp"
 
 namespace cosmik::human {
 namespace {
@@ -175,6 +177,55 @@ TEST(RingScript, ArmsCloseALoopAroundAFreeDeadEndAtPathHeightAndHoldStill) {
     }
   }
   EXPECT_GT(free_inside, 0) << "no free space inside the ring at path height";
+}
+
+TEST(StandScript, StandsStillClearOfThePath) {
+  const auto script = makeMotionScript("stand", {});
+  for (double t : {0.0, 5.0, 60.0}) {
+    for (double z : {0.25, 0.35}) EXPECT_GT(pathClearance(capsulesAt(*script, t), z), 0.10) << "t " << t << " z " << z;
+    EXPECT_GT(headTorsoDistanceFromBaseAxis(skeletonAt(*script, t)), 0.85);
+  }
+  EXPECT_EQ(maxKeypointSpeed(*script, 0.0, 10.0), 0.0);
+}
+
+TEST(RingGapScript, ClosesTheLoopWithBothBinsReachableAndTheDirectPathBlocked) {
+  const auto script = makeMotionScript("ring-gap", {});
+  const auto capsules = capsulesAt(*script, 3.0);
+  const auto* hl = part(capsules, M::PART_HAND_LEFT);
+  const auto* hr = part(capsules, M::PART_HAND_RIGHT);
+  ASSERT_TRUE(hl != nullptr && hr != nullptr);
+  EXPECT_LT((hl->p_a_m - hr->p_a_m).norm(), hl->radius_m + hr->radius_m) << "closed";
+  for (const Eigen::Vector3d& bin : {kBinA, kBinB}) {
+    double d = 1e9;
+    for (const auto& c : capsules) d = std::min(d, clearance(c, bin, bin));
+    EXPECT_GT(d, 0.25);
+  }
+  // The straight path passes the hands at less than the planner's margin plus the inflation by
+  // age and the arm's own radius (5 + ~5-10 + ~8 cm): a narrow passage; nearer the base it widens.
+  const double path = pathClearance(capsules, 0.30);
+  EXPECT_GT(path, 0.0);
+  EXPECT_LT(path, 0.20);
+  double gap = 1e9;
+  for (const auto& c : capsules) gap = std::min(gap, clearance(c, {0.25, 0.35, 0.30}, {0.25, -0.35, 0.30}));
+  EXPECT_GT(gap, path + 0.15);
+  EXPECT_GT(headTorsoDistanceFromBaseAxis(skeletonAt(*script, 3.0)), 0.85);
+  expectBoneLengths(skeletonAt(*script, 3.0), 3.0);
+}
+
+TEST(StartOnSignal, KeepsTheFirstPoseUntilStartedThenPlaysTheScriptFromItsBeginning) {
+  std::atomic<bool> started{false};
+  const StartOnSignal waiting(makeMotionScript("block-rest", {12.0}), started);
+  const auto script = makeMotionScript("block-rest", {12.0});
+  const auto same = [](const Skeleton& a, const Skeleton& b) {
+    for (std::size_t k = 0; k < a.size(); ++k)
+      if (a[k] != b[k]) return false;
+    return true;
+  };
+  for (double t : {0.0, 4.0, 8.0}) EXPECT_TRUE(same(skeletonAt(waiting, t), skeletonAt(*script, 0.0))) << "t " << t;
+  started.store(true);
+  // The first frame after the start is the script's time 0, the next ones follow from it.
+  for (double t : {10.0, 12.0, 14.0, 18.5}) EXPECT_TRUE(same(skeletonAt(waiting, t), skeletonAt(*script, t - 10.0))) << "t " << t;
+  EXPECT_FALSE(same(skeletonAt(*script, 4.0), skeletonAt(*script, 0.0))) << "the script does move: the checks above can fail";
 }
 
 TEST(MotionScripts, UnknownNameIsAnError) {

@@ -351,5 +351,43 @@ TEST_F(SimArmInProcess, EncoderFaultsOnJointsThatDoNotExistAreRefused) {
   EXPECT_THROW(start(twice), std::invalid_argument);
 }
 
+TEST_F(SimArmInProcess, APushDeflectsTheHeldArmWhichReturnsWhenItEnds) {
+  // 30 N sideways on the wrist for 0.4 s from 0.5 s after the faults' start (armFaults): against
+  // the soft hold (40 N m/rad on the shoulder) the arm gives way by a tenth of a radian or more,
+  // then the hold brings it back to within the friction's dead band.
+  SimArmOptions o;
+  o.comm_timeout = 1s;
+  o.faults_on_request = true;
+  o.pushes = {{"panda_link7", Eigen::Vector3d(0.0, 30.0, 0.0), 0.5, 0.4}};
+  start(o);
+  ASSERT_TRUE(driver->enableAll(2s)) << driver->lastError();
+  arm::JointFeedback fb;
+  EXPECT_LT(hold(500, fb), 0.015) << "settled before the push";
+  sim->armFaults();
+  EXPECT_LT(hold(400, fb), 0.015) << "no push before its time";
+  const double deflection = hold(600, fb);  // 0.4-1.0 s: the push and just after it
+  std::printf("push 30 N on panda_link7: largest |q - q_ready| %.3f rad\n", deflection);
+  EXPECT_GT(deflection, 0.1);
+  EXPECT_EQ(sim->pushesBegun(), 1u);
+  (void)hold(2000, fb);  // the hold pulls the arm back
+  double back = 0.0;
+  for (int j = 0; j < 7; ++j) back = std::max(back, std::abs(plant.q()[j] - testing::qReady()[j]));
+  EXPECT_LT(back, 0.015);
+  EXPECT_LT(hold(200, fb), 0.015) << "and it stays back: the push has ended";
+}
+
+TEST_F(SimArmInProcess, PushesOnLinksThatDoNotExistOrOverlappingOnOneLinkAreRefused) {
+  SimArmOptions o;
+  o.pushes = {{"panda_link99", Eigen::Vector3d(0.0, 30.0, 0.0), 0.5, 0.4}};
+  EXPECT_THROW(start(o), std::invalid_argument);
+  SimArmOptions overlap;
+  overlap.pushes = {{"panda_link5", Eigen::Vector3d(0.0, 30.0, 0.0), 0.5, 0.4},
+                    {"panda_link5", Eigen::Vector3d(0.0, 0.0, 30.0), 0.8, 0.4}};
+  EXPECT_THROW(start(overlap), std::invalid_argument);
+  SimArmOptions apart = overlap;
+  apart.pushes[1].at_s = 0.9;
+  start(apart);
+}
+
 }  // namespace
 }  // namespace cosmik::simarm
