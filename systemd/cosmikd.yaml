@@ -31,6 +31,8 @@ torque_loop:
   pd_location: host           # host: the loop sends torque only, clamped to the URDF effort limits |
                               # motor: MIT-mode PD on the motors (their torque is then limited only by
                               # the motor's own T_MAX: set it in the firmware; the loop faults above 1.2 tau_max)
+  reference: continuous       # continuous: the plan at each instant | hold_first_stage: the end of its
+                              # first stage, held until the next plan (the paper's eq. 21 as written)
   reply_budget_us: 500        # replies are collected until this long after the cycle start
   q_clamp_margin_rad: 0.0     # position references stay this far inside the URDF limits
   q_fault_margin_rad: 0.05    # fault when a joint is this far beyond its limit

@@ -82,7 +82,7 @@ void checkMotorSideGains(const YamlMap& g, const DaemonConfig& c, int dof) {
 }
 
 void readTorqueLoop(const YamlMap& m, DaemonConfig& c, int dof) {
-  m.rejectUnknown({"priority", "cpus", "pd_location", "reply_budget_us", "q_clamp_margin_rad", "q_fault_margin_rad",
+  m.rejectUnknown({"priority", "cpus", "pd_location", "reference", "reply_budget_us", "q_clamp_margin_rad", "q_fault_margin_rad",
                    "v_fault_fraction", "tau_fault_fraction", "stop_accel_fraction", "max_plan_age_ms",
                    "heartbeat_timeout_ms", "max_plan_deviation_rad", "max_retime_ms", "missed_reply_limit", "fault_damping_ms",
                    "gains"});
@@ -92,6 +92,9 @@ void readTorqueLoop(const YamlMap& m, DaemonConfig& c, int dof) {
   TorqueLoopConfig& t = c.torque_loop;
   t.period = c.arm.period;
   t.pd_location = m.choice("pd_location", "host", {"host", "motor"}) == "host" ? PdLocation::kHost : PdLocation::kMotor;
+  t.reference_timing = m.choice("reference", "continuous", {"continuous", "hold_first_stage"}) == "continuous"
+                           ? control::ReferenceTiming::kContinuous
+                           : control::ReferenceTiming::kHoldFirstStage;
   t.reply_budget = microseconds(std::lround(m.positive("reply_budget_us", static_cast<double>(
                                                           std::chrono::duration_cast<microseconds>(t.reply_budget).count()))));
   if (t.reply_budget >= t.period) m.fail("reply_budget_us", "must be below the period (arm.period_us)");

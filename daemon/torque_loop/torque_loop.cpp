@@ -373,7 +373,9 @@ void TorqueLoop::computeReference() noexcept {
       break;
   }
   if (followed != nullptr) {
-    const control::PlanReference& r = follower_.reference(*followed, plan_clock_ns_);
+    const control::PlanReference& r = follower_.reference(
+        *followed, plan_clock_ns_,
+        mode_ == LoopMode::kTracking ? config_.reference_timing : control::ReferenceTiming::kContinuous);
     q_ref_ = r.q_ref_rad;
     v_ref_ = r.v_ref_rad_s;
     a_ref_ = r.a_ref_rad_s2;

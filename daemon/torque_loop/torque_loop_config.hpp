@@ -7,6 +7,7 @@
 #include "daemon/torque_loop/contact_detector.hpp"
 #include "daemon/torque_loop/feedback_plausibility.hpp"
 #include "daemon/torque_loop/speed_separation.hpp"
+#include "planner/control/plan_follower.hpp"
 
 namespace cosmik::daemon {
 
@@ -19,6 +20,8 @@ enum class PdLocation : std::uint8_t {
 struct TorqueLoopConfig {
   std::chrono::nanoseconds period{std::chrono::milliseconds(1)};
   PdLocation pd_location = PdLocation::kHost;
+  /// Which instant of a tracked plan is the reference (stops always follow theirs continuously).
+  control::ReferenceTiming reference_timing = control::ReferenceTiming::kContinuous;
   /// Replies are collected until cycle start + reply_budget.
   std::chrono::nanoseconds reply_budget{std::chrono::microseconds(500)};
 

@@ -23,10 +23,17 @@ PlanFollower::PlanFollower(const model::RobotModel& model) : model_(model), ws_(
   out_.tau_ff_Nm.setZero(n);
 }
 
-const PlanReference& PlanFollower::reference(const Plan& plan, std::int64_t t_ns) {
+const PlanReference& PlanFollower::reference(const Plan& plan, std::int64_t t_ns, ReferenceTiming timing) {
   const int n = model_.dof();
   if (!boundaries_.matches(plan)) boundaries_.build(plan);
-  const PlanSample s = samplePlan(plan, t_ns, boundaries_);
+  PlanSample s = samplePlan(plan, t_ns, boundaries_);
+  if (timing == ReferenceTiming::kHoldFirstStage && plan.stages > 0) {
+    for (int j = 0; j < n; ++j) {
+      s.q_rad[j] = boundaries_.q_rad[1][j];
+      s.v_rad_s[j] = boundaries_.v_rad_s[1][j];
+      s.a_rad_s2[j] = plan.a_rad_s2[0][j];
+    }
+  }
   out_.past_end = s.past_end;
   for (int j = 0; j < n; ++j) {
     out_.q_ref_rad[j] = s.q_rad[j];

@@ -1,10 +1,13 @@
 #pragma once
 // The low-level law of the paper (eq. 21), run by the torque loop at 1 kHz:
 //   tau = RNEA(q*, v*, a*) + Kp (q* - q) + Kd (v* - v),
-// where (q*, v*, a*) is the plan integrated from its start state to the current instant. The
-// follower gives the reference and its feed-forward; the torque loop closes the PD, on the host
-// or, with MIT-mode motors, on the motor (daemon/torque_loop/torque_loop.hpp).
+// where (q*, v*, a*) is the plan integrated from its start state to the current instant
+// (ReferenceTiming::kContinuous), or, as eq. 21 writes it, the end of the plan's first stage x1*
+// with the first stage's acceleration, held until the next plan (kHoldFirstStage). The follower
+// gives the reference and its feed-forward; the torque loop closes the PD, on the host or, with
+// MIT-mode motors, on the motor (daemon/torque_loop/torque_loop.hpp).
 #include <array>
+#include <cstdint>
 
 #include <Eigen/Core>
 
@@ -22,6 +25,12 @@ struct FollowerGains {
 /// Gains that track the Panda well in simulation at 1 kHz (stable with the plant's armature).
 FollowerGains defaultPandaGains();
 
+/// Which instant of a plan the reference is.
+enum class ReferenceTiming : std::uint8_t {
+  kContinuous,      ///< the plan at the current instant
+  kHoldFirstStage,  ///< x1* = the plan at t_start + dt, and a0*, from the plan's start on
+};
+
 struct PlanReference {
   Eigen::VectorXd q_ref_rad;    ///< q* at this instant. [rad]
   Eigen::VectorXd v_ref_rad_s;  ///< v*. [rad/s]
@@ -35,7 +44,8 @@ class PlanFollower {
   explicit PlanFollower(const model::RobotModel& model);
 
   /// The reference of `plan` at `t_ns` and its feed-forward. Allocation-free.
-  const PlanReference& reference(const Plan& plan, std::int64_t t_ns);
+  const PlanReference& reference(const Plan& plan, std::int64_t t_ns,
+                                 ReferenceTiming timing = ReferenceTiming::kContinuous);
 
  private:
   const model::RobotModel& model_;

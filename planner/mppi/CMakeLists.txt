@@ -2,6 +2,7 @@ add_library(cosmik_mppi STATIC
   clearance_probe.cpp
   collision_set.cpp
   contact_guard.cpp
+  control_filter.cpp
   lane_kinematics.cpp
   mppi_config.cpp
   mppi_planner.cpp

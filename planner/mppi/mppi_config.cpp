@@ -26,6 +26,10 @@ std::string MppiConfig::validate(int dof) const {
   if (!finitePositive(temperature)) return reason("temperature", "must be > 0", temperature);
   if (!(step_size > 0.0 && step_size <= 1.0)) return reason("step_size", "must be in (0, 1]", step_size);
   if (!(discount > 0.0 && discount <= 1.0)) return reason("discount", "must be in (0, 1]", discount);
+  if (savgol_half_window < 0 || savgol_half_window > 16)
+    return reason("savgol_half_window", "must be in [0, 16]", savgol_half_window);
+  if (savgol_half_window > 0 && (savgol_order < 0 || savgol_order >= 2 * savgol_half_window + 1))
+    return reason("savgol_order", "must be in [0, 2 savgol_half_window]", savgol_order);
   if (static_cast<int>(noise_std_rad_s2.size()) != dof)
     return reason("noise_std_rad_s2", "needs one entry per joint", noise_std_rad_s2.size());
   for (double s : noise_std_rad_s2)
@@ -68,5 +72,7 @@ std::string MppiConfig::validate(int dof) const {
 }
 
 const char* toString(Scoring s) { return s == Scoring::kCat ? "cosmik" : "vanilla"; }
+const char* toString(CatScale s) { return s == CatScale::kEma ? "ema" : "ema_or_batch_max"; }
+const char* toString(HazardCombination c) { return c == HazardCombination::kProduct ? "product" : "max"; }
 
 }  // namespace cosmik::mppi

@@ -24,6 +24,18 @@ struct CostWeights : critics::TaskCritics::Weights, VanillaScorer::Weights {};
 /// Every `weights.*` key in order (the YAML table and validation are built from it).
 inline constexpr auto kCostWeightKeys = critics::TaskCritics::keys<CostWeights, VanillaScorer>();
 
+/// What normalises a stage's violation into its hazard.
+enum class CatScale {
+  kEma,             ///< c_max alone (the paper's eq. 17): a batch worse than the EMA saturates at p_max
+  kEmaOrBatchMax,   ///< max(c_max, batch max): the worst rollout of every batch is at exactly p_max
+};
+
+/// How the collision and joint-limit hazards of one stage combine.
+enum class HazardCombination {
+  kProduct,  ///< 1 - (1 - d_c)(1 - d_l): independent terminations
+  kMax,      ///< max(d_c, d_l)
+};
+
 struct CatParameters {
   double p_max_collision = 0.5;   ///< p^c_max: hazard at full-scale collision violation. [-]
   double p_max_limits = 0.5;      ///< hazard at full-scale joint-limit violation. [-]
@@ -31,6 +43,8 @@ struct CatParameters {
   double tau_b = 0.95;            ///< EMA factor of the reward baselines b, b_T. [-]
   double epsilon = 1e-6;          ///< keeps baselines strictly above the worst cost. [cost]
   double c_max_floor = 1e-4;      ///< c_max never drops below this. [m] (collision), [rad] (limits)
+  CatScale scale = CatScale::kEma;
+  HazardCombination combination = HazardCombination::kProduct;
 };
 
 struct MppiConfig {
@@ -41,6 +55,14 @@ struct MppiConfig {
   double temperature = 0.7;      ///< beta. [cost]
   double step_size = 0.5;        ///< alpha_mu in (0, 1]. [-]
   double discount = 0.98;        ///< gamma in (0, 1]. [-]
+  /// A rollout's last stage ends in x_T, which the terminal cost scores as well: when set, that
+  /// stage's task cost is left out (its constraint violations still count), so x_T counts once.
+  bool final_state_once = false;
+  /// Savitzky-Golay smoothing of the mean acceleration across stages after each update
+  /// (control_filter.hpp): window 2 m + 1 stages, the executed stages before it on the left. A
+  /// smoothed mean that comes closer than the margin, and than the unsmoothed one, gives way to it.
+  int savgol_half_window = 6;    ///< m; 0 = off
+  int savgol_order = 2;          ///< degree of the local polynomial, < 2 m + 1
   /// Sampling standard deviation of the acceleration per joint. [rad/s^2]
   std::vector<double> noise_std_rad_s2{0.8, 0.8, 0.8, 0.8, 0.8, 0.8, 0.8};
   /// Correlation of consecutive stages' sampling noise (AR(1) coefficient, 0 = white). [-]
@@ -74,5 +96,7 @@ struct MppiConfig {
 };
 
 [[nodiscard]] const char* toString(Scoring s);
+[[nodiscard]] const char* toString(CatScale s);
+[[nodiscard]] const char* toString(HazardCombination c);
 
 }  // namespace cosmik::mppi

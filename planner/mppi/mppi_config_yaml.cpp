@@ -34,6 +34,17 @@ void setScoring(const YamlMap& m, const char* key, MppiConfig& c) {
   const std::string v = m.choice(key, "cosmik", {"cosmik", "cat", "vanilla"});
   c.scoring = v == "vanilla" ? Scoring::kVanilla : Scoring::kCat;
 }
+void setCatScale(const YamlMap& m, const char* key, MppiConfig& c) {
+  const std::string v = m.choice(key, toString(c.cat.scale), {"ema", "ema_or_batch_max"});
+  c.cat.scale = v == "ema" ? CatScale::kEma : CatScale::kEmaOrBatchMax;
+}
+void setCombination(const YamlMap& m, const char* key, MppiConfig& c) {
+  const std::string v = m.choice(key, toString(c.cat.combination), {"product", "max"});
+  c.cat.combination = v == "product" ? HazardCombination::kProduct : HazardCombination::kMax;
+}
+void setFinalStateOnce(const YamlMap& m, const char* key, MppiConfig& c) {
+  c.final_state_once = m.boolean(key, c.final_state_once);
+}
 void setSeed(const YamlMap& m, const char* key, MppiConfig& c) { c.seed = m.unsigned64(key, c.seed); }
 void setNoise(const YamlMap& m, const char* key, MppiConfig& c) { c.noise_std_rad_s2 = m.numbers(key, c.noise_std_rad_s2); }
 void setSpeedCapReach(const YamlMap& m, const char* key, MppiConfig& c) {
@@ -56,6 +67,9 @@ const std::map<std::string, Setter>& setters() {
       {"temperature", field(&MppiConfig::temperature)},
       {"step_size", field(&MppiConfig::step_size)},
       {"discount", field(&MppiConfig::discount)},
+      {"final_state_once", setFinalStateOnce},
+      {"savgol_half_window", field(&MppiConfig::savgol_half_window)},
+      {"savgol_order", field(&MppiConfig::savgol_order)},
       {"safety_margin_m", field(&MppiConfig::safety_margin_m)},
       {"noise_std_rad_s2", setNoise},
       {"noise_correlation", field(&MppiConfig::noise_correlation)},
@@ -76,6 +90,8 @@ const std::map<std::string, Setter>& setters() {
       {"cat.tau_b", cat(&CatParameters::tau_b)},
       {"cat.epsilon", cat(&CatParameters::epsilon)},
       {"cat.c_max_floor", cat(&CatParameters::c_max_floor)},
+      {"cat.c_max", setCatScale},
+      {"cat.combination", setCombination},
   });
   return table;
 }

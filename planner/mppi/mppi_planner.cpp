@@ -8,7 +8,8 @@
 namespace cosmik::mppi {
 
 MppiPlanner::MppiPlanner(const model::RobotDescription& robot, const MppiConfig& config)
-    : config_(config), model_(robot.model), dof_(robot.model.dof()), cat_(config.cat) {
+    : config_(config), model_(robot.model), dof_(robot.model.dof()),
+      cat_(config.cat, config.final_state_once) {
   if (dof_ < 1 || dof_ > kMaxDof || dof_ > control::kPlanMaxDof)
     throw std::invalid_argument("robot: dof must be in [1, 8], got " + std::to_string(dof_));
   if (const std::string err = config_.validate(dof_); !err.empty()) throw std::invalid_argument(err);
@@ -16,6 +17,7 @@ MppiPlanner::MppiPlanner(const model::RobotDescription& robot, const MppiConfig&
     throw std::invalid_argument("horizon: must be <= " + std::to_string(control::kPlanMaxStages));
 
   const int blocks = (config_.samples + kLanes - 1) / kLanes;
+  const bool savgol_enabled = config_.savgol_half_window > 0;
   setActiveSamples(config_.samples);
   kinematics_ = LaneKinematics(model_);
   collisions_.configure(robot.capsules, robot.self_pairs, config_.max_scene_capsules, config_.max_scene_spheres,
@@ -23,15 +25,19 @@ MppiPlanner::MppiPlanner(const model::RobotDescription& robot, const MppiConfig&
   collisions_.setPeopleSpeedCap(config_.people_speed_cap);
   rollouts_.reset(blocks, config_.horizon, dof_);
   prediction_.reset(1, config_.horizon, dof_);
+  unsmoothed_prediction_.reset(savgol_enabled ? 1 : 0, config_.horizon, dof_);
   workspaces_.resize(static_cast<std::size_t>(config_.threads));
   pool_ = std::make_unique<WorkerPool>(config_.threads);
   mean_.assign(static_cast<std::size_t>(config_.horizon) * dof_, 0.f);
+  unsmoothed_.assign(savgol_enabled ? mean_.size() : 0, 0.f);
   accum_.assign(mean_.size(), 0.0);
   cost_.assign(static_cast<std::size_t>(config_.samples), 0.0);
   weight_.assign(cost_.size(), 0.0);
   survival_.assign(cost_.size(), 1.f);
 
   vanilla_.weights = config_.weights;  // its base: the constraint penalty weights
+  vanilla_.final_state_once = config_.final_state_once;
+  savgol_ = SavitzkyGolayFilter(config_.savgol_half_window, config_.savgol_order, dof_, config_.horizon);
 
   // Constant parts of the rollout problem.
   RolloutProblem& p = problem_;
@@ -88,6 +94,7 @@ void MppiPlanner::setJointReference(const Eigen::VectorXd& q_ref_rad) { q_ref_ =
 void MppiPlanner::reset() {
   std::fill(mean_.begin(), mean_.end(), 0.f);
   cat_.reset();
+  savgol_.clearHistory();
   last_t_ns_.reset();
   step_ = 0;
 }
@@ -101,6 +108,7 @@ const control::Plan& MppiPlanner::optimize(const JointState& x0) {
   scoreRollouts();
   computeWeights();
   updateMean();
+  smoothMean();
   predictPlan(x0);
   stats_.shifted_stages = stages;
   last_t_ns_ = x0.t_ns;
@@ -120,6 +128,7 @@ void MppiPlanner::shiftMean(int stages) {
   const int T = config_.horizon;
   const int s = std::min(stages, T);
   // Stages already executed drop out; the tail is refilled with zero acceleration (coast).
+  savgol_.pushHistory(mean_.data(), s);
   std::copy(mean_.begin() + static_cast<std::ptrdiff_t>(s) * dof_, mean_.end(), mean_.begin());
   std::fill(mean_.end() - static_cast<std::ptrdiff_t>(s) * dof_, mean_.end(), 0.f);
 }
@@ -194,8 +203,26 @@ void MppiPlanner::updateMean() {
     mean_[i] = static_cast<float>((1.0 - alpha) * mean_[i] + alpha * accum_[i]);
 }
 
-void MppiPlanner::predictPlan(const JointState& x0) {
+void MppiPlanner::smoothMean() {
+  stats_.smoothing_refused = false;
+  if (!savgol_.enabled()) return;
+  std::copy(mean_.begin(), mean_.end(), unsmoothed_.begin());
+  savgol_.apply(mean_.data());
+  // Smoothing must not cost safety: a smoothed mean that comes closer than the margin, and closer
+  // than the weighted average itself, gives way to it (a sharp evasion is what the filter blunts).
+  const auto clearance = [](const RolloutBuffers& b) { return std::min(b.min_clearance[0], b.min_self_clearance[0]); };
   rolloutSequence(problem_, mean_.data(), 0, workspaces_[0], prediction_);
+  const float smoothed = clearance(prediction_);
+  if (smoothed >= problem_.safety_margin_m) return;
+  rolloutSequence(problem_, unsmoothed_.data(), 0, workspaces_[0], unsmoothed_prediction_);
+  if (clearance(unsmoothed_prediction_) <= smoothed) return;
+  std::copy(unsmoothed_.begin(), unsmoothed_.end(), mean_.begin());
+  stats_.smoothing_refused = true;
+}
+
+void MppiPlanner::predictPlan(const JointState& x0) {
+  // smoothMean() has rolled out the smoothed mean already, unless it gave way to the unsmoothed one.
+  if (!savgol_.enabled() || stats_.smoothing_refused) rolloutSequence(problem_, mean_.data(), 0, workspaces_[0], prediction_);
   stats_.predicted_min_clearance_m = prediction_.min_clearance[0];
   stats_.predicted_min_self_clearance_m = prediction_.min_self_clearance[0];
   if (config_.scoring == Scoring::kCat) {

@@ -1,7 +1,8 @@
 #pragma once
 // MPPI in joint space with acceleration control (shared/DESIGN.md §2). One call to optimize()
 // is one planning step and reads like the algorithm:
-//   shiftMean -> sampleAndRollout -> scoreRollouts -> computeWeights -> updateMean -> predictPlan.
+//   shiftMean -> sampleAndRollout -> scoreRollouts -> computeWeights -> updateMean -> smoothMean
+//   -> predictPlan.
 // Everything a step touches is allocated in the constructor.
 #include <functional>
 #include <memory>
@@ -15,6 +16,7 @@
 #include "planner/control/plan.hpp"
 #include "planner/model/robot_description.hpp"
 #include "planner/mppi/collision_set.hpp"
+#include "planner/mppi/control_filter.hpp"
 #include "planner/mppi/lane_kinematics.hpp"
 #include "planner/mppi/mppi_config.hpp"
 #include "planner/mppi/rollout.hpp"
@@ -50,6 +52,8 @@ struct StepStats {
   double stage_baseline = 0.0;        ///< CaT b. [cost]
   int shifted_stages = 0;             ///< warm-start shift applied before this step
   double exact_pair_fraction = 1.0;   ///< collision pairs the rollouts ran exactly, the rest culled. [-]
+  /// The smoothed mean came closer than the margin and than the unsmoothed one, which was kept.
+  bool smoothing_refused = false;
 };
 
 class MppiPlanner {
@@ -98,6 +102,7 @@ class MppiPlanner {
   void scoreRollouts();
   void computeWeights();
   void updateMean();
+  void smoothMean();
   void predictPlan(const JointState& x0);
 
   [[nodiscard]] std::size_t activeCount() const { return static_cast<std::size_t>(active_samples_); }
@@ -112,12 +117,15 @@ class MppiPlanner {
   RolloutProblem problem_;
   RolloutBuffers rollouts_;
   RolloutBuffers prediction_;
+  RolloutBuffers unsmoothed_prediction_;  ///< of the mean before smoothing (when smoothing is on)
   std::vector<RolloutWorkspace> workspaces_;  // one per thread slot
   std::unique_ptr<WorkerPool> pool_;
   std::function<void(int, int)> rollout_task_;
   VanillaScorer vanilla_;
   CatScorer cat_;
+  SavitzkyGolayFilter savgol_;
   std::vector<float> mean_;      ///< [stage][joint]
+  std::vector<float> unsmoothed_;  ///< the mean before smoothMean(), [stage][joint]
   std::vector<double> accum_;    ///< [stage][joint] weighted sum scratch
   std::vector<double> cost_;     ///< [rollout]
   std::vector<double> weight_;   ///< [rollout]

@@ -235,7 +235,9 @@ EpisodeResult runEpisode(const Scenario& scenario, const EpisodeOptions& options
     const mppi::Clearance c = probe.evaluate(plant.q(), truth);
     min_scene = std::min(min_scene, c.scene_m);
     min_self = std::min(min_self, c.self_m);
-    r.smoothness += (plant.appliedTorque() - tau_prev).squaredNorm();
+    // The plant applies each command one cycle late: its first applied torque is the zero it
+    // starts with, and the step from there to the first command (gravity) is no motion's.
+    if (i >= 2) r.smoothness += (plant.appliedTorque() - tau_prev).squaredNorm();
     tau_prev = plant.appliedTorque();
     const daemon::TelemetrySample& cycle = loop.lastSample();
     csv.row(t_after_s, plant, probe.X_world_tcp().translation(), c, goal_index, cycle);

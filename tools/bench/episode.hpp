@@ -48,7 +48,8 @@ struct EpisodeResult {
   double orientation_error_rad = 0.0;  ///< final TCP orientation error. [rad]
   double min_dist_cm = 0.0;         ///< smallest robot-obstacle clearance over the episode. [cm]
   double min_self_dist_cm = 0.0;    ///< smallest self-pair clearance. [cm]
-  double smoothness = 0.0;          ///< sum_k |tau_{k+1} - tau_k|^2 of the joint torque applied at 1 kHz. [N^2 m^2]
+  /// sum_k |tau_{k+1} - tau_k|^2 of the joint torque applied at 1 kHz, from the first commanded one. [N^2 m^2]
+  double smoothness = 0.0;
   double episode_s = 0.0;           ///< simulated time until the last goal was reached, or the timeout. [s]
   double wall_s = 0.0;              ///< wall time of the whole episode. [s]
   int torque_clamps = 0;            ///< joint torques the plant clamped to the effort limit (count)

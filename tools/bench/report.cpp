@@ -95,6 +95,9 @@ nlohmann::json toJson(const mppi::MppiConfig& c) {
           {"temperature", c.temperature},
           {"step_size", c.step_size},
           {"discount", c.discount},
+          {"final_state_once", c.final_state_once},
+          {"savgol_half_window", c.savgol_half_window},
+          {"savgol_order", c.savgol_order},
           {"noise_std_rad_s2", c.noise_std_rad_s2},
           {"noise_correlation", c.noise_correlation},
           {"wide_noise_every", c.wide_noise_every},
@@ -122,7 +125,9 @@ nlohmann::json toJson(const mppi::MppiConfig& c) {
             {"tau_c", c.cat.tau_c},
             {"tau_b", c.cat.tau_b},
             {"epsilon", c.cat.epsilon},
-            {"c_max_floor", c.cat.c_max_floor}}}};
+            {"c_max_floor", c.cat.c_max_floor},
+            {"c_max", mppi::toString(c.cat.scale)},
+            {"combination", mppi::toString(c.cat.combination)}}}};
 }
 
 nlohmann::json toJson(const RunRecord& run) {

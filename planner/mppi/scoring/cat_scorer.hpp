@@ -2,8 +2,9 @@
 // COSMIK-MPPI scoring (Constraints-as-Terminations, shared/DESIGN.md §2):
 //   delta_t = p_max clip(v_t / c_max, 0, 1) per constraint, S_t = prod_{m<=t} (1 - delta_m),
 //   r_t = b - l_task_t, r_T = b_T - l_T, L_k = -sum_t gamma^t S_t r_t - gamma^T S_T r_T,
-// with c_max an EMA of the batch's worst violation and b, b_T upper-envelope EMAs of the
-// batch's worst task costs, so that every reward is >= epsilon > 0.
+// with c_max an EMA of the batch's worst violation (or, with CatScale::kEmaOrBatchMax, at least the
+// batch's worst) and b, b_T upper-envelope EMAs of the batch's worst task costs, so that every
+// reward is >= epsilon > 0. The two constraints' hazards combine as CatParameters::combination.
 #include "planner/mppi/mppi_config.hpp"
 #include "planner/mppi/rollout_buffers.hpp"
 
@@ -11,7 +12,9 @@ namespace cosmik::mppi {
 
 class CatScorer {
  public:
-  explicit CatScorer(const CatParameters& params = {}) : params_(params) {}
+  /// final_state_once: the last stage's task cost is left out (MppiConfig::final_state_once).
+  explicit CatScorer(const CatParameters& params = {}, bool final_state_once = false)
+      : params_(params), final_state_once_(final_state_once) {}
 
   /// Forget the EMA state (new goal or new episode).
   void reset() { initialised_ = false; }
@@ -29,8 +32,11 @@ class CatScorer {
 
  private:
   CatParameters params_;
+  bool final_state_once_ = false;
   bool initialised_ = false;
-  double c_max_collision_ = 0.0;
+  double ema_collision_ = 0.0;    ///< the EMA of the batch maxima, floored. [m]
+  double ema_limits_ = 0.0;       ///< [rad]
+  double c_max_collision_ = 0.0;  ///< the scale in use: the EMA, or the batch max when larger
   double c_max_limits_ = 0.0;
   double b_ = 0.0;
   double b_T_ = 0.0;

@@ -1,5 +1,6 @@
 #pragma once
-// Vanilla MPPI (STORM form): L_k = sum_t gamma^t (l_task + w_c v_c + w_lim v_lim) + gamma^T l_T.
+// Vanilla MPPI (STORM form): L_k = sum_t gamma^t (l_task + w_c v_c + w_lim v_lim) + gamma^T l_T
+// (with final_state_once, l_task of the last stage is left out).
 // The constraint violations enter as penalty terms; their weights are this scorer's.
 #include "planner/mppi/critics/weight_key.hpp"
 #include "planner/mppi/rollout_buffers.hpp"
@@ -18,6 +19,8 @@ struct VanillaScorer {
   };
 
   Weights weights;
+  /// Leave the last stage's task cost out, its state being the terminal one (MppiConfig::final_state_once).
+  bool final_state_once = false;
 
   /// cost[k] for k in [0, samples).
   void score(const RolloutBuffers& r, int samples, double discount, double* cost) const;

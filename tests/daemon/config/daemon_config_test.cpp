@@ -101,6 +101,7 @@ TEST(DaemonConfig, ShippedFilesLoadWithTheirDocumentedValues) {
   ASSERT_EQ(sim.human.sources.size(), 1U);
   EXPECT_EQ(sim.human.sources[0].name, "cosmik-human");
   EXPECT_EQ(sim.torque_loop.pd_location, PdLocation::kMotor);
+  EXPECT_EQ(sim.torque_loop.reference_timing, control::ReferenceTiming::kContinuous);
   // The motors' PD: every gain within its MIT field (the check's edge: kd_max 5 x 2^2 = 20).
   EXPECT_DOUBLE_EQ(sim.gains.kd_Nms_rad[0], 20.0);
   EXPECT_DOUBLE_EQ(sim.gains.kd_Nms_rad[4], 5.0);
@@ -148,6 +149,8 @@ TEST(DaemonConfig, EveryMistakeNamesItsKey) {
       {"  priority: 80 ", "  priority: 120 ", "torque_loop.priority: must be 0 .* or 1..99"},
       {"  pd_location: motor", "  pd_location: motor\n  missed_reply_limit: 0", "torque_loop.missed_reply_limit: must be >= 1"},
       {"  pd_location: motor", "  pd_location: elsewhere", "torque_loop.pd_location: expected one of host, motor"},
+      {"  pd_location: motor", "  pd_location: motor\n  reference: later",
+       "torque_loop.reference: expected one of continuous, hold_first_stage"},
       // With the PD on the motors a gain beyond the MIT field would be clamped by the motor.
       {"kd_Nms_rad: [20, 20, 20, 20, 5, 5, 5]", "kd_Nms_rad: [20, 20, 20, 20, 30, 5, 5]",
        "torque_loop.gains.kd_Nms_rad: joint 5 \\(panda_joint5\\): 30 does not fit its motor's MIT field "

@@ -1,5 +1,7 @@
 #include "planner/control/plan_follower.hpp"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "planner/model/robot_description.hpp"
@@ -51,6 +53,36 @@ TEST(PlanFollower, TheReferenceIsThePlanSampledAndItsFeedForwardTheInverseDynami
   EXPECT_TRUE(f.reference(p, 2'000'000'000).past_end);
 }
 
+TEST(PlanFollower, HoldingTheFirstStageGivesItsEndStateAndAccelerationThroughoutThePlan) {
+  PlanFollower f(panda().model);
+  Plan p = testPlan();
+  p.sequence = 7;
+  const PlanSample x1 = samplePlan(p, 20'000'000);  // the end of stage 0
+  Eigen::VectorXd q(7), v(7), a(7), tau(7);
+  for (int j = 0; j < 7; ++j) {
+    q[j] = x1.q_rad[j];
+    v[j] = x1.v_rad_s[j];
+    a[j] = p.a_rad_s2[0][j];
+  }
+  model::RneaWorkspace ws(7);
+  model::inverseDynamics(panda().model, q, v, a, tau, ws);
+  for (const std::int64_t t : {std::int64_t{0}, std::int64_t{7'000'000}, std::int64_t{33'000'000}}) {
+    const PlanReference& r = f.reference(p, t, ReferenceTiming::kHoldFirstStage);
+    for (int j = 0; j < 7; ++j) {
+      EXPECT_NEAR(r.q_ref_rad[j], x1.q_rad[j], 1e-12) << "t " << t;
+      EXPECT_NEAR(r.v_ref_rad_s[j], x1.v_rad_s[j], 1e-12);
+      EXPECT_EQ(r.a_ref_rad_s2[j], p.a_rad_s2[0][j]);
+      EXPECT_NEAR(r.tau_ff_Nm[j], tau[j], 1e-9);
+    }
+    EXPECT_FALSE(r.past_end);
+  }
+  // Staleness is the plan's, not the held stage's.
+  EXPECT_TRUE(f.reference(p, 2'000'000'000, ReferenceTiming::kHoldFirstStage).past_end);
+  // At 33 ms the continuous reference has moved on from x1*.
+  const PlanReference& c = f.reference(p, 33'000'000);
+  EXPECT_GT(std::abs(c.q_ref_rad[6] - x1.q_rad[6]), 1e-4);
+}
+
 TEST(PlanFollower, ReferenceDoesNotAllocate) {
   PlanFollower f(panda().model);
   const Plan p = testPlan();
@@ -60,6 +92,8 @@ TEST(PlanFollower, ReferenceDoesNotAllocate) {
   {
     cosmik::test::AllocationCounter counter;
     for (int i = 0; i < 10000; ++i) sink += f.reference(p, std::int64_t{i} * 1'000'000).tau_ff_Nm[3];
+    for (int i = 0; i < 1000; ++i)
+      sink += f.reference(p, std::int64_t{i} * 1'000'000, ReferenceTiming::kHoldFirstStage).tau_ff_Nm[3];
     allocations = counter.count();
   }
   EXPECT_EQ(allocations, 0u);

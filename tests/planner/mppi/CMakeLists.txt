@@ -1,6 +1,7 @@
 cosmik_add_test(mppi_test
   SOURCES
     cat_scorer_test.cpp
+    control_filter_test.cpp
     collision_set_test.cpp
     contact_guard_test.cpp
     critics_test.cpp

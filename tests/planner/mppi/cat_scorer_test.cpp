@@ -101,6 +101,78 @@ TEST_F(ScorerTest, CollisionScaleFollowsTheBatchWorstAsAnEma) {
   EXPECT_NEAR(cat.collisionScale(), p.c_max_floor, 1e-12);  // floored, never zero
 }
 
+// After a violation-free stretch the EMA sits at its floor: without the guard every violating
+// rollout of the next batch saturates at p_max, whatever its violation; with it the worst one is
+// at p_max and the others graded below.
+TEST_F(ScorerTest, BatchMaxGuardKeepsHazardsGradedAfterAFreeStretch) {
+  for (const CatScale scale : {CatScale::kEma, CatScale::kEmaOrBatchMax}) {
+    CatParameters p;
+    p.scale = scale;
+    CatScorer cat(p);
+    double cost[kLanes];
+    violate(1, 2, 0.f);
+    violate(2, 2, 0.f);
+    for (int i = 0; i < 200; ++i) cat.score(r, kLanes, 1.0, cost);
+    ASSERT_NEAR(cat.collisionScale(), p.c_max_floor, 1e-12);
+    violate(1, 2, 0.01f);
+    violate(2, 2, 0.02f);
+    float S_T[kLanes];
+    cat.score(r, kLanes, 1.0, cost, S_T);
+    const double ema = 0.95 * p.c_max_floor + 0.05 * 0.02;
+    if (scale == CatScale::kEma) {
+      EXPECT_NEAR(cat.collisionScale(), ema, 1e-9);
+      EXPECT_NEAR(S_T[1], 1.0 - p.p_max_collision, 1e-6);
+      EXPECT_NEAR(S_T[2], 1.0 - p.p_max_collision, 1e-6);
+    } else {
+      EXPECT_NEAR(cat.collisionScale(), 0.02, 1e-9);
+      EXPECT_NEAR(S_T[1], 1.0 - 0.5 * p.p_max_collision, 1e-6);
+      EXPECT_NEAR(S_T[2], 1.0 - p.p_max_collision, 1e-6);
+      EXPECT_LT(cost[2], 0.0);
+      EXPECT_GT(cost[2], cost[1]);  // the deeper violation scores worse
+    }
+    // The guard does not feed the EMA: once the violations stop, both decay alike.
+    violate(1, 2, 0.f);
+    violate(2, 2, 0.f);
+    cat.score(r, kLanes, 1.0, cost);
+    EXPECT_NEAR(cat.collisionScale(), std::max(0.95 * ema, p.c_max_floor), 1e-9);
+  }
+}
+
+TEST_F(ScorerTest, HazardsCombineAsTheProductOfSurvivalsOrTheirMax) {
+  violate(3, 0, 0.2f);
+  r.limit_violation[r.stageIndex(4, 0)] = 0.1f;
+  double cost[kLanes];
+  for (const HazardCombination c : {HazardCombination::kProduct, HazardCombination::kMax}) {
+    CatParameters p;
+    p.p_max_collision = 0.5;
+    p.p_max_limits = 0.4;
+    p.combination = c;
+    CatScorer cat(p);
+    cat.score(r, kLanes, 1.0, cost);  // scales: 0.2 m, 0.1 rad (as floats)
+    const double d_c = 0.5 * 0.5, d_l = 0.4 * 1.0;  // half the collision scale, the full limit scale
+    EXPECT_NEAR(cat.hazard(0.1, 0.1), c == HazardCombination::kMax ? d_l : 1.0 - (1.0 - d_c) * (1.0 - d_l), 1e-7);
+    EXPECT_NEAR(cat.hazard(0.1, 0.0), d_c, 1e-7);
+    EXPECT_EQ(cat.hazard(0.0, 0.0), 0.0);
+  }
+}
+
+TEST_F(ScorerTest, FinalStateOnceLeavesTheLastStageTaskCostOutButKeepsItsHazard) {
+  r.task_cost[r.stageIndex(1, kT - 1)] = 40.f;  // worse only in the last stage's task cost
+  violate(2, kT - 1, 0.3f);                     // a violation in the last stage
+  double twice[kLanes], once[kLanes];
+  float S_once[kLanes];
+  CatScorer(CatParameters{}, false).score(r, kLanes, 1.0, twice);
+  CatScorer(CatParameters{}, true).score(r, kLanes, 1.0, once, S_once);
+  EXPECT_GT(twice[1], twice[0]);
+  EXPECT_DOUBLE_EQ(once[1], once[0]);       // its last stage no longer counts
+  EXPECT_GT(once[2], once[0]);              // the hazard still does
+  EXPECT_NEAR(S_once[2], 1.0 - 0.5, 1e-6);  // the batch's worst: p_max
+  // By hand for rollout 0: b = 40 + eps over 9 stages of cost 1, b_T = 2 + eps, S = 1.
+  const double b = 40.0 + 1e-6, b_T = 2.0 + 1e-6;
+  EXPECT_NEAR(once[0], -(9.0 * (b - 1.0) + (b_T - 2.0)), 1e-6);
+  EXPECT_NEAR(twice[0], -(10.0 * (b - 1.0) + (b_T - 2.0)), 1e-6);
+}
+
 TEST_F(ScorerTest, VanillaIsTheDiscountedSumWithPenalties) {
   violate(1, 0, 0.1f);
   r.limit_violation[r.stageIndex(2, 1)] = 0.2f;

@@ -58,6 +58,8 @@ TEST_P(QuadraticConvergence, MeanConvergesToTheLeastSquaresOptimum) {
   static const model::RobotDescription robot = model::loadRobotDescription(model::defaultRobotYaml());
   MppiConfig c;
   c.scoring = GetParam();
+  // The update's own fixed point: smoothing the mean across stages moves it off the optimum.
+  c.savgol_half_window = 0;
   c.horizon = 20;
   c.samples = 1000;
   c.weights = CostWeights{};

@@ -63,6 +63,25 @@ TEST(VanillaScorer, MatchesTheDiscountedSumForEveryRollout) {
   for (int k = samples; k < kBlocks * kLanes; ++k) EXPECT_EQ(cost[static_cast<std::size_t>(k)], -1.0);
 }
 
+TEST(VanillaScorer, FinalStateOnceDropsOnlyTheLastStageTaskCost) {
+  // The same rollout as above, by hand: stage 1 keeps its penalty 0.5 * 100 * 0.125 = 6.25 and
+  // loses its task cost 0.5 * 2.
+  RolloutBuffers r;
+  r.reset(1, 2, 1);
+  r.task_cost[r.stageIndex(0, 0)] = 1.f;
+  r.task_cost[r.stageIndex(0, 1)] = 2.f;
+  r.collision_violation[r.stageIndex(0, 0)] = 0.25f;
+  r.limit_violation[r.stageIndex(0, 1)] = 0.125f;
+  r.terminal_cost[0] = 3.f;
+  VanillaScorer v;
+  v.weights.collision = 10.0;
+  v.weights.joint_limit = 100.0;
+  v.final_state_once = true;
+  double cost = 0.0;
+  v.score(r, 1, 0.5, &cost);
+  EXPECT_EQ(cost, 3.5 + 6.25 + 0.75);
+}
+
 TEST(VanillaScorer, WithoutViolationsIsTheTaskCostAlone) {
   RolloutBuffers r;
   r.reset(1, 3, 1);  // zero-filled: no violations

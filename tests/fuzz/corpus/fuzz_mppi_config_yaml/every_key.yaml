@@ -5,6 +5,9 @@ threads: 2
 temperature: 0.7
 step_size: 0.5
 discount: 0.98
+final_state_once: false
+savgol_half_window: 6
+savgol_order: 2
 noise_std_rad_s2: [0.8, 0.8, 0.8, 0.8, 0.8, 0.8, 0.8]
 noise_correlation: 0.6
 wide_noise_every: 4
@@ -37,3 +40,5 @@ cat:
   tau_b: 0.95
   epsilon: 1.0e-6
   c_max_floor: 1.0e-4
+  c_max: ema
+  combination: product
