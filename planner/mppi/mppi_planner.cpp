@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 
 namespace cosmik::mppi {
 
@@ -218,12 +219,13 @@ void MppiPlanner::smoothMean() {
   rolloutSequence(problem_, unsmoothed_.data(), 0, workspaces_[0], unsmoothed_prediction_);
   if (clearance(unsmoothed_prediction_) <= smoothed) return;
   std::copy(unsmoothed_.begin(), unsmoothed_.end(), mean_.begin());
+  std::swap(prediction_, unsmoothed_prediction_);  // the unsmoothed mean's rollout is the prediction
   stats_.smoothing_refused = true;
 }
 
 void MppiPlanner::predictPlan(const JointState& x0) {
-  // smoothMean() has rolled out the smoothed mean already, unless it gave way to the unsmoothed one.
-  if (!savgol_.enabled() || stats_.smoothing_refused) rolloutSequence(problem_, mean_.data(), 0, workspaces_[0], prediction_);
+  // With the filter on, smoothMean() has rolled out the mean it kept.
+  if (!savgol_.enabled()) rolloutSequence(problem_, mean_.data(), 0, workspaces_[0], prediction_);
   stats_.predicted_min_clearance_m = prediction_.min_clearance[0];
   stats_.predicted_min_self_clearance_m = prediction_.min_self_clearance[0];
   if (config_.scoring == Scoring::kCat) {
