@@ -32,7 +32,7 @@ add_library(cosmik_daemon STATIC
   supervisor/systemd_notify.cpp
   supervisor/torque_thread.cpp)
 target_include_directories(cosmik_daemon PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(cosmik_daemon PUBLIC cosmik_torque_loop cosmik_body_model cosmik_mppi cosmik_arm cosmik_lcmtypes
+target_link_libraries(cosmik_daemon PUBLIC cosmik_torque_loop cosmik_body_model cosmik_mppi cosmik_arm cosmik_plant_yaml cosmik_lcmtypes
   cosmik_operator_mac cosmik_rt cosmik_yaml_map Threads::Threads PkgConfig::SYSTEMD)
 
 add_executable(cosmikd main/main.cpp)

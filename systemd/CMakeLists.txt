@@ -35,7 +35,9 @@ endif()
 
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/planner/robots DESTINATION ${COSMIK_DATA_INSTALL_DIR}/planner
         COMPONENT daemon)
-install(FILES ${PROJECT_SOURCE_DIR}/drivers/arm/panda_sim_arm.yaml DESTINATION ${COSMIK_DATA_INSTALL_DIR}/drivers/arm
+install(FILES ${PROJECT_SOURCE_DIR}/drivers/arm/panda_sim_arm.yaml ${PROJECT_SOURCE_DIR}/drivers/arm/openarm.yaml
+        DESTINATION ${COSMIK_DATA_INSTALL_DIR}/drivers/arm COMPONENT tools)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/tools/pick_place/cells DESTINATION ${COSMIK_DATA_INSTALL_DIR}/tools/pick_place
         COMPONENT tools)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/tools/scenarios DESTINATION ${COSMIK_DATA_INSTALL_DIR}/tools
         COMPONENT tools)

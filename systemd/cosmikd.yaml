@@ -245,3 +245,11 @@ safety:
 #   planner: none             # none | stall (sleep stall_ms once) | crash (the thread ends) | nan_plan (every plan from then on)
 #   at_plan: 50               # the planning step (counted from start) the fault begins at
 #   stall_ms: 200
+
+# The simulated arm's plant beyond the URDF, read by cosmik-simarm and cosmik-bench from the same
+# file (drivers/sim/plant_yaml.hpp); cosmikd only checks it. One value per joint, or [] for none.
+# plant:
+#   damping_Nms_rad: [...]    # viscous joint damping
+#   frictionloss_Nm: [...]    # dry friction
+#   armature_kgm2: [...]      # reflected rotor inertia
+#   q0_rad: [...]             # the pose cosmik-simarm starts in (default: the robot's ready_pose_rad)

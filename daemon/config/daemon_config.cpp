@@ -10,6 +10,8 @@
 #include <stdexcept>
 
 #include "daemon/human_input/body_model_yaml.hpp"
+#include "drivers/arm/joint_motor_fit.hpp"
+#include "drivers/sim/plant_yaml.hpp"
 #include "planner/config/yaml_map.hpp"
 #include "planner/model/robot_description.hpp"
 #include "planner/mppi/mppi_config_yaml.hpp"
@@ -413,7 +415,7 @@ DaemonConfig loadDaemonConfig(const std::string& path) {
   const YamlMap top = YamlMap::loadFile(path);
   top.rejectUnknown({"robot", "arm", "torque_loop", "planner", "lcm", "human", "goals", "scene",
                      "operator", "require_rt", "enable_on_start", "enable_timeout_ms", "status_period_ms",
-                     "safety", "fault_injection"});
+                     "safety", "fault_injection", "plant"});
 
   DaemonConfig c;
   c.source_path = path;
@@ -442,7 +444,11 @@ DaemonConfig loadDaemonConfig(const std::string& path) {
                                   std::to_string(j + 1) + " of the robot is '" + joint +
                                   "' (motors are listed in the robot's joint order)");
   }
-  c.gains = control::defaultPandaGains();
+  // Every joint limit inside its motor's MIT ranges: commands beyond them would be clamped.
+  arm::checkJointLimitsFitMotors(c.arm, c.robot.model, top.keyPath("arm"));
+  // The simulated arm's plant: cosmik-simarm and cosmik-bench read it from the same file.
+  if (top.has("plant")) c.plant = sim::readPlantConfig(top.map("plant"), dof);
+  c.gains = control::followerGains(c.robot);  // torque_loop.gains override them
   readTorqueLoop(top.map("torque_loop"), c, dof);
   readPlanner(top.map("planner"), c, dof);
   readLcm(top.map("lcm"), c.lcm);

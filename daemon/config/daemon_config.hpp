@@ -17,6 +17,7 @@
 #include "daemon/planner_loop/sample_budget.hpp"
 #include "daemon/torque_loop/torque_loop_config.hpp"
 #include "drivers/arm/arm_driver_config.hpp"
+#include "drivers/sim/mujoco_arm.hpp"
 #include "planner/control/plan_follower.hpp"
 #include "planner/control/replan_start.hpp"
 #include "planner/model/robot_description.hpp"
@@ -142,6 +143,10 @@ struct DaemonConfig {
   std::chrono::milliseconds status_period{20};  ///< status_t publication period (the planner's)
   BlackBoxConfig black_box;            ///< safety.black_box
   FaultInjection fault_injection;      ///< tests against the simulated arm only (fault_injection.hpp)
+  /// `plant:`, the simulated arm's plant beyond the URDF (drivers/sim/plant_yaml.hpp), read by
+  /// cosmik-simarm and cosmik-bench from the same file; PlantConfig's defaults when absent.
+  /// The daemon itself does not use it.
+  sim::PlantConfig plant;
 };
 
 /// Reads and checks `path`. Throws std::invalid_argument("<path>: <key>: <reason>"); unknown

@@ -5,6 +5,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <map>
+#include <optional>
+#include <tuple>
 #include <stdexcept>
 
 #include "drivers/arm/arm_io.hpp"
@@ -44,13 +46,33 @@ can::MotorModel parseModel(const std::string& s, const std::string& key) {
   return it->second;
 }
 
-can::MotorRanges parseRanges(const YamlMap& m, can::MotorRanges r) {
+// `model`: the motor the ranges belong to (nullptr: custom ranges of an unnamed motor). A model's
+// PMAX and VMAX registers may be set to other spans, but its torque cannot exceed the factory
+// TMAX (the motor's own limit) and its gain spans are fixed in the firmware, not registers: a
+// range beyond them would make this side encode values the motor decodes differently.
+can::MotorRanges parseRanges(const YamlMap& m, can::MotorRanges r, const can::MotorModel* model) {
   m.rejectUnknown({"p_max_rad", "v_max_rad_s", "t_max_nm", "kp_max", "kd_max"});
   r.p_max_rad = m.positive("p_max_rad", r.p_max_rad);
   r.v_max_rad_s = m.positive("v_max_rad_s", r.v_max_rad_s);
   r.t_max_nm = m.positive("t_max_nm", r.t_max_nm);
   r.kp_max = m.positive("kp_max", r.kp_max);
   r.kd_max = m.positive("kd_max", r.kd_max);
+  if (model != nullptr) {
+    const can::MotorRanges factory = can::rangesFor(*model);
+    const std::string name = can::toString(*model);
+    char why[160];
+    if (r.t_max_nm > factory.t_max_nm) {
+      std::snprintf(why, sizeof why, "%g N m is beyond the %s's own torque limit (TMAX %g N m)", r.t_max_nm,
+                    name.c_str(), factory.t_max_nm);
+      m.fail("t_max_nm", why);
+    }
+    for (auto [key, value, fixed] : {std::tuple{"kp_max", r.kp_max, factory.kp_max}, std::tuple{"kd_max", r.kd_max, factory.kd_max}}) {
+      if (value == fixed) continue;
+      std::snprintf(why, sizeof why, "%g, but the %s's firmware maps this field onto 0..%g (not a register)", value,
+                    name.c_str(), fixed);
+      m.fail(key, why);
+    }
+  }
   r.p_min_rad = -r.p_max_rad;
   r.v_min_rad_s = -r.v_max_rad_s;
   r.t_min_nm = -r.t_max_nm;
@@ -145,10 +167,11 @@ ArmDriverConfig loadArmDriverConfig(const YamlMap& arm) {
     m.command_id = readCanId(n, "command_id");
     m.reply_id = readCanId(n, "reply_id");
     if (!n.has("model") && !n.has("ranges")) n.fail("model", "required (give a model or custom ranges)");
+    std::optional<can::MotorModel> model;
     if (n.has("model")) {
-      const can::MotorModel model = parseModel(n.text("model"), n.keyPath("model"));
-      m.family = can::familyOf(model);
-      m.ranges = can::rangesFor(model);
+      model = parseModel(n.text("model"), n.keyPath("model"));
+      m.family = can::familyOf(*model);
+      m.ranges = can::rangesFor(*model);
     }
     if (n.has("family")) {  // reply layout; a model implies it, custom ranges default to Damiao
       const std::string f = n.choice("family", "damiao", {"damiao", "cubemars"});
@@ -156,7 +179,7 @@ ArmDriverConfig loadArmDriverConfig(const YamlMap& arm) {
       if (n.has("model") && family != m.family) n.fail("family", "contradicts model " + n.text("model"));
       m.family = family;
     }
-    if (n.has("ranges")) m.ranges = parseRanges(n.map("ranges"), m.ranges);
+    if (n.has("ranges")) m.ranges = parseRanges(n.map("ranges"), m.ranges, model ? &*model : nullptr);
     m.direction = n.number("direction", m.direction);
     if (m.direction != 1.0 && m.direction != -1.0) n.fail("direction", "must be 1 or -1");
     m.offset_rad = n.number("offset_rad", m.offset_rad);

@@ -18,4 +18,9 @@ endif()
 
 add_library(cosmik_sim STATIC mujoco_arm.cpp sim_arm_io.cpp)
 target_include_directories(cosmik_sim PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(cosmik_sim PUBLIC cosmik_model Eigen3::Eigen PRIVATE mujoco::mujoco)
+target_link_libraries(cosmik_sim PUBLIC cosmik_model cosmik_plant_yaml Eigen3::Eigen PRIVATE mujoco::mujoco)
+
+# The `plant` map of a simulated arm's config, without MuJoCo: cosmikd checks it too.
+add_library(cosmik_plant_yaml STATIC plant_yaml.cpp)
+target_include_directories(cosmik_plant_yaml PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(cosmik_plant_yaml PUBLIC cosmik_model cosmik_yaml_map Eigen3::Eigen)

@@ -178,8 +178,7 @@ MujocoArm::MujocoArm(const std::string& urdf_path, const model::RobotModel& mode
   const int dof = model.dof();
   checkSize(config.damping_Nms_rad, dof, "damping_Nms_rad");
   checkSize(config.frictionloss_Nm, dof, "frictionloss_Nm");
-  if (!std::isfinite(config.armature_kgm2) || config.armature_kgm2 < 0.0)
-    throw SimError("PlantConfig::armature_kgm2: must be finite and >= 0");
+  checkSize(config.armature_kgm2, dof, "armature_kgm2");
   if (!std::isfinite(config.timestep_s) || config.timestep_s <= 0.0)
     throw SimError("PlantConfig::timestep_s: must be > 0");
 
@@ -216,7 +215,7 @@ MujocoArm::MujocoArm(const std::string& urdf_path, const model::RobotModel& mode
     const auto si = static_cast<std::size_t>(i);
     m_->dof_damping[k] = config.damping_Nms_rad.empty() ? 0.0 : config.damping_Nms_rad[si];
     m_->dof_frictionloss[k] = config.frictionloss_Nm.empty() ? 0.0 : config.frictionloss_Nm[si];
-    m_->dof_armature[k] = config.armature_kgm2;
+    m_->dof_armature[k] = config.armature_kgm2.empty() ? 0.0 : config.armature_kgm2[si];
     tau_max_Nm_[i] = model.joints[si].limits.tau_max_Nm;
   }
 

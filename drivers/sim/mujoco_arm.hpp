@@ -36,20 +36,23 @@ struct PlantContacts {
 };
 
 /// What the plant has that the rigid-body model does not. Per-joint vectors have dof entries, or
-/// are empty for "none".
+/// are empty for "none". A simulated arm's config gives its own (`plant:`, plant_yaml.hpp).
 ///
-/// Defaults (7-joint Panda): the identified Panda friction (Gaz et al. 2019) saturates at
-/// 0.3-1.3 N m per joint with a steep slope around zero velocity; a friction loss of 0.3 N m on
-/// the big joints and 0.15 N m on the wrist plus a viscous 0.3 / 0.1 N m s/rad is of that order
-/// without copying the exact curve. The rotor inertia reflected through the harmonic drives
-/// (~1e-5 kg m^2 rotor x ~100^2 gear ratio) is of order 0.05 kg m^2; with one value for all
-/// joints it is a large relative error on the wrist (link inertia ~0.01 kg m^2), which is the
-/// point: feedback has to absorb it.
+/// Defaults (a 7-joint arm on harmonic drives, the simulated arm of daemon/cosmikd_sim.yaml):
+/// identified harmonic-drive friction (Gaz et al. 2019) saturates at 0.3-1.3 N m per joint with a
+/// steep slope around zero velocity; a friction loss of 0.3 N m on the big joints and 0.15 N m
+/// on the wrist plus a viscous 0.3 / 0.1 N m s/rad is of that order without copying the exact
+/// curve. The rotor inertia reflected through the harmonic drives (~1e-5 kg m^2 rotor x ~100^2
+/// gear ratio) is of order 0.05 kg m^2; with one value for all joints it is a large relative
+/// error on the wrist (link inertia ~0.01 kg m^2), which is the point: feedback has to absorb it.
 struct PlantConfig {
   double timestep_s = 0.001;  ///< integration step, one step() call. Unit: [s]
   std::vector<double> damping_Nms_rad{0.3, 0.3, 0.3, 0.3, 0.1, 0.1, 0.1};  ///< viscous [N m s/rad]
   std::vector<double> frictionloss_Nm{0.3, 0.3, 0.3, 0.3, 0.15, 0.15, 0.15};  ///< dry friction [N m]
-  double armature_kgm2 = 0.05;  ///< rotor inertia added on every joint. Unit: [kg m^2]
+  std::vector<double> armature_kgm2{0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05};  ///< reflected rotor inertia [kg m^2]
+  /// Where a simulated arm's process starts (cosmik-simarm without --q0), dof entries; empty: its
+  /// own default. MujocoArm itself starts where reset() puts it. Unit: [rad]
+  std::vector<double> q0_rad;
   /// Collision geoms and obstacles (none by default). They change no mass or inertia: bodies keep
   /// the URDF's, bit for bit.
   PlantContacts contacts;

@@ -2,15 +2,15 @@
 
 namespace cosmik::control {
 
-FollowerGains defaultPandaGains() {
-  // Franka's joint-impedance example gains, scaled to what the simulated joints (link inertia
-  // plus armature) keep stable under explicit 1 kHz feedback.
+FollowerGains followerGains(const model::RobotDescription& robot) {
   FollowerGains g;
-  const double kp[7] = {600, 600, 600, 600, 250, 150, 50};
-  const double kd[7] = {50, 50, 50, 50, 30, 25, 15};
-  for (int j = 0; j < 7; ++j) {
-    g.kp_Nm_rad[j] = kp[j];
-    g.kd_Nms_rad[j] = kd[j];
+  const std::size_t n = robot.follower_gains.kp_Nm_rad.size();
+  if (n > g.kp_Nm_rad.size() || robot.follower_gains.kd_Nms_rad.size() != n)
+    throw model::ModelError("follower_gains: " + std::to_string(n) + " joints, at most " +
+                            std::to_string(g.kp_Nm_rad.size()) + " (kp and kd alike) fit a plan");
+  for (std::size_t j = 0; j < n; ++j) {
+    g.kp_Nm_rad[j] = robot.follower_gains.kp_Nm_rad[j];
+    g.kd_Nms_rad[j] = robot.follower_gains.kd_Nms_rad[j];
   }
   return g;
 }

@@ -10,6 +10,7 @@
 
 #include "planner/control/plan.hpp"
 #include "planner/model/dynamics.hpp"
+#include "planner/model/robot_description.hpp"
 #include "planner/model/robot_model.hpp"
 
 namespace cosmik::control {
@@ -19,8 +20,8 @@ struct FollowerGains {
   std::array<double, kPlanMaxDof> kd_Nms_rad{};  ///< velocity gain per joint. [N m s/rad]
 };
 
-/// Gains that track the Panda well in simulation at 1 kHz (stable with the plant's armature).
-FollowerGains defaultPandaGains();
+/// The robot's own gains (its YAML's `follower_gains`), in FollowerGains' fixed-size form.
+FollowerGains followerGains(const model::RobotDescription& robot);
 
 struct PlanReference {
   Eigen::VectorXd q_ref_rad;    ///< q* at this instant. [rad]

@@ -43,11 +43,11 @@ class Trace {
   }
   /// One round: a command to every motor, each answered.
   Trace& round(const std::array<std::uint8_t, 8>& payload, can::DamiaoStatus status = can::DamiaoStatus::kEnabled) {
-    for (int j = 0; j < 2; ++j) command(j, payload).reply(j, status);
+    for (int j = 0; j < motors(); ++j) command(j, payload).reply(j, status);
     return *this;
   }
   Trace& mitRound(double kp, double t_ff_Nm) {
-    for (int j = 0; j < 2; ++j) mit(j, kp, t_ff_Nm).reply(j);
+    for (int j = 0; j < motors(); ++j) mit(j, kp, t_ff_Nm).reply(j);
     return *this;
   }
   Trace& errorFrame(canid_t classes) {
@@ -71,6 +71,7 @@ class Trace {
     return *this;
   }
   [[nodiscard]] BusTraceReport check() const { return checkBusTrace(frames_, config_); }
+  [[nodiscard]] int motors() const { return static_cast<int>(config_.motors.size()); }
 
  private:
   arm::ArmDriverConfig config_;
@@ -95,6 +96,34 @@ TEST(BusTraceCheck, CleanRunPasses) {
   EXPECT_EQ(r.motors_enabled, 2);
   EXPECT_EQ(r.missed_replies, 0);
   EXPECT_FALSE(r.busOffOk()) << "no bus-off in this recording";
+}
+
+// OpenArm's bus as tests/hil/vcan-vm --robot openarm records it: commands on 0x01-0x07, replies
+// on 0x11-0x17, each decoded with its own model's ranges (DM8009, DM4340, DM4310).
+TEST(BusTraceCheck, OpenArmsIdsAndModelsDecode) {
+  const arm::ArmDriverConfig openarm =
+      arm::loadArmDriverConfigFile(std::string(COSMIK_SOURCE_DIR) + "/tests/hil/cosmikd_vcan_openarm.yaml");
+  ASSERT_EQ(openarm.motors.size(), 7u);
+  EXPECT_EQ(openarm.motors[0].command_id, 0x01u);
+  EXPECT_EQ(openarm.motors[6].reply_id, 0x17u);
+  Trace t(openarm);
+  t.round(can::enableFrame()).mitRound(0.0, 5.0).mitRound(0.0, -5.0);
+  t.round(can::disableFrame(), can::DamiaoStatus::kDisabled).mitRound(0.0, 0.0);
+  const BusTraceReport r = t.check();
+  EXPECT_TRUE(r.protocolOk(7));
+  EXPECT_EQ(r.frames_seen, 70);
+  EXPECT_EQ(r.commands, 35);
+  EXPECT_EQ(r.replies, 35);
+  EXPECT_EQ(r.cycles, 5);
+  EXPECT_EQ(r.motors_enabled, 7);
+  EXPECT_EQ(r.missed_replies, 0);
+  EXPECT_EQ(r.unknown_frames, 0);
+  EXPECT_EQ(r.undecodable, 0);
+
+  // A frame on 0x18 (OpenArm's gripper reply id) is no motor of this arm: counted, not decoded.
+  Trace stray(openarm);
+  stray.round(can::enableFrame()).frame(0x18, can::enableFrame());
+  EXPECT_EQ(stray.check().unknown_frames, 1);
 }
 
 TEST(BusTraceCheck, ARoundWithoutOneMotorFails) {

@@ -69,6 +69,44 @@ TEST(CosmikdNetns, ReachesThreeGoalsWithoutTouchingTheMovingPerson) {
   }
 }
 
+// OpenArm on its Damiao motors (daemon/cosmikd_openarm_sim.yaml), its cell's three goals
+// (tools/pick_place/cells/openarm.yaml) with the person moved to them: what
+// `tools/demo --robot openarm` runs, once, judged as the demo judges it.
+TEST(CosmikdNetns, OpenArmReachesItsCellsGoalsWithoutTouchingThePerson) {
+  COSMIK_RUN_IN_PRIVATE_NETNS();
+  const std::string source(COSMIK_SOURCE_DIR);
+  StackOptions o;
+  o.robot = "openarm";
+  o.human_args = {"--shift-m=-0.16,0.0,-0.18"};  // the cell's person_shift_m
+  // A second attempt only after a fault or a missed reply the host's stall explains.
+  for (int attempt = 1;; ++attempt) {
+    waitForAQuietHost(HostStall::kQuietShare, 30s);
+    const double t_start = DaemonObserver::now();
+    DaemonStack stack("openarm", o);
+    DaemonObserver obs;
+    const std::string json = (stack.dir() / "summary.json").string();
+    ChildProcess run({binary("cosmik-pick-place"), "--robot", source + "/planner/robots/openarm/openarm.yaml", "--cell",
+                      source + "/tools/pick_place/cells/openarm.yaml", "--key-file", stack.keyFile(), "--json", json},
+                     (stack.dir() / "pick_place.log").string());
+    const std::optional<int> rc = run.waitFor(180s);
+    ASSERT_TRUE(rc.has_value()) << "pick-and-place did not finish in 180 s\n" << run.log() << stack.logs();
+    std::printf("%s", run.log().c_str());
+    const nlohmann::json s = nlohmann::json::parse(std::ifstream(json));
+    const bool spoilt = s.value("goals_reached", 0) != 3 || s.value("missed_can_replies", 0) != 0;
+    if (const HostStall h = hostStallBehindTheFault(stack, obs, 20, t_start); h.faulted || (h.starved && spoilt)) {
+      std::printf("attempt %d: %s: %s\n", attempt, h.text.c_str(), h.stalled ? "a host stall" : "no host stall explains it");
+      if (h.stalled && attempt < 2) continue;
+    }
+    EXPECT_EQ(*rc, 0) << run.log() << stack.logs();
+    EXPECT_EQ(s["goals_reached"], 3);
+    EXPECT_FALSE(s["collided"].get<bool>());
+    EXPECT_EQ(s["missed_can_replies"], 0);
+    ASSERT_TRUE(s["min_clearance_cm"].is_number()) << "the observer never saw the person";
+    EXPECT_EQ(stack.daemon().stop(SIGTERM, 10s), 0) << stack.logs();
+    return;
+  }
+}
+
 TEST(CosmikdNetns, MalformedInputOnEveryChannelIsCountedAndAGoalIsStillReached) {
   COSMIK_RUN_IN_PRIVATE_NETNS();
   DaemonStack stack("flood", withPerson("bins"));

@@ -229,10 +229,11 @@ bool DaemonObserver::waitForStatus(const std::function<bool(const status_t&)>& p
 DaemonStack::DaemonStack(const std::string& name, const StackOptions& options)
     : dir_(fs::temp_directory_path() / ("cosmikd_stack_" + name + "_" + std::to_string(::getpid()))) {
   fs::create_directories(dir_);
-  std::string text = slurp(fs::path(COSMIK_SOURCE_DIR) / "daemon" / "cosmikd_sim.yaml");
+  const std::string config_name = options.robot == "panda" ? "cosmikd_sim.yaml" : "cosmikd_" + options.robot + "_sim.yaml";
+  std::string text = slurp(fs::path(COSMIK_SOURCE_DIR) / "daemon" / config_name);
   for (const auto& [from, to] : options.config_edits) {
     const auto pos = text.find(from);
-    if (pos == std::string::npos) throw std::invalid_argument("config edit: '" + from + "' not in cosmikd_sim.yaml");
+    if (pos == std::string::npos) throw std::invalid_argument("config edit: '" + from + "' not in " + config_name);
     text.replace(pos, from.size(), to);
   }
   config_ = (dir_ / "cosmikd.yaml").string();
@@ -249,6 +250,10 @@ DaemonStack::DaemonStack(const std::string& name, const StackOptions& options)
                                   "--fifo-priority", "90", "--cpus", "0", "--brakes", "--comm-timeout-ms",
                                   std::to_string(options.simarm_comm_timeout_ms),
                                   "--held-off-log", simarmHeldOffLog().string()};
+  if (options.robot != "panda") {
+    simarm.push_back("--robot");
+    simarm.push_back((fs::path(COSMIK_SOURCE_DIR) / "planner" / "robots" / options.robot / (options.robot + ".yaml")).string());
+  }
   simarm.insert(simarm.end(), options.simarm_args.begin(), options.simarm_args.end());
   simarm_ = std::make_unique<ChildProcess>(simarm, (dir_ / "simarm.log").string());
   daemon_ = std::make_unique<ChildProcess>(std::vector<std::string>{binary("cosmikd"), "--config", config_},

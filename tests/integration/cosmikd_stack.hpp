@@ -110,9 +110,12 @@ class DaemonObserver {
 };
 
 struct StackOptions {
+  /// The simulated arm: daemon/cosmikd_sim.yaml (the default robot), or for another robot NAME
+  /// daemon/cosmikd_NAME_sim.yaml, cosmik-simarm on planner/robots/NAME.
+  std::string robot = "panda";
   std::string human_script = "block-rest";   ///< empty: no cosmik-human
   std::vector<std::string> human_args;
-  /// Text replacements applied to daemon/cosmikd_sim.yaml (each `from` must occur). The copy
+  /// Text replacements applied to the robot's config (each `from` must occur). The copy
   /// sits beside the test operator key (tests/support/test_operator_key.hpp).
   std::vector<std::pair<std::string, std::string>> config_edits;
   std::vector<std::string> simarm_args;     ///< added to cosmik-simarm's command line

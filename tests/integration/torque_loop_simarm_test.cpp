@@ -84,6 +84,11 @@ std::string simArmYaml() {
   return env != nullptr ? std::string(env) : sourcePath("drivers/arm/panda_sim_arm.yaml");
 }
 std::string pandaYaml() { return sourcePath("planner/robots/panda/panda.yaml"); }
+/// The Panda's own gains (its YAML's `follower_gains`).
+const control::FollowerGains& pandaGains() {
+  static const control::FollowerGains gains = control::followerGains(model::loadRobotDescription(pandaYaml()));
+  return gains;
+}
 
 Eigen::VectorXd qReady() {
   Eigen::VectorXd q(kDof);
@@ -295,7 +300,7 @@ TorqueLoopConfig loopConfig(const arm::ArmDriverConfig& arm) {
 class LoopUnderTest {
  public:
   LoopUnderTest(const model::RobotDescription& robot, arm::ArmIo& io, const TorqueLoopConfig& config)
-      : loop_(robot, control::defaultPandaGains(), config, TorqueLoopPorts{io, link_, humans_, telemetry_}) {}
+      : loop_(robot, pandaGains(), config, TorqueLoopPorts{io, link_, humans_, telemetry_}) {}
 
   [[nodiscard]] TorqueLoop& loop() { return loop_; }
   [[nodiscard]] TelemetryRing& telemetry() { return telemetry_; }
@@ -665,7 +670,7 @@ void expectCommonInvariants(const RowResult& r) {
 void expectDampingStopThenDisabled(const RowResult& r, long f, FaultReason reason, int joint) {
   ASSERT_GE(f, 0) << "no fault";
   const TorqueLoopConfig defaults;
-  const control::FollowerGains gains = control::defaultPandaGains();
+  const control::FollowerGains gains = pandaGains();
   const TelemetrySample& first = r.telemetry[static_cast<std::size_t>(f)];
   EXPECT_EQ(first.fault_reason, reason) << toString(first.fault_reason);
   EXPECT_EQ(first.fault_joint, joint);
@@ -756,10 +761,10 @@ JointQuanta quanta(int j) {
 /// v_pk * 3 ms. Plus one position code step and 0.5 mrad for the plan's zero-order hold.
 double trackingBound(int j, double v_pk, double a_pk) {
   const sim::PlantConfig plant;
-  const control::FollowerGains gains = control::defaultPandaGains();
+  const control::FollowerGains gains = pandaGains();
   const auto sj = static_cast<std::size_t>(j);
   const JointQuanta k = quanta(j);
-  const double d = plant.armature_kgm2 * a_pk + plant.damping_Nms_rad[sj] * v_pk + plant.frictionloss_Nm[sj] +
+  const double d = plant.armature_kgm2[sj] * a_pk + plant.damping_Nms_rad[sj] * v_pk + plant.frictionloss_Nm[sj] +
                    0.5 * k.tau_Nm + 0.5 * gains.kd_Nms_rad[sj] * k.v_rad_s;
   return 2.0 * d / gains.kp_Nm_rad[sj] + v_pk * 3e-3 + k.q_rad + 5e-4;
 }
@@ -1093,7 +1098,7 @@ TEST(TorqueLoopSimArm, DeadMotorFailsTheEnableThenFaultsNamingItsJoint) {
     EXPECT_EQ(r.telemetry[static_cast<std::size_t>(i)].mode, LoopMode::kHold) << "cycle " << i;
     const TelemetrySample& t = r.telemetry[static_cast<std::size_t>(i)];
     for (int j = 0; j < kDof; ++j)
-      EXPECT_DOUBLE_EQ(t.tau_cmd_Nm[j], -control::defaultPandaGains().kd_Nms_rad[j] * t.v_rad_s[j]) << "cycle " << i;
+      EXPECT_DOUBLE_EQ(t.tau_cmd_Nm[j], -pandaGains().kd_Nms_rad[j] * t.v_rad_s[j]) << "cycle " << i;
   }
   std::size_t motor_fault_flags = 0;
   for (const ExchangeRecord& e : r.records)

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <stdexcept>
 
 #include <gtest/gtest.h>
 
@@ -52,6 +53,65 @@ TEST(Scenario, ObstaclesStandAcrossTheStraightPathsOfScenariosTwoToSix) {
     EXPECT_LT(c.joint_space_m, 0.0) << n;
     EXPECT_LT(c.cartesian_m, 0.0) << n;
   }
+}
+
+const model::RobotDescription& openarm() {
+  static const model::RobotDescription robot = model::loadRobotDescription(model::robotYaml("openarm"));
+  return robot;
+}
+
+WorkspaceMap openarmWorkspace() {
+  const auto path = shippedWorkspaceMap(model::robotYaml("openarm"));
+  if (!path) throw std::runtime_error("no shipped workspace map for openarm");
+  return loadWorkspaceMap(*path);
+}
+
+// Every scenario in OpenArm's workspace: its start TCP pose solves by IK from the ready pose
+// (inside the joint limits, checked by the loader), the obstacles still stand across the path.
+TEST(Scenario, EveryShippedScenarioFitsOpenArmThroughItsWorkspaceMap) {
+  const WorkspaceMap map = openarmWorkspace();
+  EXPECT_FALSE(map.identity());
+  EXPECT_FALSE(shippedWorkspaceMap(model::defaultRobotYaml()).has_value());  // the Panda's are as written
+  for (const auto& n : shippedScenarioNames()) {
+    const Scenario s = loadScenario(n, openarm(), map);
+    EXPECT_EQ(s.start_q_rad.size(), 7) << n;
+    if (n == "s1_free") continue;
+    const StraightLineClearance c = straightLineClearance(s, openarm());
+    std::printf("openarm %-22s straight-line clearance: joint space %6.1f cm, Cartesian %6.1f cm\n", n.c_str(),
+                c.joint_space_m * 100, c.cartesian_m * 100);
+    EXPECT_LT(c.joint_space_m, 0.0) << n;
+    EXPECT_LT(c.cartesian_m, 0.0) << n;
+  }
+}
+
+TEST(Scenario, WorkspaceMapScalesPosesAndLengthsAndTurnsTheTcp) {
+  const WorkspaceMap map = openarmWorkspace();  // 0.5, turned about z, lower, the TCP turned half a turn
+  ASSERT_DOUBLE_EQ(map.scale, 0.5);
+  const Eigen::Matrix3d R = map.rotation.toRotationMatrix();
+  const Scenario a = loadScenario("s4_pocket", panda());
+  const Scenario b = loadScenario("s4_pocket", openarm(), map);
+  ASSERT_EQ(a.static_scene.capsules.size(), b.static_scene.capsules.size());
+  for (std::size_t i = 0; i < a.static_scene.capsules.size(); ++i) {
+    EXPECT_LT((b.static_scene.capsules[i].p0 - (map.offset_m + R * (0.5 * a.static_scene.capsules[i].p0))).norm(), 1e-12);
+    EXPECT_DOUBLE_EQ(b.static_scene.capsules[i].radius, 0.5 * a.static_scene.capsules[i].radius);
+  }
+  ASSERT_EQ(b.static_scene.spheres.size(), 1u);
+  EXPECT_DOUBLE_EQ(b.static_scene.spheres[0].radius, 0.5 * a.static_scene.spheres[0].radius);
+  EXPECT_LT((b.goals[0].p_world_tcp - (map.offset_m + R * (0.5 * a.goals[0].p_world_tcp))).norm(), 1e-12);
+  EXPECT_DOUBLE_EQ(b.goals[0].tolerance_m, a.goals[0].tolerance_m);  // precision is not scaled
+  // The TCP's z (down) turns with the map (about z: still down), its x turns and flips.
+  const Eigen::Matrix3d Ra = a.goals[0].R_world_tcp->toRotationMatrix(), Rb = b.goals[0].R_world_tcp->toRotationMatrix();
+  EXPECT_LT((Rb.col(2) - R * Ra.col(2)).norm(), 1e-12);
+  EXPECT_LT((Rb.col(0) + R * Ra.col(0)).norm(), 1e-12);
+  const Scenario m = loadScenario("s8_forearm_sweeps_across", openarm(), map);
+  const Scenario m0 = loadScenario("s8_forearm_sweeps_across", panda());
+  EXPECT_DOUBLE_EQ(m.moving_capsules[0].radius_m, 0.5 * m0.moving_capsules[0].radius_m);
+  EXPECT_LT((m.moving_capsules[0].keyframes[1].p1 - (map.offset_m + R * (0.5 * m0.moving_capsules[0].keyframes[1].p1))).norm(), 1e-12);
+  EXPECT_DOUBLE_EQ(m.moving_capsules[0].keyframes[1].t_s, m0.moving_capsules[0].keyframes[1].t_s);
+  // A joint-space start belongs to one robot: it cannot be mapped.
+  EXPECT_THROW(loadScenario(writeTemp("joint_start.yaml", "start_q_rad: [0, 0, 0, 1, 0, 0, 1]\ngoals:\n  - {position_m: [0.2, 0, 0.2]}\n"),
+                            openarm(), map),
+               std::invalid_argument);
 }
 
 TEST(Scenario, MovingCapsuleInterpolatesAndRestsAfterItsLastKeyframe) {

@@ -8,7 +8,8 @@ add_library(cosmik_bench_lib STATIC
   report.cpp
   scenario.cpp
   straight_line.cpp
-  sweep.cpp)
+  sweep.cpp
+  workspace_map.cpp)
 target_include_directories(cosmik_bench_lib PUBLIC ${CMAKE_SOURCE_DIR})
 # cosmik_daemon: the planner sees moving people through the daemon's own motion fit.
 target_link_libraries(cosmik_bench_lib PUBLIC cosmik_daemon cosmik_gbmpc cosmik_mppi cosmik_control cosmik_model cosmik_geometry cosmik_sim

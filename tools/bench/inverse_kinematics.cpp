@@ -7,12 +7,6 @@
 
 namespace cosmik::bench {
 
-Eigen::VectorXd pandaReadyPose() {
-  Eigen::VectorXd q(7);
-  q << 0.0, -M_PI / 4, 0.0, -3 * M_PI / 4, 0.0, M_PI / 2, M_PI / 4;
-  return q;
-}
-
 std::optional<Eigen::VectorXd> solveIk(const model::RobotDescription& robot, const IkTarget& target,
                                        const Eigen::VectorXd& q_seed, int max_iterations) {
   const model::RobotModel& m = robot.model;

@@ -19,7 +19,4 @@ struct IkTarget {
 std::optional<Eigen::VectorXd> solveIk(const model::RobotDescription& robot, const IkTarget& target,
                                        const Eigen::VectorXd& q_seed, int max_iterations = 500);
 
-/// The Panda's ready pose (0, -pi/4, 0, -3pi/4, 0, pi/2, pi/4). [rad]
-Eigen::VectorXd pandaReadyPose();
-
 }  // namespace cosmik::bench

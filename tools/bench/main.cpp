@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "daemon/config/daemon_config.hpp"
+#include "planner/control/plan_follower.hpp"
 #include "planner/model/data_dir.hpp"
 #include "planner/model/robot_description.hpp"
 #include "planner/mppi/mppi_config_yaml.hpp"
@@ -46,8 +47,10 @@ struct Options {
   std::string trajectory_dir;
   bool html = false;  ///< with trajectory_dir: a self-contained HTML replay per trial
   std::string report_dir;  ///< Table I in the paper's layout and its figures (tools/bench/paper_report.hpp)
-  std::string robot_yaml;
-  std::string daemon_config;          ///< empty: the shipped daemon/cosmikd_sim.yaml
+  std::string robot;                  ///< empty: the config's robot
+  std::string daemon_config;          ///< empty: the robot's shipped sim config, or daemon/cosmikd_sim.yaml
+  std::string workspace_map;          ///< empty: the robot's shipped map (workspace_map.hpp), or none
+  bench::WorkspaceMap workspace;
   bool planner_only = false;
   int samples = -1, horizon = -1, threads = -1;
   int steps = -1;   ///< -1: 300 planner-only, grid.steps per configuration in a sweep
@@ -68,6 +71,7 @@ struct Options {
 mppi::MppiConfig configFor(const bench::Scenario& s, const Options& o, const mppi::MppiConfig& daemon_planner,
                            mppi::Scoring scoring, std::uint64_t seed) {
   mppi::MppiConfig c = daemon_planner;
+  mppi::applyConfigYaml(o.workspace.planner_overrides, c);
   mppi::applyConfigYaml(s.planner_overrides, c);
   c.scoring = scoring;
   c.seed = seed;
@@ -142,7 +146,7 @@ void writeSceneJson(const bench::Scenario& s, const model::RobotDescription& rob
 /// single-thread planner in the same loop, for the speed-up.
 int runPlannerOnly(const Options& o, const daemon::DaemonConfig& daemon) {
   const model::RobotDescription& robot = daemon.robot;
-  const bench::Scenario s = bench::loadScenario(o.scenarios.front(), robot);
+  const bench::Scenario s = bench::loadScenario(o.scenarios.front(), robot, o.workspace);
   const int steps = o.steps > 0 ? o.steps : 300;
   const int warmup = o.warmup >= 0 ? o.warmup : 10;
   nlohmann::json all = nlohmann::json::array();
@@ -214,6 +218,7 @@ int runSweep(const Options& o, const daemon::DaemonConfig& daemon) {
   const std::vector<mppi::Scoring> scorings = methods(o.method);
   if (scorings.size() != 1) throw std::invalid_argument("--sweep: one --method at a time (cosmik or vanilla)");
   bench::SweepGrid grid = o.grid;
+  grid.workspace = o.workspace;
   grid.scenarios = o.scenarios.empty() ? kSweepScenarios : o.scenarios;
   if (grid.scenarios.size() == 1 && grid.scenarios.front() == "all") grid.scenarios = bench::shippedScenarioNames();
   grid.steps = o.steps > 0 ? o.steps : grid.steps;
@@ -289,7 +294,7 @@ int runClosedLoop(const Options& o, const daemon::DaemonConfig& daemon) {
       o.trajectory_dir.empty() && !o.report_dir.empty() ? (fs::path(o.report_dir) / "trajectories").string() : o.trajectory_dir;
   if (!trajectory_dir.empty()) fs::create_directories(trajectory_dir);
   for (const auto& name : names) {
-    const bench::Scenario s = bench::loadScenario(name, robot);
+    const bench::Scenario s = bench::loadScenario(name, robot, o.workspace);
     const bench::StraightLineClearance sl = bench::straightLineClearance(s, robot);
     if (!o.quiet)
       std::fprintf(stderr, "[%s] %s\n  straight-line clearance: joint space %.1f cm, Cartesian %.1f cm\n", s.name.c_str(),
@@ -304,6 +309,7 @@ int runClosedLoop(const Options& o, const daemon::DaemonConfig& daemon) {
         const std::uint64_t seed = o.seed + static_cast<std::uint64_t>(k);
         bench::EpisodeOptions eo;
         eo.daemon = daemon;
+        eo.plant = daemon.plant;
         eo.daemon.planner = configFor(s, o, daemon.planner, method.scoring, seed);
         if (method.gbmpc) eo.gbmpc = run.gbmpc = gbmpc::GbmpcOptions{};
         if (o.prediction == "off") eo.daemon.human.prediction.lookahead_s = 0.0;
@@ -360,8 +366,13 @@ int main(int argc, char** argv) {
       ->needs(trajectory);
   app.add_option("--config", o.daemon_config,
                  "cosmikd config whose control path runs (robot, torque loop, gains, planner, human and goal "
-                 "policies; default: the shipped daemon/cosmikd_sim.yaml)");
-  app.add_option("--robot", o.robot_yaml, "Robot description YAML instead of the config's robot");
+                 "policies; default: the robot's daemon/cosmikd_ROBOT_sim.yaml if shipped, else daemon/cosmikd_sim.yaml)");
+  app.add_option("--robot", o.robot,
+                 "Robot to run instead of the config's: a shipped robot's name (planner/robots/NAME/NAME.yaml) or a "
+                 "robot YAML; its gains replace the config's");
+  app.add_option("--workspace", o.workspace_map,
+                 "Workspace map of the scenarios for this robot (default: tools/scenarios/workspaces/ROBOT.yaml when "
+                 "shipped, else the scenarios as written)");
   auto* planner_only =
       app.add_flag("--planner-only", o.planner_only, "Time planning steps on the scenario's fixed scene, no plant");
   auto* samples = app.add_option("--samples", o.samples, "Override K (rollouts)")->check(CLI::Range(2, 100000));
@@ -410,11 +421,22 @@ int main(int argc, char** argv) {
   app.add_flag("--quiet", o.quiet, "No per-trial progress on stderr");
   CLI11_PARSE(app, argc, argv);
   try {
-    daemon::DaemonConfig daemon =
-        daemon::loadDaemonConfig(o.daemon_config.empty() ? model::dataPath("daemon/cosmikd_sim.yaml") : o.daemon_config);
-    if (!o.robot_yaml.empty()) {
-      daemon.robot = model::loadRobotDescription(o.robot_yaml);
-      daemon.robot_yaml = o.robot_yaml;
+    const std::string robot_yaml = o.robot.empty() ? std::string() : model::robotYaml(o.robot);
+    std::string config = o.daemon_config;
+    if (config.empty() && !robot_yaml.empty()) {
+      const std::string own = model::dataPath("daemon/cosmikd_" + fs::path(robot_yaml).stem().string() + "_sim.yaml");
+      if (fs::is_regular_file(own)) config = own;
+    }
+    daemon::DaemonConfig daemon = daemon::loadDaemonConfig(config.empty() ? model::dataPath("daemon/cosmikd_sim.yaml") : config);
+    if (!robot_yaml.empty() && fs::canonical(robot_yaml) != fs::canonical(daemon.robot_yaml)) {
+      daemon.robot = model::loadRobotDescription(robot_yaml);
+      daemon.robot_yaml = robot_yaml;
+      daemon.gains = control::followerGains(daemon.robot);
+    }
+    if (!o.workspace_map.empty()) {
+      o.workspace = bench::loadWorkspaceMap(o.workspace_map);
+    } else if (const auto shipped = bench::shippedWorkspaceMap(daemon.robot_yaml)) {
+      o.workspace = bench::loadWorkspaceMap(*shipped);
     }
     if (o.sweep) return runSweep(o, daemon);
     if (o.scenarios.empty()) o.scenarios = {"s1_free"};

@@ -18,28 +18,28 @@ namespace fs = std::filesystem;
 
 using config::YamlMap;
 
-ScenarioGoal readGoal(const YamlMap& m) {
+ScenarioGoal readGoal(const YamlMap& m, const WorkspaceMap& map) {
   m.rejectUnknown({"position_m", "orientation_wxyz", "tolerance_m", "tolerance_rad"});
   ScenarioGoal g;
-  g.p_world_tcp = m.vec3("position_m");
-  if (m.has("orientation_wxyz")) g.R_world_tcp = m.quatWxyz("orientation_wxyz");
+  g.p_world_tcp = map.point(m.vec3("position_m"));
+  if (m.has("orientation_wxyz")) g.R_world_tcp = map.orientation(m.quatWxyz("orientation_wxyz"));
   g.tolerance_m = m.positive("tolerance_m", g.tolerance_m);
   g.tolerance_rad = m.positive("tolerance_rad", g.tolerance_rad);
   return g;
 }
 
-MovingCapsule readMovingCapsule(const YamlMap& m, std::size_t index) {
+MovingCapsule readMovingCapsule(const YamlMap& m, std::size_t index, const WorkspaceMap& map) {
   m.rejectUnknown({"name", "radius_m", "keyframes"});
   MovingCapsule c;
   c.name = m.text("name", "moving_capsules[" + std::to_string(index) + "]");
-  c.radius_m = m.positive("radius_m");
+  c.radius_m = map.length(m.positive("radius_m"));
   m.require("keyframes");
   for (const YamlMap& k : m.maps("keyframes")) {
     k.rejectUnknown({"t_s", "p0_m", "p1_m"});
     MovingCapsule::Keyframe f;
     f.t_s = k.number("t_s");
-    f.p0 = k.vec3("p0_m");
-    f.p1 = k.vec3("p1_m");
+    f.p0 = map.point(k.vec3("p0_m"));
+    f.p1 = map.point(k.vec3("p1_m"));
     if (!c.keyframes.empty() && f.t_s <= c.keyframes.back().t_s) k.fail("t_s", "must increase");
     c.keyframes.push_back(f);
   }
@@ -56,6 +56,17 @@ std::string resolvePath(const std::string& name_or_path) {
   for (const auto& n : shippedScenarioNames()) os << ' ' << n;
   os << ")";
   throw std::invalid_argument(os.str());
+}
+
+mppi::Scene mapScene(mppi::Scene scene, const WorkspaceMap& map) {
+  for (geometry::Capsule& c : scene.capsules) c = map.capsule(c);
+  for (geometry::Sphere& s : scene.spheres) s = {map.point(s.center), map.length(s.radius)};
+  for (geometry::Box& b : scene.boxes) {
+    b.X_frame_box.linear() = map.rotation.toRotationMatrix() * b.X_frame_box.linear();
+    b.X_frame_box.translation() = map.point(b.X_frame_box.translation());
+    b.half_extents = map.length(1.0) * b.half_extents;
+  }
+  return scene;
 }
 
 }  // namespace
@@ -102,6 +113,10 @@ std::vector<std::string> shippedScenarioNames() {
 }
 
 Scenario loadScenario(const std::string& name_or_path, const model::RobotDescription& robot) {
+  return loadScenario(name_or_path, robot, WorkspaceMap{});
+}
+
+Scenario loadScenario(const std::string& name_or_path, const model::RobotDescription& robot, const WorkspaceMap& map) {
   const std::string path = resolvePath(name_or_path);
   const YamlMap root = YamlMap::loadFile(path);
   root.rejectUnknown({"name", "description", "episode_s", "start_q_rad", "start", "goals", "scene", "moving_capsules",
@@ -113,10 +128,11 @@ Scenario loadScenario(const std::string& name_or_path, const model::RobotDescrip
   s.episode_s = root.positive("episode_s", s.episode_s);
   const int n = robot.model.dof();
   if (root.has("start_q_rad")) {
+    if (!map.identity()) root.fail("start_q_rad", "a joint-space start cannot be mapped into another robot's workspace (give start)");
     s.start_q_rad = root.vector("start_q_rad", n);
   } else if (root.has("start")) {
-    const ScenarioGoal start = readGoal(root.map("start"));
-    const auto q = solveIk(robot, {start.p_world_tcp, start.R_world_tcp}, pandaReadyPose());
+    const ScenarioGoal start = readGoal(root.map("start"), map);
+    const auto q = solveIk(robot, {start.p_world_tcp, start.R_world_tcp}, robot.ready_pose_rad);
     if (!q) root.fail("start", "no inverse-kinematics solution for this TCP pose");
     s.start_q_rad = *q;
   } else {
@@ -128,11 +144,11 @@ Scenario loadScenario(const std::string& name_or_path, const model::RobotDescrip
       root.fail(("start_q_rad[" + std::to_string(j) + "]").c_str(), "outside the joint limits");
   }
   root.require("goals");
-  for (const YamlMap& g : root.maps("goals")) s.goals.push_back(readGoal(g));
+  for (const YamlMap& g : root.maps("goals")) s.goals.push_back(readGoal(g, map));
   if (s.goals.empty()) root.fail("goals", "expected a non-empty list");
-  s.static_scene = mppi::readStaticScene(root.map("scene"));
+  s.static_scene = mapScene(mppi::readStaticScene(root.map("scene")), map);
   for (const YamlMap& c : root.maps("moving_capsules"))
-    s.moving_capsules.push_back(readMovingCapsule(c, s.moving_capsules.size()));
+    s.moving_capsules.push_back(readMovingCapsule(c, s.moving_capsules.size(), map));
   s.planner_overrides = root.map("planner");
   s.expect_infeasible = root.boolean("expect_infeasible", s.expect_infeasible);
   return s;

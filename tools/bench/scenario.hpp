@@ -11,6 +11,7 @@
 #include "planner/config/yaml_map.hpp"
 #include "planner/model/robot_description.hpp"
 #include "planner/mppi/scene.hpp"
+#include "tools/bench/workspace_map.hpp"
 
 namespace cosmik::bench {
 
@@ -54,9 +55,11 @@ struct Scenario {
 };
 
 /// Loads NAME (a file tools/scenarios/NAME.yaml under the data dir) or a path to a YAML file.
-/// `robot` resolves a start pose given as a TCP pose (inverse kinematics from the ready pose).
+/// `robot` resolves a start pose given as a TCP pose (inverse kinematics from its ready pose).
 /// Throws std::invalid_argument("<file>: <key>: <reason>").
 Scenario loadScenario(const std::string& name_or_path, const model::RobotDescription& robot);
+/// The same, every pose, obstacle and length carried into the robot's workspace by `map`.
+Scenario loadScenario(const std::string& name_or_path, const model::RobotDescription& robot, const WorkspaceMap& map);
 
 /// Names of the scenarios shipped under tools/scenarios/.
 std::vector<std::string> shippedScenarioNames();

@@ -65,7 +65,7 @@ SweepResult runSweep(const SweepGrid& grid, const model::RobotDescription& robot
   r.machine = machineInfo();
   // Load and validate everything before the first timing, so a typo fails at once.
   std::vector<Scenario> scenarios;
-  for (const auto& name : grid.scenarios) scenarios.push_back(loadScenario(name, robot));
+  for (const auto& name : grid.scenarios) scenarios.push_back(loadScenario(name, robot, grid.workspace));
   const std::size_t total = scenarios.size() * grid.samples.size() * grid.horizons.size();
   std::size_t done = 0;
   for (const Scenario& s : scenarios) {

@@ -23,6 +23,7 @@ struct SweepGrid {
   std::vector<int> threads{1, 2};  ///< 1 is added when missing: the baseline of the speed-ups
   int steps = 20;                  ///< timed steps per configuration
   int warmup = 3;                  ///< discarded steps before them
+  WorkspaceMap workspace;          ///< where the robot does the scenarios' tasks
 };
 
 /// One configuration: scenario x K x T x threads.

@@ -11,6 +11,7 @@
 
 #include "lcmtypes/operator_mac.hpp"
 #include "lcmtypes/wire_check.hpp"
+#include "tools/cli/check_robot.hpp"
 #include "tools/cli/cli_messages.hpp"
 #include "tools/cli/goal_waiter.hpp"
 #include "tools/cli/status_view.hpp"
@@ -190,7 +191,19 @@ int main(int argc, char** argv) {
   wait->add_option("id", wait_id, "goal id")->required();
   wait->add_option("--timeout-s", wait_timeout_s, "give up after [s]")->check(CLI::PositiveNumber);
 
+  CLI::App* check = app.add_subcommand(
+      "check-robot", "check a robot description before powering the arm: capsule coverage, self-pairs, motor ranges");
+  cli::CheckRobotArgs check_args;
+  check->add_option("robot", check_args.robot, "robot YAML, or a shipped robot's name")->required();
+  check->add_option("--arm", check_args.arm_yaml, "arm driver config (its `arm:` map): joint limits and gains vs the motors");
+  check->add_option("--tolerance-mm", check_args.coverage_tolerance_m, "coverage: how far outside its capsules a hull point may lie [mm]")
+      ->transform([](const std::string& mm) { return std::to_string(std::stod(mm) * 1e-3); })
+      ->check(CLI::NonNegativeNumber);
+  check->add_flag("--pd-on-motors", check_args.pd_on_motors,
+                  "the PD runs on the motors (torque_loop.pd_location: motor): gains must fit the MIT kp/kd fields");
+
   CLI11_PARSE(app, argc, argv);
+  if (check->parsed()) return cli::checkRobot(check_args, stdout, stderr);
   try {
     const std::int64_t id = goal_id >= 0 ? goal_id : tools::wallClockUs() / 1000;
     if (pose->parsed()) {

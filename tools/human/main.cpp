@@ -31,6 +31,11 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   app.add_option("--rate-hz", source_options.rate_hz, "capture rate [Hz]")->check(CLI::Range(1.0, 200.0));
   app.add_option("--period-s", script_options.period_s, "cycle of block-rest and bins [s]");
+  std::vector<double> shift_m{0.0, 0.0, 0.0};
+  app.add_option("--shift-m", shift_m,
+                 "DX,DY,DZ: moves the scripted person (a robot cell's person_shift_m, tools/pick_place/cells) [m]")
+      ->expected(3)
+      ->delimiter(',');
   app.add_option("--start-delay-s", publish.start_delay_s, "wait before the first frame [s]")->check(CLI::NonNegativeNumber);
   app.add_option("--seed", noise.seed, "seed of the estimator noise");
   app.add_option("--noise-std-m", noise.position_std_m, "keypoint jitter, 1 sigma per axis [m]")->check(CLI::NonNegativeNumber);
@@ -46,6 +51,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_flag("--print", print, "write every published frame to stdout, one line each");
   CLI11_PARSE(app, argc, argv);
+  script_options.shift_m = Eigen::Vector3d(shift_m[0], shift_m[1], shift_m[2]);
   noise.latency_min_s = latency_ms[0] / 1000.0;
   noise.latency_max_s = latency_ms[1] / 1000.0;
   source_options.output = output == "keypoints" ? OutputKind::kKeypoints : OutputKind::kCapsules;

@@ -22,6 +22,10 @@ class MotionScript {
 
 struct ScriptOptions {
   double period_s = 12.0;  ///< cycle of the periodic scripts (block-rest, bins) [s]
+  /// The whole person moves by this: the scripts are written for the cell of
+  /// tools/pick_place/cells/panda.yaml, another robot's cell says how far its bins are from those
+  /// (person_shift_m). World frame [m].
+  Eigen::Vector3d shift_m = Eigen::Vector3d::Zero();
 };
 
 /// Names makeMotionScript knows (replay is not a motion script: see recording.hpp).

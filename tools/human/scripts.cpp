@@ -1,6 +1,7 @@
 // The shipped motion scripts. World frame: robot base at the origin, table top z = 0, the arm
 // works in about x 0.2-0.8, |y| < 0.6, z 0-0.8 and moves between bin A (0.45, 0.35, 0.25) and
-// bin B (0.45, -0.35, 0.25). The person stands across the table facing -x.
+// bin B (0.45, -0.35, 0.25) (tools/pick_place/cells/panda.yaml). The person stands across the
+// table facing -x. Another robot's cell moves the whole person (ScriptOptions::shift_m).
 #include <optional>
 #include <stdexcept>
 
@@ -99,6 +100,29 @@ std::unique_ptr<MotionScript> ring() {
   return std::make_unique<PoseTrack>(std::vector<PoseKey>{{0.0, stand}, {0.5, stand}, {2.5, r}}, 0.0);
 }
 
+/// `inner`'s people, every keypoint moved by `shift_m`.
+class ShiftedScript final : public MotionScript {
+ public:
+  ShiftedScript(std::unique_ptr<MotionScript> inner, const Eigen::Vector3d& shift_m)
+      : inner_(std::move(inner)), shift_m_(shift_m) {}
+  void evaluate(double t_s, std::vector<ScriptedPerson>& out) const override {
+    inner_->evaluate(t_s, out);
+    for (ScriptedPerson& p : out)
+      for (Eigen::Vector3d& k : p.keypoints) k += shift_m_;
+  }
+
+ private:
+  std::unique_ptr<MotionScript> inner_;
+  Eigen::Vector3d shift_m_;
+};
+
+std::unique_ptr<MotionScript> unshiftedScript(const std::string& name, const ScriptOptions& options) {
+  if (name == "block-rest") return blockRest(options.period_s);
+  if (name == "bins") return bins(options.period_s);
+  if (name == "ring") return ring();
+  throw std::invalid_argument("--script: unknown script '" + name + "' (block-rest, bins, ring, replay FILE)");
+}
+
 }  // namespace
 
 const std::vector<std::string>& motionScriptNames() {
@@ -107,10 +131,10 @@ const std::vector<std::string>& motionScriptNames() {
 }
 
 std::unique_ptr<MotionScript> makeMotionScript(const std::string& name, const ScriptOptions& options) {
-  if (name == "block-rest") return blockRest(options.period_s);
-  if (name == "bins") return bins(options.period_s);
-  if (name == "ring") return ring();
-  throw std::invalid_argument("--script: unknown script '" + name + "' (block-rest, bins, ring, replay FILE)");
+  std::unique_ptr<MotionScript> script = unshiftedScript(name, options);
+  if (!options.shift_m.allFinite()) throw std::invalid_argument("--shift-m: must be finite");
+  if (options.shift_m.isZero()) return script;
+  return std::make_unique<ShiftedScript>(std::move(script), options.shift_m);
 }
 
 }  // namespace cosmik::human

@@ -30,16 +30,20 @@ int main(int argc, char** argv) {
   app.add_option("--goal-timeout-s", options.goal_timeout_s, "per goal")->capture_default_str();
   app.add_option("--timeline", options.timeline_csv, "CSV of clearance and TCP speed over time");
   app.add_option("--json", json_path, "summary as JSON");
-  app.add_option("--robot", robot_yaml, "robot YAML (default: the Panda)");
+  std::string cell_path;
+  app.add_option("--robot", robot_yaml, "robot YAML (default: planner/robots/panda/panda.yaml)");
+  app.add_option("--cell", cell_path, "the goals (default: tools/pick_place/cells/<robot>.yaml)");
   app.add_flag("--allow-contact-at-rest", contact_at_rest_allowed,
                "a person who touches the arm at rest is reported, not failed (contact while it moves always fails)");
   CLI11_PARSE(app, argc, argv);
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
   try {
-    const model::RobotDescription robot = model::loadRobotDescription(robot_yaml.empty() ? model::defaultRobotYaml() : robot_yaml);
+    if (robot_yaml.empty()) robot_yaml = model::defaultRobotYaml();
+    const model::RobotDescription robot = model::loadRobotDescription(robot_yaml);
+    const pick_place::Cell cell = pick_place::loadCell(cell_path.empty() ? pick_place::cellPathFor(robot_yaml) : cell_path);
     pick_place::PickPlaceRun run(robot, options);
-    const pick_place::RunSummary s = run.run(pick_place::defaultSequence(), g_stop);
+    const pick_place::RunSummary s = run.run(cell.goals, g_stop);
     const bool human_seen = std::isfinite(s.min_clearance_cm);
     std::printf("summary: goals reached %d/%d, min clearance %s, planning time p50 %.1f ms p99 %.1f ms, missed cycles %lld, "
                 "missed CAN replies %lld, %s in %.1f s%s%s\n",

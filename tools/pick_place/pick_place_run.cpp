@@ -31,13 +31,6 @@ const char* modeName(int mode) {
 
 }  // namespace
 
-std::vector<PickPlaceGoal> defaultSequence() {
-  PickPlaceGoal a, b;
-  a.p_world_tcp_m = {0.45, 0.35, 0.25};
-  b.p_world_tcp_m = {0.45, -0.35, 0.25};
-  return {a, b, a};
-}
-
 PickPlaceRun::PickPlaceRun(const model::RobotDescription& robot, RunOptions options)
     : robot_(robot),
       options_(std::move(options)),

@@ -23,18 +23,9 @@
 #include "cosmik/status_t.hpp"
 #include "planner/model/robot_description.hpp"
 #include "planner/mppi/clearance_probe.hpp"
+#include "tools/pick_place/cell.hpp"
 
 namespace cosmik::pick_place {
-
-struct PickPlaceGoal {
-  Eigen::Vector3d p_world_tcp_m = Eigen::Vector3d::Zero();
-  Eigen::Quaterniond R_world_tcp = Eigen::Quaterniond(0.0, 1.0, 0.0, 0.0);  ///< TCP pointing down
-  double tolerance_m = 0.025;
-  double tolerance_rad = 0.15;
-};
-
-/// Bin A, bin B, bin A: the default sequence (the person interferes between the bins).
-[[nodiscard]] std::vector<PickPlaceGoal> defaultSequence();
 
 /// Joint speed (norm) below which the arm counts as at rest. [rad/s]
 inline constexpr double kArmAtRest_rad_s = 0.05;

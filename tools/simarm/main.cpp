@@ -15,8 +15,10 @@
 #include <CLI/CLI.hpp>
 
 #include "drivers/arm/arm_driver_config.hpp"
+#include "drivers/arm/joint_motor_fit.hpp"
 #include "drivers/arm/make_bus.hpp"
 #include "drivers/sim/mujoco_arm.hpp"
+#include "drivers/sim/plant_yaml.hpp"
 #include "planner/model/robot_description.hpp"
 #include "rt/spsc_ring.hpp"
 #include "rt/thread_setup.hpp"
@@ -40,14 +42,11 @@ extern "C" void onHeldOffLogRequest(int) {
   if (g_sim != nullptr) g_sim->requestHeldOffLog();
 }
 
-Eigen::VectorXd parseQ0(const std::string& s, int dof) {
+Eigen::VectorXd parseQ0(const std::string& s, const cosmik::model::RobotDescription& robot) {
+  const int dof = robot.model.dof();
   Eigen::VectorXd q = Eigen::VectorXd::Zero(dof);
   if (s == "zero") return q;
-  if (s == "ready") {
-    if (dof != 7) throw std::invalid_argument("--q0 ready is the 7-joint Panda pose");
-    q << 0.0, -M_PI / 4, 0.0, -3 * M_PI / 4, 0.0, M_PI / 2, M_PI / 4;
-    return q;
-  }
+  if (s == "ready") return robot.ready_pose_rad;
   std::vector<double> v;
   std::size_t pos = 0;
   while (pos <= s.size()) {
@@ -103,7 +102,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> bus_uris;
   std::string config_path = arm::defaultSimArmYaml();
   std::string robot_yaml;
-  std::string q0 = "ready";
+  std::string q0;
   double seconds = 0.0;
   int comm_timeout_ms = 50;
   double drop_rate = 0.0;
@@ -126,7 +125,9 @@ int main(int argc, char** argv) {
                  "bus per configured bus, in order: socketcan:IFACE, loopback:NAME:INDEX/COUNT")->required();
   app.add_option("--config", config_path, "arm driver YAML (motors, ids, ranges)");
   app.add_option("--robot", robot_yaml, "robot YAML (default: the Panda)");
-  app.add_option("--q0", q0, "initial pose: ready, zero or comma-separated angles [rad]");
+  app.add_option("--q0", q0,
+                 "initial pose: ready (the robot's ready_pose_rad), zero or comma-separated angles [rad]; default: "
+                 "the config's plant.q0_rad, else ready");
   app.add_option("--seconds", seconds, "run time, 0 = until SIGTERM/SIGINT");
   app.add_option("--comm-timeout-ms", comm_timeout_ms, "motor disables itself after this silence")->check(CLI::PositiveNumber);
   app.add_option("--drop-rate", drop_rate, "probability a frame is lost (each direction)")->check(CLI::Range(0.0, 1.0));
@@ -179,12 +180,17 @@ int main(int argc, char** argv) {
                                   std::to_string(bus_uris.size()) + " times");
     const std::string yaml = robot_yaml.empty() ? model::defaultRobotYaml() : robot_yaml;
     const model::RobotDescription desc = model::loadRobotDescription(yaml);
-    sim::PlantConfig plant_config;
+    arm::checkJointLimitsFitMotors(config, desc.model, config_path + ": arm");
+    // The plant beyond the URDF and the starting pose: the config's `plant` map.
+    sim::PlantConfig plant_config = sim::loadPlantConfigFile(config_path, desc.model.dof());
     for (const std::string& o : obstacles) plant_config.contacts.obstacles.push_back(parseObstacle(o));
     if (!plant_config.contacts.obstacles.empty()) plant_config.contacts.capsules = desc.capsules;
     if (!contact_log.empty() && obstacles.empty()) throw std::invalid_argument("--contact-log needs an --obstacle");
     sim::MujocoArm plant(desc.urdf_path, desc.model, plant_config);
-    plant.reset(parseQ0(q0, plant.dof()));
+    if (q0.empty() && !plant_config.q0_rad.empty())
+      plant.reset(Eigen::Map<const Eigen::VectorXd>(plant_config.q0_rad.data(), plant.dof()));
+    else
+      plant.reset(parseQ0(q0.empty() ? "ready" : q0, desc));
 
     simarm::SimArmOptions options;
     options.comm_timeout = std::chrono::milliseconds(comm_timeout_ms);

@@ -8,6 +8,15 @@ tcp_frame: panda_hand_tcp
 # libfranka rate_limiting.h (0.9.2) qdd_max, joints 1..7. URDF has no field for these.
 acceleration_limits_rad_s2: [15.0, 7.5, 10.0, 12.5, 15.0, 20.0, 20.0]
 
+# The ready pose (0, -pi/4, 0, -3pi/4, 0, pi/2, pi/4): the benchmark's IK seed.
+ready_pose_rad: [0.0, -0.785398163397448, 0.0, -2.356194490192345, 0.0, 1.570796326794897, 0.785398163397448]
+
+# Franka's joint-impedance example gains, scaled to what the simulated joints (link inertia plus
+# armature) keep stable under explicit 1 kHz feedback.
+follower_gains:
+  kp_Nm_rad: [600, 600, 600, 600, 250, 150, 50]
+  kd_Nms_rad: [50, 50, 50, 50, 30, 25, 15]
+
 # Franka's self-collision capsules (franka_description, link_with_sc) without the link0 one,
 # endpoints in the named link frame, base radii (franka_robot.xacro adds 0.03 on top; the planner
 # adds its own margin instead). link7b is given in the link7_sc frame (yaw +pi/4) in the xacro and

@@ -332,6 +332,52 @@ TEST(DaemonConfig, InvertedJointLimitsInTheRobotAreRefusedNamingTheJoint) {
   fs::remove_all(dir);
 }
 
+// cosmikd --check-config refuses a motor range the motor does not have and a joint limit that runs
+// past its motor's range, each with the field named: the motor's (arm.motors[i].ranges.*).
+TEST(DaemonConfig, AJointLimitBeyondItsMotorsRangeAndAWrongMotorRangeAreRefused) {
+  const std::string wrong_range = variant("reply_id: 0x15, model: DM4340}", "reply_id: 0x15, model: DM4340, ranges: {t_max_nm: 40}}");
+  EXPECT_EQ(errorOf(wrong_range),
+            wrong_range + ": arm.motors[4].ranges.t_max_nm: 40 N m is beyond the DM4340's own torque limit (TMAX 28 N m)");
+  fs::remove(wrong_range);
+
+  // The Panda's joint 1 at 120 N m: 60 N m at its 2:1 DM8009 (54 N m).
+  const fs::path dir = fs::temp_directory_path() / ("cosmikd_config_test_effort_" + std::to_string(::getpid()));
+  const std::string robot = pandaCopy(dir, R"(effort="87")", R"(effort="120")");
+  const std::string path = variant("robot: panda", "robot: " + robot);
+  EXPECT_EQ(errorOf(path), path + ": arm.motors[0].ranges.t_max_nm: joint 1 (panda_joint1): effort limit 120 N m / "
+                                  "gear_ratio 2 = 60 N m at the motor, beyond its range +-54 N m");
+  fs::remove(path);
+  fs::remove_all(dir);
+}
+
+// The simulated OpenArm: its robot, its motors, its plant (read for cosmik-simarm and the bench).
+TEST(DaemonConfig, TheOpenArmSimulatedArmLoadsWithItsPlant) {
+  const DaemonConfig c = loadDaemonConfig(source("daemon/cosmikd_openarm_sim.yaml"));
+  EXPECT_EQ(c.robot.model.joints.at(0).name, "openarm_joint1");
+  ASSERT_EQ(c.arm.motors.size(), 7u);
+  EXPECT_EQ(c.arm.motors[6].reply_id, 0x17u);
+  ASSERT_EQ(c.plant.armature_kgm2.size(), 7u);
+  EXPECT_DOUBLE_EQ(c.plant.armature_kgm2[2], 0.032);
+  EXPECT_DOUBLE_EQ(c.plant.damping_Nms_rad[4], 0.05);
+  EXPECT_DOUBLE_EQ(c.plant.frictionloss_Nm[0], 0.4);
+  ASSERT_EQ(c.plant.q0_rad.size(), 7u);
+  // Gains inside the Damiao MIT fields at gear ratio 1 (kd 0..5).
+  for (int j = 0; j < 7; ++j) EXPECT_LE(c.gains.kd_Nms_rad[static_cast<std::size_t>(j)], 5.0) << j;
+  // Without a plant map the defaults stay (the Panda's simulated arm).
+  EXPECT_EQ(loadDaemonConfig(source("daemon/cosmikd_sim.yaml")).plant.armature_kgm2, sim::PlantConfig{}.armature_kgm2);
+
+  const std::string bad = [] {
+    std::string text = slurp(source("daemon/cosmikd_openarm_sim.yaml"));
+    const std::string key = "  armature_kgm2: [";
+    text.replace(text.find(key), key.size(), key + "1, ");
+    const fs::path p = fs::temp_directory_path() / ("cosmikd_openarm_plant_test_" + std::to_string(::getpid()) + ".yaml");
+    std::ofstream(p) << text;
+    return p.string();
+  }();
+  EXPECT_EQ(errorOf(bad), bad + ": plant.armature_kgm2: expected 7 values (one per joint) or [], got 8");
+  fs::remove(bad);
+}
+
 TEST(DaemonConfig, FaultInjectionIsRefusedAgainstRealMotors) {
   std::string text = slurp(source("daemon/cosmikd_sim.yaml"));
   const std::string loopback = "uri: \"loopback:cosmik-arm:0/2\"";

@@ -44,14 +44,14 @@ sim::PlantConfig exactPlant() {
   sim::PlantConfig c;
   c.damping_Nms_rad.clear();
   c.frictionloss_Nm.clear();
-  c.armature_kgm2 = 0.0;
+  c.armature_kgm2.clear();
   return c;
 }
 
 /// Gains for the exact plant: without the rotor inertia the Panda's wrist (~0.01 kg m^2) rings
 /// under the default kd of 15-30 N m s/rad at 1 kHz (kd dt / I > 1).
 control::FollowerGains exactPlantGains() {
-  control::FollowerGains g = control::defaultPandaGains();
+  control::FollowerGains g = testing::robotGains();
   const double kp[3] = {100, 100, 30}, kd[3] = {5, 5, 2};
   for (int j = 4; j < 7; ++j) {
     g.kp_Nm_rad[static_cast<std::size_t>(j)] = kp[j - 4];
@@ -156,7 +156,7 @@ class ObservedArm {
   const model::RobotModel& model_;  // first: arm and detector are built from it
 
  public:
-  explicit ObservedArm(const sim::PlantConfig& plant, const control::FollowerGains& gains = control::defaultPandaGains())
+  explicit ObservedArm(const sim::PlantConfig& plant, const control::FollowerGains& gains = testing::robotGains())
       : model_(panda().model), arm(urdfPath(), model_, plant), detector(model_, ContactDetectorConfig{}),
         follower_(model_), gains_(gains), tau_(Eigen::VectorXd::Zero(model_.dof())) {
     const Eigen::VectorXd q0 = qReady();

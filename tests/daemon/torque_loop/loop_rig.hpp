@@ -19,6 +19,12 @@ namespace cosmik::daemon::testing {
 inline std::string urdfPath() { return std::string(COSMIK_SOURCE_DIR) + "/planner/robots/panda/panda.urdf"; }
 inline std::string yamlPath() { return std::string(COSMIK_SOURCE_DIR) + "/planner/robots/panda/panda.yaml"; }
 
+/// The gains of the robot of yamlPath() (its `follower_gains`).
+inline const control::FollowerGains& robotGains() {
+  static const control::FollowerGains gains = control::followerGains(model::loadRobotDescription(yamlPath()));
+  return gains;
+}
+
 inline Eigen::VectorXd qReady() {
   Eigen::VectorXd q(7);
   q << 0.0, -M_PI / 4, 0.0, -3 * M_PI / 4, 0.0, M_PI / 2, M_PI / 4;
@@ -40,7 +46,7 @@ class LoopRig {
         link(std::make_unique<PlannerLink>()),
         humans(std::make_unique<rt::TripleBuffer<HumanFrame>>()),
         telemetry(std::make_unique<TelemetryRing>()),
-        loop(desc, control::defaultPandaGains(), config, TorqueLoopPorts{io, *link, *humans, *telemetry}) {}
+        loop(desc, robotGains(), config, TorqueLoopPorts{io, *link, *humans, *telemetry}) {}
 
   [[nodiscard]] std::int64_t now() const { return t_ns; }
   [[nodiscard]] double nowS() const { return static_cast<double>(t_ns) * 1e-9; }

@@ -85,11 +85,11 @@ Eigen::VectorXd trackShuttle(LoopRig& rig, const CosineShuttle& shuttle, double 
 /// of d_j / kp_j. Twice that (plus 0.5 mrad for the zero-order-hold plan sampling) is the bound.
 Eigen::VectorXd trackingBound(double amplitude_rad) {
   const sim::PlantConfig plant;
-  const control::FollowerGains gains = control::defaultPandaGains();
+  const control::FollowerGains gains = robotGains();
   const double v_pk = amplitude_rad * M_PI / 4, a_pk = amplitude_rad * M_PI * M_PI / 8;
   Eigen::VectorXd bound(kDof);
   for (int j = 0; j < kDof; ++j) {
-    const double d = plant.armature_kgm2 * a_pk + plant.damping_Nms_rad[j] * v_pk + plant.frictionloss_Nm[j];
+    const double d = plant.armature_kgm2[static_cast<std::size_t>(j)] * a_pk + plant.damping_Nms_rad[j] * v_pk + plant.frictionloss_Nm[j];
     bound[j] = 2.0 * d / gains.kp_Nm_rad[j] + 5e-4;
   }
   return bound;
@@ -121,8 +121,8 @@ TEST_P(TrackingTest, FollowsAScriptedMoveForTenSecondsWithinTheModelMismatchBoun
       EXPECT_EQ(cmd.kp_Nm_rad[j], 0.0);
       EXPECT_EQ(cmd.kd_Nms_rad[j], 0.0);
     } else {
-      EXPECT_EQ(cmd.kp_Nm_rad[j], control::defaultPandaGains().kp_Nm_rad[j]);
-      EXPECT_EQ(cmd.kd_Nms_rad[j], control::defaultPandaGains().kd_Nms_rad[j]);
+      EXPECT_EQ(cmd.kp_Nm_rad[j], robotGains().kp_Nm_rad[j]);
+      EXPECT_EQ(cmd.kd_Nms_rad[j], robotGains().kd_Nms_rad[j]);
     }
   }
 }
@@ -205,7 +205,7 @@ TEST(TorqueLoop, TheTorqueIsTheFeedForwardPlusThePdOfThisCyclesError) {
     }
     model::RneaWorkspace ws(kDof);
     model::inverseDynamics(rig.desc.model, q_ref, v_ref, a_ref, tau_ff, ws);
-    const control::FollowerGains g = control::defaultPandaGains();
+    const control::FollowerGains g = robotGains();
     const arm::JointCommand& cmd = rig.loop.pendingCommand();
     for (int j = 0; j < kDof; ++j) {
       const double law = tau_ff[j] + g.kp_Nm_rad[j] * (q_ref[j] - rig.last.q_rad[j]) +
@@ -459,7 +459,7 @@ void expectDampingCommand(LoopRig& rig, int lost_joint) {
   for (int j = 0; j < kDof; ++j) q[j] = rig.last.q_rad[j];
   model::gravityTorque(rig.desc.model, q, g, ws);
   const arm::JointCommand& cmd = rig.loop.pendingCommand();
-  const control::FollowerGains gains = control::defaultPandaGains();
+  const control::FollowerGains gains = robotGains();
   for (int j = 0; j < kDof; ++j) {
     EXPECT_EQ(cmd.kp_Nm_rad[j], 0.0);
     if (j == lost_joint) {
@@ -850,7 +850,7 @@ TEST(TorqueLoop, FailedExchangesFaultAfterTheLimit) {
 
 /// True when the pending command is motor-side damping only: no position gain, no torque.
 bool dampingOnlyCommand(const arm::JointCommand& cmd) {
-  const control::FollowerGains gains = control::defaultPandaGains();
+  const control::FollowerGains gains = robotGains();
   bool damping = true;
   for (int j = 0; j < kDof; ++j)
     damping = damping && cmd.kp_Nm_rad[j] == 0.0 && cmd.kd_Nms_rad[j] == gains.kd_Nms_rad[j] && cmd.tau_ff_Nm[j] == 0.0;
@@ -866,7 +866,7 @@ TEST(TorqueLoop, HoldLatchesAtTheFirstCompleteFeedbackNotBefore) {
     for (int j = 0; j < kDof; ++j) {
       EXPECT_EQ(rig.last.q_ref_rad[j], 0.0) << "no hold reference before a complete feedback, joint " << j;
       // The enabled motors damp (kd on the motor), they neither hold a guessed pose nor let go.
-      EXPECT_DOUBLE_EQ(rig.last.tau_cmd_Nm[j], -control::defaultPandaGains().kd_Nms_rad[j] * rig.last.v_rad_s[j]) << "joint " << j;
+      EXPECT_DOUBLE_EQ(rig.last.tau_cmd_Nm[j], -robotGains().kd_Nms_rad[j] * rig.last.v_rad_s[j]) << "joint " << j;
     }
     EXPECT_TRUE(dampingOnlyCommand(rig.loop.pendingCommand())) << "cycle " << k;
     EXPECT_FALSE(rig.last.pose_known) << "joint 4's 0 rad is no measurement (robot_state_t is not published)";
@@ -912,7 +912,7 @@ TEST(TorqueLoop, FaultBeforeTheFirstCompleteFeedbackCommandsNoGravityTorque) {
   EXPECT_EQ(rig.last.fault_joint, 3);
   // The loop's pose has q = 0 on joint 4: gravity torque of that pose would be wrong on every
   // joint, so all of them get motor-side damping only.
-  const control::FollowerGains gains = control::defaultPandaGains();
+  const control::FollowerGains gains = robotGains();
   for (int k = 0; k < 20; ++k) {
     const arm::JointCommand& cmd = rig.loop.pendingCommand();
     for (int j = 0; j < kDof; ++j) {
@@ -1001,7 +1001,7 @@ TEST(TorqueLoop, RejectsAnArmWithADifferentJointCount) {
   auto link = std::make_unique<PlannerLink>();
   auto humans = std::make_unique<rt::TripleBuffer<HumanFrame>>();
   auto telemetry = std::make_unique<TelemetryRing>();
-  EXPECT_THROW(TorqueLoop(desc, control::defaultPandaGains(), TorqueLoopConfig{},
+  EXPECT_THROW(TorqueLoop(desc, robotGains(), TorqueLoopConfig{},
                           TorqueLoopPorts{io, *link, *humans, *telemetry}),
                std::invalid_argument);
 }

@@ -103,6 +103,27 @@ TEST(ArmDriverConfig, ErrorsNameTheKey) {
   EXPECT_EQ(load(replaced(kBase, "ranges: {", "family: cubemars, ranges: {")).motors[2].family, can::MotorFamily::kCubeMars);
 }
 
+// A named model's ranges: PMAX/VMAX are registers (other spans allowed), TMAX is the motor's own
+// limit and the gain spans are fixed in its firmware.
+TEST(ArmDriverConfig, AModelsRangeBeyondWhatTheMotorHasIsRefused) {
+  const std::string dm4340 = "{joint: j2, bus: can0, command_id: 0x02, reply_id: 0x12, model: DM4340}";
+  const auto with = [&](const std::string& ranges) {
+    return replaced(kBase, dm4340, "{joint: j2, bus: can0, command_id: 0x02, reply_id: 0x12, model: DM4340, ranges: " + ranges + "}");
+  };
+  EXPECT_EQ(errorOf(with("{t_max_nm: 40}")),
+            "arm.yaml: arm.motors[1].ranges.t_max_nm: 40 N m is beyond the DM4340's own torque limit (TMAX 28 N m)");
+  EXPECT_EQ(errorOf(with("{kd_max: 10}")),
+            "arm.yaml: arm.motors[1].ranges.kd_max: 10, but the DM4340's firmware maps this field onto 0..5 (not a register)");
+  EXPECT_EQ(errorOf(with("{kp_max: 250}")),
+            "arm.yaml: arm.motors[1].ranges.kp_max: 250, but the DM4340's firmware maps this field onto 0..500 (not a register)");
+  // Registers the motor may hold otherwise, and a lower torque span, are taken as given.
+  const ArmDriverConfig c = load(with("{p_max_rad: 3.14, v_max_rad_s: 8, t_max_nm: 20}"));
+  EXPECT_EQ(c.motors[1].ranges.p_max_rad, 3.14);
+  EXPECT_EQ(c.motors[1].ranges.v_min_rad_s, -8.0);
+  EXPECT_EQ(c.motors[1].ranges.t_max_nm, 20.0);
+  EXPECT_EQ(c.motors[1].ranges.kd_max, 5.0);
+}
+
 TEST(ArmDriverConfig, AKeyGivenTwiceIsRefusedWithItsFullPath) {
   EXPECT_EQ(errorOf(replaced(kBase, "bus_load: warn", "bus_load: warn\n  bus_load: reject")), "arm.yaml: arm.bus_load: given twice");
   EXPECT_EQ(errorOf(replaced(kBase, "model: AK80-9", "model: AK80-9, model: DM4340")), "arm.yaml: arm.motors[3].model: given twice");
@@ -123,6 +144,44 @@ TEST(ArmDriverConfig, ShippedPandaSimConfigLoadsAndFitsItsBus) {
     EXPECT_GE(m.ranges.v_max_rad_s / m.gear_ratio, 2.61) << j;
     EXPECT_GE(m.ranges.p_max_rad / m.gear_ratio, 3.1) << j;
   }
+}
+
+// OpenArm on one CAN FD bus at 1/5 Mbit/s: 14 frames of 56.8 us in a 1 ms period. The
+// frame time is bus_load.hpp's own count, checked here against its independent sum: nominal
+// phase 17 + 4 stuff + 13 = 34 bits at 1 Mbit/s, data phase 69 + 18 + 4 + 17 + 5 + 1 = 114 bits
+// at 5 Mbit/s (ISO 11898-1:2015 frame layout).
+TEST(ArmDriverConfig, ShippedOpenArmConfigUsesItsIdsAndFitsOneFdBus) {
+  const ArmDriverConfig c = loadArmDriverConfigFile(std::string(COSMIK_SOURCE_DIR) + "/drivers/arm/openarm.yaml");
+  ASSERT_EQ(c.motors.size(), 7u);
+  ASSERT_EQ(c.buses.size(), 1u);
+  EXPECT_EQ(c.buses[0].bitrate_bps, 1e6);
+  EXPECT_EQ(c.buses[0].data_bitrate_bps, 5e6);
+  const can::MotorModel models[7] = {can::MotorModel::kDm8009, can::MotorModel::kDm8009, can::MotorModel::kDm4340,
+                                     can::MotorModel::kDm4340, can::MotorModel::kDm4310, can::MotorModel::kDm4310,
+                                     can::MotorModel::kDm4310};
+  for (std::size_t j = 0; j < 7; ++j) {
+    const MotorConfig& m = c.motors[j];
+    EXPECT_EQ(m.command_id, 0x01 + j) << j;
+    EXPECT_EQ(m.reply_id, 0x11 + j) << j;
+    EXPECT_EQ(m.joint, "openarm_joint" + std::to_string(j + 1));
+    EXPECT_EQ(m.family, can::MotorFamily::kDamiao);
+    EXPECT_EQ(m.gear_ratio, 1.0);
+    EXPECT_EQ(m.direction, 1.0);
+    EXPECT_EQ(m.offset_rad, 0.0);
+    EXPECT_EQ(m.ranges.t_max_nm, can::rangesFor(models[j]).t_max_nm) << j;
+    EXPECT_EQ(m.ranges.v_max_rad_s, can::rangesFor(models[j]).v_max_rad_s) << j;
+  }
+  const std::vector<BusLoad> loads = computeBusLoads(c);
+  ASSERT_EQ(loads.size(), 1u);
+  EXPECT_EQ(loads[0].frames_per_cycle, 14);
+  EXPECT_NEAR(loads[0].busy_s, 14 * (34 / 1e6 + 114 / 5e6), 1e-12);
+  EXPECT_NEAR(loads[0].load, 0.7952, 1e-4);
+  EXPECT_TRUE(checkBusLoad(c).empty());
+  // The same 14 frames on classic CAN at 1 Mbit/s (135 bits each) do not fit: refused.
+  ArmDriverConfig classic = c;
+  classic.buses[0].data_bitrate_bps = 0.0;
+  EXPECT_NEAR(computeBusLoads(classic)[0].load, 14 * 135e-6 / 1e-3, 1e-9);
+  EXPECT_THROW((void)checkBusLoad(classic), std::invalid_argument);
 }
 
 TEST(ArmDriverConfig, FileErrorsNameThePath) {

@@ -236,6 +236,34 @@ TEST(MitReplyDecode, DamiaoFullScaleAndErrorNibbles) {
   }
 }
 
+// OpenArm's shoulder motor. Damiao's MIT feedback frame (DM-J series manuals; OpenArm's CAN
+// library decodes it the same way): D0 = ERR << 4 | ESC_ID[3:0], D1-D2 POS[15:0], D3 VEL[11:4],
+// D4 = VEL[3:0] << 4 | T[11:8], D5 T[7:0], D6 T_MOS and D7 T_Rotor in whole degrees Celsius.
+// Motor 7 (ESC_ID 0x07), MOS over-temperature (0xB), p = 0x0000 -> -12.5 rad, v = 0xFFF -> +45
+// rad/s, t = 0x800 -> -54 + 2048 * 108 / 4095 N m, 0x7D = 125 C on the MOSFETs, 0x5A = 90 C in
+// the coil: bytes above 127 are not negative (0xC8 = 200 C reads as 200).
+TEST(MitReplyDecode, DamiaoDm8009ReplyInTheDocumentedLayout) {
+  const can::MotorRanges r = rangesFor(MotorModel::kDm8009);
+  const std::uint8_t f[8] = {0xB7, 0x00, 0x00, 0xFF, 0xF8, 0x00, 0x7D, 0x5A};
+  const auto d = decodeReply(f, MotorFamily::kDamiao, r);
+  ASSERT_TRUE(d.has_value());
+  EXPECT_EQ(d->motor_id, 7);
+  EXPECT_EQ(d->status, 0xB);
+  EXPECT_STREQ(damiaoStatusName(d->status), "MOS over-temperature");
+  EXPECT_TRUE(isDamiaoFault(d->status));
+  EXPECT_DOUBLE_EQ(d->p_rad, -12.5);
+  EXPECT_DOUBLE_EQ(d->v_rad_s, 45.0);
+  EXPECT_NEAR(d->t_nm, -54.0 + 2048.0 * 108.0 / 4095.0, 1e-12);
+  EXPECT_EQ(d->temp_mos_c, 125);
+  EXPECT_EQ(d->temp_rotor_c, 90);
+  const std::uint8_t hot[8] = {0xC7, 0, 0, 0, 0, 0, 0xC8, 0xC8};
+  const auto h = decodeReply(hot, MotorFamily::kDamiao, r);
+  ASSERT_TRUE(h.has_value());
+  EXPECT_STREQ(damiaoStatusName(h->status), "rotor over-temperature");
+  EXPECT_EQ(h->temp_mos_c, 200);
+  EXPECT_EQ(h->temp_rotor_c, 200);
+}
+
 TEST(MitReplyDecode, CubeMarsSixByteReply) {
   // AK80-9: id 1, p 0x7FFF, v 0x7FF, t 0x7FF:
   // p = -12.5 + 32767 * 25 / 65535 = -0.000190737 rad

@@ -115,7 +115,7 @@ TEST_F(MujocoArmTest, TorqueStepOnJointOneAcceleratesItInItsDirection) {
                            column, ws);
     M.col(j) = column - g;
   }
-  M.diagonal().array() += config.armature_kgm2;
+  for (int j = 0; j < 7; ++j) M(j, j) += config.armature_kgm2[static_cast<std::size_t>(j)];
   const double a_expected =
       M.ldlt().solve(Eigen::VectorXd::Unit(7, 0))[0] * (5.0 - config.frictionloss_Nm[0]);
   for (double sign : {1.0, -1.0}) {

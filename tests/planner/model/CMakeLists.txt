@@ -12,3 +12,9 @@ cosmik_add_test(model_test
 cosmik_add_test(self_pairs_test
   SOURCES self_pairs_test.cpp
   LIBS cosmik_model cosmik_geometry)
+
+# OpenArm: its description against MuJoCo, and its capsules against the collision meshes' hull
+# points (our coverage and FCL's capsule-point test must agree).
+cosmik_add_test(openarm_model_test
+  SOURCES openarm_test.cpp capsule_coverage_test.cpp
+  LIBS cosmik_model cosmik_geometry mujoco::mujoco fcl)

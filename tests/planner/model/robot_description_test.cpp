@@ -65,6 +65,12 @@ TEST(RobotDescriptionTest, PandaYaml) {
   EXPECT_EQ(hand_a.body, 7);
   EXPECT_LT((hand_a.capsule_body.p0 - Eigen::Vector3d(-0.0354, -0.0354, 0.147)).norm(), 1e-4);
   EXPECT_LT((hand_a.capsule_body.p1 - Eigen::Vector3d(0.0354, 0.0354, 0.147)).norm(), 1e-4);
+  ASSERT_EQ(desc.follower_gains.kp_Nm_rad.size(), 7u);
+  EXPECT_DOUBLE_EQ(desc.follower_gains.kp_Nm_rad[0], 600.0);
+  EXPECT_DOUBLE_EQ(desc.follower_gains.kd_Nms_rad[6], 15.0);
+  EXPECT_LT((desc.ready_pose_rad - test::qReady()).norm(), 1e-12);
+  EXPECT_DOUBLE_EQ(desc.model.joints[0].limits.v_max_rad_s, 2.175);  // no working speeds: the URDF's
+  EXPECT_TRUE(desc.collision_hulls_path.empty());
   for (const auto& [a, b] : desc.self_pairs) {
     EXPECT_LT(a, b);
     EXPECT_NE(desc.capsules[static_cast<std::size_t>(a)].body, desc.capsules[static_cast<std::size_t>(b)].body);
@@ -164,6 +170,15 @@ TEST_F(BadYamlTest, ReportsKeyAndReason) {
       {"  - [link1, link5b]", "  - [link5a, link1]", "self_collision_pairs[1]: duplicate pair"},
       {"  - [link1, link5a]", "  - [link1]", "self_collision_pairs[0]: expected [capsule name, capsule name]"},
       {"capsules:\n", "capsules: [\n", "panda.yaml: not valid YAML"},
+      // Gains, the ready pose and the working speeds are the robot's data, checked like the rest.
+      {"  kd_Nms_rad: [50, 50, 50, 50, 30, 25, 15]\n", "", "follower_gains.kd_Nms_rad: required"},
+      {"kp_Nm_rad: [600, 600, 600, 600, 250, 150, 50]", "kp_Nm_rad: [600, 600, -1, 600, 250, 150, 50]",
+       "follower_gains.kp_Nm_rad[2]: must be finite and >= 0, got -1"},
+      {"kp_Nm_rad: [600, 600, 600, 600, 250, 150, 50]", "kp_Nm_rad: [600, 600]", "follower_gains.kp_Nm_rad: expected 7 entries"},
+      {"ready_pose_rad: [0.0, ", "ready_pose_rad: [3.5, ",
+       "ready_pose_rad[0]: 3.5 rad is outside the limits of joint 'panda_joint1' [-2.8973, 2.8973]"},
+      {"ready_pose_rad: [0.0, ", "velocity_limits_rad_s: [2.0, 2.0, 2.0, 2.0, 3.0, 2.0, 2.0]\nready_pose_rad: [0.0, ",
+       "velocity_limits_rad_s[4]: 3 rad/s is above the URDF's velocity limit of joint 'panda_joint5' (2.61 rad/s)"},
       {"tip_link: panda_hand_tcp", "tip_link: panda_hand_tcpx", "link 'panda_hand_tcpx': tip link not found"},
       {"base_link: panda_link0\n", "base_link: panda_link0\nbase_lnk: panda_link0\n", "panda.yaml: base_lnk: unknown key"},
       // A key given twice, at every depth: YAML would keep one of the two without a word.

@@ -1,5 +1,5 @@
 cosmik_add_test(cli_test
-  SOURCES cli_messages_test.cpp
+  SOURCES cli_messages_test.cpp check_robot_test.cpp
   LIBS cosmik_cli_lib)
 
 # Runs the real binary inside a private network namespace.
