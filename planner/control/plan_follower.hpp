@@ -13,6 +13,7 @@
 
 #include "planner/control/plan.hpp"
 #include "planner/model/dynamics.hpp"
+#include "planner/model/robot_description.hpp"
 #include "planner/model/robot_model.hpp"
 
 namespace cosmik::control {
@@ -22,8 +23,8 @@ struct FollowerGains {
   std::array<double, kPlanMaxDof> kd_Nms_rad{};  ///< velocity gain per joint. [N m s/rad]
 };
 
-/// Gains that track the Panda well in simulation at 1 kHz (stable with the plant's armature).
-FollowerGains defaultPandaGains();
+/// The robot's own gains (its YAML's `follower_gains`), in FollowerGains' fixed-size form.
+FollowerGains followerGains(const model::RobotDescription& robot);
 
 /// Which instant of a plan the reference is.
 enum class ReferenceTiming : std::uint8_t {

@@ -38,9 +38,11 @@ int main(int argc, char** argv) {
   app.add_option("--goal-timeout-s", options.goal_timeout_s, "per goal")->capture_default_str();
   app.add_option("--timeline", options.timeline_csv, "CSV of clearance and TCP speed over time");
   app.add_option("--json", json_path, "summary as JSON");
-  app.add_option("--robot", robot_yaml, "robot YAML (default: the Panda)");
+  std::string cell_path;
+  app.add_option("--robot", robot_yaml, "robot YAML (default: planner/robots/panda/panda.yaml)");
+  app.add_option("--cell", cell_path, "the goals (default: tools/pick_place/cells/<robot>.yaml)");
   app.add_option("--goal", goal_xyz, "X Y Z: a TCP position [m] (world, TCP pointing down); repeatable, in order "
-                 "(default: bin A, bin B, bin A)")->expected(3)->allow_extra_args(false);
+                 "(default: the cell's goals)")->expected(3)->allow_extra_args(false);
   app.add_option("--dwell-s", options.dwell_s, "wait this long at each goal reached before sending the next [s]")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--signal-on-goal", signal_on_goal,
@@ -55,7 +57,10 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
   try {
-    std::vector<pick_place::PickPlaceGoal> goals = pick_place::defaultSequence();
+    if (robot_yaml.empty()) robot_yaml = model::defaultRobotYaml();
+    const model::RobotDescription robot = model::loadRobotDescription(robot_yaml);
+    std::vector<pick_place::PickPlaceGoal> goals =
+        pick_place::loadCell(cell_path.empty() ? pick_place::cellPathFor(robot_yaml) : cell_path).goals;
     if (!goal_xyz.empty()) goals.clear();
     for (const std::vector<double>& p : goal_xyz) {
       pick_place::PickPlaceGoal g;
@@ -84,7 +89,6 @@ int main(int argc, char** argv) {
       for (const auto& [goal, pid] : signals)
         if (goal == i && ::kill(pid, SIGUSR1) != 0) std::fprintf(stderr, "cosmik-pick-place: cannot signal process %d\n", pid);
     };
-    const model::RobotDescription robot = model::loadRobotDescription(robot_yaml.empty() ? model::defaultRobotYaml() : robot_yaml);
     pick_place::PickPlaceRun run(robot, options);
     const pick_place::RunSummary s = run.run(goals, g_stop);
     const bool human_seen = std::isfinite(s.min_clearance_cm);
