@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
+#include <tuple>
 
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/capsule.h>
@@ -311,26 +312,58 @@ WorkspaceMap openarmWorkspace() {
   return loadWorkspaceMap(*path);
 }
 
-// Every scenario in OpenArm's workspace: its start TCP pose solves by IK from the ready pose
-// (inside the joint limits, checked by the loader), the obstacles still stand across the path.
-TEST(Scenario, EveryShippedScenarioFitsOpenArmThroughItsWorkspaceMap) {
+// Every scenario in each shipped robot's workspace (the Panda's as drawn, OpenArm's through its
+// map): its start TCP pose solves by IK from the ready pose (inside the joint limits, checked by
+// the loader), the obstacles still stand across the path, and the start and every goal clear the
+// scene beyond the planner's margin (but in the negative controls, whose box reaches the base), as
+// the redrawn ones (tools/scenarios/workspaces/openarm/) make it.
+TEST(Scenario, EveryShippedScenarioFitsEachShippedRobotThroughItsWorkspaceMap) {
   const WorkspaceMap map = openarmWorkspace();
   EXPECT_FALSE(map.identity());
   EXPECT_FALSE(shippedWorkspaceMap(model::defaultRobotYaml()).has_value());  // the Panda's are as written
-  for (const auto& n : shippedScenarioNames()) {
-    const Scenario s = loadScenario(n, openarm(), map);
-    EXPECT_EQ(s.start_q_rad.size(), 7) << n;
-    if (n == "s1_free") continue;
-    const StraightLineClearance c = straightLineClearance(s, openarm());
-    std::printf("openarm %-22s straight-line clearance: joint space %6.1f cm, Cartesian %6.1f cm\n", n.c_str(),
-                c.joint_space_m * 100, c.cartesian_m * 100);
-    EXPECT_LT(c.joint_space_m, 0.0) << n;
-    EXPECT_LT(c.cartesian_m, 0.0) << n;
-  }
+  const double margin_m = mppi::MppiConfig{}.safety_margin_m;
+  for (const auto& [robot_name, robot, robot_map] :
+       {std::tuple<const char*, const model::RobotDescription&, WorkspaceMap>{"panda", panda(), WorkspaceMap{}},
+        {"openarm", openarm(), map}})
+    for (const auto& n : shippedScenarioNames()) {
+      const Scenario s = loadScenario(n, robot, robot_map);
+      EXPECT_EQ(s.start_q_rad.size(), 7) << n;
+      const StraightLineClearance c = straightLineClearance(s, robot);
+      std::printf("%-7s %-26s straight-line clearance: joint space %6.1f cm, Cartesian %6.1f cm; start %5.1f cm (%s), "
+                  "goals %5.1f cm (%s)\n",
+                  robot_name, n.c_str(), c.joint_space_m * 100, c.cartesian_m * 100, c.start_m * 100,
+                  c.start_capsule.c_str(), c.goals_m * 100, c.goals_capsule.c_str());
+      if (!s.expect_infeasible) {
+        EXPECT_GT(c.start_m, margin_m) << robot_name << " " << n << ": " << c.start_capsule;
+        EXPECT_GT(c.goals_m, margin_m) << robot_name << " " << n << ": " << c.goals_capsule;
+      }
+      if (n == "s1_free") continue;
+      EXPECT_LT(c.joint_space_m, 0.0) << robot_name << " " << n;
+      EXPECT_LT(c.cartesian_m, 0.0) << robot_name << " " << n;
+    }
+}
+
+TEST(Scenario, AScenarioRedrawnForAWorkspaceReplacesTheShippedOneThere) {
+  const WorkspaceMap map = openarmWorkspace();
+  ASSERT_FALSE(map.scenario_dir.empty());
+  const Scenario redrawn = loadScenario("s3_long_capsule", openarm(), map);
+  EXPECT_EQ(redrawn.source_path, map.scenario_dir + "/s3_long_capsule.yaml");
+  EXPECT_EQ(redrawn.name, "s3_long_capsule");
+  // Redrawn in the shipped frame and mapped the same: its work cell is the shipped one's.
+  WorkspaceMap geometry_only = map;
+  geometry_only.scenario_dir.clear();
+  const Scenario shipped = loadScenario("s3_long_capsule", openarm(), geometry_only);
+  ASSERT_EQ(redrawn.static_scene.capsules.size(), shipped.static_scene.capsules.size());
+  for (std::size_t i = 1; i < shipped.static_scene.capsules.size(); ++i)
+    EXPECT_TRUE(sameCapsule(redrawn.static_scene.capsules[i], shipped.static_scene.capsules[i])) << i;
+  EXPECT_FALSE(sameCapsule(redrawn.static_scene.capsules[0], shipped.static_scene.capsules[0]));
+  // A scenario it does not redraw is the shipped one, mapped.
+  EXPECT_EQ(loadScenario("s1_free", openarm(), map).source_path, loadScenario("s1_free", panda()).source_path);
 }
 
 TEST(Scenario, WorkspaceMapScalesPosesAndLengthsAndTurnsTheTcp) {
-  const WorkspaceMap map = openarmWorkspace();  // 0.5, turned about z, lower, the TCP turned half a turn
+  WorkspaceMap map = openarmWorkspace();  // 0.5, turned about z, lower, the TCP turned half a turn
+  map.scenario_dir.clear();                // the shipped s4, mapped (not OpenArm's redrawn one)
   ASSERT_DOUBLE_EQ(map.scale, 0.5);
   const Eigen::Matrix3d R = map.rotation.toRotationMatrix();
   const Scenario a = loadScenario("s4_pocket", panda());

@@ -299,8 +299,11 @@ int runClosedLoop(const Options& o, const daemon::DaemonConfig& daemon) {
     const bench::Scenario s = bench::loadScenario(name, robot, o.workspace);
     const bench::StraightLineClearance sl = bench::straightLineClearance(s, robot);
     if (!o.quiet)
-      std::fprintf(stderr, "[%s] %s\n  straight-line clearance: joint space %.1f cm, Cartesian %.1f cm\n", s.name.c_str(),
-                   s.description.c_str(), sl.joint_space_m * 100, sl.cartesian_m * 100);
+      std::fprintf(stderr,
+                   "[%s] %s\n  straight-line clearance: joint space %.1f cm, Cartesian %.1f cm; at the start %.1f cm "
+                   "(%s), at the goals %.1f cm (%s)\n",
+                   s.name.c_str(), s.description.c_str(), sl.joint_space_m * 100, sl.cartesian_m * 100, sl.start_m * 100,
+                   sl.start_capsule.c_str(), sl.goals_m * 100, sl.goals_capsule.c_str());
     for (const Method& method : closedLoopMethods(o.method)) {
       bench::RunRecord run;
       run.scenario = s.name;

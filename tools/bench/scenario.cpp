@@ -75,8 +75,12 @@ int scenarioNumber(const std::string& name) {
   return std::atoi(name.c_str() + 1);
 }
 
-std::string resolvePath(const std::string& name_or_path) {
+std::string resolvePath(const std::string& name_or_path, const WorkspaceMap& map) {
   if (fs::exists(name_or_path) && fs::is_regular_file(name_or_path)) return name_or_path;
+  if (!map.scenario_dir.empty()) {
+    const fs::path redrawn = fs::path(map.scenario_dir) / (name_or_path + ".yaml");
+    if (fs::exists(redrawn)) return redrawn.string();
+  }
   const fs::path shipped = fs::path(model::dataDir()) / "tools" / "scenarios" / (name_or_path + ".yaml");
   if (fs::exists(shipped)) return shipped.string();
   std::ostringstream os;
@@ -148,7 +152,7 @@ Scenario loadScenario(const std::string& name_or_path, const model::RobotDescrip
 }
 
 Scenario loadScenario(const std::string& name_or_path, const model::RobotDescription& robot, const WorkspaceMap& map) {
-  const std::string path = resolvePath(name_or_path);
+  const std::string path = resolvePath(name_or_path, map);
   const YamlMap root = YamlMap::loadFile(path);
   root.rejectUnknown({"name", "description", "episode_s", "start_q_rad", "start", "goals", "scene", "moving_capsules",
                       "planner", "expect_infeasible", "include_scenes"});

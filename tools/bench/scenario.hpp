@@ -58,7 +58,8 @@ struct Scenario {
 /// `robot` resolves a start pose given as a TCP pose (inverse kinematics from its ready pose).
 /// Throws std::invalid_argument("<file>: <key>: <reason>").
 Scenario loadScenario(const std::string& name_or_path, const model::RobotDescription& robot);
-/// The same, every pose, obstacle and length carried into the robot's workspace by `map`.
+/// The same, every pose, obstacle and length carried into the robot's workspace by `map`; a
+/// shipped NAME the map's scenario_dir redraws is read from there.
 Scenario loadScenario(const std::string& name_or_path, const model::RobotDescription& robot, const WorkspaceMap& map);
 
 /// Names of the scenarios shipped under tools/scenarios/, by their number (s1_..., s2_..., s10_...).

@@ -25,7 +25,15 @@ StraightLineClearance straightLineClearance(const Scenario& scenario, const mode
     return c;
   };
   StraightLineClearance out;
-  out.joint_space_m = out.cartesian_m = std::numeric_limits<double>::infinity();
+  out.joint_space_m = out.cartesian_m = out.goals_m = std::numeric_limits<double>::infinity();
+  // The robot capsule nearest the scene in the probe's last evaluation.
+  const auto nearestCapsule = [&] {
+    const std::vector<double>& c = probe.robotCapsuleClearances();
+    const auto i = static_cast<std::size_t>(std::min_element(c.begin(), c.end()) - c.begin());
+    return i < robot.capsules.size() ? robot.capsules[i].name : std::string();
+  };
+  out.start_m = probe.evaluate(scenario.start_q_rad, scenario.sceneAt(0.0)).scene_m;
+  out.start_capsule = nearestCapsule();
 
   Eigen::VectorXd q_from = scenario.start_q_rad;
   std::vector<Eigen::Isometry3d> X;
@@ -35,6 +43,13 @@ StraightLineClearance straightLineClearance(const Scenario& scenario, const mode
     // Joint space.
     const auto q_goal = solveIk(robot, {goal.p_world_tcp, goal.R_world_tcp}, q_from);
     const Eigen::VectorXd q_to = q_goal.value_or(q_from);
+    if (q_goal) {
+      const double c = probe.evaluate(*q_goal, scenario.static_scene).scene_m;
+      if (c < out.goals_m) {
+        out.goals_m = c;
+        out.goals_capsule = nearestCapsule();
+      }
+    }
     for (int s = 0; s <= kSamples; ++s) {
       const double u = static_cast<double>(s) / kSamples;
       out.joint_space_m = std::min(out.joint_space_m, clearance((1 - u) * q_from + u * q_to));

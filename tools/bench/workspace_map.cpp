@@ -16,6 +16,8 @@ WorkspaceMap loadWorkspaceMap(const std::string& path) {
   map.offset_m = m.vec3("offset_m", map.offset_m);
   map.tcp_rotation = m.quatWxyz("tcp_rotation_wxyz", map.tcp_rotation);
   map.planner_overrides = m.map("planner");
+  const std::filesystem::path dir = std::filesystem::path(path).replace_extension();
+  if (std::filesystem::is_directory(dir)) map.scenario_dir = dir.string();
   return map;
 }
 

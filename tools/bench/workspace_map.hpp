@@ -9,6 +9,9 @@
 // Costs in metres change their weight against costs in radians with the size: `planner:` gives
 // the planner settings the robot's tasks need on top of the daemon's (under the scenario's own).
 // A map is a YAML file: {scale, rotation_wxyz, offset_m, tcp_rotation_wxyz, planner}, all optional.
+// Where a task does not fit the robot as drawn (an obstacle where this robot's base or hand is
+// thicker than the scenarios' arm), the directory beside the map file named as it (openarm.yaml:
+// openarm/) holds that scenario redrawn, under the shipped name, in the same frame, mapped the same.
 #include <optional>
 #include <string>
 
@@ -25,6 +28,7 @@ struct WorkspaceMap {
   Eigen::Vector3d offset_m = Eigen::Vector3d::Zero();
   Eigen::Quaterniond tcp_rotation = Eigen::Quaterniond::Identity();
   config::YamlMap planner_overrides{"planner"};  ///< applied as mppi_config_yaml.hpp reads them
+  std::string scenario_dir;  ///< the scenarios redrawn for this workspace; empty: none
 
   [[nodiscard]] Eigen::Vector3d point(const Eigen::Vector3d& p_world) const {
     return offset_m + rotation * (scale * p_world);
