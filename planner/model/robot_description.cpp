@@ -43,7 +43,7 @@ int requireFrame(const RobotModel& model, const YamlMap& m, const char* key) {
 RobotDescription readRobotDescription(const YamlMap& root, const std::string& yaml_path) {
   root.rejectUnknown({"urdf", "base_link", "tip_link", "tcp_frame", "acceleration_limits_rad_s2",
                       "velocity_limits_rad_s", "ready_pose_rad", "follower_gains", "capsules", "self_collision_pairs",
-                      "collision_hulls"});
+                      "self_collision_margin_m", "collision_hulls"});
   namespace fs = std::filesystem;
   const auto besideYaml = [&](const std::string& file) {
     fs::path path = file;
@@ -144,6 +144,8 @@ RobotDescription readRobotDescription(const YamlMap& root, const std::string& ya
     if (!seen.insert({a, b}).second) root.fail(key.c_str(), "duplicate pair");
     desc.self_pairs.emplace_back(a, b);
   }
+  if (root.has("self_collision_margin_m"))
+    desc.self_collision_margin_m = root.positive("self_collision_margin_m", 0.0, /*allow_zero=*/true);
   return desc;
 }
 

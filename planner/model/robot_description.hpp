@@ -2,6 +2,7 @@
 // A robot as the planner sees it: the rigid-body model plus its collision capsules, the
 // self-collision pairs worth checking, the TCP frame and the limits URDF cannot hold.
 // Loaded from a YAML file (see planner/robots/panda/panda.yaml for the format).
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -30,6 +31,9 @@ struct RobotDescription {
   RobotModel model;                    ///< joint limits include a_max_rad_s2 (and any lower v_max) from the YAML
   std::vector<LinkCapsule> capsules;
   std::vector<std::pair<int, int>> self_pairs;  ///< indices into capsules, first < second
+  /// Where the self pairs begin to violate, when the robot gives it; else the planner's safety
+  /// margin. Between its own links no estimate's uncertainty needs room. [m]
+  std::optional<double> self_collision_margin_m;
   int tcp_frame = 0;                   ///< index into model.frames
   JointGains follower_gains;           ///< gains that track this arm well at 1 kHz
   Eigen::VectorXd ready_pose_rad;      ///< a comfortable pose inside the limits, e.g. an IK seed. [rad]
@@ -43,8 +47,9 @@ struct RobotDescription {
 /// speeds when the URDF gives the motors' top speeds), `ready_pose_rad` (dof entries inside the
 /// joint limits), `follower_gains` ({kp_Nm_rad, kd_Nms_rad}, dof entries >= 0 each),
 /// `capsules` (list of {name, link, p0, p1, radius}; endpoints in the named URDF link frame),
-/// `self_collision_pairs` (list of [capsule name, capsule name] on different bodies) and optional
-/// `collision_hulls` (a hulls file, relative like `urdf`; read by loadCollisionHulls).
+/// `self_collision_pairs` (list of [capsule name, capsule name] on different bodies), optional
+/// `self_collision_margin_m` (>= 0) and optional `collision_hulls` (a hulls file, relative like
+/// `urdf`; read by loadCollisionHulls).
 /// Throws ModelError "<yaml_path>: <key>: <reason>", e.g.
 /// "panda.yaml: capsules[3].radius: must be > 0, got -0.1"; URDF errors come from loadUrdf.
 RobotDescription loadRobotDescription(const std::string& yaml_path);

@@ -310,8 +310,10 @@ void CollisionSet::evaluate(int stage, const PoseLanes* X_world_body, float marg
       keep ? carried_scene + static_cast<std::size_t>(capsule_capacity_ + static_cast<int>(spheres_.size()) +
                                                       static_cast<int>(boxes_.size())) * robot_lanes
            : nullptr;
-  const auto culls = [&](float bound, float& least) {
-    if (!cull || !(bound > cull_above)) return false;
+  const float self_margin = selfMargin(margin);
+  const float self_cull_above = self_margin + kCullSlackM;
+  const auto culls = [&](float bound, float& least, float above) {
+    if (!cull || !(bound > above)) return false;
     least = bound < least ? bound : least;
     ++culled;
     return true;
@@ -380,7 +382,7 @@ void CollisionSet::evaluate(int stage, const PoseLanes* X_world_body, float marg
           addSpeedExcessNearPerson(p0_world[i], p1_world[i], p0_before[i], p1_before[i], robot_[i].radius_m, b0, b1,
                                    rb, speed_cap_, speed_excess);
     for (int i = 0; i < n_robot; ++i) {
-      if (culls(ws.bound[i], culled_scene)) {
+      if (culls(ws.bound[i], culled_scene, cull_above)) {
         keepBound(row, i);
         continue;
       }
@@ -396,7 +398,7 @@ void CollisionSet::evaluate(int stage, const PoseLanes* X_world_body, float marg
     const SphereF& s = spheres_[o];
     boundAll(s.center, s.center, s.radius_m, row);
     for (int i = 0; i < n_robot; ++i) {
-      if (culls(ws.bound[i], culled_scene)) {
+      if (culls(ws.bound[i], culled_scene, cull_above)) {
         keepBound(row, i);
         continue;
       }
@@ -424,7 +426,7 @@ void CollisionSet::evaluate(int stage, const PoseLanes* X_world_body, float marg
           ++carried;
         }
       }
-      if (culls(bound, culled_scene)) {
+      if (culls(bound, culled_scene, cull_above)) {
         if (row != nullptr) row[i] = bound;
         continue;
       }
@@ -444,7 +446,7 @@ void CollisionSet::evaluate(int stage, const PoseLanes* X_world_body, float marg
         for (int k = 0; k < n; ++k) {
           const auto& [a, b] = self_pairs_[static_cast<std::size_t>(first + k)];
           ws.bound[k] = row[k] - (ws.moved_m[a] + ws.moved_m[b]);
-          clear &= ws.bound[k] > cull_above;
+          clear &= ws.bound[k] > self_cull_above;
         }
       if (clear) {
         carried += n;
@@ -464,14 +466,14 @@ void CollisionSet::evaluate(int stage, const PoseLanes* X_world_body, float marg
       }
     }
     for (int k = 0; k < n; ++k) {
-      if (culls(ws.bound[k], culled_self)) {
+      if (culls(ws.bound[k], culled_self, self_cull_above)) {
         keepBound(row, k);
         continue;
       }
       const auto& [a, b] = self_pairs_[static_cast<std::size_t>(first + k)];
       gl::capsuleCapsuleDepth(p0_world[a], p1_world[a], robot_[a].radius_m, p0_world[b], p1_world[b],
                               robot_[b].radius_m, ws.depth);
-      accumulate(ws.depth, margin, violation, min_self_clearance);
+      accumulate(ws.depth, self_margin, violation, min_self_clearance);
       keepExact(row, k);
       ++exact;
     }

@@ -112,6 +112,12 @@ class CollisionSet {
   /// from the second stage on; off until set.
   void setPeopleSpeedCap(const PeopleSpeedCap& cap) { speed_cap_ = toFloat(cap, stage_dt_s_); }
 
+  /// Self pairs violate from this clearance on instead of evaluate()'s margin (the robot's
+  /// self_collision_margin_m: no estimate's uncertainty between its own links). Unit: [m]
+  void setSelfMargin(double margin_m) { self_margin_m_ = static_cast<float>(margin_m); }
+  /// The self pairs' margin when the scene's is `margin_m`. Unit: [m]
+  [[nodiscard]] float selfMargin(float margin_m) const { return self_margin_m_ >= 0.f ? self_margin_m_ : margin_m; }
+
   /// Copies the scene in. Returns an empty string, or why it was refused (over capacity, a
   /// moving capsule out of range or not finite); the old scene is kept then.
   [[nodiscard]] std::string setScene(const Scene& scene);
@@ -160,6 +166,7 @@ class CollisionSet {
   int first_person_ = 0;  ///< scene capsules [first_person_, n_capsules_) are people
   std::uint64_t scene_version_ = 0;  ///< counts accepted scenes: bounds carried from another are void
   PeopleSpeedCapF speed_cap_;
+  float self_margin_m_ = -1.f;  ///< < 0: evaluate()'s margin
 };
 
 }  // namespace cosmik::mppi

@@ -23,6 +23,7 @@ MppiPlanner::MppiPlanner(const model::RobotDescription& robot, const MppiConfig&
   kinematics_ = LaneKinematics(model_);
   collisions_.configure(robot.capsules, robot.self_pairs, config_.max_scene_capsules, config_.max_scene_spheres,
                         config_.max_scene_boxes, config_.horizon, config_.dt_s);
+  if (robot.self_collision_margin_m) collisions_.setSelfMargin(*robot.self_collision_margin_m);
   collisions_.setPeopleSpeedCap(config_.people_speed_cap);
   rollouts_.reset(blocks, config_.horizon, dof_);
   prediction_.reset(1, config_.horizon, dof_);
@@ -210,14 +211,17 @@ void MppiPlanner::smoothMean() {
   if (!savgol_.enabled()) return;
   std::copy(mean_.begin(), mean_.end(), unsmoothed_.begin());
   savgol_.apply(mean_.data());
-  // Smoothing must not cost safety: a smoothed mean that comes closer than the margin, and closer
-  // than the weighted average itself, gives way to it (a sharp evasion is what the filter blunts).
-  const auto clearance = [](const RolloutBuffers& b) { return std::min(b.min_clearance[0], b.min_self_clearance[0]); };
+  // Smoothing must not cost safety: a smoothed mean that comes inside a margin, and further than
+  // the weighted average itself, gives way to it (a sharp evasion is what the filter blunts).
+  const float self_margin = collisions_.selfMargin(problem_.safety_margin_m);
+  const auto inside_margin = [&](const RolloutBuffers& b) {
+    return std::max(problem_.safety_margin_m - b.min_clearance[0], self_margin - b.min_self_clearance[0]);
+  };
   rolloutSequence(problem_, mean_.data(), 0, workspaces_[0], prediction_);
-  const float smoothed = clearance(prediction_);
-  if (smoothed >= problem_.safety_margin_m) return;
+  const float smoothed = inside_margin(prediction_);
+  if (smoothed <= 0.f) return;
   rolloutSequence(problem_, unsmoothed_.data(), 0, workspaces_[0], unsmoothed_prediction_);
-  if (clearance(unsmoothed_prediction_) <= smoothed) return;
+  if (inside_margin(unsmoothed_prediction_) >= smoothed) return;
   std::copy(unsmoothed_.begin(), unsmoothed_.end(), mean_.begin());
   std::swap(prediction_, unsmoothed_prediction_);  // the unsmoothed mean's rollout is the prediction
   stats_.smoothing_refused = true;

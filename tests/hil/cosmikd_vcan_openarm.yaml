@@ -68,6 +68,10 @@ planner:
     # tracking errors.
     velocity_limit_fraction: 0.3
     acceleration_limit_fraction: 0.3
+    # OpenArm's goals are half as far from its base as the Panda's: the position weights times
+    # 1 / 0.5^2 keep their balance against the rotation weights (in radians), as the benchmark's
+    # workspace map has them (tools/scenarios/workspaces/openarm.yaml).
+    weights: {goal_position: 800, terminal_goal_position: 4000}
 
 lcm:
   robot_state_rate_hz: 100    # the lowest allowed: every subscriber decodes each message
@@ -91,3 +95,7 @@ safety:
     # such a stall step further than the 20 mrad default allows (the wrist faulted in this test).
     # Real jumps are the fault matrix's row (0.05 rad).
     jump_tolerance_rad: 0.1
+    # Under emulation the simulated plant falls behind real time (1500 grid restarts in a 200 s
+    # run): for a tenth of a second a light wrist joint can lag a moving reference without moving
+    # its 2 mrad, and faulted here as frozen. A second is longer than any such stretch.
+    frozen_window_ms: 1000

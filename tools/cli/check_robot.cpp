@@ -12,6 +12,7 @@
 #include "planner/model/collision_hulls.hpp"
 #include "planner/model/kinematics.hpp"
 #include "planner/model/robot_description.hpp"
+#include "planner/mppi/mppi_config.hpp"
 
 namespace cosmik::cli {
 namespace {
@@ -49,8 +50,11 @@ bool insideLimits(const RobotDescription& robot, const Eigen::VectorXd& q) {
   return true;
 }
 
-/// Prints the pairs in contact at q; throws naming the first listed pair in contact.
-void reportSelfPairs(const RobotDescription& robot, const Eigen::VectorXd& q, const char* pose, std::FILE* out) {
+/// Prints the pairs in contact at q; throws naming the first listed pair in contact, or, with
+/// within_m > 0, the first listed pair closer than within_m (the self pairs' margin at the pose
+/// plans start from: every rollout would begin in violation).
+void reportSelfPairs(const RobotDescription& robot, const Eigen::VectorXd& q, const char* pose, double within_m,
+                     std::FILE* out) {
   const std::vector<PairClearance> pairs = pairClearances(robot, q);
   const auto name = [&](const PairClearance& p) {
     return robot.capsules[static_cast<std::size_t>(p.a)].name + "/" + robot.capsules[static_cast<std::size_t>(p.b)].name;
@@ -71,11 +75,19 @@ void reportSelfPairs(const RobotDescription& robot, const Eigen::VectorXd& q, co
   std::fprintf(out, "  not listed, in contact (neighbours around a joint, or pairs the joint ranges keep apart):%s\n",
                other_contacts.empty() ? " none" : other_contacts.c_str());
   for (std::size_t i = 0; i < robot.self_pairs.size(); ++i)
-    for (const PairClearance& p : pairs)
-      if (p.listed && p.clearance_m < 0.0 && robot.self_pairs[i] == std::pair<int, int>(p.a, p.b) && insideLimits(robot, q))
+    for (const PairClearance& p : pairs) {
+      if (!p.listed || robot.self_pairs[i] != std::pair<int, int>(p.a, p.b) || !insideLimits(robot, q)) continue;
+      if (p.clearance_m < 0.0)
         throw std::invalid_argument("self_collision_pairs[" + std::to_string(i) + "]: capsules " + name(p) + " overlap by " +
                                     std::to_string(-1e3 * p.clearance_m) + " mm at the " + pose +
                                     " pose: the planner would see the arm in collision with itself there");
+      if (p.clearance_m < within_m)
+        throw std::invalid_argument("self_collision_pairs[" + std::to_string(i) + "]: capsules " + name(p) + " are " +
+                                    std::to_string(1e3 * p.clearance_m) + " mm apart at the " + pose +
+                                    " pose, within the self pairs' margin of " + std::to_string(1e3 * within_m) +
+                                    " mm: every plan from there would start in violation (leave the pair out, or give "
+                                    "a smaller self_collision_margin_m)");
+    }
 }
 
 void reportCoverage(const RobotDescription& robot, double tolerance_m, std::FILE* out) {
@@ -157,8 +169,10 @@ int checkRobot(const CheckRobotArgs& args, std::FILE* out, std::FILE* err) {
                  robot.capsules.size(), robot.self_pairs.size(),
                  robot.model.frames[static_cast<std::size_t>(robot.tcp_frame)].name.c_str());
     reportCoverage(robot, args.coverage_tolerance_m, out);
-    reportSelfPairs(robot, Eigen::VectorXd::Zero(robot.model.dof()), "zero", out);
-    reportSelfPairs(robot, robot.ready_pose_rad, "ready", out);
+    reportSelfPairs(robot, Eigen::VectorXd::Zero(robot.model.dof()), "zero", 0.0, out);
+    // Plans start near the ready pose: there no listed pair may lie within its margin.
+    reportSelfPairs(robot, robot.ready_pose_rad, "ready",
+                    robot.self_collision_margin_m.value_or(mppi::MppiConfig{}.safety_margin_m), out);
     if (args.arm_yaml.empty())
       std::fprintf(out, "motors: not checked (give --arm ARM.yaml)\n");
     else

@@ -38,17 +38,19 @@ capsules:
   - {name: link7, link: openarm_link7, p0: [0.0000, 0.0000, 0.0780], p1: [0.0000, 0.0093, 0.0038], radius: 0.0330}
   - {name: hand,  link: openarm_hand,  p0: [-0.0001, -0.0460, 0.0409], p1: [0.0001, 0.0578, 0.0409], radius: 0.0550}
 
-# Pairs on non-adjacent bodies that come within the planner's 5 cm margin somewhere inside the
-# joint limits (10^5 sampled configurations, tests/planner/model/openarm_test.cpp prints each
-# pair's least clearance): the base and shoulder column against the upper arm, forearm, wrist and
-# hand; the shoulder against the elbow, forearm, wrist and hand; the upper arm against the
-# forearm, link7 and hand; the forearm against the hand. None is in contact at q = 0 or the ready
-# pose. Left out: neighbours around a joint whose capsules always overlap (link0-link2 and
-# link1-link3 across the short shoulder bodies, link5-link7 across the wrist's zero-length link6),
-# and pairs that stay farther apart than the margin (link1-link4, link3-link6, link4-link6/7/hand).
+# Self pairs violate from 2.5 cm on (people's, the planner's margin, from 5 cm): the upper arm and
+# the forearm (link3, link5) lie 34-40 mm apart at every elbow angle up to 1.8 rad, so with the
+# people's margin every plan would start in violation. Listed: the pairs on non-adjacent bodies
+# that come within that margin somewhere inside the joint limits (10^5 sampled configurations,
+# tests/planner/model/openarm_test.cpp prints each pair's least clearance), none within it at
+# q = 0 or the ready pose: link0 against link3, link5-7 and the hand; link1 against link5-7 and
+# the hand; link2 against link5, link7 and the hand; link3 against link5 and the hand. Left out:
+# neighbours around a joint whose capsules always overlap (link0-link2 and link1-link3 across the
+# short shoulder bodies, link5-link7 across the wrist's zero-length link6), and pairs that stay
+# farther apart than the margin everywhere sampled.
+self_collision_margin_m: 0.025
 self_collision_pairs:
   - [link0, link3]
-  - [link0, link4]
   - [link0, link5]
   - [link0, link6]
   - [link0, link7]
@@ -57,12 +59,8 @@ self_collision_pairs:
   - [link1, link6]
   - [link1, link7]
   - [link1, hand]
-  - [link2, link4]
   - [link2, link5]
-  - [link2, link6]
   - [link2, link7]
   - [link2, hand]
   - [link3, link5]
-  - [link3, link7]
   - [link3, hand]
-  - [link5, hand]

@@ -118,13 +118,16 @@ TEST(OpenArmTest, RneaMatchesMujocoInverse) {
 }
 
 // Which pairs the self-collision check needs, by sampling the joint space (not a proof: between
-// samples a clearance can dip a little lower): every listed pair comes within the planner's
-// margin somewhere inside the limits and is apart at the zero and ready poses; every unlisted
-// pair on non-adjacent bodies stays beyond the margin everywhere sampled, unless its capsules
-// overlap already at q = 0 (neighbours around a joint: a check would flag every state).
+// samples a clearance can dip a little lower): every listed pair comes within the robot's self
+// margin somewhere inside the limits and is beyond it at the zero and ready poses (within it, every
+// plan would start in violation); every unlisted pair on non-adjacent bodies stays beyond the
+// margin everywhere sampled, unless its capsules overlap already at q = 0 (neighbours around a
+// joint: a check would flag every state).
 TEST(OpenArmTest, SelfPairsAreThePairsTheJointRangesLetMeet) {
   const RobotDescription d = loadRobotDescription(kYaml);
-  const double kMargin = mppi::MppiConfig{}.safety_margin_m;
+  ASSERT_TRUE(d.self_collision_margin_m.has_value());
+  const double kMargin = *d.self_collision_margin_m;
+  EXPECT_LT(kMargin, mppi::MppiConfig{}.safety_margin_m);
   const std::size_t n = d.capsules.size();
   std::vector<std::vector<double>> least(n, std::vector<double>(n, 1e9));
   std::vector<Eigen::Isometry3d> X;
@@ -157,8 +160,8 @@ TEST(OpenArmTest, SelfPairsAreThePairsTheJointRangesLetMeet) {
       const std::string pair = d.capsules[a].name + "/" + d.capsules[b].name;
       if (is_listed) {
         EXPECT_LT(least[a][b], kMargin) << pair << " never comes near inside the limits";
-        EXPECT_GT(at_zero[a][b], 0.0) << pair << " in contact at q = 0";
-        EXPECT_GT(at_ready[a][b], 0.0) << pair << " in contact at the ready pose";
+        EXPECT_GT(at_zero[a][b], kMargin) << pair << " within the margin at q = 0";
+        EXPECT_GT(at_ready[a][b], kMargin) << pair << " within the margin at the ready pose";
       } else if (at_zero[a][b] > 0.0) {
         EXPECT_GT(least[a][b], kMargin) << pair << " comes within the margin but is not listed";
       }

@@ -9,6 +9,7 @@
 #include "planner/geometry/capsule_capsule.hpp"
 #include "planner/geometry/capsule_sphere.hpp"
 #include "planner/model/kinematics.hpp"
+#include "planner/model/robot_description.hpp"
 #include "planner/mppi/clearance_probe.hpp"
 #include "planner/mppi/lane_kinematics.hpp"
 
@@ -84,6 +85,69 @@ TEST(CollisionSet, ViolationAndClearanceMatchExactDoubleGeometry) {
   EXPECT_GT(in_contact, 10);  // the scene is placed so that contact cases are exercised
   EXPECT_LT(worst_violation, 2e-4);
   EXPECT_LT(worst_clearance, 1e-4);
+}
+
+// A robot's own self margin (OpenArm's 2.5 cm) replaces the people's margin for its self pairs
+// only: both modes give the double-geometry sums with each pair's margin, and the ready pose,
+// whose upper arm and forearm lie 39 mm apart, starts free of violation.
+TEST(CollisionSet, SelfPairsViolateFromTheRobotsOwnMargin) {
+  const model::RobotDescription robot = model::loadRobotDescription(model::robotYaml("openarm"));
+  ASSERT_TRUE(robot.self_collision_margin_m.has_value());
+  const float margin = 0.05f, self_margin = static_cast<float>(*robot.self_collision_margin_m);
+  ASSERT_LT(self_margin, margin);
+  const model::RobotModel& m = robot.model;
+  Scene scene;
+  scene.capsules.push_back({Eigen::Vector3d(0.2, -0.2, 0.1), Eigen::Vector3d(0.3, 0.2, 0.2), 0.04});
+  CollisionSet set;
+  set.configure(robot.capsules, robot.self_pairs, 4, 0, 0, 1, 0.02);
+  set.setSelfMargin(*robot.self_collision_margin_m);
+  EXPECT_EQ(set.selfMargin(margin), self_margin);
+  ASSERT_EQ(set.setScene(scene), "");
+  const LaneKinematics kin(m);
+  std::mt19937 rng(9);
+  alignas(64) float q[kMaxDof][kLanes];
+  std::vector<PoseLanes> X(static_cast<std::size_t>(m.dof()) + 1);
+  CollisionSet::Workspace ws;
+  double worst = 0.0;
+  int self_violating = 0;
+  for (int batch = 0; batch < 40; ++batch) {
+    std::vector<Eigen::VectorXd> qs(kLanes, Eigen::VectorXd(m.dof()));
+    for (int l = 0; l < kLanes; ++l) {
+      for (int j = 0; j < m.dof(); ++j) {
+        const auto& lim = m.joints[j].limits;
+        qs[l][j] = std::uniform_real_distribution<double>(lim.q_min_rad, lim.q_max_rad)(rng);
+      }
+      if (batch == 0 && l == 0) qs[l] = robot.ready_pose_rad;
+      for (int j = 0; j < m.dof(); ++j) q[j][l] = static_cast<float>(qs[l][j]);
+    }
+    kin.forward(q, X.data());
+    for (const CollisionSet::Mode mode : {CollisionSet::Mode::kExact, CollisionSet::Mode::kBroadPhase}) {
+      alignas(64) float violation[kLanes] = {};
+      alignas(64) float min_clear[kLanes], min_self[kLanes];
+      for (int l = 0; l < kLanes; ++l) min_clear[l] = min_self[l] = std::numeric_limits<float>::infinity();
+      set.evaluate(0, X.data(), margin, mode, ws, violation, min_clear, min_self);
+      std::vector<Eigen::Isometry3d> Xd;
+      for (int l = 0; l < kLanes; ++l) {
+        model::forwardKinematics(m, qs[l], Xd);
+        std::vector<geometry::Capsule> caps;
+        model::placeCapsules(robot, Xd, caps);
+        double v = 0.0, v_self = 0.0;
+        for (const auto& c : caps) v += std::max(geometry::capsuleCapsule(c, scene.capsules[0]).d_sgn + margin, 0.0);
+        for (const auto& [a, b] : robot.self_pairs)
+          v_self += std::max(geometry::capsuleCapsule(caps[a], caps[b]).d_sgn + self_margin, 0.0);
+        worst = std::max(worst, std::abs(violation[l] - (v + v_self)));
+        self_violating += v_self > 0.0;
+        if (batch == 0 && l == 0) {
+          EXPECT_EQ(v_self, 0.0) << "the ready pose";
+          EXPECT_NEAR(violation[l], v, 2e-4) << "the ready pose";
+        }
+      }
+    }
+  }
+  std::printf("self margin %.3f m: worst violation error %.3g m, %d of 1280 lanes with a self violation\n", self_margin,
+              worst, self_violating);
+  EXPECT_GT(self_violating, 20);  // the sampled configurations do fold the arm onto itself
+  EXPECT_LT(worst, 2e-4);
 }
 
 /// A scene of a few obstacles of every kind, placed where the arm reaches.

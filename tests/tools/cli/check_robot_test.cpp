@@ -149,6 +149,14 @@ TEST_F(CheckRobotTest, AListedPairInContactAtTheZeroPoseIsRefused) {
   expectRefused(run({path, ""}), "self_collision_pairs[0]: capsules link1/link3 overlap by");
 }
 
+TEST_F(CheckRobotTest, AListedPairWithinItsMarginAtTheReadyPoseIsRefused) {
+  // The upper arm and the forearm lie 39 mm apart at the ready pose: beyond OpenArm's 25 mm self
+  // margin, within the people's 50 mm that applies when the robot gives none.
+  const std::string path = robotYaml("self_collision_margin_m: 0.025\n", "");
+  expectRefused(run({path, ""}), "capsules link3/link5 are 39.");
+  expectRefused(run({path, ""}), "mm apart at the ready pose, within the self pairs' margin of 50.0");
+}
+
 TEST_F(CheckRobotTest, AnUnknownRobotIsRefused) {
   expectRefused(run({"no_such_arm", ""}), "robot 'no_such_arm': neither a file nor a shipped robot");
 }
