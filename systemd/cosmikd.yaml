@@ -140,6 +140,18 @@ human:
     window_frames: 8          # frames of the fit (3..30); more: less jitter, more lag
     min_speed_m_s: 0.3        # capsules whose endpoints are slower stay still (1 cm jitter at 25 Hz fits as ~0.04 m/s per axis)
     radius_growth_m_s: 0.5    # a moving capsule grows by this along the extrapolation: the fit lags a turn or a stop
+  # The 1-sigma position uncertainty an estimator reports with its capsules
+  # (human_capsules_t.position_std_m, per axis of both endpoints). The torque loop's safety layer
+  # always sees the capsules grown by sigmas std-devs; the planner by mode:
+  uncertainty:
+    mode: inflate             # inflate: the planner's capsules grown by sigmas std-devs too | sample:
+                              # they grow by residual_sigmas only and each block of 16 rollouts sees the
+                              # person drawn from the uncertainty (block b: draw b mod draws)
+    sigmas: 3.0               # the inflation
+    draws: 7                  # sample: copies of the scene, drawn anew every planning step (1..64); odd, as
+                              # every 4th block samples wide and each draw should meet both kinds
+    clip_sigmas: 2.0          # sample: a drawn endpoint moves at most this many std-devs
+    residual_sigmas: 1.0      # sample: with clip_sigmas + residual_sigmas <= sigmas every draw lies inside the inflated capsule
 
 goals:
   box: {min_m: [-0.9, -0.9, 0.0], max_m: [0.9, 0.9, 1.2]}    # TCP targets must be inside

@@ -237,7 +237,7 @@ void readLcm(const YamlMap& m, LcmConfig& l) {
 
 void readHuman(const YamlMap& m, HumanInputConfig& h) {
   m.rejectUnknown({"sources", "max_age_ms", "stale_policy", "speed_bound_m_s", "inflate_by_age", "max_inflation_m", "required",
-                   "max_future_ms", "max_radius_m", "box", "body_model", "prediction"});
+                   "max_future_ms", "max_radius_m", "box", "body_model", "prediction", "uncertainty"});
   if (m.has("sources")) {
     // Each an estimator's name, or {name, clock_offset_ms}.
     const std::vector<YamlMap> list = m.maps("sources", "name");
@@ -276,6 +276,19 @@ void readHuman(const YamlMap& m, HumanInputConfig& h) {
   if (hp.window_frames < 3 || hp.window_frames > 30) p.fail("window_frames", "must be in [3, 30] (a fit needs 3 frames)");
   hp.min_speed_m_s = p.positive("min_speed_m_s", hp.min_speed_m_s, /*allow_zero=*/true);
   hp.radius_growth_m_s = p.positive("radius_growth_m_s", hp.radius_growth_m_s, /*allow_zero=*/true);
+  const YamlMap u = m.map("uncertainty");
+  u.rejectUnknown({"mode", "sigmas", "draws", "clip_sigmas", "residual_sigmas"});
+  HumanUncertaintyConfig& hu = h.uncertainty;
+  hu.mode = u.choice("mode", "inflate", {"inflate", "sample"}) == "inflate" ? HumanUncertaintyMode::kInflate
+                                                                          : HumanUncertaintyMode::kSample;
+  hu.sigmas = u.positive("sigmas", hu.sigmas, /*allow_zero=*/true);
+  if (hu.sigmas > 10.0) u.fail("sigmas", "must be at most 10 (std-devs of the reported uncertainty)");
+  hu.draws = u.integer("draws", hu.draws);
+  if (hu.draws < 1 || hu.draws > 64) u.fail("draws", "must be in [1, 64]");
+  hu.clip_sigmas = u.positive("clip_sigmas", hu.clip_sigmas);
+  if (hu.clip_sigmas > 10.0) u.fail("clip_sigmas", "must be in (0, 10]");
+  hu.residual_sigmas = u.positive("residual_sigmas", hu.residual_sigmas, /*allow_zero=*/true);
+  if (hu.residual_sigmas > 10.0) u.fail("residual_sigmas", "must be in [0, 10]");
 }
 
 void readGoals(const YamlMap& m, GoalPolicy& g) {
@@ -471,6 +484,10 @@ DaemonConfig loadDaemonConfig(const std::string& path) {
   cap.speed_m_s = ssm.collaborative_speed_m_s;
   cap.deceleration_m_s2 = ssm.zone_deceleration_m_s2;
   cap.cap_retreat = ssm.cap_retreat;
+  // Sampling the person is the planner's choice alone: the torque loop keeps the inflated capsules.
+  const HumanUncertaintyConfig& hu = c.human.uncertainty;
+  c.planner.person_draws.draws = hu.mode == HumanUncertaintyMode::kSample ? hu.draws : 0;
+  c.planner.person_draws.clip_sigmas = hu.clip_sigmas;
   readFaultInjection(top.map("fault_injection"), c);
   return c;
 }

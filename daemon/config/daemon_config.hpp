@@ -56,6 +56,27 @@ struct HumanSource {
   std::chrono::microseconds clock_offset{0};
 };
 
+/// How the planner takes the position uncertainty an estimator reports with its capsules
+/// (human_capsules_t.position_std_m, 1 sigma per axis of both endpoints).
+enum class HumanUncertaintyMode : std::uint8_t {
+  kInflate,  ///< the capsules grown by sigmas std-devs
+  kSample,   ///< rollout blocks see the person drawn from the uncertainty (mppi::PersonDraws)
+};
+
+struct HumanUncertaintyConfig {
+  HumanUncertaintyMode mode = HumanUncertaintyMode::kInflate;
+  /// Radii grow by this many std-devs: always for the torque loop's safety layer (and the
+  /// viewer), for the planner under kInflate. [-]
+  double sigmas = 3.0;
+  /// kSample: copies of the scene, block b of the rollouts sees draw b mod draws. Odd, so that
+  /// every draw meets narrow and wide blocks alike (every 4th block samples wide).
+  int draws = 7;
+  double clip_sigmas = 2.0;      ///< kSample: a drawn endpoint lies at most this many std-devs from the reported one. [-]
+  /// kSample: the planner's capsules still grow by this many std-devs. With clip_sigmas +
+  /// residual_sigmas <= sigmas every draw lies inside the inflated capsule. [-]
+  double residual_sigmas = 1.0;
+};
+
 struct HumanInputConfig {
   /// The estimators whose frames are accepted, in order of preference: the planner follows the
   /// first one whose data is fresh. Ordering, staleness and sequence gaps are kept per source.
@@ -73,6 +94,7 @@ struct HumanInputConfig {
   WorldBox box{Eigen::Vector3d(-2.5, -2.5, -1.5), Eigen::Vector3d(2.5, 2.5, 2.5)};  ///< every endpoint inside (feet stand below the table top)
   human_input::BodyModel body_model = human_input::defaultBodyModel();  ///< for human_keypoints_t
   HumanPredictionConfig prediction;   ///< moving capsules planned where they will be
+  HumanUncertaintyConfig uncertainty; ///< the estimator's reported position std-dev
 };
 
 struct GoalPolicy {

@@ -18,8 +18,11 @@ inline constexpr int kMaxSceneBoxes = 32;
 struct WorldCapsule {
   std::array<double, 3> p_a_m{};  ///< [m]
   std::array<double, 3> p_b_m{};  ///< [m]
-  double radius_m = 0.0;          ///< including any uncertainty inflation. [m]
+  /// Including the uncertainty inflation, human.uncertainty.sigmas x position_std_m: the
+  /// conservative person the torque loop guards. [m]
+  double radius_m = 0.0;
   std::int8_t body_part = 0;      ///< human_capsules_t PART_*
+  double position_std_m = 0.0;    ///< the estimator's 1-sigma endpoint uncertainty per axis (0: none reported). [m]
 };
 
 struct HumanFrame {

@@ -89,7 +89,8 @@ std::string checkHumanCapsules(const human_capsules_t& msg, const HumanInputConf
     WorldCapsule& c = out.capsules[si];
     c.p_a_m = copy3(msg.p_a_m[si]);
     c.p_b_m = copy3(msg.p_b_m[si]);
-    c.radius_m = msg.radius_m[si] + (msg.n_position_std > 0 ? kStdDevInflation * msg.position_std_m[si] : 0.0);
+    c.position_std_m = msg.n_position_std > 0 ? msg.position_std_m[si] : 0.0;
+    c.radius_m = msg.radius_m[si] + config.uncertainty.sigmas * c.position_std_m;
     c.body_part = msg.body_part[si];
   }
   return "";

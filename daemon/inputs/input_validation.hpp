@@ -24,12 +24,10 @@ struct ReceiveTime {
   std::int64_t wall_us = 0;       ///< CLOCK_REALTIME, the estimator's timestamp base. [us]
 };
 
-/// Radii grow by this many standard deviations of the reported endpoint uncertainty.
-inline constexpr double kStdDevInflation = 3.0;
-
 /// human_capsules_t: frame, counts, finite values, radius in (0, max_radius], endpoints inside
-/// the human box, capture time not ahead of our clock by more than max_future and not older
-/// than max_age (data that is stale on arrival must not refresh the last good frame).
+/// the human box, position std-devs in [0, max_radius] (the radii grow by uncertainty.sigmas of
+/// them), capture time not ahead of our clock by more than max_future and not older than max_age
+/// (data that is stale on arrival must not refresh the last good frame).
 [[nodiscard]] std::string checkHumanCapsules(const human_capsules_t& msg, const HumanInputConfig& config,
                                              ReceiveTime now, HumanFrame& out);
 

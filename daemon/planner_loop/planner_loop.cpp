@@ -57,6 +57,7 @@ PlannerLoop::PlannerLoop(const DaemonConfig& config, PlannerPorts ports, std::un
   obstacles_.spheres.reserve(static_cast<std::size_t>(config.planner.max_scene_spheres));
   obstacles_.boxes.reserve(static_cast<std::size_t>(config.planner.max_scene_boxes));
   obstacles_.moving.reserve(static_cast<std::size_t>(kMaxHumanCapsules));
+  obstacles_.person_std_m.reserve(static_cast<std::size_t>(kMaxHumanCapsules));
 }
 
 void PlannerLoop::iterate(std::int64_t now_ns) {
@@ -126,6 +127,7 @@ void PlannerLoop::assembleObstacles(std::int64_t now_ns) {
   obstacles_.spheres.clear();
   obstacles_.boxes.clear();
   obstacles_.moving.clear();
+  obstacles_.person_std_m.clear();
   if (have_scene_) {
     for (int i = 0; i < scene_.n_capsules; ++i) obstacles_.capsules.push_back(capsule(scene_.capsules[static_cast<std::size_t>(i)], 0.0));
     for (int i = 0; i < scene_.n_spheres; ++i) {
@@ -164,8 +166,20 @@ void PlannerLoop::assembleObstacles(std::int64_t now_ns) {
   const int first_human = static_cast<int>(obstacles_.capsules.size());
   obstacles_.first_person_capsule = first_human;
   if (usable) {
-    for (int i = 0; i < human_.n; ++i)
-      obstacles_.capsules.push_back(capsule(human_.capsules[static_cast<std::size_t>(i)], human_inflation_m_));
+    // Sampling the person: the planner's capsules keep residual_sigmas of the frame's inflation
+    // and carry the std-dev, from which each rollout block sees its own draw (mppi::PersonDraws).
+    // The frame itself, and so the torque loop's person, keeps all of it.
+    const HumanUncertaintyConfig& u = h.uncertainty;
+    const bool sample = u.mode == HumanUncertaintyMode::kSample;
+    for (int i = 0; i < human_.n; ++i) {
+      const WorldCapsule& c = human_.capsules[static_cast<std::size_t>(i)];
+      double grow_m = human_inflation_m_;
+      if (sample) {
+        grow_m += (u.residual_sigmas - u.sigmas) * c.position_std_m;
+        obstacles_.person_std_m.push_back(c.position_std_m);
+      }
+      obstacles_.capsules.push_back(capsule(c, grow_m));
+    }
     // The moving parts go on at their fitted velocity from the capture, for lookahead_s past now.
     report_.human_predicted = human_motion_.appendMoving(first_human, obstacles_.moving);
   }

@@ -6,6 +6,7 @@ add_library(cosmik_mppi STATIC
   lane_kinematics.cpp
   mppi_config.cpp
   mppi_planner.cpp
+  person_draws.cpp
   rollout.cpp
   scoring/cat_scorer.cpp
   scoring/vanilla_scorer.cpp

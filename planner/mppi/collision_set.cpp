@@ -304,7 +304,8 @@ void CollisionSet::evaluate(int stage, const PoseLanes* X_world_body, float marg
   long exact = 0, culled = 0, carried = 0;
   // Bounds carry over from the workspace's evaluation of the stage before on this scene.
   const bool keep = cull && !ws.carried_bound_m.empty() && stage < stages_;
-  const bool carry = keep && stage > 0 && ws.last_stage == stage - 1 && ws.scene_version == scene_version_;
+  const bool carry = keep && stage > 0 && ws.last_stage == stage - 1 && ws.owner == this &&
+                     ws.scene_version == scene_version_;
   float* const carried_scene = keep ? ws.carried_bound_m.data() : nullptr;
   float* const carried_self =
       keep ? carried_scene + static_cast<std::size_t>(capsule_capacity_ + static_cast<int>(spheres_.size()) +
@@ -479,6 +480,7 @@ void CollisionSet::evaluate(int stage, const PoseLanes* X_world_body, float marg
   if (culled_scene < kInf) lowerBound(culled_scene - kCullSlackM, min_clearance);
   if (culled_self < kInf) lowerBound(culled_self - kCullSlackM, min_self_clearance);
   ws.last_stage = keep ? stage : -1;
+  ws.owner = this;
   ws.scene_version = scene_version_;
   ws.carried_pairs += carried;
   ws.exact_pairs += exact;

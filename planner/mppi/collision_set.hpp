@@ -87,7 +87,10 @@ class CollisionSet {
     /// pairs. Sized by prepare(); empty, nothing is carried. [m]
     std::vector<float> carried_bound_m;
     int last_stage = -1;              ///< the stage the carried bounds belong to; -1: none
-    std::uint64_t scene_version = 0;  ///< the scene they belong to
+    /// The set and scene they belong to: a workspace serves several sets (the copies of the scene
+    /// with people drawn from their uncertainty), and a bound carries within one only.
+    const CollisionSet* owner = nullptr;
+    std::uint64_t scene_version = 0;
     long exact_pairs = 0;
     long culled_pairs = 0;
     long carried_pairs = 0;  ///< of the culled ones, those culled by their carried bound alone
@@ -123,7 +126,7 @@ class CollisionSet {
   /// speed limit's excess (addSpeedExcessNearPerson) of every robot capsule and person pair
   /// (kBroadPhase skips the pairs whose bounds prove it zero: beyond reach, or no endpoint as fast
   /// as the limit allows there); stages must then come in order. kBroadPhase carries bounds from
-  /// the workspace's previous evaluation when that was stage - 1 of the same scene.
+  /// the workspace's previous evaluation when that was stage - 1 of the same scene of this set.
   void evaluate(int stage, const PoseLanes* X_world_body, float margin_m, Mode mode, Workspace& ws,
                 float* violation, float* min_clearance, float* min_self_clearance,
                 float* speed_excess = nullptr) const;

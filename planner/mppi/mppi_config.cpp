@@ -55,6 +55,10 @@ std::string MppiConfig::validate(int dof) const {
   if (cap.enabled() && !finitePositive(cap.deceleration_m_s2))
     return reason("people_speed_cap.deceleration_m_s2", "must be > 0", cap.deceleration_m_s2);
   if (!finiteNonNegative(cap.reach_m)) return reason("speed_cap_reach_m", "must be >= 0", cap.reach_m);
+  if (person_draws.draws < 0 || person_draws.draws > 64)
+    return reason("person_draws.draws", "must be in [0, 64]", person_draws.draws);
+  if (!finitePositive(person_draws.clip_sigmas))
+    return reason("person_draws.clip_sigmas", "must be > 0", person_draws.clip_sigmas);
   for (const auto& k : kCostWeightKeys)
     if (!finiteNonNegative(weights.*k.member))
       return reason((std::string("weights.") + k.key).c_str(), "must be >= 0", weights.*k.member);

@@ -47,6 +47,15 @@ struct CatParameters {
   HazardCombination combination = HazardCombination::kProduct;
 };
 
+/// People's poses drawn from their estimator's uncertainty (Scene::person_std_m,
+/// person_draws.hpp): each of `draws` copies of the scene has every person capsule's endpoints
+/// shifted by their own Gaussian draw, and block b of the rollouts is checked against copy
+/// b mod draws. The mean plan's prediction and everything else see the scene as given.
+struct PersonDraws {
+  int draws = 0;             ///< copies of the scene; 0: off, the scene as given everywhere
+  double clip_sigmas = 2.0;  ///< an endpoint's shift is at most this many std-devs long. [-]
+};
+
 struct MppiConfig {
   int samples = 1000;            ///< K, rollouts per step (rounded up to whole lane blocks)
   int horizon = 50;              ///< T, stages
@@ -80,6 +89,8 @@ struct MppiConfig {
   /// The torque loop's collaborative speed limit near people, a constraint like the joint limits
   /// (cosmikd copies it from safety.speed_separation; off by default). Key: speed_cap_reach_m.
   PeopleSpeedCap people_speed_cap;
+  /// Off by default; cosmikd sets it from human.uncertainty.
+  PersonDraws person_draws;
   Scoring scoring = Scoring::kCat;
   CostWeights weights;
   CatParameters cat;

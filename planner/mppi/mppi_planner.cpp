@@ -24,6 +24,22 @@ MppiPlanner::MppiPlanner(const model::RobotDescription& robot, const MppiConfig&
   collisions_.configure(robot.capsules, robot.self_pairs, config_.max_scene_capsules, config_.max_scene_spheres,
                         config_.max_scene_boxes, config_.horizon, config_.dt_s);
   collisions_.setPeopleSpeedCap(config_.people_speed_cap);
+  person_draw_sets_.resize(static_cast<std::size_t>(config_.person_draws.draws));
+  for (CollisionSet& set : person_draw_sets_) {
+    set.configure(robot.capsules, robot.self_pairs, config_.max_scene_capsules, config_.max_scene_spheres,
+                  config_.max_scene_boxes, config_.horizon, config_.dt_s);
+    set.setPeopleSpeedCap(config_.people_speed_cap);
+  }
+  if (!person_draw_sets_.empty()) {
+    // A scene within the capacities is copied into these without allocating.
+    for (Scene* s : {&people_mean_, &people_draw_}) {
+      s->capsules.reserve(static_cast<std::size_t>(config_.max_scene_capsules));
+      s->spheres.reserve(static_cast<std::size_t>(config_.max_scene_spheres));
+      s->boxes.reserve(static_cast<std::size_t>(config_.max_scene_boxes));
+      s->moving.reserve(static_cast<std::size_t>(config_.max_scene_capsules));
+      s->person_std_m.reserve(static_cast<std::size_t>(config_.max_scene_capsules));
+    }
+  }
   rollouts_.reset(blocks, config_.horizon, dof_);
   prediction_.reset(1, config_.horizon, dof_);
   unsmoothed_prediction_.reset(savgol_enabled ? 1 : 0, config_.horizon, dof_);
@@ -47,6 +63,8 @@ MppiPlanner::MppiPlanner(const model::RobotDescription& robot, const MppiConfig&
   const model::Frame& tcp = model_.frames.at(static_cast<std::size_t>(robot.tcp_frame));
   p.tcp = LaneKinematics::makeFixedFrame(tcp.body, tcp.X_body_frame);
   p.collisions = &collisions_;
+  p.person_draws = person_draw_sets_.data();
+  p.person_draw_count = static_cast<int>(person_draw_sets_.size());
   p.dof = dof_;
   p.horizon = config_.horizon;
   p.dt_s = static_cast<float>(config_.dt_s);
@@ -76,7 +94,16 @@ void MppiPlanner::setActiveSamples(int k) {
   active_blocks_ = (active_samples_ + kLanes - 1) / kLanes;
 }
 
-std::string MppiPlanner::setScene(const Scene& scene) { return collisions_.setScene(scene); }
+std::string MppiPlanner::setScene(const Scene& scene) {
+  if (!person_draw_sets_.empty()) {
+    for (std::size_t i = 0; i < scene.person_std_m.size(); ++i)
+      if (!std::isfinite(scene.person_std_m[i]) || scene.person_std_m[i] < 0.0)
+        return "scene: person_std_m[" + std::to_string(i) + "]: must be finite and >= 0";
+  }
+  if (std::string err = collisions_.setScene(scene); !err.empty()) return err;
+  if (!person_draw_sets_.empty()) people_mean_ = scene;
+  return {};
+}
 
 void MppiPlanner::setGoal(const Goal& goal) {
   critics::GoalPoseF& g = problem_.costs.of<critics::GoalPoseCost>().goal;
@@ -106,6 +133,7 @@ const control::Plan& MppiPlanner::optimize(const JointState& x0) {
   if (last_t_ns_) stages = static_cast<int>(std::lround(static_cast<double>(x0.t_ns - *last_t_ns_) * 1e-9 / config_.dt_s));
   shiftMean(stages);
   prepareProblem(x0);
+  drawPeople();
   sampleAndRollout();
   scoreRollouts();
   computeWeights();
@@ -143,6 +171,16 @@ void MppiPlanner::prepareProblem(const JointState& x0) {
     problem_.costs.of<critics::JointStateCost>().q_ref_rad[j] = static_cast<float>((*q_ref_)[j]);
   }
   problem_.noise_key = config_.seed * 0x100000001B3ull + step_;
+}
+
+void MppiPlanner::drawPeople() {
+  // Keyed by the step's noise: a seed gives the same draws, and each draw its own.
+  for (std::size_t d = 0; d < person_draw_sets_.size(); ++d) {
+    mppi::drawPeople(people_mean_, config_.person_draws.clip_sigmas,
+                     personDrawKey(problem_.noise_key, static_cast<int>(d)), person_rng_, people_draw_);
+    // The mean's sizes and motion, accepted by setScene already; shifts are finite.
+    static_cast<void>(person_draw_sets_[d].setScene(people_draw_));
+  }
 }
 
 void MppiPlanner::sampleAndRollout() {

@@ -1,8 +1,8 @@
 #pragma once
 // MPPI in joint space with acceleration control (shared/DESIGN.md §2). One call to optimize()
 // is one planning step and reads like the algorithm:
-//   shiftMean -> sampleAndRollout -> scoreRollouts -> computeWeights -> updateMean -> smoothMean
-//   -> predictPlan.
+//   shiftMean -> prepareProblem -> drawPeople -> sampleAndRollout -> scoreRollouts
+//   -> computeWeights -> updateMean -> smoothMean -> predictPlan.
 // Everything a step touches is allocated in the constructor.
 #include <functional>
 #include <memory>
@@ -19,6 +19,7 @@
 #include "planner/mppi/control_filter.hpp"
 #include "planner/mppi/lane_kinematics.hpp"
 #include "planner/mppi/mppi_config.hpp"
+#include "planner/mppi/person_draws.hpp"
 #include "planner/mppi/rollout.hpp"
 #include "planner/mppi/scene.hpp"
 #include "planner/mppi/scoring/cat_scorer.hpp"
@@ -62,6 +63,7 @@ class MppiPlanner {
   MppiPlanner(const model::RobotDescription& robot, const MppiConfig& config);
 
   /// Replaces the obstacles. Returns "" or why the scene was refused (the old one is kept).
+  /// With config().person_draws on, every step draws its people from scene.person_std_m anew.
   [[nodiscard]] std::string setScene(const Scene& scene);
   void setGoal(const Goal& goal);
   /// Posture the state cost pulls toward (defaults to the first state seen).
@@ -98,6 +100,7 @@ class MppiPlanner {
  private:
   void shiftMean(int stages);
   void prepareProblem(const JointState& x0);
+  void drawPeople();
   void sampleAndRollout();
   void scoreRollouts();
   void computeWeights();
@@ -114,6 +117,12 @@ class MppiPlanner {
   int active_blocks_ = 0;   ///< lane blocks holding them
   LaneKinematics kinematics_;
   CollisionSet collisions_;
+  /// PersonDraws: the scene as given (its people at their mean), the scratch a draw is made in,
+  /// and one collision set per draw (capacities fixed in the constructor, like collisions_).
+  Scene people_mean_;
+  Scene people_draw_;
+  std::vector<CollisionSet> person_draw_sets_;
+  GaussianLanes person_rng_;
   RolloutProblem problem_;
   RolloutBuffers rollouts_;
   RolloutBuffers prediction_;

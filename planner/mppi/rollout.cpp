@@ -10,8 +10,9 @@ namespace {
 /// Shared body of both entry points: `sample` fills ws.a for stage t. Inlined into each, so it
 /// is compiled for each of their instruction-set clones.
 template <class ControlSource>
-[[gnu::always_inline]] inline void simulate(const RolloutProblem& p, int block, CollisionSet::Mode collision_mode,
-                                            RolloutWorkspace& ws, RolloutBuffers& out, ControlSource&& sample) {
+[[gnu::always_inline]] inline void simulate(const RolloutProblem& p, int block, const CollisionSet& collisions,
+                                            CollisionSet::Mode collision_mode, RolloutWorkspace& ws,
+                                            RolloutBuffers& out, ControlSource&& sample) {
   const int n = p.dof;
   for (int j = 0; j < n; ++j)
 #pragma GCC ivdep
@@ -52,7 +53,7 @@ template <class ControlSource>
     for (int l = 0; l < kLanes; ++l) task[l] = coll[l] = lim[l] = 0.f;
     critics::TaskCritics::addStage(p.costs, {n, ws.q, ws.v, a_out, &ws.X_world_tcp}, task);
     // The collaborative speed limit near people is a bound on the motion, like the joint limits.
-    p.collisions->evaluate(t, ws.X_world_body, p.safety_margin_m, collision_mode, ws.collision, coll, min_clear,
+    collisions.evaluate(t, ws.X_world_body, p.safety_margin_m, collision_mode, ws.collision, coll, min_clear,
                            min_self, lim);
     critics::addJointLimitViolation(n, ws.q, ws.v, p.limits, lim);
   }
@@ -77,7 +78,7 @@ void rolloutBlock(const RolloutProblem& p, int block, RolloutWorkspace& ws, Roll
   // acceleration steps (the torque jumps at the stage boundaries).
   const float rho = p.noise_correlation;
   const float fresh = lane_math::sqrt(1.f - rho * rho);
-  simulate(p, block, CollisionSet::Mode::kBroadPhase, ws, out, [&](int t) {
+  simulate(p, block, blockCollisions(p, block), CollisionSet::Mode::kBroadPhase, ws, out, [&](int t) {
     for (int j = 0; j < n; j += 2) ws.rng.next2(ws.noise[j], ws.noise[j + 1]);
     if (t == 0) {
       for (int j = 0; j < n; ++j)
@@ -105,7 +106,7 @@ void rolloutBlock(const RolloutProblem& p, int block, RolloutWorkspace& ws, Roll
 void rolloutSequence(const RolloutProblem& p, const float* a_rad_s2, int block, RolloutWorkspace& ws,
                      RolloutBuffers& out) {
   const int n = p.dof;
-  simulate(p, block, CollisionSet::Mode::kExact, ws, out, [&](int t) {
+  simulate(p, block, *p.collisions, CollisionSet::Mode::kExact, ws, out, [&](int t) {
     for (int j = 0; j < n; ++j)
 #pragma GCC ivdep
       for (int l = 0; l < kLanes; ++l) ws.a[j][l] = a_rad_s2[static_cast<std::size_t>(t) * n + j];

@@ -24,6 +24,11 @@ struct RolloutProblem {
   const LaneKinematics* kinematics = nullptr;
   LaneKinematics::FixedFrame tcp;
   const CollisionSet* collisions = nullptr;
+  /// With people drawn from their uncertainty (PersonDraws), the sampled block b is checked
+  /// against person_draws[b % person_draw_count] instead; explicit sequences always against
+  /// `collisions`, the scene as given.
+  const CollisionSet* person_draws = nullptr;
+  int person_draw_count = 0;
   critics::TaskCritics::Params costs;  ///< the task critics' weights in float and their targets
   critics::JointLimitsF limits;
   int dof = 0;
@@ -43,6 +48,11 @@ struct RolloutProblem {
   std::uint64_t noise_key = 0;  ///< per step; block b uses stream key noise_key * 65536 + b
   bool special_lanes = true;    ///< block 0 lane 0 = kMean, lane 1 = kBrake
 };
+
+/// The obstacles the sampled rollouts of block `block` are checked against.
+[[nodiscard]] inline const CollisionSet& blockCollisions(const RolloutProblem& p, int block) {
+  return p.person_draw_count > 0 ? p.person_draws[block % p.person_draw_count] : *p.collisions;
+}
 
 /// Scratch space of one thread.
 struct RolloutWorkspace {

@@ -29,6 +29,11 @@ struct Scene {
   /// capsules[first_person_capsule, end) are people (body capsules), the ones before objects;
   /// robot points near people keep to the collaborative speed limit.
   int first_person_capsule = std::numeric_limits<int>::max();
+  /// The estimator's 1-sigma uncertainty of each person capsule's endpoints (isotropic, per
+  /// axis): person_std_m[i] belongs to capsules[first_person_capsule + i], missing entries are 0.
+  /// Only a planner that draws people's poses from it reads it (PersonDraws); the radii hold
+  /// whatever margin the caller gave them. [m]
+  std::vector<double> person_std_m;
   /// How long before the plan's start the moving capsules were where `capsules` shows them (the
   /// age of the data they came from). [s]
   double lead_s = 0.0;

@@ -43,12 +43,13 @@ bool unit(const std::array<double, 4>& q) {
 void checkHumanFrame(const daemon::HumanFrame& f, const daemon::HumanInputConfig& h) {
   FUZZ_CHECK(f.n >= 0 && f.n <= daemon::kMaxHumanCapsules);
   FUZZ_CHECK(f.receive_ns == kFuzzReceiveTime.monotonic_ns && f.capture_ns <= f.receive_ns);
-  // Uncertainty may grow a radius by kStdDevInflation standard deviations of at most max_radius_m.
-  const double max_radius_m = h.max_radius_m * (1.0 + daemon::kStdDevInflation);
+  // Uncertainty may grow a radius by uncertainty.sigmas standard deviations of at most max_radius_m.
+  const double max_radius_m = h.max_radius_m * (1.0 + h.uncertainty.sigmas);
   for (int i = 0; i < f.n; ++i) {
     const daemon::WorldCapsule& c = f.capsules[static_cast<std::size_t>(i)];
     FUZZ_CHECK(finiteAll(c.p_a_m) && finiteAll(c.p_b_m) && inside(h.box, c.p_a_m) && inside(h.box, c.p_b_m));
     FUZZ_CHECK(std::isfinite(c.radius_m) && c.radius_m > 0.0 && c.radius_m <= max_radius_m);
+    FUZZ_CHECK(c.position_std_m >= 0.0 && c.position_std_m <= h.max_radius_m);
   }
 }
 

@@ -121,6 +121,24 @@ TEST(DaemonConfig, ShippedFilesLoadWithTheirDocumentedValues) {
   EXPECT_DOUBLE_EQ(sim.human.prediction.lookahead_s, 0.3);
 }
 
+TEST(DaemonConfig, HumanUncertaintyIsReadAsWrittenAndSamplingReachesThePlannerOnly) {
+  const DaemonConfig shipped = loadDaemonConfig(source("daemon/cosmikd_sim.yaml"));
+  EXPECT_EQ(shipped.human.uncertainty.mode, HumanUncertaintyMode::kInflate);
+  EXPECT_EQ(shipped.human.uncertainty.sigmas, 3.0);
+  EXPECT_EQ(shipped.planner.person_draws.draws, 0);
+  const DaemonConfig c = loadDaemonConfig(variant(
+      "  stale_policy: stop",
+      "  stale_policy: stop\n  uncertainty: {mode: sample, sigmas: 2.5, draws: 6, clip_sigmas: 1.5, residual_sigmas: 0.5}"));
+  const HumanUncertaintyConfig& u = c.human.uncertainty;
+  EXPECT_EQ(u.mode, HumanUncertaintyMode::kSample);
+  EXPECT_EQ(u.sigmas, 2.5);
+  EXPECT_EQ(u.draws, 6);
+  EXPECT_EQ(u.clip_sigmas, 1.5);
+  EXPECT_EQ(u.residual_sigmas, 0.5);
+  EXPECT_EQ(c.planner.person_draws.draws, 6);
+  EXPECT_EQ(c.planner.person_draws.clip_sigmas, 1.5);
+}
+
 TEST(DaemonConfig, PeersSourcesAndTheKeyAreReadAsWritten) {
   const std::string path = variant("human:\n  sources: [cosmik-human]",
                                    "lcm:\n  accept_from: {peers: [192.0.2.7, 10.1.2.3/16]}\n"
@@ -171,6 +189,15 @@ TEST(DaemonConfig, EveryMistakeNamesItsKey) {
       {"  stale_policy: stop", "  stale_policy: stop\n  prediction: {lookahead_s: 2.5}", "human.prediction.lookahead_s: must be at most 1 s"},
       {"  stale_policy: stop", "  stale_policy: stop\n  prediction: {window_frames: 2}", "human.prediction.window_frames: must be in \\[3, 30\\]"},
       {"  stale_policy: stop", "  stale_policy: stop\n  prediction: {horizon_s: 0.2}", "human.prediction.horizon_s: unknown key"},
+      {"  stale_policy: stop", "  stale_policy: stop\n  uncertainty: {mode: guess}",
+       "human.uncertainty.mode: expected one of inflate, sample"},
+      {"  stale_policy: stop", "  stale_policy: stop\n  uncertainty: {mode: sample, draws: 0}",
+       "human.uncertainty.draws: must be in \\[1, 64\\]"},
+      {"  stale_policy: stop", "  stale_policy: stop\n  uncertainty: {sigmas: -1}", "human.uncertainty.sigmas: "},
+      {"  stale_policy: stop", "  stale_policy: stop\n  uncertainty: {clip_sigmas: 0}", "human.uncertainty.clip_sigmas: "},
+      {"  stale_policy: stop", "  stale_policy: stop\n  uncertainty: {residual_sigmas: 11}",
+       "human.uncertainty.residual_sigmas: must be in \\[0, 10\\]"},
+      {"  stale_policy: stop", "  stale_policy: stop\n  uncertainty: {copies: 8}", "human.uncertainty.copies: unknown key"},
       {"require_rt: false", "require_rt: maybe", "require_rt: expected true or false"},
       {"  accept_enable_resume: true", "  accept_enable_resume: [1]", "operator.accept_enable_resume: expected true or false, got a list"},
       {"operator:\n", "accept_remote_commands: true\noperator:\n", "accept_remote_commands: unknown key"},

@@ -54,7 +54,14 @@ TEST(HumanCapsulesInput, PositionUncertaintyInflatesTheRadius) {
   m.position_std_m = {0.01};
   HumanFrame out;
   ASSERT_EQ(check(m, out), "");
-  EXPECT_DOUBLE_EQ(out.capsules[0].radius_m, 0.05 + kStdDevInflation * 0.01);
+  EXPECT_DOUBLE_EQ(out.capsules[0].radius_m, 0.05 + 3.0 * 0.01);  // human.uncertainty.sigmas' default
+  EXPECT_DOUBLE_EQ(out.capsules[0].position_std_m, 0.01);
+  // The inflation is the torque loop's also when the planner samples the person instead.
+  HumanInputConfig sampling;
+  sampling.uncertainty.mode = HumanUncertaintyMode::kSample;
+  sampling.uncertainty.sigmas = 2.0;
+  ASSERT_EQ(checkHumanCapsules(m, sampling, kNow, out), "");
+  EXPECT_DOUBLE_EQ(out.capsules[0].radius_m, 0.05 + 2.0 * 0.01);
 }
 
 TEST(HumanCapsulesInput, EachBadFieldIsRefusedAndTheLastGoodFrameKept) {

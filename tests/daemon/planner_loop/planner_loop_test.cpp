@@ -7,7 +7,10 @@
 #include <vector>
 
 #include "daemon/config/daemon_config.hpp"
+#include "daemon/inputs/human_feed.hpp"
+#include "daemon/inputs/input_validation.hpp"
 #include "daemon/planner_loop/planner_loop.hpp"
+#include "daemon/torque_loop/speed_separation.hpp"
 #include "tests/planner/mppi/sphere_ahead.hpp"
 
 namespace cosmik::daemon {
@@ -390,6 +393,97 @@ TEST_F(PlannerLoopTest, RolloutsFollowTheStepBudget) {
     }
     EXPECT_EQ(rollouts, (std::vector<int>{256, floor, floor, floor}));
   }
+}
+
+/// The scenes a planner loop hands its planner; it never plans (no goal is sent).
+class SceneRecorder : public JointPlanner {
+ public:
+  explicit SceneRecorder(mppi::Scene& last) : last_(last) {}
+  std::string setScene(const mppi::Scene& scene) override {
+    last_ = scene;
+    return "";
+  }
+  void setGoal(const mppi::Goal&) override {}
+  void setJointReference(const Eigen::VectorXd&) override {}
+  void reset() override {}
+  const control::Plan& optimize(const mppi::JointState&) override { return plan_; }
+  void budgetNextStep(double) override {}
+  void adoptControls(const control::Plan&) override {}
+  void reportStep(PlanReport&) const override {}
+
+ private:
+  mppi::Scene& last_;
+  control::Plan plan_;
+};
+
+// human.uncertainty: sample changes what the planner plans against, and nothing else: the frame
+// the LCM thread hands the torque loop keeps the capsules grown by sigmas std-devs, and its
+// safety layer measures the same separation as under inflate.
+TEST(HumanUncertainty, SamplingIsThePlannersAloneTheTorqueLoopKeepsTheInflatedPerson) {
+  constexpr double kStd = 0.02, kRadius = 0.05;
+  constexpr std::int64_t kWallUs = 1'700'000'000'000'000;
+  const ReceiveTime now{10'000 * kMs, kWallUs};
+  human_capsules_t msg;
+  msg.utime = kWallUs - 40'000;
+  msg.source = "cosmik-human";
+  msg.frame_id = "world";
+  msg.n_capsules = 1;
+  msg.p_a_m = {{0.55, -0.1, 0.45}};
+  msg.p_b_m = {{0.55, 0.2, 0.45}};
+  msg.radius_m = {kRadius};
+  msg.body_part = {human_capsules_t::PART_FOREARM_RIGHT};
+  msg.n_position_std = 1;
+  msg.position_std_m = {kStd};
+
+  struct Seen {
+    mppi::Scene planner_scene;
+    HumanFrame torque_loop_frame;
+    double separation_m = 0.0;
+  };
+  const auto run = [&](HumanUncertaintyMode mode) {
+    DaemonConfig config = loadDaemonConfig(std::string(COSMIK_SOURCE_DIR) + "/daemon/cosmikd_sim.yaml");
+    config.planner.samples = 64;
+    config.planner.threads = 1;
+    config.human.uncertainty.mode = mode;
+    Seen seen;
+    auto feed = std::make_unique<HumanFeed>();
+    HumanFrame frame;
+    EXPECT_EQ(checkHumanCapsules(msg, config.human, now, frame), "");
+    feed->publish(frame);
+    PlannerLink link;
+    rt::TripleBuffer<SceneFrame> scenes;
+    rt::TripleBuffer<GoalFrame> goals;
+    rt::TripleBuffer<PlanReport> reports;
+    PlannerLoop loop(config, PlannerPorts{link, feed->to_planner, scenes, goals, reports},
+                     std::make_unique<SceneRecorder>(seen.planner_scene));
+    loop.iterate(now.monotonic_ns);
+    seen.torque_loop_frame = feed->to_torque_loop.readFromReader();
+    SpeedSeparationMonitor monitor(config.robot, config.torque_loop.speed_separation);
+    monitor.setHumans(seen.torque_loop_frame);
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(7);
+    seen.separation_m = monitor.evaluate(qReady(), zero, zero, now.monotonic_ns).separation_m;
+    return seen;
+  };
+  const Seen inflate = run(HumanUncertaintyMode::kInflate);
+  const Seen sample = run(HumanUncertaintyMode::kSample);
+  const double age_inflation_m =
+      0.040 * loadDaemonConfig(std::string(COSMIK_SOURCE_DIR) + "/daemon/cosmikd_sim.yaml").human.speed_bound_m_s;
+  const HumanUncertaintyConfig defaults;
+
+  ASSERT_EQ(inflate.planner_scene.capsules.size(), 1u);
+  EXPECT_NEAR(inflate.planner_scene.capsules[0].radius, kRadius + defaults.sigmas * kStd + age_inflation_m, 1e-12);
+  EXPECT_TRUE(inflate.planner_scene.person_std_m.empty());
+  ASSERT_EQ(sample.planner_scene.capsules.size(), 1u);
+  EXPECT_NEAR(sample.planner_scene.capsules[0].radius, kRadius + defaults.residual_sigmas * kStd + age_inflation_m, 1e-12);
+  EXPECT_EQ(sample.planner_scene.person_std_m, std::vector<double>{kStd});
+  EXPECT_EQ(sample.planner_scene.first_person_capsule, 0);
+
+  for (const Seen* s : {&inflate, &sample}) {
+    EXPECT_EQ(s->torque_loop_frame.n, 1);
+    EXPECT_DOUBLE_EQ(s->torque_loop_frame.capsules[0].radius_m, kRadius + defaults.sigmas * kStd);
+  }
+  EXPECT_EQ(sample.separation_m, inflate.separation_m);
+  ASSERT_TRUE(std::isfinite(sample.separation_m));
 }
 
 }  // namespace
