@@ -21,11 +21,7 @@ const model::RobotDescription& panda() {
   return robot;
 }
 
-Eigen::VectorXd ready() {
-  Eigen::VectorXd q(7);
-  q << 0.0, -M_PI / 4, 0.0, -3 * M_PI / 4, 0.0, M_PI / 2, M_PI / 4;
-  return q;
-}
+Eigen::VectorXd ready() { return panda().ready_pose_rad; }
 
 Eigen::Vector3d tcpAtReady() {
   std::vector<Eigen::Isometry3d> X;
