@@ -2,12 +2,14 @@
 
 #include <linux/can/error.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <map>
 #include <span>
 #include <tuple>
 
+#include "drivers/arm/arm_driver.hpp"
 #include "drivers/can/can_error.hpp"
 #include "drivers/motor/damiao_status.hpp"
 #include "drivers/motor/mit_codec.hpp"
@@ -28,11 +30,24 @@ struct Cycle {
   /// which goes only to those motors and so may be a partial round.
   bool disable_retry = true;
   CommandKind kind = CommandKind::kMit;
+  double t_first_s = 0.0;  ///< bus time of the round's first command (candump's clock). [s]
 };
 
-/// Commands to one motor not answered yet, oldest first, with their frame numbers.
+/// disableAll gives each round kDisableRound from just before its first frame; an answer that
+/// reached the bus later than this after that frame may have missed the driver's deadline, and
+/// then a retry to its motor is due. The margin covers the time from the driver's round start
+/// to its first frame on the bus.
+constexpr double kDisableAnswerLate_s =
+    std::chrono::duration<double>(arm::ArmDriver::kDisableRound).count() - 1e-3;
+
+/// Commands to one motor not answered yet, oldest first.
 struct Waiting {
-  std::vector<std::pair<CommandKind, std::int64_t>> commands;
+  struct Command {
+    CommandKind kind;
+    std::int64_t frame;      ///< 1-based frame number, for the notes
+    double round_t_first_s;  ///< bus time of the first command of its round. [s]
+  };
+  std::vector<Command> commands;
 };
 
 constexpr std::size_t kMaxNotes = 20;
@@ -55,6 +70,7 @@ class TraceChecker {
     enabled_.assign(static_cast<std::size_t>(dof_), false);
     disabled_.assign(static_cast<std::size_t>(dof_), false);
     confirmed_off_.assign(static_cast<std::size_t>(dof_), false);
+    confirmed_off_late_.assign(static_cast<std::size_t>(dof_), false);
     startCycle();
   }
 
@@ -76,9 +92,9 @@ class TraceChecker {
     }
     const auto [joint, is_command] = role->second;
     if (is_command) {
-      onCommand(joint, f.frame);
+      onCommand(joint, f.frame, f.t_s);
     } else {
-      onReply(joint, f.frame);
+      onReply(joint, f.frame, f.t_s);
     }
   }
 
@@ -88,10 +104,10 @@ class TraceChecker {
     // The recording runs on after the last command (candump is stopped last), so a command still
     // waiting now was never answered.
     for (std::size_t j = 0; j < waiting_.size(); ++j) {
-      for (const auto& [kind, frame] : waiting_[j].commands) {
+      for (const Waiting::Command& c : waiting_[j].commands) {
         ++r_.missed_replies;
         if (r_.notes.size() < kMaxNotes)
-          r_.notes.push_back("frame " + std::to_string(frame) + ": command to joint " + std::to_string(j + 1) + " never answered");
+          r_.notes.push_back("frame " + std::to_string(c.frame) + ": command to joint " + std::to_string(j + 1) + " never answered");
       }
     }
     return r_;
@@ -144,7 +160,7 @@ class TraceChecker {
     }
   }
 
-  void onCommand(int joint, const can::CanFrame& f) {
+  void onCommand(int joint, const can::CanFrame& f, double t_s) {
     ++r_.commands;
     const auto sj = static_cast<std::size_t>(joint);
     const arm::MotorConfig& m = config_.motors[sj];
@@ -176,11 +192,14 @@ class TraceChecker {
     // the order starting over, begins the next round. A frame missing or sent twice, or a round
     // out of order, thus leaves a round short, and the round after it whole.
     if (cycle_.seen[sj] || joint < cycle_.last_joint) closeCycle();
-    if (cycle_.count == 0) cycle_.kind = kind;
+    if (cycle_.count == 0) {
+      cycle_.kind = kind;
+      cycle_.t_first_s = t_s;
+    }
     cycle_.mixed = cycle_.mixed || kind != cycle_.kind;
     // disableAll retries a motor whose answer did not come within its round: one that still owes
-    // a reply now, or whose last answer was not "off".
-    const bool unconfirmed = !waiting_[sj].commands.empty() || !confirmed_off_[sj];
+    // a reply now, whose last answer was not "off", or whose "off" came too late for its round.
+    const bool unconfirmed = !waiting_[sj].commands.empty() || !confirmed_off_[sj] || confirmed_off_late_[sj];
     cycle_.disable_retry = cycle_.disable_retry && kind == CommandKind::kDisable && unconfirmed;
     if (kind == CommandKind::kEnable) confirmed_off_[sj] = false;
     cycle_.seen[sj] = true;
@@ -191,7 +210,7 @@ class TraceChecker {
     // out answers late or not at all. Replies are matched to the oldest waiting command.
     Waiting& w = waiting_[sj];
     if (!w.commands.empty()) ++r_.late_replies;
-    w.commands.emplace_back(kind, index_);
+    w.commands.push_back({kind, index_, cycle_.t_first_s});
   }
 
   /// Zero gains and (within one quantisation step) zero torque: what a disabled motor is sent.
@@ -200,7 +219,7 @@ class TraceChecker {
     return c.kp_nm_per_rad == 0.0 && c.kd_nm_s_per_rad == 0.0 && std::abs(c.t_ff_nm) <= t_step_Nm;
   }
 
-  void onReply(int joint, const can::CanFrame& f) {
+  void onReply(int joint, const can::CanFrame& f, double t_s) {
     ++r_.replies;
     const auto sj = static_cast<std::size_t>(joint);
     const arm::MotorConfig& m = config_.motors[sj];
@@ -221,11 +240,14 @@ class TraceChecker {
       note("reply of joint " + std::to_string(joint + 1) + " to no command");
       return;
     }
-    const CommandKind answered = w.commands.front().first;
+    const Waiting::Command answered = w.commands.front();
     w.commands.erase(w.commands.begin());
     // What disableAll takes for "off".
-    if (answered == CommandKind::kDisable && reply->has_status && can::isDamiaoOff(reply->status)) confirmed_off_[sj] = true;
-    if (answered == CommandKind::kEnable && reply->has_status &&
+    if (answered.kind == CommandKind::kDisable && reply->has_status && can::isDamiaoOff(reply->status)) {
+      confirmed_off_[sj] = true;
+      confirmed_off_late_[sj] = t_s - answered.round_t_first_s > kDisableAnswerLate_s;
+    }
+    if (answered.kind == CommandKind::kEnable && reply->has_status &&
         reply->status == static_cast<std::uint8_t>(can::DamiaoStatus::kEnabled) && !enabled_[sj]) {
       enabled_[sj] = true;
       ++r_.motors_enabled;
@@ -247,6 +269,7 @@ class TraceChecker {
   std::vector<Waiting> waiting_;
   std::vector<bool> enabled_, disabled_;
   std::vector<bool> confirmed_off_;  ///< per motor: answered a disable with "disabled" or an error, not enabled since
+  std::vector<bool> confirmed_off_late_;  ///< per motor: that answer came after kDisableAnswerLate_s
   Cycle cycle_;
   std::int64_t bus_off_cycle_ = -1;
   std::int64_t index_ = 0;

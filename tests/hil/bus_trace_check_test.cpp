@@ -50,8 +50,14 @@ class Trace {
     for (int j = 0; j < motors(); ++j) mit(j, kp, t_ff_Nm).reply(j);
     return *this;
   }
+  /// Bus time of the frames that follow. [s]
+  Trace& at(double t_s) {
+    t_s_ = t_s;
+    return *this;
+  }
   Trace& errorFrame(canid_t classes) {
     LoggedFrame f;
+    f.t_s = t_s_;
     f.interface = "vcan0";
     f.is_error = true;
     f.error.can_id = CAN_ERR_FLAG | classes;
@@ -61,6 +67,7 @@ class Trace {
   }
   Trace& frame(std::uint32_t id, const std::array<std::uint8_t, 8>& payload) {
     LoggedFrame f;
+    f.t_s = t_s_;
     f.interface = "vcan0";
     f.frame.id = id;
     f.frame.fd = true;
@@ -76,6 +83,7 @@ class Trace {
  private:
   arm::ArmDriverConfig config_;
   std::vector<LoggedFrame> frames_;
+  double t_s_ = 0.0;
 };
 
 /// Enable round, holding rounds, a disable round: what a clean start and stop put on the bus.
@@ -165,6 +173,35 @@ TEST(BusTraceCheck, DisableRetryToAnUnconfirmedMotorIsAPartialRoundThatConforms)
   EXPECT_EQ(r.disable_retry_cycles, 1);
   EXPECT_EQ(r.incomplete_cycles, 0);
   EXPECT_TRUE(r.protocolOk(2));
+}
+
+// The "off" reached the bus before the retry, but after the driver's round had ended: the driver
+// could not have seen it in time, so the retry conforms.
+TEST(BusTraceCheck, DisableRetryAfterAnAnswerTooLateForItsRoundConforms) {
+  Trace t(twoMotors());
+  t.round(can::enableFrame()).mitRound(0.0, 1.0);
+  t.at(1.0).command(0, can::disableFrame()).reply(0, can::DamiaoStatus::kDisabled).command(1, can::disableFrame());
+  t.at(1.0 + 0.0049).reply(1, can::DamiaoStatus::kDisabled);
+  t.at(1.0 + 0.0051).command(1, can::disableFrame()).reply(1, can::DamiaoStatus::kDisabled);
+  t.round(can::disableFrame(), can::DamiaoStatus::kDisabled);
+  const BusTraceReport r = t.check();
+  EXPECT_EQ(r.disable_retry_cycles, 1);
+  EXPECT_EQ(r.incomplete_cycles, 0);
+  EXPECT_TRUE(r.protocolOk(2));
+}
+
+// An "off" well inside its round: the driver had it, and a retry to that motor is not due.
+TEST(BusTraceCheck, DisableRetryAfterAnAnswerInsideItsRoundIsIncomplete) {
+  Trace t(twoMotors());
+  t.round(can::enableFrame()).mitRound(0.0, 1.0);
+  t.at(1.0).command(0, can::disableFrame()).reply(0, can::DamiaoStatus::kDisabled).command(1, can::disableFrame());
+  t.at(1.0 + 0.0010).reply(1, can::DamiaoStatus::kDisabled);
+  t.at(1.0 + 0.0051).command(1, can::disableFrame()).reply(1, can::DamiaoStatus::kDisabled);
+  t.round(can::disableFrame(), can::DamiaoStatus::kDisabled);
+  const BusTraceReport r = t.check();
+  EXPECT_EQ(r.disable_retry_cycles, 0);
+  EXPECT_EQ(r.incomplete_cycles, 1);
+  EXPECT_FALSE(r.protocolOk(2));
 }
 
 TEST(BusTraceCheck, ALoneDisableToAConfirmedMotorIsIncomplete) {
