@@ -1,6 +1,7 @@
 #include "tools/bench/scenario.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -12,12 +13,14 @@
 #include <fcl/narrowphase/collision.h>
 #include <gtest/gtest.h>
 
+#include "daemon/config/daemon_config.hpp"
 #include "planner/model/data_dir.hpp"
 #include "planner/model/kinematics.hpp"
 #include "planner/mppi/clearance_probe.hpp"
 #include "planner/mppi/mppi_config.hpp"
 #include "planner/mppi/mppi_config_yaml.hpp"
 #include "planner/mppi/scene_yaml.hpp"
+#include "tools/bench/estimator_feed.hpp"
 #include "tools/bench/inverse_kinematics.hpp"
 #include "tools/bench/paper_table.hpp"
 #include "tools/bench/straight_line.hpp"
@@ -322,25 +325,40 @@ TEST(Scenario, EveryShippedScenarioFitsEachShippedRobotThroughItsWorkspaceMap) {
   EXPECT_FALSE(map.identity());
   EXPECT_FALSE(shippedWorkspaceMap(model::defaultRobotYaml()).has_value());  // the Panda's are as written
   const double margin_m = mppi::MppiConfig{}.safety_margin_m;
-  for (const auto& [robot_name, robot, robot_map] :
-       {std::tuple<const char*, const model::RobotDescription&, WorkspaceMap>{"panda", panda(), WorkspaceMap{}},
-        {"openarm", openarm(), map}})
+  for (const auto& [robot_name, robot, robot_map, sim_config] :
+       {std::tuple<const char*, const model::RobotDescription&, WorkspaceMap, const char*>{"panda", panda(), WorkspaceMap{},
+                                                                                         "daemon/cosmikd_sim.yaml"},
+        {"openarm", openarm(), map, "daemon/cosmikd_openarm_sim.yaml"}}) {
+    // A person at rest is planned grown by how far they can have moved since the capture: the
+    // benchmark's frames are at least the estimator's latency old, and up to a frame period more.
+    const EstimatorModel estimator;
+    const double resting_person_growth_m = daemon::loadDaemonConfig(model::dataPath(sim_config)).human.speed_bound_m_s *
+                                           (estimator.latency_s + 1.0 / estimator.rate_hz);
     for (const auto& n : shippedScenarioNames()) {
       const Scenario s = loadScenario(n, robot, robot_map);
       EXPECT_EQ(s.start_q_rad.size(), 7) << n;
       const StraightLineClearance c = straightLineClearance(s, robot);
       std::printf("%-7s %-26s straight-line clearance: joint space %6.1f cm, Cartesian %6.1f cm; start %5.1f cm (%s), "
-                  "goals %5.1f cm (%s)\n",
+                  "goals %5.1f cm (%s), to the person's last rest %5.1f cm (%s)\n",
                   robot_name, n.c_str(), c.joint_space_m * 100, c.cartesian_m * 100, c.start_m * 100,
-                  c.start_capsule.c_str(), c.goals_m * 100, c.goals_capsule.c_str());
+                  c.start_capsule.c_str(), c.goals_m * 100, c.goals_capsule.c_str(), c.goals_to_last_rest_m * 100,
+                  c.goals_to_last_rest_capsule.c_str());
       if (!s.expect_infeasible) {
         EXPECT_GT(c.start_m, margin_m) << robot_name << " " << n << ": " << c.start_capsule;
         EXPECT_GT(c.goals_m, margin_m) << robot_name << " " << n << ": " << c.goals_capsule;
+        EXPECT_GT(c.goals_to_last_rest_m, margin_m + resting_person_growth_m)
+            << robot_name << " " << n << ": " << c.goals_to_last_rest_capsule;
       }
+      // A negative control made so by where the person rests must be one: that rest is in the way.
+      if (s.expect_infeasible && s.hasMovingObstacles()) {
+        EXPECT_LE(c.goals_to_last_rest_m, margin_m + resting_person_growth_m) << robot_name << " " << n;
+      }
+      EXPECT_EQ(std::isfinite(c.goals_to_last_rest_m), s.hasMovingObstacles()) << robot_name << " " << n;
       if (n == "s1_free") continue;
       EXPECT_LT(c.joint_space_m, 0.0) << robot_name << " " << n;
       EXPECT_LT(c.cartesian_m, 0.0) << robot_name << " " << n;
     }
+  }
 }
 
 TEST(Scenario, AScenarioRedrawnForAWorkspaceReplacesTheShippedOneThere) {

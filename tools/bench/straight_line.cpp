@@ -25,7 +25,9 @@ StraightLineClearance straightLineClearance(const Scenario& scenario, const mode
     return c;
   };
   StraightLineClearance out;
-  out.joint_space_m = out.cartesian_m = out.goals_m = std::numeric_limits<double>::infinity();
+  out.joint_space_m = out.cartesian_m = out.goals_m = out.goals_to_last_rest_m = std::numeric_limits<double>::infinity();
+  mppi::Scene last_rest;  // the moving obstacles only, after their last keyframe
+  for (const auto& m : scenario.moving_capsules) last_rest.capsules.push_back(m.at(t_rest));
   // The robot capsule nearest the scene in the probe's last evaluation.
   const auto nearestCapsule = [&] {
     const std::vector<double>& c = probe.robotCapsuleClearances();
@@ -48,6 +50,13 @@ StraightLineClearance straightLineClearance(const Scenario& scenario, const mode
       if (c < out.goals_m) {
         out.goals_m = c;
         out.goals_capsule = nearestCapsule();
+      }
+      if (!last_rest.capsules.empty()) {
+        const double r = probe.evaluate(*q_goal, last_rest).scene_m;
+        if (r < out.goals_to_last_rest_m) {
+          out.goals_to_last_rest_m = r;
+          out.goals_to_last_rest_capsule = nearestCapsule();
+        }
       }
     }
     for (int s = 0; s <= kSamples; ++s) {

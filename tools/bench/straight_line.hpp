@@ -22,6 +22,12 @@ struct StraightLineClearance {
   /// may rest on a goal for a while) and the robot capsule that has it. [m]
   double goals_m = 0.0;
   std::string goals_capsule;
+  /// The same to the moving obstacles where they rest for good, after their last keyframe (a
+  /// person's limb): the daemon grows a person by how far they can have moved since the frame was
+  /// captured, so a goal the limb rests nearer than the margin plus that cannot be held. Infinite
+  /// without moving obstacles. [m]
+  double goals_to_last_rest_m = 0.0;
+  std::string goals_to_last_rest_capsule;
 };
 
 /// Moving obstacles are taken every 50 ms until their last keyframe: the least clearance to any.
