@@ -175,16 +175,22 @@ TEST(BusTraceCheck, DisableRetryToAnUnconfirmedMotorIsAPartialRoundThatConforms)
   EXPECT_TRUE(r.protocolOk(2));
 }
 
-// The "off" reached the bus before the retry, but after the driver's round had ended: the driver
-// could not have seen it in time, so the retry conforms.
-TEST(BusTraceCheck, DisableRetryAfterAnAnswerTooLateForItsRoundConforms) {
+/// A disable round at t = 1 s whose second motor says "off" `answer_after_s` after the round's
+/// first frame, but before the driver's retry to it (5.1 ms in), and a full round after that.
+BusTraceReport retryAfterAnAnswerAt(double answer_after_s) {
   Trace t(twoMotors());
   t.round(can::enableFrame()).mitRound(0.0, 1.0);
   t.at(1.0).command(0, can::disableFrame()).reply(0, can::DamiaoStatus::kDisabled).command(1, can::disableFrame());
-  t.at(1.0 + 0.0049).reply(1, can::DamiaoStatus::kDisabled);
+  t.at(1.0 + answer_after_s).reply(1, can::DamiaoStatus::kDisabled);
   t.at(1.0 + 0.0051).command(1, can::disableFrame()).reply(1, can::DamiaoStatus::kDisabled);
   t.round(can::disableFrame(), can::DamiaoStatus::kDisabled);
-  const BusTraceReport r = t.check();
+  return t.check();
+}
+
+// The "off" came after the driver's round had ended: it could not have seen it in time, so the
+// retry conforms.
+TEST(BusTraceCheck, DisableRetryAfterAnAnswerTooLateForItsRoundConforms) {
+  const BusTraceReport r = retryAfterAnAnswerAt(0.0049);
   EXPECT_EQ(r.disable_retry_cycles, 1);
   EXPECT_EQ(r.incomplete_cycles, 0);
   EXPECT_TRUE(r.protocolOk(2));
@@ -192,13 +198,7 @@ TEST(BusTraceCheck, DisableRetryAfterAnAnswerTooLateForItsRoundConforms) {
 
 // An "off" well inside its round: the driver had it, and a retry to that motor is not due.
 TEST(BusTraceCheck, DisableRetryAfterAnAnswerInsideItsRoundIsIncomplete) {
-  Trace t(twoMotors());
-  t.round(can::enableFrame()).mitRound(0.0, 1.0);
-  t.at(1.0).command(0, can::disableFrame()).reply(0, can::DamiaoStatus::kDisabled).command(1, can::disableFrame());
-  t.at(1.0 + 0.0010).reply(1, can::DamiaoStatus::kDisabled);
-  t.at(1.0 + 0.0051).command(1, can::disableFrame()).reply(1, can::DamiaoStatus::kDisabled);
-  t.round(can::disableFrame(), can::DamiaoStatus::kDisabled);
-  const BusTraceReport r = t.check();
+  const BusTraceReport r = retryAfterAnAnswerAt(0.0010);
   EXPECT_EQ(r.disable_retry_cycles, 0);
   EXPECT_EQ(r.incomplete_cycles, 1);
   EXPECT_FALSE(r.protocolOk(2));
