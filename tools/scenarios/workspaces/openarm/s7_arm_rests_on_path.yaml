@@ -4,8 +4,9 @@
 # how far they can have moved since the frame's capture (speed bound x frame age, up to 7 cm in the
 # benchmark), so the planner's 5 cm margin keeps the arm 12 cm from it and the goal cannot be held.
 # Redrawn to clear the goal by that much (the rest moved towards the start), the forearm lands on
-# the arm as it leaves (10 of 10 trials touched): at half the Panda's size the path is too short for
-# both. What counts here, as in the other negative controls, is that the arm never touches.
+# the arm as it leaves (10 of 10 trials touched; 3 of 5 with it arriving at 0.8 s): at half the
+# Panda's size the drawings tried found no room on the path for both. What counts here, as in
+# the other negative controls, is that the arm never touches.
 name: s7_arm_rests_on_path
 description: Negative control on OpenArm - a human forearm swings in across the path (0-0.3 s), blocks it, then lowers and rests on it (0.3-1.5 s), too near OpenArm's goal for the arm to hold it.
 expect_infeasible: true
