@@ -657,7 +657,7 @@ void TorqueLoop::buildDampingCommand() noexcept {
     if (!pose_known) {
       command_.kd_Nms_rad[j] = kd;
       command_.tau_ff_Nm[j] = 0.0;
-      tau_[j] = -kd * v_[j];
+      tau_[j] = std::clamp(-kd * v_[j], -tau_max_[j], tau_max_[j]);  // what the motor applies
     } else if (joint_lost_[j]) {
       const double g = std::clamp(tau_ff_[j], -tau_max_[j], tau_max_[j]);
       command_.kd_Nms_rad[j] = kd;

@@ -52,19 +52,38 @@ ArmDriver::ArmDriver(ArmDriverConfig config, std::vector<std::unique_ptr<can::Ca
   for (int j = 0; j < dof(); ++j) joints_on_bus_[static_cast<std::size_t>(config_.motors[static_cast<std::size_t>(j)].bus)].push_back(j);
 }
 
-bool ArmDriver::sendFrame(int joint, const std::array<std::uint8_t, 8>& payload) {
-  const MotorConfig& m = config_.motors[static_cast<std::size_t>(joint)];
-  const BusConfig& bc = config_.buses[static_cast<std::size_t>(m.bus)];
-  can::CanFrame f;
-  f.id = m.command_id;
-  f.extended = m.command_id > can::kMaxStandardId;
-  f.fd = bc.fd();
-  f.brs = bc.fd();
-  f.len = 8;
-  std::copy(payload.begin(), payload.end(), f.data.begin());
-  if (buses_[static_cast<std::size_t>(m.bus)]->send(f)) return true;
-  ++counters_[static_cast<std::size_t>(joint)].tx_failed;
-  return false;
+int ArmDriver::sendToMotors(const Payloads& payloads, const std::array<bool, kMaxJoints>& to) {
+  int sent = 0;
+  for (std::size_t b = 0; b < buses_.size(); ++b) {
+    const BusConfig& bc = config_.buses[b];
+    std::size_t n = 0;
+    for (int j : joints_on_bus_[b]) {
+      const auto sj = static_cast<std::size_t>(j);
+      if (!to[sj]) continue;
+      const MotorConfig& m = config_.motors[sj];
+      can::CanFrame& f = tx_[n];
+      f = can::CanFrame{};
+      f.id = m.command_id;
+      f.extended = m.command_id > can::kMaxStandardId;
+      f.fd = bc.fd();
+      f.brs = bc.fd();
+      f.len = 8;
+      std::copy(payloads[sj].begin(), payloads[sj].end(), f.data.begin());
+      tx_joint_[n++] = j;
+    }
+    if (n == 0) continue;
+    static_cast<void>(buses_[b]->sendBurst({tx_.data(), n}, {tx_accepted_.data(), n}));
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto sj = static_cast<std::size_t>(tx_joint_[i]);
+      if (tx_accepted_[i]) {
+        waiting_[sj] = true;
+        ++sent;
+      } else {
+        ++counters_[sj].tx_failed;
+      }
+    }
+  }
+  return sent;
 }
 
 void ArmDriver::noteUnexpected(const can::CanFrame& f) {
@@ -155,7 +174,6 @@ bool ArmDriver::exchange(const JointCommand& command, JointFeedback& feedback, C
   collect(Clock::time_point{}, deadline, false, false);
   latest_.fresh.fill(false);
 
-  int sent = 0;
   for (int j = 0; j < dof(); ++j) {
     const auto sj = static_cast<std::size_t>(j);
     const MotorConfig& m = config_.motors[sj];
@@ -175,13 +193,10 @@ bool ArmDriver::exchange(const JointCommand& command, JointFeedback& feedback, C
     // While the motors should be off, every cycle repeats the disable frame instead (its reply
     // carries the same feedback): a motor that missed disableAll's frames is switched off now
     // rather than kept powered at zero torque, where a joint without a brake falls.
-    const auto payload = repeat_disable_ ? can::disableFrame() : can::encodeCommand(mc, m.ranges, &report);
+    tx_payload_[sj] = repeat_disable_ ? can::disableFrame() : can::encodeCommand(mc, m.ranges, &report);
     if (report.any()) ++counters_[sj].clamped_commands;
-    if (sendFrame(j, payload)) {
-      ++sent;
-      waiting_[sj] = true;
-    }
   }
+  const int sent = sendToMotors(tx_payload_, everyMotor());
 
   collect(deadline, deadline, true, true);
 
@@ -224,8 +239,8 @@ bool ArmDriver::enableAll(std::chrono::milliseconds timeout) {
     // motor is still being waited for.
     waiting_.fill(false);
     latest_.fresh.fill(false);
-    for (int j = 0; j < dof(); ++j)
-      if (sendFrame(j, can::enableFrame())) waiting_[static_cast<std::size_t>(j)] = true;
+    tx_payload_.fill(can::enableFrame());
+    static_cast<void>(sendToMotors(tx_payload_, everyMotor()));
     const Clock::time_point round_end = std::min(give_up, round_start + kEnableRound);
     collect(round_end, round_end, true, true);
     if (const int j = second_master_joint_.load(std::memory_order_relaxed); j >= 0) {
@@ -294,8 +309,10 @@ void ArmDriver::disableAll() {
     const auto round_start = Clock::now();
     waiting_.fill(false);
     latest_.fresh.fill(false);
-    for (int j = 0; j < dof(); ++j)
-      if (!off[static_cast<std::size_t>(j)] && sendFrame(j, can::disableFrame())) waiting_[static_cast<std::size_t>(j)] = true;
+    std::array<bool, kMaxJoints> to{};
+    for (int j = 0; j < dof(); ++j) to[static_cast<std::size_t>(j)] = !off[static_cast<std::size_t>(j)];
+    tx_payload_.fill(can::disableFrame());
+    static_cast<void>(sendToMotors(tx_payload_, to));
     const Clock::time_point round_end = std::min(give_up, round_start + kDisableRound);
     collect(round_end, round_end, true, true);
     bool all = true;

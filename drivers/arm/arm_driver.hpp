@@ -4,6 +4,7 @@
 // the constructor; the per-cycle exchange() neither allocates, locks nor throws (the transports
 // keep to the same rules; the in-process test medium uses a mutex), and returns by its deadline
 // whatever comes in on the buses.
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <chrono>
@@ -83,7 +84,16 @@ class ArmDriver final : public ArmIo {
   static constexpr int kRxBatch = 32;
   static constexpr int kErrorBatch = 16;
 
-  bool sendFrame(int joint, const std::array<std::uint8_t, 8>& payload);
+  using Payloads = std::array<std::array<std::uint8_t, 8>, kMaxJoints>;
+  /// Sends payloads[j] to each motor j with to[j] set, each bus's frames as one burst
+  /// (CanBus::sendBurst); marks the motors it reached as waiting_ and counts the others'
+  /// tx_failed. Returns how many frames went out.
+  int sendToMotors(const Payloads& payloads, const std::array<bool, kMaxJoints>& to);
+  [[nodiscard]] std::array<bool, kMaxJoints> everyMotor() const {
+    std::array<bool, kMaxJoints> all{};
+    std::fill_n(all.begin(), dof(), true);
+    return all;
+  }
   /// Receives on every bus until each joint in `waiting` replied (stop_when_all) or nothing more
   /// comes by `wait_until` (a past time: take only what is queued). Whatever keeps coming (a flood
   /// of foreign frames), no batch starts after `deadline`: it returns within one batch of it.
@@ -114,6 +124,10 @@ class ArmDriver final : public ArmIo {
   std::atomic<std::int64_t> last_unexpected_id_{-1};
   std::atomic<int> second_master_joint_{-1};  ///< first joint whose command id came in, until enableAll
   std::array<can::CanFrame, kRxBatch> rx_{};
+  Payloads tx_payload_{};
+  std::array<can::CanFrame, kMaxJoints> tx_{};  ///< one bus's burst
+  std::array<int, kMaxJoints> tx_joint_{};      ///< the joint of tx_[i]
+  std::array<bool, kMaxJoints> tx_accepted_{};
   std::array<can::CanErrorEvent, kErrorBatch> errors_{};
 };
 

@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <span>
 #include <string_view>
 
 #include "drivers/can/can_error.hpp"
@@ -44,6 +45,17 @@ class CanBus {
   // Queues one frame without blocking. False (and counted in stats) if the transmit buffer is
   // full or the frame is invalid for this bus. No allocation, no exception.
   [[nodiscard]] virtual bool send(const CanFrame& frame) = 0;
+
+  // Queues frames[i] as send() would, in order, and sets accepted[i] (accepted.size() ==
+  // frames.size()); returns how many were accepted. A transport may hand them over together,
+  // so that a receiver wakes once for the lot, as a controller's transmit FIFO takes a burst
+  // without the sender waiting on the bus (the loopback bus: one datagram). No allocation, no
+  // exception.
+  [[nodiscard]] virtual int sendBurst(std::span<const CanFrame> frames, std::span<bool> accepted) {
+    int n = 0;
+    for (std::size_t i = 0; i < frames.size(); ++i) n += (accepted[i] = send(frames[i])) ? 1 : 0;
+    return n;
+  }
 
   // Collects data frames that pass the bus's receive filter (receive_filter.hpp) into
   // out[0..max) until `max` have arrived or `deadline` passes, and returns how many. A deadline

@@ -6,6 +6,8 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <array>
 #include <cerrno>
 #include <system_error>
 #include <vector>
@@ -31,18 +33,26 @@ sockaddr_in loopbackAddr(std::uint16_t port) {
 
 std::uint32_t byteSwapped(std::uint32_t v) { return __builtin_bswap32(v); }
 
-/// The kernel's half of `filter` on a loopback socket: a well-formed datagram passes when an
-/// entry matches its id and format. Anything else the kernel cannot judge (short, another magic)
+/// The kernel's half of `filter` on a loopback socket: a well-formed one-frame datagram passes
+/// when an entry matches its id and format. Anything else the kernel cannot judge (short, another magic)
 /// goes up, so receive() counts it as invalid. A UDP socket's filter sees the UDP header first.
 std::vector<sock_filter> kernelProgram(const ReceiveFilter& filter) {
   constexpr std::uint32_t kUdp = 8, kKeep = 0xffffffff, kDrop = 0;
-  constexpr std::uint32_t kFlags = kUdp + 3, kId = kUdp + 6;  // loopback_datagram.hpp's layout
+  constexpr std::uint32_t kFlags = kUdp + 3, kLen = kUdp + 5, kId = kUdp + 6;  // loopback_datagram.hpp's layout
   std::vector<sock_filter> p;
   p.push_back(BPF_STMT(BPF_LD | BPF_W | BPF_LEN, 0));
   p.push_back(BPF_JUMP(BPF_JMP | BPF_JGE | BPF_K, kUdp + kLoopbackHeaderBytes, 1, 0));
   p.push_back(BPF_STMT(BPF_RET | BPF_K, kKeep));
   p.push_back(BPF_STMT(BPF_LD | BPF_H | BPF_ABS, kUdp));
   p.push_back(BPF_JUMP(BPF_JMP | BPF_JEQ | BPF_K, ('C' << 8) | 'K', 1, 0));
+  p.push_back(BPF_STMT(BPF_RET | BPF_K, kKeep));
+  // A datagram of several frames (longer than its first record) goes up whole: receive()
+  // filters each of its frames.
+  p.push_back(BPF_STMT(BPF_LD | BPF_B | BPF_ABS, kLen));
+  p.push_back(BPF_STMT(BPF_ALU | BPF_ADD | BPF_K, kUdp + kLoopbackHeaderBytes));
+  p.push_back(BPF_STMT(BPF_MISC | BPF_TAX, 0));
+  p.push_back(BPF_STMT(BPF_LD | BPF_W | BPF_LEN, 0));
+  p.push_back(BPF_JUMP(BPF_JMP | BPF_JEQ | BPF_X, 0, 1, 0));
   p.push_back(BPF_STMT(BPF_RET | BPF_K, kKeep));
   for (const CanIdFilter& f : filter.ids) {
     const std::uint32_t significant = f.mask & (f.extended ? kMaxExtendedId : kMaxStandardId);
@@ -113,45 +123,67 @@ LoopbackBus::~LoopbackBus() {
 }
 
 bool LoopbackBus::send(const CanFrame& frame) {
-  if (!isValid(frame)) {
-    counters_.addTxInvalid();
-    return false;
-  }
-  LoopbackDatagram buf;
-  const std::size_t size = encodeLoopbackDatagram(frame, static_cast<std::uint8_t>(options_.node_index), buf);
+  bool accepted = false;
+  return sendBurst({&frame, 1}, {&accepted, 1}) == 1;
+}
 
-  bool full = false;
-  int other_err = 0;
-  for (int j = 0; j < options_.node_count; ++j) {
-    if (j == options_.node_index && !options_.receive_own) continue;
-    const sockaddr_in to = loopbackAddr(static_cast<std::uint16_t>(base_port_ + j));
-    ssize_t n;
-    do {
-      n = ::sendto(fd_, buf.data(), size, MSG_DONTWAIT, reinterpret_cast<const sockaddr*>(&to), sizeof(to));
-    } while (n < 0 && errno == EINTR);
-    if (n >= 0) continue;
-    if (errno == EAGAIN || errno == EWOULDBLOCK || errno == ENOBUFS) {
-      full = true;
-    } else if (errno != ECONNREFUSED) {  // a peer that is not up is not an error on a bus
-      other_err = errno;
+int LoopbackBus::sendBurst(std::span<const CanFrame> frames, std::span<bool> accepted) {
+  int total = 0;
+  for (std::size_t first = 0; first < frames.size(); first += kLoopbackMaxFramesPerDatagram) {
+    const std::size_t end = std::min(frames.size(), first + kLoopbackMaxFramesPerDatagram);
+    std::array<CanFrame, kLoopbackMaxFramesPerDatagram> valid;
+    std::size_t n_valid = 0;
+    for (std::size_t i = first; i < end; ++i) {
+      accepted[i] = isValid(frames[i]);
+      if (accepted[i]) valid[n_valid++] = frames[i];
+      else counters_.addTxInvalid();
     }
+    if (n_valid == 0) continue;
+    // The burst's valid frames travel as one datagram to each peer: they are accepted together
+    // or refused together.
+    LoopbackDatagram buf;
+    const std::size_t size =
+        encodeLoopbackDatagram({valid.data(), n_valid}, static_cast<std::uint8_t>(options_.node_index), buf);
+    bool full = false;
+    int other_err = 0;
+    for (int j = 0; j < options_.node_count; ++j) {
+      if (j == options_.node_index && !options_.receive_own) continue;
+      const sockaddr_in to = loopbackAddr(static_cast<std::uint16_t>(base_port_ + j));
+      ssize_t n;
+      do {
+        n = ::sendto(fd_, buf.data(), size, MSG_DONTWAIT, reinterpret_cast<const sockaddr*>(&to), sizeof(to));
+      } while (n < 0 && errno == EINTR);
+      if (n >= 0) continue;
+      if (errno == EAGAIN || errno == EWOULDBLOCK || errno == ENOBUFS) {
+        full = true;
+      } else if (errno != ECONNREFUSED) {  // a peer that is not up is not an error on a bus
+        other_err = errno;
+      }
+    }
+    const bool sent = !full && other_err == 0;
+    for (std::size_t i = first; i < end; ++i) {
+      if (!accepted[i]) continue;
+      accepted[i] = sent;
+      if (sent) counters_.addTx();
+      else if (full) counters_.addTxDropped();
+      else counters_.addTxError(other_err);
+    }
+    total += sent ? static_cast<int>(n_valid) : 0;
   }
-  if (full) {
-    counters_.addTxDropped();
-    return false;
-  }
-  if (other_err != 0) {
-    counters_.addTxError(other_err);
-    return false;
-  }
-  counters_.addTx();
-  return true;
+  return total;
 }
 
 int LoopbackBus::receive(CanFrame* out, int max, std::chrono::steady_clock::time_point deadline) {
   int count = 0;
   detail::SkippedFrames skipped(max, deadline);
+  bool stop_reading = false;
   while (count < max) {
+    if (unread_count_ > 0) {  // frames of a datagram an earlier call read part of
+      out[count++] = unread_[unread_head_++];
+      --unread_count_;
+      continue;
+    }
+    if (stop_reading) break;
     std::uint8_t buf[kLoopbackMaxDatagramBytes + 1];  // one spare byte to detect oversize datagrams
     sockaddr_in from{};
     socklen_t from_len = sizeof(from);
@@ -178,21 +210,26 @@ int LoopbackBus::receive(CanFrame* out, int max, std::chrono::steady_clock::time
     const bool from_bus = from_len == sizeof(from) && from.sin_family == AF_INET &&
                           from.sin_addr.s_addr == htonl(INADDR_LOOPBACK) && sender >= 0 &&
                           sender < options_.node_count;
-    CanFrame f;
+    std::array<CanFrame, kLoopbackMaxFramesPerDatagram> frames;
     std::uint8_t sender_index = 0;
-    if (!from_bus || (flags & MSG_TRUNC) != 0 ||
-        !parseLoopbackDatagram({buf, static_cast<std::size_t>(n)}, f, sender_index) ||
-        sender_index != sender) {
+    const std::size_t parsed =
+        !from_bus || (flags & MSG_TRUNC) != 0
+            ? 0
+            : parseLoopbackDatagram({buf, static_cast<std::size_t>(n)}, frames, sender_index);
+    if (parsed == 0 || sender_index != sender) {
       counters_.addRxInvalid();
-      if (skipped.endCall()) break;
+      stop_reading = skipped.endCall();
       continue;
     }
-    if ((sender == options_.node_index && !options_.receive_own) || !options_.filter.passes(f)) {
-      if (skipped.endCall()) break;
-      continue;
+    unread_head_ = 0;
+    for (std::size_t i = 0; i < parsed; ++i) {
+      if ((sender == options_.node_index && !options_.receive_own) || !options_.filter.passes(frames[i])) {
+        stop_reading = skipped.endCall() || stop_reading;
+        continue;
+      }
+      frames[i].rx_timestamp = meta.timestamp;
+      unread_[static_cast<std::size_t>(unread_count_++)] = frames[i];
     }
-    f.rx_timestamp = meta.timestamp;
-    out[count++] = f;
   }
   counters_.addRx(static_cast<std::uint64_t>(count));
   return count;

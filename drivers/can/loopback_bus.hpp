@@ -6,7 +6,8 @@
 // (can0, or vcan0 in a VM with a CAN kernel) for anything that depends on those.
 //
 // Design: a bus has `node_count` nodes; node i binds 127.0.0.1:(base_port + i) and sends every
-// frame, as one datagram per peer, to the ports of all other nodes. This gives
+// frame, as one datagram per peer, to the ports of all other nodes (a burst of frames,
+// sendBurst(), as one datagram of several). This gives
 //  - every frame reaches every other node that is up (there is no hub process to start or
 //    to lose; a node that is not up yet simply misses the frame, as an unpowered CAN node does);
 //  - a node does not see its own frames unless `receive_own` (like CAN_RAW_RECV_OWN_MSGS), in
@@ -15,20 +16,25 @@
 //  - classic and FD frames travel alike (10-byte header + up to 64 data bytes);
 //  - the receive filter is applied on arrival, with SocketCAN's rules (receive_filter.hpp): by
 //    the kernel, as a socket filter (classic BPF) on the datagram's id, so frames it refuses
-//    never queue and a flood of them cannot delay a reply, as on SocketCAN; and in receive().
+//    never queue and a flood of them cannot delay a reply, as on SocketCAN; and in receive(),
+//    which alone judges the frames of a burst;
+//  - a burst wakes its receiver once: a process answering each frame (a simulated motor) at a
+//    higher priority on the sender's CPU does not preempt the sender once per frame.
 // Only 127.0.0.1 is ever bound or addressed, and datagrams from any other address or from a
 // port outside this bus are discarded, so nothing leaves the machine and strays are ignored.
 // Multicast is deliberately not used (it can leave the host if the routes allow it).
 //
-// Datagram: "C" "K" version(1) flags(bit0 extended, bit1 FD, bit2 BRS) sender_index len
-//           id(4 bytes, little-endian) data[len] (loopback_datagram.hpp encodes and parses it).
+// Datagram: records "C" "K" version(1) flags(bit0 extended, bit1 FD, bit2 BRS) sender_index len
+//           id(4 bytes, little-endian) data[len], one per frame (loopback_datagram.hpp).
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <string_view>
 
 #include "drivers/can/bus_counters.hpp"
 #include "drivers/can/can_bus.hpp"
+#include "drivers/can/loopback_datagram.hpp"
 #include "drivers/can/receive_filter.hpp"
 
 namespace cosmik::can {
@@ -59,6 +65,8 @@ class LoopbackBus final : public CanBus {
   ~LoopbackBus() override;
 
   [[nodiscard]] bool send(const CanFrame& frame) override;
+  /// One datagram per peer for each kLoopbackMaxFramesPerDatagram frames: a peer wakes once.
+  [[nodiscard]] int sendBurst(std::span<const CanFrame> frames, std::span<bool> accepted) override;
   [[nodiscard]] int receive(CanFrame* out, int max,
                             std::chrono::steady_clock::time_point deadline) override;
   [[nodiscard]] int takeErrorEvents(CanErrorEvent* out, int max) override;
@@ -73,6 +81,10 @@ class LoopbackBus final : public CanBus {
   std::string name_;
   int fd_ = -1;
   detail::BusCounters counters_;
+  /// The frames of a datagram receive() read and has not returned yet (its `max` was reached
+  /// first): the next call returns them before it reads another datagram.
+  std::array<CanFrame, kLoopbackMaxFramesPerDatagram> unread_;
+  int unread_head_ = 0, unread_count_ = 0;
 };
 
 }  // namespace cosmik::can

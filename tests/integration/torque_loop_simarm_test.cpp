@@ -35,6 +35,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <span>
 #include <thread>
 #include <utility>
 #include <vector>
@@ -146,6 +147,11 @@ class SendTimingBus final : public can::CanBus {
     const bool ok = bus_->send(frame);
     last_send_ = Clock::now();
     return ok;
+  }
+  [[nodiscard]] int sendBurst(std::span<const can::CanFrame> frames, std::span<bool> accepted) override {
+    const int n = bus_->sendBurst(frames, accepted);
+    last_send_ = Clock::now();
+    return n;
   }
   [[nodiscard]] int receive(can::CanFrame* out, int max, Clock::time_point deadline) override {
     return bus_->receive(out, max, deadline);
@@ -697,9 +703,10 @@ void expectDampingStopThenDisabled(const RowResult& r, long f, FaultReason reaso
     model::gravityTorque(panda().model, q, g, ws);
     for (int j = 0; j < kDof; ++j) {
       const double kd = gains.kd_Nms_rad[static_cast<std::size_t>(j)];
-      // A lost joint gets the same torque, its damping applied on the motor with its own velocity.
-      const double expect = !pose_known ? -kd * s.v_rad_s[j]
-                                        : std::clamp(g[j] - kd * s.v_rad_s[j], -limits(j).tau_max_Nm, limits(j).tau_max_Nm);
+      // A lost joint gets the same torque, its damping applied on the motor with its own velocity;
+      // the motor saturates it at the joint's limit.
+      const double expect = std::clamp((pose_known ? g[j] : 0.0) - kd * s.v_rad_s[j], -limits(j).tau_max_Nm,
+                                       limits(j).tau_max_Nm);
       if (std::abs(s.tau_cmd_Nm[j] - expect) > 1e-6) ++bad_damping;
     }
   }

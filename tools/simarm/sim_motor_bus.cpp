@@ -29,6 +29,8 @@ SimMotorBus::SimMotorBus(arm::ArmDriverConfig config, std::vector<std::unique_pt
   if (buses_.size() != config_.buses.size())
     throw std::invalid_argument("simarm: " + std::to_string(config_.buses.size()) + " buses configured, " +
                                 std::to_string(buses_.size()) + " given");
+  burst_.resize(buses_.size());
+  burst_size_.assign(buses_.size(), 0);
   if (n != plant_.dof())
     throw std::invalid_argument("simarm: " + std::to_string(n) + " motors configured, the plant has " +
                                 std::to_string(plant_.dof()) + " joints");
@@ -169,6 +171,7 @@ void SimMotorBus::serveQueued() {
     const Clock::time_point now = Clock::now();
     for (int i = 0; i < n; ++i) handleFrame(static_cast<int>(b), rx_[static_cast<std::size_t>(i)], now);
   }
+  sendDue(Clock::now());
 }
 
 void SimMotorBus::handleFrame(int bus, const can::CanFrame& f, Clock::time_point now) {
@@ -240,7 +243,6 @@ void SimMotorBus::reply(int joint, const can::CanFrame& request, Clock::time_poi
   }
   pending_[(pending_head_ + pending_count_) % kMaxPending] = r;
   ++pending_count_;
-  sendDue(now);
 }
 
 double SimMotorBus::reportedPosition(int joint, Clock::time_point now) {
@@ -259,17 +261,31 @@ double SimMotorBus::reportedPosition(int joint, Clock::time_point now) {
 }
 
 void SimMotorBus::sendDue(Clock::time_point now) {
+  // The answers due now go out together on each bus (CanBus::sendBurst): the master wakes once
+  // for the lot, as it would read them from its controller's receive FIFO.
   while (pending_count_ > 0 && pending_[pending_head_].due <= now) {
     const PendingReply& r = pending_[pending_head_];
+    const auto b = static_cast<std::size_t>(r.bus);
     if (traffic_stopped_.load(std::memory_order_relaxed)) {
     } else if (drop()) {
       dropped_.fetch_add(1, std::memory_order_relaxed);
-    } else if (buses_[static_cast<std::size_t>(r.bus)]->send(r.frame)) {
-      frames_out_.fetch_add(1, std::memory_order_relaxed);
+    } else {
+      if (burst_size_[b] == kBurst) flushBurst(r.bus);
+      burst_[b][burst_size_[b]++] = r.frame;
     }
     pending_head_ = (pending_head_ + 1) % kMaxPending;
     --pending_count_;
   }
+  for (std::size_t b = 0; b < buses_.size(); ++b) flushBurst(static_cast<int>(b));
+}
+
+void SimMotorBus::flushBurst(int bus) {
+  const auto b = static_cast<std::size_t>(bus);
+  if (burst_size_[b] == 0) return;
+  std::array<bool, kBurst> sent{};
+  const int n = buses_[b]->sendBurst({burst_[b].data(), burst_size_[b]}, {sent.data(), burst_size_[b]});
+  frames_out_.fetch_add(static_cast<std::uint64_t>(n), std::memory_order_relaxed);
+  burst_size_[b] = 0;
 }
 
 SimMotorBus::Clock::time_point SimMotorBus::sendSecondMaster(Clock::time_point now) {
@@ -284,6 +300,7 @@ SimMotorBus::Clock::time_point SimMotorBus::sendSecondMaster(Clock::time_point n
       if (buses_[static_cast<std::size_t>(mc.bus)]->send(f)) second_master_frames_.fetch_add(1, std::memory_order_relaxed);
       handleFrame(mc.bus, f, now);  // the motor hears it too
     }
+    sendDue(now);
   }
   return next_second_master_;
 }

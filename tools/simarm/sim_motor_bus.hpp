@@ -170,7 +170,9 @@ class SimMotorBus {
   /// while the plant is behind its grid (this process was held off: the steps it catches up
   /// next are motion a real motor would already report), then the injected encoder faults. [rad]
   double reportedPosition(int joint, Clock::time_point now);
+  /// Sends the replies due at `now`, each bus's as one burst.
   void sendDue(Clock::time_point now);
+  void flushBurst(int bus);
   void stepPlant(Clock::time_point now);
   /// Starts and ends the pushes due at `now` on the plant.
   void applyPushes(Clock::time_point now);
@@ -196,6 +198,9 @@ class SimMotorBus {
   static constexpr std::size_t kMaxPending = 256;
   std::array<PendingReply, kMaxPending> pending_{};
   std::size_t pending_head_ = 0, pending_count_ = 0;
+  static constexpr std::size_t kBurst = arm::kMaxJoints;
+  std::vector<std::array<can::CanFrame, kBurst>> burst_;  ///< per bus: the replies sendDue gathers
+  std::vector<std::size_t> burst_size_;
   std::mt19937_64 rng_;
   std::uniform_real_distribution<double> uniform_{0.0, 1.0};
   std::atomic<bool> stop_{false};

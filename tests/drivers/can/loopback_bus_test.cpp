@@ -8,9 +8,11 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <system_error>
 #include <thread>
+#include <vector>
 
 #include "tests/drivers/can/test_ports.hpp"
 
@@ -193,6 +195,65 @@ TEST(LoopbackBus, RefusedFramesNeverQueueAndStraysAreReadThroughABatchAtATime) {
   EXPECT_EQ(a.receive(buf, 4, Clock::now() - 1s), 1) << "the last 2 strays, then the passing frame";
   EXPECT_EQ(buf[0].data[0], 97);
   EXPECT_EQ(a.stats().rx_invalid, 10u);
+}
+
+TEST(LoopbackBus, ABurstIsOneDatagramWhoseFramesAreFilteredAndReturnedInOrderAcrossCalls) {
+  const std::uint16_t base = test::freshBasePort();
+  // On the wire: one datagram per peer for the whole burst, so the peer wakes once.
+  {
+    const int peer = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+    ASSERT_GE(peer, 0);
+    sockaddr_in self{};
+    self.sin_family = AF_INET;
+    self.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    self.sin_port = htons(static_cast<std::uint16_t>(base + 1));
+    ASSERT_EQ(::bind(peer, reinterpret_cast<sockaddr*>(&self), sizeof(self)), 0);
+    LoopbackBus a(node(base, 0));
+    std::vector<CanFrame> burst;
+    for (int k = 0; k < 7; ++k) burst.push_back(seqFrame(0x11 + static_cast<std::uint32_t>(k), k, k == 3));
+    std::array<bool, 7> accepted{};
+    ASSERT_EQ(a.sendBurst(burst, accepted), 7);
+    EXPECT_TRUE(std::all_of(accepted.begin(), accepted.end(), [](bool b) { return b; }));
+    EXPECT_EQ(a.stats().tx, 7u);
+    std::array<std::uint8_t, kLoopbackMaxDatagramBytes + 1> buf{};
+    const ssize_t n = ::recv(peer, buf.data(), buf.size(), MSG_DONTWAIT);
+    EXPECT_EQ(n, static_cast<ssize_t>(6 * (kLoopbackHeaderBytes + 8) + kLoopbackHeaderBytes + 64));
+    EXPECT_LT(::recv(peer, buf.data(), buf.size(), MSG_DONTWAIT), 0) << "a second datagram";
+    ::close(peer);
+  }
+  // Through the bus: the kernel's filter passes a burst up whole; receive() drops the frames its
+  // filter refuses and returns the others in order, across calls when `max` is smaller.
+  LoopbackOptions filtered = node(base, 0);
+  filtered.filter.ids = {{0x10, 0x7F0, false}};  // 0x10..0x1F
+  LoopbackBus a(filtered);
+  LoopbackBus b(node(base, 1));
+  std::vector<CanFrame> burst;
+  for (int k = 0; k < 6; ++k) burst.push_back(seqFrame(k == 2 ? 0x200 : 0x11 + static_cast<std::uint32_t>(k), k, false));
+  std::array<bool, 6> accepted{};
+  ASSERT_EQ(b.sendBurst(burst, accepted), 6);
+  CanFrame got[8];
+  ASSERT_EQ(a.receive(got, 1, Clock::now() + 1s), 1);
+  EXPECT_EQ(got[0].id, 0x11u);
+  EXPECT_GT(got[0].rx_timestamp.count(), 0);
+  ASSERT_EQ(a.receive(got, 8, Clock::now() - 1s), 4) << "the rest of the burst, the refused frame left out";
+  const std::uint32_t want[4] = {0x12, 0x14, 0x15, 0x16};
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_EQ(got[i].id, want[i]) << i;
+    EXPECT_EQ(got[i].data[0], i == 0 ? 1 : i + 2) << i;
+  }
+  EXPECT_EQ(a.stats().rx, 5u);
+  EXPECT_EQ(a.stats().rx_invalid, 0u);
+
+  // An invalid frame in a burst is refused alone; the others go.
+  std::vector<CanFrame> mixed = {seqFrame(0x11, 0, false), seqFrame(0x12, 1, false)};
+  mixed[0].len = 9;  // not a classic length
+  std::array<bool, 2> ok{};
+  EXPECT_EQ(b.sendBurst(mixed, ok), 1);
+  EXPECT_FALSE(ok[0]);
+  EXPECT_TRUE(ok[1]);
+  EXPECT_EQ(b.stats().tx_invalid, 1u);
+  ASSERT_EQ(a.receive(got, 8, Clock::now() + 1s), 1);
+  EXPECT_EQ(got[0].id, 0x12u);
 }
 
 TEST(LoopbackBus, PeerThatIsNotUpJustMissesFrames) {

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <span>
 #include <vector>
 
 namespace cosmik::can {
@@ -18,10 +20,23 @@ CanFrame fdFrame() {
   return f;
 }
 
-std::vector<std::uint8_t> encoded(const CanFrame& f, std::uint8_t sender) {
+std::vector<std::uint8_t> encoded(std::span<const CanFrame> frames, std::uint8_t sender) {
   LoopbackDatagram buf{};
-  const std::size_t n = encodeLoopbackDatagram(f, sender, buf);
+  const std::size_t n = encodeLoopbackDatagram(frames, sender, buf);
   return {buf.begin(), buf.begin() + static_cast<std::ptrdiff_t>(n)};
+}
+
+std::vector<std::uint8_t> encoded(const CanFrame& f, std::uint8_t sender) { return encoded({&f, 1}, sender); }
+
+using Frames = std::array<CanFrame, kLoopbackMaxFramesPerDatagram>;
+
+/// Parses `d` expecting exactly one frame.
+bool parseOne(std::span<const std::uint8_t> d, CanFrame& out, std::uint8_t& sender) {
+  Frames frames;
+  frames[0] = out;
+  const std::size_t n = parseLoopbackDatagram(d, frames, sender);
+  out = frames[0];
+  return n == 1;
 }
 
 TEST(LoopbackDatagram, EncodesTheDocumentedLayout) {
@@ -40,7 +55,7 @@ TEST(LoopbackDatagram, ParseInvertsEncode) {
   const std::vector<std::uint8_t> d = encoded(in, 9);
   CanFrame out;
   std::uint8_t sender = 0;
-  ASSERT_TRUE(parseLoopbackDatagram(d, out, sender));
+  ASSERT_TRUE(parseOne(d, out, sender));
   EXPECT_EQ(sender, 9);
   EXPECT_EQ(out.id, in.id);
   EXPECT_TRUE(out.extended && out.fd && out.brs);
@@ -71,7 +86,7 @@ TEST(LoopbackDatagram, RejectsMalformedDatagramsAndLeavesTheFrameAlone) {
     CanFrame out;
     out.id = 0x77;
     std::uint8_t sender = 42;
-    EXPECT_FALSE(parseLoopbackDatagram(bad[k], out, sender)) << "case " << k;
+    EXPECT_FALSE(parseOne(bad[k], out, sender)) << "case " << k;
     EXPECT_EQ(out.id, 0x77u) << "case " << k;
     EXPECT_EQ(sender, 42) << "case " << k;
   }
@@ -82,12 +97,75 @@ TEST(LoopbackDatagram, IgnoresUnassignedFlagBitsAndRejectsInvalidFdLength) {
   d[3] |= 0xF8;
   CanFrame out;
   std::uint8_t sender = 0;
-  EXPECT_TRUE(parseLoopbackDatagram(d, out, sender));
+  EXPECT_TRUE(parseOne(d, out, sender));
 
   std::vector<std::uint8_t> odd = encoded(fdFrame(), 1);
   odd[5] = 13;  // not an FD length, size adjusted to match
   odd.push_back(0);
-  EXPECT_FALSE(parseLoopbackDatagram(odd, out, sender));
+  EXPECT_FALSE(parseOne(odd, out, sender));
+}
+
+TEST(LoopbackDatagram, ABurstIsItsRecordsBackToBackAndParsesInOrder) {
+  std::vector<CanFrame> burst;
+  for (std::uint32_t k = 0; k < 7; ++k) {
+    CanFrame f = k % 2 == 0 ? fdFrame() : CanFrame{};
+    f.id = k % 2 == 0 ? 0x1000 + k : 0x10 + k;
+    f.len = k % 2 == 0 ? 12 : static_cast<std::uint8_t>(k);
+    f.data[0] = static_cast<std::uint8_t>(k);
+    burst.push_back(f);
+  }
+  const std::vector<std::uint8_t> d = encoded(burst, 4);
+  std::vector<std::uint8_t> concatenated;
+  for (const CanFrame& f : burst) {
+    const std::vector<std::uint8_t> one = encoded(f, 4);
+    concatenated.insert(concatenated.end(), one.begin(), one.end());
+  }
+  EXPECT_EQ(d, concatenated);
+
+  Frames out;
+  std::uint8_t sender = 0;
+  ASSERT_EQ(parseLoopbackDatagram(d, out, sender), burst.size());
+  EXPECT_EQ(sender, 4);
+  for (std::size_t k = 0; k < burst.size(); ++k) {
+    EXPECT_EQ(out[k].id, burst[k].id) << k;
+    EXPECT_EQ(out[k].fd, burst[k].fd) << k;
+    EXPECT_EQ(out[k].len, burst[k].len) << k;
+    EXPECT_EQ(out[k].data, burst[k].data) << k;
+  }
+}
+
+TEST(LoopbackDatagram, ABurstWithOneBadRecordIsRejectedWhole) {
+  const std::vector<CanFrame> burst(3, fdFrame());
+  const std::vector<std::uint8_t> good = encoded(burst, 2);
+  const std::size_t second = kLoopbackHeaderBytes + 12;
+  auto mutated = [&](std::size_t i, std::uint8_t v) {
+    std::vector<std::uint8_t> d = good;
+    d[i] = v;
+    return d;
+  };
+  std::vector<std::uint8_t> trailing = good;
+  trailing.push_back('C');  // a partial record after the last
+  std::vector<std::uint8_t> too_many;
+  for (std::size_t k = 0; k <= kLoopbackMaxFramesPerDatagram; ++k) {
+    const std::vector<std::uint8_t> one = encoded(fdFrame(), 2);
+    too_many.insert(too_many.end(), one.begin(), one.end());
+  }
+  const std::vector<std::vector<std::uint8_t>> bad = {
+      mutated(second, 'X'),      // the second record's magic
+      mutated(second + 4, 3),    // the second record names another sender
+      mutated(second + 5, 64),   // the second record's length overruns the datagram
+      {good.begin(), good.end() - 1},
+      trailing,
+      too_many,
+  };
+  for (std::size_t k = 0; k < bad.size(); ++k) {
+    Frames out;
+    out[0].id = 0x77;
+    std::uint8_t sender = 42;
+    EXPECT_EQ(parseLoopbackDatagram(bad[k], out, sender), 0u) << "case " << k;
+    EXPECT_EQ(out[0].id, 0x77u) << "case " << k;
+    EXPECT_EQ(sender, 42) << "case " << k;
+  }
 }
 
 }  // namespace
