@@ -31,6 +31,27 @@ LoopbackOptions node(std::uint16_t base, int index, int count = 2) {
   return o;
 }
 
+/// 127.0.0.1:port.
+sockaddr_in loopbackPort(std::uint16_t port) {
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  a.sin_port = htons(port);
+  return a;
+}
+
+/// A plain UDP socket bound to 127.0.0.1:port (a node's port, to impersonate or to listen as
+/// it), or -1.
+int boundUdpSocket(std::uint16_t port) {
+  const int s = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+  const sockaddr_in self = loopbackPort(port);
+  if (s >= 0 && ::bind(s, reinterpret_cast<const sockaddr*>(&self), sizeof(self)) != 0) {
+    ::close(s);
+    return -1;
+  }
+  return s;
+}
+
 CanFrame seqFrame(std::uint32_t id, int seq, bool fd) {
   CanFrame f;
   f.id = id;
@@ -125,12 +146,9 @@ TEST(LoopbackBus, DatagramsFromOutsideTheBusAreDiscarded) {
   // A stranger on 127.0.0.1 with an unrelated port sends a well-formed datagram to node 0.
   const int s = ::socket(AF_INET, SOCK_DGRAM, 0);
   ASSERT_GE(s, 0);
-  sockaddr_in to{};
-  to.sin_family = AF_INET;
-  to.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  to.sin_port = htons(a.port());
+  const sockaddr_in to = loopbackPort(a.port());
   const std::uint8_t dgram[11] = {'C', 'K', 1, 0, 1, 1, 0x10, 0, 0, 0, 0xAB};
-  ASSERT_EQ(::sendto(s, dgram, sizeof(dgram), 0, reinterpret_cast<sockaddr*>(&to), sizeof(to)),
+  ASSERT_EQ(::sendto(s, dgram, sizeof(dgram), 0, reinterpret_cast<const sockaddr*>(&to), sizeof(to)),
             static_cast<ssize_t>(sizeof(dgram)));
   ::close(s);
   CanFrame buf[2];
@@ -142,17 +160,11 @@ TEST(LoopbackBus, MalformedDatagramFromPeerPortIsDiscarded) {
   const std::uint16_t base = test::freshBasePort();
   LoopbackBus a(node(base, 0));
   // Impersonate node 1 with a wrong length byte.
-  const int s = ::socket(AF_INET, SOCK_DGRAM, 0);
+  const int s = boundUdpSocket(static_cast<std::uint16_t>(base + 1));
   ASSERT_GE(s, 0);
-  sockaddr_in self{};
-  self.sin_family = AF_INET;
-  self.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  self.sin_port = htons(static_cast<std::uint16_t>(base + 1));
-  ASSERT_EQ(::bind(s, reinterpret_cast<sockaddr*>(&self), sizeof(self)), 0);
-  sockaddr_in to = self;
-  to.sin_port = htons(a.port());
+  const sockaddr_in to = loopbackPort(a.port());
   const std::uint8_t dgram[11] = {'C', 'K', 1, 0, 1, 5, 0x10, 0, 0, 0, 0xAB};  // says 5, has 1
-  ASSERT_GT(::sendto(s, dgram, sizeof(dgram), 0, reinterpret_cast<sockaddr*>(&to), sizeof(to)), 0);
+  ASSERT_GT(::sendto(s, dgram, sizeof(dgram), 0, reinterpret_cast<const sockaddr*>(&to), sizeof(to)), 0);
   ::close(s);
   CanFrame buf[2];
   EXPECT_EQ(a.receive(buf, 2, Clock::now() + 50ms), 0);
@@ -180,10 +192,7 @@ TEST(LoopbackBus, RefusedFramesNeverQueueAndStraysAreReadThroughABatchAtATime) {
   // call past its deadline reads at most `max` of them before it returns, the next goes on.
   const int stray = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
   ASSERT_GE(stray, 0);
-  sockaddr_in to{};
-  to.sin_family = AF_INET;
-  to.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  to.sin_port = htons(base);
+  const sockaddr_in to = loopbackPort(base);
   const std::uint8_t junk[3] = {1, 2, 3};
   for (int k = 0; k < 10; ++k)
     ASSERT_EQ(::sendto(stray, junk, sizeof junk, 0, reinterpret_cast<const sockaddr*>(&to), sizeof to), 3);
@@ -201,13 +210,8 @@ TEST(LoopbackBus, ABurstIsOneDatagramWhoseFramesAreFilteredAndReturnedInOrderAcr
   const std::uint16_t base = test::freshBasePort();
   // On the wire: one datagram per peer for the whole burst, so the peer wakes once.
   {
-    const int peer = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+    const int peer = boundUdpSocket(static_cast<std::uint16_t>(base + 1));
     ASSERT_GE(peer, 0);
-    sockaddr_in self{};
-    self.sin_family = AF_INET;
-    self.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    self.sin_port = htons(static_cast<std::uint16_t>(base + 1));
-    ASSERT_EQ(::bind(peer, reinterpret_cast<sockaddr*>(&self), sizeof(self)), 0);
     LoopbackBus a(node(base, 0));
     std::vector<CanFrame> burst;
     for (int k = 0; k < 7; ++k) burst.push_back(seqFrame(0x11 + static_cast<std::uint32_t>(k), k, k == 3));
