@@ -654,21 +654,12 @@ void TorqueLoop::buildDampingCommand() noexcept {
     command_.q_rad[j] = q_[j];
     command_.v_rad_s[j] = 0.0;
     command_.kp_Nm_rad[j] = 0.0;
-    if (!pose_known) {
-      command_.kd_Nms_rad[j] = kd;
-      command_.tau_ff_Nm[j] = 0.0;
-      tau_[j] = std::clamp(-kd * v_[j], -tau_max_[j], tau_max_[j]);  // what the motor applies
-    } else if (joint_lost_[j]) {
-      const double g = std::clamp(tau_ff_[j], -tau_max_[j], tau_max_[j]);
-      command_.kd_Nms_rad[j] = kd;
-      command_.tau_ff_Nm[j] = g;
-      tau_[j] = std::clamp(g - kd * v_[j], -tau_max_[j], tau_max_[j]);  // what the motor applies
-    } else {
-      const double g = std::clamp(tau_ff_[j], -tau_max_[j], tau_max_[j]);
-      tau_[j] = std::clamp(g - kd * v_[j], -tau_max_[j], tau_max_[j]);
-      command_.kd_Nms_rad[j] = host ? 0.0 : kd;
-      command_.tau_ff_Nm[j] = host ? tau_[j] : g;
-    }
+    // Unknown pose: no gravity torque. The motor saturates what it applies at the joint's limit.
+    const double g = pose_known ? std::clamp(tau_ff_[j], -tau_max_[j], tau_max_[j]) : 0.0;
+    tau_[j] = std::clamp(g - kd * v_[j], -tau_max_[j], tau_max_[j]);
+    const bool kd_on_motor = !pose_known || joint_lost_[j] || !host;
+    command_.kd_Nms_rad[j] = kd_on_motor ? kd : 0.0;
+    command_.tau_ff_Nm[j] = kd_on_motor ? g : tau_[j];
   }
 }
 

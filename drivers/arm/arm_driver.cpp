@@ -240,7 +240,7 @@ bool ArmDriver::enableAll(std::chrono::milliseconds timeout) {
     waiting_.fill(false);
     latest_.fresh.fill(false);
     tx_payload_.fill(can::enableFrame());
-    static_cast<void>(sendToMotors(tx_payload_, everyMotor()));
+    sendToMotors(tx_payload_, everyMotor());
     const Clock::time_point round_end = std::min(give_up, round_start + kEnableRound);
     collect(round_end, round_end, true, true);
     if (const int j = second_master_joint_.load(std::memory_order_relaxed); j >= 0) {
@@ -312,7 +312,7 @@ void ArmDriver::disableAll() {
     std::array<bool, kMaxJoints> to{};
     for (int j = 0; j < dof(); ++j) to[static_cast<std::size_t>(j)] = !off[static_cast<std::size_t>(j)];
     tx_payload_.fill(can::disableFrame());
-    static_cast<void>(sendToMotors(tx_payload_, to));
+    sendToMotors(tx_payload_, to);
     const Clock::time_point round_end = std::min(give_up, round_start + kDisableRound);
     collect(round_end, round_end, true, true);
     bool all = true;
