@@ -59,6 +59,15 @@ human:
   sources: [cosmik-human]     # the scripted estimator
   stale_policy: stop
   speed_bound_m_s: 1.0        # cosmik-human's scripted person moves a hand at up to 0.6 m/s
+  # A resting limb is planned where it can get to within the lookahead (0.3 m/s x at most 0.3 s
+  # past now), not only where it lies. OpenArm's hand is 11 cm tall and its elbow rides high, so
+  # it cannot duck under a limb that comes down across its path as the Panda does: it passes
+  # over it, and a limb that then lifts catches it from below before the fit sees it move. The
+  # benchmark's s10_forearm_drops_on_path: 10 of 10 trials collided (down to -8 cm) without this,
+  # 0 of 10 with it; s9_forearm_comes_down 1 of 10 and 0 of 10 (cosmik-bench --robot openarm
+  # --trials 10). The Panda keeps 0: grown so, the forearm that rests 11 cm from its goal in
+  # s7_arm_rests_on_path keeps it off the goal.
+  prediction: {rest_radius_growth_m_s: 0.3}
 
 operator:
   key_file: operator.key      # beside the config: tools/demo and the tests write one per run

@@ -140,6 +140,7 @@ human:
     window_frames: 8          # frames of the fit (3..30); more: less jitter, more lag
     min_speed_m_s: 0.3        # capsules whose endpoints are slower stay still (1 cm jitter at 25 Hz fits as ~0.04 m/s per axis)
     radius_growth_m_s: 0.5    # a moving capsule grows by this along the extrapolation: the fit lags a turn or a stop
+    rest_radius_growth_m_s: 0 # a resting capsule grows by this along it: the fit sees a limb that starts to move only frames later
   # The 1-sigma position uncertainty an estimator reports with its capsules
   # (human_capsules_t.position_std_m, per axis of both endpoints). The torque loop's safety layer
   # always sees the capsules grown by sigmas std-devs; the planner by mode:

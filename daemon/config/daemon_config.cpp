@@ -268,7 +268,7 @@ void readHuman(const YamlMap& m, HumanInputConfig& h) {
   h.box = readBox(m.map("box"), h.box);
   h.body_model = human_input::parseBodyModel(m.map("body_model"));
   const YamlMap p = m.map("prediction");
-  p.rejectUnknown({"lookahead_s", "window_frames", "min_speed_m_s", "radius_growth_m_s"});
+  p.rejectUnknown({"lookahead_s", "window_frames", "min_speed_m_s", "radius_growth_m_s", "rest_radius_growth_m_s"});
   HumanPredictionConfig& hp = h.prediction;
   hp.lookahead_s = p.positive("lookahead_s", hp.lookahead_s, /*allow_zero=*/true);
   if (hp.lookahead_s > 1.0) p.fail("lookahead_s", "must be at most 1 s (constant velocity does not hold longer)");
@@ -276,6 +276,7 @@ void readHuman(const YamlMap& m, HumanInputConfig& h) {
   if (hp.window_frames < 3 || hp.window_frames > 30) p.fail("window_frames", "must be in [3, 30] (a fit needs 3 frames)");
   hp.min_speed_m_s = p.positive("min_speed_m_s", hp.min_speed_m_s, /*allow_zero=*/true);
   hp.radius_growth_m_s = p.positive("radius_growth_m_s", hp.radius_growth_m_s, /*allow_zero=*/true);
+  hp.rest_radius_growth_m_s = p.positive("rest_radius_growth_m_s", hp.rest_radius_growth_m_s, /*allow_zero=*/true);
   const YamlMap u = m.map("uncertainty");
   u.rejectUnknown({"mode", "sigmas", "draws", "clip_sigmas", "residual_sigmas"});
   HumanUncertaintyConfig& hu = h.uncertainty;

@@ -86,13 +86,18 @@ bool HumanMotionPredictor::moving(std::size_t i) const {
   return std::max(v_a_m_s_[i].norm(), v_b_m_s_[i].norm()) >= config_.min_speed_m_s;
 }
 
-int HumanMotionPredictor::appendMoving(int first_index, std::vector<mppi::MovingCapsule>& out) const {
+int HumanMotionPredictor::appendPredicted(int first_index, std::vector<mppi::MovingCapsule>& out) const {
   if (!predicting()) return 0;
   int appended = 0;
   for (int i = 0; i < frame(0).n; ++i) {
     const auto idx = static_cast<std::size_t>(i);
-    if (!moving(idx)) continue;
-    out.push_back({first_index + i, v_a_m_s_[idx], v_b_m_s_[idx], config_.radius_growth_m_s});
+    if (moving(idx)) {
+      out.push_back({first_index + i, v_a_m_s_[idx], v_b_m_s_[idx], config_.radius_growth_m_s});
+    } else if (config_.rest_radius_growth_m_s > 0.0) {
+      out.push_back({first_index + i, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), config_.rest_radius_growth_m_s});
+    } else {
+      continue;
+    }
     ++appended;
   }
   return appended;

@@ -23,6 +23,11 @@ struct HumanPredictionConfig {
   /// Radius growth along the extrapolation, for a person who turns or stops: a fit over
   /// window_frames frames lags a change of direction by about half its window. [m/s]
   double radius_growth_m_s = 0.5;
+  /// Radius growth along the extrapolation of a capsule that rests (slower than min_speed_m_s),
+  /// for a person who starts to move: the fit sees a limb that lifts from rest only some frames
+  /// later, and an arm held over it is then caught from below. 0: a resting capsule stays as
+  /// seen. [m/s]
+  double rest_radius_growth_m_s = 0.0;
 };
 
 class HumanMotionPredictor {
@@ -39,10 +44,12 @@ class HumanMotionPredictor {
   /// 3 consistent frames are in. [m/s]
   [[nodiscard]] bool velocity(int i, Eigen::Vector3d& v_a_m_s, Eigen::Vector3d& v_b_m_s) const;
 
-  /// Appends the moving capsules of the newest frame (an endpoint at min_speed_m_s or faster)
-  /// with their velocities, as capsules first_index, first_index + 1, ... of a scene. None while
+  /// Appends the capsules of the newest frame that change along the horizon, as capsules
+  /// first_index, first_index + 1, ... of a scene: the moving ones (an endpoint at min_speed_m_s
+  /// or faster) with their velocities, growing at radius_growth_m_s, and with a
+  /// rest_radius_growth_m_s above 0 the resting ones in place, growing at that. None while
   /// prediction is off or there is no fit. Returns how many.
-  int appendMoving(int first_index, std::vector<mppi::MovingCapsule>& out) const;
+  int appendPredicted(int first_index, std::vector<mppi::MovingCapsule>& out) const;
 
   /// How far the scene's moving capsules go on: from the capture, `age_s` before the plan's start,
   /// to lookahead_s past it.

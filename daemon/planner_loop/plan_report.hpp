@@ -55,7 +55,7 @@ struct PlanReport {
   bool human_stale = false;                 ///< older than max_age (or none yet and required)
   double human_age_s = -1.0;                ///< capture to now; -1: none yet. [s]
   double human_inflation_m = 0.0;           ///< added to every human radius (inflate policy). [m]
-  int human_predicted = 0;                  ///< human capsules planned as moving (along the horizon)
+  int human_predicted = 0;                  ///< human capsules planned as changing along the horizon (moving, or resting and grown)
   std::uint64_t scene_refusals = 0;         ///< planner refused an obstacle set
   // The contact guard (planner/mppi/contact_guard.hpp).
   std::uint64_t contact_brakes = 0;         ///< plans replaced by the fastest stop since start

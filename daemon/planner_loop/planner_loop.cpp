@@ -180,8 +180,9 @@ void PlannerLoop::assembleObstacles(std::int64_t now_ns) {
       }
       obstacles_.capsules.push_back(capsule(c, grow_m));
     }
-    // The moving parts go on at their fitted velocity from the capture, for lookahead_s past now.
-    report_.human_predicted = human_motion_.appendMoving(first_human, obstacles_.moving);
+    // The moving parts go on at their fitted velocity from the capture, for lookahead_s past now
+    // (and with a rest growth the resting ones grow in place).
+    report_.human_predicted = human_motion_.appendPredicted(first_human, obstacles_.moving);
   }
   human_motion_.setExtrapolation(age_s, obstacles_);
   report_.human_stale = stale;

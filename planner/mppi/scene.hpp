@@ -24,7 +24,7 @@ struct Scene {
   std::vector<geometry::Capsule> capsules;
   std::vector<geometry::Sphere> spheres;
   std::vector<geometry::Box> boxes;
-  /// Capsules that move; the others stand still.
+  /// Capsules that move or grow along the horizon; the others stand still as they are.
   std::vector<MovingCapsule> moving;
   /// capsules[first_person_capsule, end) are people (body capsules), the ones before objects;
   /// robot points near people keep to the collaborative speed limit.

@@ -330,19 +330,23 @@ TEST(Scenario, EveryShippedScenarioFitsEachShippedRobotThroughItsWorkspaceMap) {
                                                                                          "daemon/cosmikd_sim.yaml"},
         {"openarm", openarm(), map, "daemon/cosmikd_openarm_sim.yaml"}}) {
     // A person at rest is planned grown by how far they can have moved since the capture: the
-    // benchmark's frames are at least the estimator's latency old, and up to a frame period more.
+    // benchmark's frames are at least the estimator's latency old, and up to a frame period more;
+    // with a rest growth, by that from the capture to the lookahead past now too.
     const EstimatorModel estimator;
-    const double resting_person_growth_m = daemon::loadDaemonConfig(model::dataPath(sim_config)).human.speed_bound_m_s *
-                                           (estimator.latency_s + 1.0 / estimator.rate_hz);
+    const daemon::HumanInputConfig human = daemon::loadDaemonConfig(model::dataPath(sim_config)).human;
+    const double frame_age_s = estimator.latency_s + 1.0 / estimator.rate_hz;
+    const double resting_person_growth_m =
+        human.speed_bound_m_s * frame_age_s +
+        human.prediction.rest_radius_growth_m_s * (frame_age_s + human.prediction.lookahead_s);
     for (const auto& n : shippedScenarioNames()) {
       const Scenario s = loadScenario(n, robot, robot_map);
       EXPECT_EQ(s.start_q_rad.size(), 7) << n;
       const StraightLineClearance c = straightLineClearance(s, robot);
       std::printf("%-7s %-26s straight-line clearance: joint space %6.1f cm, Cartesian %6.1f cm; start %5.1f cm (%s), "
-                  "goals %5.1f cm (%s), to the person's last rest %5.1f cm (%s)\n",
+                  "held there %5.1f cm (%s), goals %5.1f cm (%s), to the person's last rest %5.1f cm (%s)\n",
                   robot_name, n.c_str(), c.joint_space_m * 100, c.cartesian_m * 100, c.start_m * 100,
-                  c.start_capsule.c_str(), c.goals_m * 100, c.goals_capsule.c_str(), c.goals_to_last_rest_m * 100,
-                  c.goals_to_last_rest_capsule.c_str());
+                  c.start_capsule.c_str(), c.start_held_m * 100, c.start_held_capsule.c_str(), c.goals_m * 100,
+                  c.goals_capsule.c_str(), c.goals_to_last_rest_m * 100, c.goals_to_last_rest_capsule.c_str());
       if (!s.expect_infeasible) {
         EXPECT_GT(c.start_m, margin_m) << robot_name << " " << n << ": " << c.start_capsule;
         EXPECT_GT(c.goals_m, margin_m) << robot_name << " " << n << ": " << c.goals_capsule;

@@ -302,9 +302,10 @@ int runClosedLoop(const Options& o, const daemon::DaemonConfig& daemon) {
     if (!o.quiet) {
       std::fprintf(stderr,
                    "[%s] %s\n  straight-line clearance: joint space %.1f cm, Cartesian %.1f cm; at the start %.1f cm "
-                   "(%s), at the goals %.1f cm (%s)",
+                   "(%s), held there %.1f cm (%s), at the goals %.1f cm (%s)",
                    s.name.c_str(), s.description.c_str(), sl.joint_space_m * 100, sl.cartesian_m * 100, sl.start_m * 100,
-                   sl.start_capsule.c_str(), sl.goals_m * 100, sl.goals_capsule.c_str());
+                   sl.start_capsule.c_str(), sl.start_held_m * 100, sl.start_held_capsule.c_str(), sl.goals_m * 100,
+                   sl.goals_capsule.c_str());
       if (std::isfinite(sl.goals_to_last_rest_m))
         std::fprintf(stderr, ", to the person's last rest %.1f cm (%s)", sl.goals_to_last_rest_m * 100,
                      sl.goals_to_last_rest_capsule.c_str());

@@ -168,6 +168,7 @@ nlohmann::json toJson(const RunRecord& run) {
                         {"cartesian_clearance_cm", finiteOrNull(run.straight_line.cartesian_m * 100.0)},
                         {"cartesian_complete", run.straight_line.cartesian_complete},
                         {"start_clearance_cm", finiteOrNull(run.straight_line.start_m * 100.0)},
+                        {"start_held_clearance_cm", finiteOrNull(run.straight_line.start_held_m * 100.0)},
                         {"goals_clearance_cm", finiteOrNull(run.straight_line.goals_m * 100.0)},
                         {"goals_to_last_rest_cm", finiteOrNull(run.straight_line.goals_to_last_rest_m * 100.0)}}},
                       {"trials", trials},

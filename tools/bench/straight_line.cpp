@@ -36,6 +36,14 @@ StraightLineClearance straightLineClearance(const Scenario& scenario, const mode
   };
   out.start_m = probe.evaluate(scenario.start_q_rad, scenario.sceneAt(0.0)).scene_m;
   out.start_capsule = nearestCapsule();
+  out.start_held_m = std::numeric_limits<double>::infinity();
+  for (const mppi::Scene& scene : scenes) {
+    const double c = probe.evaluate(scenario.start_q_rad, scene).scene_m;
+    if (c < out.start_held_m) {
+      out.start_held_m = c;
+      out.start_held_capsule = nearestCapsule();
+    }
+  }
 
   Eigen::VectorXd q_from = scenario.start_q_rad;
   std::vector<Eigen::Isometry3d> X;

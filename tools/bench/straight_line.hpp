@@ -18,6 +18,10 @@ struct StraightLineClearance {
   /// The start's clearance to the scene at t = 0 and the robot capsule that has it. [m]
   double start_m = 0.0;
   std::string start_capsule;
+  /// The start's least clearance to the scene at any moment until the moving obstacles rest: an
+  /// arm that waits where it starts stays at least this far from everything. [m]
+  double start_held_m = 0.0;
+  std::string start_held_capsule;
   /// The least clearance of the goals' IK configurations to the static scene (a moving obstacle
   /// may rest on a goal for a while) and the robot capsule that has it. [m]
   double goals_m = 0.0;

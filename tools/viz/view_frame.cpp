@@ -136,7 +136,7 @@ json ViewFrameBuilder::human(const ChannelStore& store, std::int64_t t_us, mppi:
   }
   // The fit's newest frame is this one only when the daemon takes it.
   std::vector<mppi::MovingCapsule> moving;
-  if (refused.empty()) predictor.appendMoving(0, moving);
+  if (refused.empty()) predictor.appendPredicted(0, moving);
   predictor.setExtrapolation(age_s, seen);
   json predicted = json::array();
   for (const auto& mc : moving) {

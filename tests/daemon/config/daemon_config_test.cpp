@@ -186,6 +186,8 @@ TEST(DaemonConfig, EveryMistakeNamesItsKey) {
       {"  stale_policy: stop", "  stale_policy: stop\n  prediction: {copies: 2}", "human.prediction.copies: unknown key"},
       {"  stale_policy: stop", "  stale_policy: stop\n  prediction: {radius_growth_m_s: -0.5}",
        "human.prediction.radius_growth_m_s: "},
+      {"  stale_policy: stop", "  stale_policy: stop\n  prediction: {rest_radius_growth_m_s: -0.1}",
+       "human.prediction.rest_radius_growth_m_s: "},
       {"  stale_policy: stop", "  stale_policy: stop\n  prediction: {lookahead_s: 2.5}", "human.prediction.lookahead_s: must be at most 1 s"},
       {"  stale_policy: stop", "  stale_policy: stop\n  prediction: {window_frames: 2}", "human.prediction.window_frames: must be in \\[3, 30\\]"},
       {"  stale_policy: stop", "  stale_policy: stop\n  prediction: {horizon_s: 0.2}", "human.prediction.horizon_s: unknown key"},

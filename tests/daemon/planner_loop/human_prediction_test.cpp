@@ -43,7 +43,7 @@ TEST(HumanMotionPredictor, FitsAConstantVelocityExactlyAndHandsOnlyTheMovingCaps
   for (int k = 0; k < 2; ++k) p.observe(frameAt(k, v));
   EXPECT_FALSE(p.velocity(0, v_a, v_b)) << "two frames are not a fit";
   std::vector<mppi::MovingCapsule> none;
-  EXPECT_EQ(p.appendMoving(0, none), 0);
+  EXPECT_EQ(p.appendPredicted(0, none), 0);
   for (int k = 2; k < 8; ++k) p.observe(frameAt(k, v));
   EXPECT_EQ(p.framesInFit(), 8);
   ASSERT_TRUE(p.velocity(0, v_a, v_b));
@@ -54,11 +54,39 @@ TEST(HumanMotionPredictor, FitsAConstantVelocityExactlyAndHandsOnlyTheMovingCaps
 
   // Only the forearm moves: capsule 3 of a scene with 3 before the person's.
   std::vector<mppi::MovingCapsule> moving;
-  ASSERT_EQ(p.appendMoving(3, moving), 1);
+  ASSERT_EQ(p.appendPredicted(3, moving), 1);
   EXPECT_EQ(moving[0].index, 3);
   EXPECT_LT((moving[0].v_p0_m_s - v).norm(), 1e-9);
   EXPECT_LT((moving[0].v_p1_m_s - v).norm(), 1e-9);
   EXPECT_DOUBLE_EQ(moving[0].radius_rate_m_s, defaults().radius_growth_m_s);
+}
+
+// With a rest growth, a resting capsule is handed on too, in the frame's order: in place, growing
+// at rest_radius_growth_m_s. Without a fit, or with prediction off, nothing is.
+TEST(HumanMotionPredictor, ARestingCapsuleGrowsInPlaceWhenARestGrowthIsSet) {
+  HumanPredictionConfig config = defaults();
+  config.rest_radius_growth_m_s = 0.3;
+  HumanMotionPredictor p(config, 2.0, 0.25);
+  const Eigen::Vector3d v(-0.6, 0.1, 0.05);
+  for (int k = 0; k < 2; ++k) p.observe(frameAt(k, v));
+  std::vector<mppi::MovingCapsule> none;
+  EXPECT_EQ(p.appendPredicted(0, none), 0) << "no fit, no prediction";
+  for (int k = 2; k < 8; ++k) p.observe(frameAt(k, v));
+  std::vector<mppi::MovingCapsule> predicted;
+  ASSERT_EQ(p.appendPredicted(3, predicted), 2);
+  EXPECT_EQ(predicted[0].index, 3);
+  EXPECT_DOUBLE_EQ(predicted[0].radius_rate_m_s, config.radius_growth_m_s);
+  EXPECT_EQ(predicted[1].index, 4);
+  EXPECT_EQ(predicted[1].v_p0_m_s, Eigen::Vector3d::Zero());
+  EXPECT_EQ(predicted[1].v_p1_m_s, Eigen::Vector3d::Zero());
+  EXPECT_DOUBLE_EQ(predicted[1].radius_rate_m_s, 0.3);
+
+  // Prediction off holds the resting capsule as seen too.
+  config.lookahead_s = 0.0;
+  HumanMotionPredictor off(config, 2.0, 0.25);
+  for (int k = 0; k < 8; ++k) off.observe(frameAt(k, v));
+  std::vector<mppi::MovingCapsule> frozen;
+  EXPECT_EQ(off.appendPredicted(3, frozen), 0);
 }
 
 TEST(HumanMotionPredictor, JitterOfOneCentimetreNeitherHidesASwingNorMovesAStillPerson) {
@@ -75,7 +103,7 @@ TEST(HumanMotionPredictor, JitterOfOneCentimetreNeitherHidesASwingNorMovesAStill
     ASSERT_TRUE(p.velocity(0, v_a, v_b));
     if ((v_a - swing).norm() > worst_error_m_s) worst_error_m_s = (v_a - swing).norm(), worst_k = k;
     std::vector<mppi::MovingCapsule> out;
-    static_cast<void>(p.appendMoving(0, out));
+    static_cast<void>(p.appendPredicted(0, out));
     int forearm = 0;
     for (const mppi::MovingCapsule& m : out) (m.index == 0 ? forearm : still_moving) += 1;
     if (forearm != 1) ++swings_missed;
@@ -96,7 +124,7 @@ TEST(HumanMotionPredictor, ClampsToTheSpeedBound) {
   EXPECT_NEAR(v_a.norm(), 1.0, 1e-12);
   EXPECT_NEAR(v_a.x(), 1.0, 1e-12);
   std::vector<mppi::MovingCapsule> out;
-  ASSERT_EQ(p.appendMoving(0, out), 1);
+  ASSERT_EQ(p.appendPredicted(0, out), 1);
   EXPECT_NEAR(out[0].v_p0_m_s.norm(), 1.0, 1e-12);
 }
 
@@ -132,7 +160,7 @@ TEST(HumanMotionPredictor, AFitStartsOverOnAnotherCapsuleListAGapOrTimeRunningBa
     HumanMotionPredictor p(off, 2.0, 0.25);
     for (int k = 0; k < 6; ++k) p.observe(frameAt(k, v));
     std::vector<mppi::MovingCapsule> out;
-    EXPECT_EQ(p.appendMoving(0, out), 0);
+    EXPECT_EQ(p.appendPredicted(0, out), 0);
     EXPECT_TRUE(out.empty());
   }
 }

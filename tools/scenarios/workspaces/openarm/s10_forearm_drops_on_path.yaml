@@ -1,8 +1,9 @@
 # s10_forearm_drops_on_path redrawn for OpenArm (mapped by ../openarm.yaml like the shipped one):
-# the forearm lifts on to z 1.30 (shipped: 0.93) at the same speed, and rests there. Mapped as
+# the forearm lifts on to z 1.60 (shipped: 0.93) at the same speed, and rests there. Mapped as
 # shipped, its last rest is 4.1 cm from OpenArm's elbow-up arm at the goal, within the planner's
-# margin plus how far a resting person is grown (speed bound x frame age, 7 cm in the benchmark),
-# so the goal could not be held; now 17.8 cm.
+# margin plus how far a resting person is grown (speed bound x frame age, 7 cm in the benchmark,
+# and OpenArm's rest growth, 0.3 m/s from the capture to 0.3 s past now, 11 cm), so the goal
+# could not be held.
 name: s10_forearm_drops_on_path
 description: Moving obstacle - as the arm crosses y = 0, a forearm comes down onto its path there at 0.6 m/s (0.3-1.35 s), rests for a second and lifts away, clear of OpenArm's elbow at the goal.
 episode_s: 8.0
@@ -17,4 +18,4 @@ moving_capsules:
       - {t_s: 0.3, p0_m: [0.85, 0.0, 0.93], p1_m: [0.45, 0.0, 0.91]}
       - {t_s: 1.35, p0_m: [0.85, 0.0, 0.30], p1_m: [0.45, 0.0, 0.28]}
       - {t_s: 2.35, p0_m: [0.85, 0.0, 0.30], p1_m: [0.45, 0.0, 0.28]}
-      - {t_s: 3.3, p0_m: [0.85, 0.0, 1.30], p1_m: [0.45, 0.0, 1.28]}
+      - {t_s: 3.6, p0_m: [0.85, 0.0, 1.60], p1_m: [0.45, 0.0, 1.58]}

@@ -1,9 +1,16 @@
-# s4_pocket redrawn for OpenArm (mapped by ../openarm.yaml like the shipped one): the inner post
-# 6 cm further from the base, whose capsule in OpenArm's model (the Panda's has none there) came
-# within the planner's margin at the start, and the window grown to pass OpenArm's hand (a capsule
-# of radius 5.5 cm across the fingers, 10 cm long: twice the Panda's, mapped back) with the margin
-# on both sides: 0.44 m wide (posts at x 0.32 and 0.82), 0.45 m tall below the posts' tops (the bar
-# at z 0.10), the ball 0.12 m higher than the shipped one (z 0.64).
+# s4_pocket redrawn for OpenArm (mapped by ../openarm.yaml like the shipped one). The bar stays
+# at the shipped one's height, across the path at z 0.22; the rest moves:
+# - the inner post 6 cm further from the base: its capsule in OpenArm's model (the Panda's has
+#   none there) came within the planner's margin at the start;
+# - the window grown to pass OpenArm's hand (a capsule of radius 5.5 cm across the fingers, 10 cm
+#   long: twice the Panda's, mapped back) with the margin on both sides: 0.44 m wide (posts at
+#   x 0.32 and 0.82);
+# - the ball above the window raised to z 0.95 (shipped 0.52). Elbow up with the hand pointing
+#   down, OpenArm's wrist stands 0.19-0.24 m straight above its TCP (0.38-0.48 m mapped back), so
+#   a ball above the window's middle at z 0.52-0.64 meets the wrist wherever the hand clears the
+#   inner post: both methods stopped 21 cm short of the goal in 10 of 10 trials, pinned between
+#   the bar, the post and the ball. At z 0.95 it still closes the way over the bar's window for
+#   the forearm; at 0.88 COSMIK passed in 1 of 3 trials.
 name: s4_pocket
 description: Scenario 4 - four primitives forming a non-convex pocket across the path (a low bar, two posts and a ball above the window).
 episode_s: 10.0
@@ -13,8 +20,8 @@ goals:
 include_scenes: [../../scenes/workcell.yaml]
 scene:
   capsules:
-    - {p0_m: [0.34, 0.0, 0.10], p1_m: [0.80, 0.0, 0.10], radius_m: 0.04}
+    - {p0_m: [0.34, 0.0, 0.22], p1_m: [0.80, 0.0, 0.22], radius_m: 0.04}
     - {p0_m: [0.32, 0.0, 0.0], p1_m: [0.32, 0.0, 0.52], radius_m: 0.03}
     - {p0_m: [0.82, 0.0, 0.0], p1_m: [0.82, 0.0, 0.52], radius_m: 0.03}
   spheres:
-    - {center_m: [0.62, 0.0, 0.64], radius_m: 0.05}
+    - {center_m: [0.62, 0.0, 0.95], radius_m: 0.05}
