@@ -117,7 +117,8 @@ json ViewFrameBuilder::human(const ChannelStore& store, std::int64_t t_us, mppi:
   const double inflation_m = h.inflate_by_age ? std::min(age_s * h.speed_bound_m_s, h.max_inflation_m) : 0.0;
 
   // The daemon's own motion fit over the newest frames of this source gives the predicted copies:
-  // each moving capsule where the planner expects it lookahead_s after now.
+  // each capsule the planner predicts (moving, or resting and grown) as it expects it lookahead_s
+  // after now.
   daemon::HumanMotionPredictor predictor(h.prediction, h.speed_bound_m_s, std::chrono::duration<double>(h.max_age).count());
   daemon::HumanFrame frame;
   store.human.forEachNewest(t_us, h.prediction.window_frames, [&](const auto& e) {
