@@ -7,10 +7,10 @@
 #   x 0.32 and 0.82);
 # - the ball above the window raised to z 0.95 (shipped 0.52). Elbow up with the hand pointing
 #   down, OpenArm's wrist stands 0.19-0.24 m straight above its TCP (0.38-0.48 m mapped back), so
-#   a ball above the window's middle at z 0.52-0.64 meets the wrist wherever the hand clears the
-#   inner post: both methods stopped 21 cm short of the goal in 10 of 10 trials, pinned between
-#   the bar, the post and the ball. At z 0.95 it still closes the way over the bar's window for
-#   the forearm; at 0.88 COSMIK passed in 1 of 3 trials.
+#   the ball above the window's middle at z 0.64 met the wrist wherever the hand cleared the inner
+#   post: both methods stopped 21 cm short of the goal in 10 of 10 trials, pinned between the bar
+#   (then at z 0.10), the post and the ball. At z 0.95 both methods pass, 10 of 10; at 0.88
+#   COSMIK passed in 1 of 3 trials.
 name: s4_pocket
 description: Scenario 4 - four primitives forming a non-convex pocket across the path (a low bar, two posts and a ball above the window).
 episode_s: 10.0
