@@ -19,14 +19,6 @@
 namespace cosmik::can {
 namespace {
 
-sockaddr_in loopbackAddr(std::uint16_t port) {
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  a.sin_port = htons(port);
-  return a;
-}
-
 [[noreturn]] void fail(int err, const std::string& who, const std::string& what) {
   throw std::system_error(err, std::generic_category(), "loopback bus " + who + ": " + what);
 }
@@ -107,7 +99,7 @@ LoopbackBus::LoopbackBus(LoopbackOptions options) : options_(std::move(options))
       if (::setsockopt(fd_, SOL_SOCKET, SO_ATTACH_FILTER, &prog, sizeof(prog)) != 0)
         fail(errno, name_, "setsockopt(SO_ATTACH_FILTER) failed");
     }
-    const sockaddr_in self = loopbackAddr(port());
+    const sockaddr_in self = detail::loopbackAddress(port());
     if (::bind(fd_, reinterpret_cast<const sockaddr*>(&self), sizeof(self)) != 0) {
       fail(errno, name_, "bind(127.0.0.1:" + std::to_string(port()) + ") failed");
     }
@@ -148,7 +140,7 @@ int LoopbackBus::sendBurst(std::span<const CanFrame> frames, std::span<bool> acc
     int other_err = 0;
     for (int j = 0; j < options_.node_count; ++j) {
       if (j == options_.node_index && !options_.receive_own) continue;
-      const sockaddr_in to = loopbackAddr(static_cast<std::uint16_t>(base_port_ + j));
+      const sockaddr_in to = detail::loopbackAddress(static_cast<std::uint16_t>(base_port_ + j));
       ssize_t n;
       do {
         n = ::sendto(fd_, buf.data(), size, MSG_DONTWAIT, reinterpret_cast<const sockaddr*>(&to), sizeof(to));

@@ -1,5 +1,6 @@
 #include "drivers/can/socket_util.hpp"
 
+#include <arpa/inet.h>
 #include <poll.h>
 #include <time.h>
 
@@ -68,6 +69,14 @@ bool waitReadable(int fd, std::chrono::steady_clock::time_point deadline) {
     if (r == 0) continue;  // re-check the clock: ppoll may wake a little early
     if (errno != EINTR) return false;
   }
+}
+
+sockaddr_in loopbackAddress(std::uint16_t port) {
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  a.sin_port = htons(port);
+  return a;
 }
 
 }  // namespace cosmik::can::detail

@@ -2,6 +2,7 @@
 // Small socket helpers shared by SocketCanBus and LoopbackBus: kernel receive timestamps,
 // the kernel's drop counter, and waiting for input until a steady-clock deadline.
 
+#include <netinet/in.h>
 #include <sys/socket.h>
 #include <sys/types.h>
 
@@ -29,5 +30,8 @@ ssize_t receiveWithMeta(int fd, void* buf, std::size_t len, sockaddr* from, sock
 bool waitReadable(int fd, std::chrono::steady_clock::time_point deadline);
 
 std::chrono::nanoseconds realtimeNow();
+
+// 127.0.0.1:port.
+sockaddr_in loopbackAddress(std::uint16_t port);
 
 }  // namespace cosmik::can::detail

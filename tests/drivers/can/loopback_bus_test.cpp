@@ -1,6 +1,5 @@
 #include "drivers/can/loopback_bus.hpp"
 
-#include <arpa/inet.h>
 #include <gtest/gtest.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
@@ -14,6 +13,7 @@
 #include <thread>
 #include <vector>
 
+#include "drivers/can/socket_util.hpp"
 #include "tests/drivers/can/test_ports.hpp"
 
 namespace cosmik::can {
@@ -31,20 +31,11 @@ LoopbackOptions node(std::uint16_t base, int index, int count = 2) {
   return o;
 }
 
-/// 127.0.0.1:port.
-sockaddr_in loopbackPort(std::uint16_t port) {
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  a.sin_port = htons(port);
-  return a;
-}
-
 /// A plain UDP socket bound to 127.0.0.1:port (a node's port, to impersonate or to listen as
 /// it), or -1.
 int boundUdpSocket(std::uint16_t port) {
   const int s = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
-  const sockaddr_in self = loopbackPort(port);
+  const sockaddr_in self = detail::loopbackAddress(port);
   if (s >= 0 && ::bind(s, reinterpret_cast<const sockaddr*>(&self), sizeof(self)) != 0) {
     ::close(s);
     return -1;
@@ -146,7 +137,7 @@ TEST(LoopbackBus, DatagramsFromOutsideTheBusAreDiscarded) {
   // A stranger on 127.0.0.1 with an unrelated port sends a well-formed datagram to node 0.
   const int s = ::socket(AF_INET, SOCK_DGRAM, 0);
   ASSERT_GE(s, 0);
-  const sockaddr_in to = loopbackPort(a.port());
+  const sockaddr_in to = detail::loopbackAddress(a.port());
   const std::uint8_t dgram[11] = {'C', 'K', 1, 0, 1, 1, 0x10, 0, 0, 0, 0xAB};
   ASSERT_EQ(::sendto(s, dgram, sizeof(dgram), 0, reinterpret_cast<const sockaddr*>(&to), sizeof(to)),
             static_cast<ssize_t>(sizeof(dgram)));
@@ -162,7 +153,7 @@ TEST(LoopbackBus, MalformedDatagramFromPeerPortIsDiscarded) {
   // Impersonate node 1 with a wrong length byte.
   const int s = boundUdpSocket(static_cast<std::uint16_t>(base + 1));
   ASSERT_GE(s, 0);
-  const sockaddr_in to = loopbackPort(a.port());
+  const sockaddr_in to = detail::loopbackAddress(a.port());
   const std::uint8_t dgram[11] = {'C', 'K', 1, 0, 1, 5, 0x10, 0, 0, 0, 0xAB};  // says 5, has 1
   ASSERT_GT(::sendto(s, dgram, sizeof(dgram), 0, reinterpret_cast<const sockaddr*>(&to), sizeof(to)), 0);
   ::close(s);
@@ -192,7 +183,7 @@ TEST(LoopbackBus, RefusedFramesNeverQueueAndStraysAreReadThroughABatchAtATime) {
   // call past its deadline reads at most `max` of them before it returns, the next goes on.
   const int stray = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
   ASSERT_GE(stray, 0);
-  const sockaddr_in to = loopbackPort(base);
+  const sockaddr_in to = detail::loopbackAddress(base);
   const std::uint8_t junk[3] = {1, 2, 3};
   for (int k = 0; k < 10; ++k)
     ASSERT_EQ(::sendto(stray, junk, sizeof junk, 0, reinterpret_cast<const sockaddr*>(&to), sizeof to), 3);

@@ -111,7 +111,8 @@ ReceiveFilter replyIds() {
   return f;
 }
 
-TEST(NoAllocation, FilteredLoopbackBusCycle) {
+/// Cycles between a filtering loopback controller and its motors' node.
+long filteredLoopbackAllocations(Handover how) {
   const std::uint16_t base = test::freshBasePort();
   LoopbackOptions a;
   a.base_port = base;
@@ -120,20 +121,12 @@ TEST(NoAllocation, FilteredLoopbackBusCycle) {
   b.base_port = base;
   b.node_index = 1;
   LoopbackBus controller(a), motors(b);
-  EXPECT_EQ(allocationsInCycles(controller, motors), 0);
+  return allocationsInCycles(controller, motors, how);
 }
 
-TEST(NoAllocation, FilteredLoopbackBusBurstCycle) {
-  const std::uint16_t base = test::freshBasePort();
-  LoopbackOptions a;
-  a.base_port = base;
-  a.filter = replyIds();
-  LoopbackOptions b;
-  b.base_port = base;
-  b.node_index = 1;
-  LoopbackBus controller(a), motors(b);
-  EXPECT_EQ(allocationsInCycles(controller, motors, Handover::kBurst), 0);
-}
+TEST(NoAllocation, FilteredLoopbackBusCycle) { EXPECT_EQ(filteredLoopbackAllocations(Handover::kFrameByFrame), 0); }
+
+TEST(NoAllocation, FilteredLoopbackBusBurstCycle) { EXPECT_EQ(filteredLoopbackAllocations(Handover::kBurst), 0); }
 
 TEST(NoAllocation, FilteredInProcessBusCycle) {
   auto medium = std::make_shared<InProcessMedium>(64);
